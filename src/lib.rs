@@ -1,0 +1,9 @@
+//! kneesim: simulate a knee prosthesis through a squat and report how much the femur slides
+//! versus rolls on the tibia.
+//!
+//! This facade re-exports the pipeline-stage crates; see `ARCHITECTURE.md`.
+
+pub use kneesim_analytic as analytic;
+pub use kneesim_design as design;
+pub use kneesim_mesh as mesh;
+pub use kneesim_prosthesis as prosthesis;
