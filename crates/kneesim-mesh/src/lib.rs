@@ -3,7 +3,34 @@
 //!
 //! Coordinates leave this crate in the unit of the file they came from; unit conversion and
 //! frame changes belong to the prosthesis loader.
+//!
+//! Reading never panics, whatever the bytes: malformed input gives a [`MeshError`] naming
+//! the file and saying how to fix it.
+#![warn(missing_docs)]
 
+mod ascii_stl_parser;
+mod ascii_stl_writer;
+mod binary_stl;
+mod edge_adjacency;
+mod fast_hash;
+mod mesh_error;
+mod repair;
+mod repair_report;
+mod repair_settings;
+mod split_shells;
+mod stl_document;
+mod stl_reader;
 mod surface_mesh;
+mod union_find;
+mod vertex_welder;
 
+pub use ascii_stl_writer::write_stl_ascii;
+pub use binary_stl::write_stl_binary;
+pub use mesh_error::MeshError;
+pub use repair::{DEGENERATE_AREA_RELATIVE, repair};
+pub use repair_report::RepairReport;
+pub use repair_settings::RepairSettings;
+pub use split_shells::split_shells;
+pub use stl_document::{NamedSolid, StlDocument, StlFormat};
+pub use stl_reader::{detect_stl_format, parse_stl, read_stl_file};
 pub use surface_mesh::{Aabb, SurfaceMesh};

@@ -47,7 +47,10 @@ impl Aabb {
 impl SurfaceMesh {
     /// A mesh from vertices and triangles (no validation; see [`crate::repair`]).
     pub fn new(vertices: Vec<Point3<f64>>, triangles: Vec<[u32; 3]>) -> Self {
-        Self { vertices, triangles }
+        Self {
+            vertices,
+            triangles,
+        }
     }
 
     /// Number of triangles.
@@ -63,7 +66,11 @@ impl SurfaceMesh {
     /// The three corners of triangle `i`.
     pub fn triangle(&self, i: usize) -> [Point3<f64>; 3] {
         let [a, b, c] = self.triangles[i];
-        [self.vertices[a as usize], self.vertices[b as usize], self.vertices[c as usize]]
+        [
+            self.vertices[a as usize],
+            self.vertices[b as usize],
+            self.vertices[c as usize],
+        ]
     }
 
     /// Area-weighted normal of triangle `i` (length = twice the area), right-hand rule.
@@ -80,7 +87,11 @@ impl SurfaceMesh {
 
     /// Bounding box of the vertices that triangles use; `None` for an empty mesh.
     pub fn aabb(&self) -> Option<Aabb> {
-        let mut it = self.triangles.iter().flatten().map(|&i| self.vertices[i as usize]);
+        let mut it = self
+            .triangles
+            .iter()
+            .flatten()
+            .map(|&i| self.vertices[i as usize]);
         let first = it.next()?;
         let (min, max) = it.fold((first, first), |(lo, hi), p| (lo.inf(&p), hi.sup(&p)));
         Some(Aabb { min, max })
@@ -88,7 +99,9 @@ impl SurfaceMesh {
 
     /// Total surface area (unit²).
     pub fn area(&self) -> f64 {
-        (0..self.triangles.len()).map(|i| 0.5 * self.triangle_area_normal(i).norm()).sum()
+        (0..self.triangles.len())
+            .map(|i| 0.5 * self.triangle_area_normal(i).norm())
+            .sum()
     }
 
     /// Signed enclosed volume (unit³) by the divergence theorem; positive for a closed mesh
@@ -119,8 +132,12 @@ impl SurfaceMesh {
     pub fn append(&mut self, other: &SurfaceMesh) {
         let offset = self.vertices.len() as u32;
         self.vertices.extend_from_slice(&other.vertices);
-        self.triangles
-            .extend(other.triangles.iter().map(|t| [t[0] + offset, t[1] + offset, t[2] + offset]));
+        self.triangles.extend(
+            other
+                .triangles
+                .iter()
+                .map(|t| [t[0] + offset, t[1] + offset, t[2] + offset]),
+        );
     }
 
     /// Multiplies every coordinate by `factor` (e.g. 1e-3 for millimetres to metres).
@@ -148,6 +165,47 @@ impl SurfaceMesh {
     pub fn flip(&mut self) {
         for t in &mut self.triangles {
             t.swap(1, 2);
+        }
+    }
+
+    /// True if every (undirected) edge is shared by exactly two triangles, i.e. the surface
+    /// is watertight and edge-manifold. Edges are compared by vertex index, so weld first
+    /// (an unwelded triangle soup is never closed; see [`crate::repair`]). `false` for an
+    /// empty mesh. Orientation is not checked.
+    pub fn is_closed(&self) -> bool {
+        if self.triangles.is_empty() {
+            return false;
+        }
+        let mut edges: Vec<u64> = Vec::with_capacity(3 * self.triangles.len());
+        for t in &self.triangles {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+                edges.push((u64::from(lo) << 32) | u64::from(hi));
+            }
+        }
+        edges.sort_unstable();
+        edges.chunk_by(|a, b| a == b).all(|run| run.len() == 2)
+    }
+
+    /// Index of the first triangle that refers to a vertex index `>= vertices.len()`, if any.
+    /// Methods that take a triangle index ([`Self::triangle`] etc.) panic on such triangles.
+    pub fn first_invalid_triangle(&self) -> Option<usize> {
+        let n = self.vertices.len();
+        self.triangles
+            .iter()
+            .position(|t| t.iter().any(|&v| v as usize >= n))
+    }
+
+    /// Unit normal of triangle `i` by the right-hand rule; the zero vector if the triangle is
+    /// degenerate (zero or non-finite area).
+    pub fn triangle_unit_normal(&self, i: usize) -> Vector3<f64> {
+        let n = self.triangle_area_normal(i);
+        let len = n.norm();
+        if len > 0.0 && len.is_finite() {
+            n / len
+        } else {
+            Vector3::zeros()
         }
     }
 
