@@ -1,1 +1,30 @@
-//! placeholder
+//! Parametric knee-prosthesis geometry: the five stand-in families for the scanned prostheses
+//! of Fekete's 2013 thesis (MODEL.md §1, dimensions from MODEL.md §3).
+//!
+//! All lengths are metres, angles radians. A design builds closed, outward-oriented solids:
+//! femoral components are a [`CoronalProfile`] swept along a [`JCurve`] ([`SweptSolid`]), tibial
+//! inserts are [`HeightfieldSolid`]s, patellar buttons [`RevolutionSolid`]s.
+
+mod coronal_profile;
+mod design_error;
+mod femoral_design;
+mod heightfield_solid;
+mod j_curve;
+mod patellar_design;
+mod prosthesis_design;
+mod resolution;
+mod revolution_solid;
+mod swept_solid;
+mod tibial_design;
+
+pub use coronal_profile::CoronalProfile;
+pub use design_error::DesignError;
+pub use femoral_design::{CamDesign, FemoralDesign, FemoralShell};
+pub use heightfield_solid::HeightfieldSolid;
+pub use j_curve::{JArc, JCurve};
+pub use patellar_design::PatellarDesign;
+pub use prosthesis_design::{Family, GeneratedProsthesis, ProsthesisDesign};
+pub use resolution::Resolution;
+pub use revolution_solid::RevolutionSolid;
+pub use swept_solid::SweptSolid;
+pub use tibial_design::{DishDesign, InsertLayout, PostDesign, TibialDesign};

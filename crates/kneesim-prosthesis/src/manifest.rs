@@ -1,0 +1,162 @@
+//! [`Manifest`]: the `prosthesis.toml` that names a prosthesis's files, units, frame and side.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Frame, ProsthesisError, Side, Units};
+
+/// One STL per component, as an alternative to a single combined STL.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ComponentFiles {
+    /// Femoral component STL.
+    pub femur: PathBuf,
+    /// Tibial tray + insert STL.
+    pub tibia: PathBuf,
+    /// Patellar button STL.
+    pub patella: PathBuf,
+}
+
+/// Optional femur landmarks, in the file's units and frame.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+#[allow(missing_docs)]
+pub struct FemurLandmarkOverrides {
+    pub medial_condyle: Option<[f64; 3]>,
+    pub lateral_condyle: Option<[f64; 3]>,
+    pub medial_condyle_centre: Option<[f64; 3]>,
+    pub lateral_condyle_centre: Option<[f64; 3]>,
+    pub trochlear_groove: Option<[f64; 3]>,
+    pub quadriceps_origin: Option<[f64; 3]>,
+    pub medial_epicondyle: Option<[f64; 3]>,
+    pub lateral_epicondyle: Option<[f64; 3]>,
+    pub hip: Option<[f64; 3]>,
+}
+
+/// Optional tibia landmarks, in the file's units and frame.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+#[allow(missing_docs)]
+pub struct TibiaLandmarkOverrides {
+    pub medial_dwell: Option<[f64; 3]>,
+    pub lateral_dwell: Option<[f64; 3]>,
+    pub tuberosity: Option<[f64; 3]>,
+    pub mcl_insertion: Option<[f64; 3]>,
+    pub lcl_insertion: Option<[f64; 3]>,
+    pub ankle: Option<[f64; 3]>,
+}
+
+/// Optional patella landmarks, in the file's units and frame.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+#[allow(missing_docs)]
+pub struct PatellaLandmarkOverrides {
+    pub superior_pole: Option<[f64; 3]>,
+    pub inferior_pole: Option<[f64; 3]>,
+    pub quadriceps_attachment: Option<[f64; 3]>,
+    pub tendon_attachment: Option<[f64; 3]>,
+    pub dome_apex: Option<[f64; 3]>,
+}
+
+/// Landmarks given in a manifest; each one replaces the detected one. Coordinates are in the
+/// manifest's `units` and `frame`, like the meshes.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LandmarkOverrides {
+    /// `[landmarks.femur]`.
+    pub femur: FemurLandmarkOverrides,
+    /// `[landmarks.tibia]`.
+    pub tibia: TibiaLandmarkOverrides,
+    /// `[landmarks.patella]`.
+    pub patella: PatellaLandmarkOverrides,
+}
+
+/// Segment lengths and masses, SI with the unit in the key. Missing values come from
+/// [`crate::Anthropometry::default`] (thesis Table 3.7 lengths, Dempster masses scaled to the
+/// body weight).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SegmentOverrides {
+    /// Body weight (N); default 800.
+    pub body_weight_n: Option<f64>,
+    /// Femur segment length, knee centre to hip (m); default 0.4515.
+    pub femur_length_m: Option<f64>,
+    /// Tibia segment length, plateau to ankle (m); default 0.4146.
+    pub tibia_length_m: Option<f64>,
+    /// Thigh (femur body) mass (kg).
+    pub femur_mass_kg: Option<f64>,
+    /// Shank (tibia body) mass (kg).
+    pub tibia_mass_kg: Option<f64>,
+    /// Patella body mass (kg).
+    pub patella_mass_kg: Option<f64>,
+    /// Patellar tendon length (m); default: the thesis's λp = 0.1475 of the tibia length.
+    pub patellar_tendon_length_m: Option<f64>,
+}
+
+/// A prosthesis manifest (`prosthesis.toml`, or a sidecar `name.toml` beside `name.stl`).
+///
+/// ```toml
+/// name = "tp-primary"
+/// units = "mm"            # or "m"
+/// frame = "kneesim"       # or "opensim", or { rotation = [[…],[…],[…]] }
+/// side = "right"          # decides which side is medial
+/// stl = "tp-primary.stl"  # one file with all three components …
+/// # [components]          # … or one file each
+/// # femur = "femur.stl"; tibia = "tibia.stl"; patella = "patella.stl"
+/// [segments]
+/// body_weight_n = 800.0
+/// [landmarks.tibia]
+/// tuberosity = [0.0, -30.0, 28.0]
+/// [squat]                 # passed unchanged to the squat simulation settings
+/// ```
+/// Relative paths are relative to the manifest's directory.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Manifest {
+    /// Prosthesis name (default: the file stem).
+    pub name: Option<String>,
+    /// Free text shown in reports.
+    pub description: Option<String>,
+    /// Length unit of meshes and landmarks.
+    pub units: Units,
+    /// Axis convention of meshes and landmarks.
+    pub frame: Frame,
+    /// Leg side.
+    pub side: Side,
+    /// A single STL holding all three components.
+    pub stl: Option<PathBuf>,
+    /// One STL per component.
+    pub components: Option<ComponentFiles>,
+    /// Segment lengths and masses.
+    pub segments: SegmentOverrides,
+    /// Landmark overrides.
+    pub landmarks: LandmarkOverrides,
+    /// Settings for the squat simulation, kept as raw TOML for that stage to parse.
+    pub squat: Option<toml::Table>,
+}
+
+impl Manifest {
+    /// Parses a manifest from TOML text; `origin` names the file in errors.
+    pub fn from_toml(text: &str, origin: &Path) -> Result<Self, ProsthesisError> {
+        toml::from_str(text).map_err(|e| ProsthesisError::Manifest {
+            path: origin.to_path_buf(),
+            message: e.to_string(),
+        })
+    }
+
+    /// Reads a manifest file.
+    pub fn read(path: &Path) -> Result<Self, ProsthesisError> {
+        let text = std::fs::read_to_string(path).map_err(|e| ProsthesisError::Io {
+            path: path.to_path_buf(),
+            source: e,
+        })?;
+        Self::from_toml(&text, path)
+    }
+
+    /// Serialises to TOML text.
+    pub fn to_toml(&self) -> String {
+        // Serialising plain data with no maps keyed by non-strings cannot fail.
+        toml::to_string_pretty(self).unwrap_or_default()
+    }
+}
