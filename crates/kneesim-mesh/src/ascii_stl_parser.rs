@@ -23,6 +23,19 @@ const MAX_WARNINGS: usize = 32;
 /// Longest excerpt of offending text quoted in an error.
 const MAX_FOUND: usize = 40;
 
+/// Tokens examined when looking for the end of a solid name on a one-line file.
+const NAME_WINDOW: usize = 64;
+
+/// Which line a name is read from.
+#[derive(Debug, Clone, Copy)]
+enum NameOf {
+    /// `solid <name>`: ends early at `endsolid` or `facet normal|outer`.
+    Solid,
+    /// `endsolid <name>`: ends early at a `solid` followed by `facet normal|outer` or
+    /// `endsolid` (so `endsolid Solid Body 1` keeps its whole name).
+    EndSolid,
+}
+
 /// One whitespace-separated word and the 1-based line it starts on.
 #[derive(Debug, Clone, Copy)]
 struct Token<'a> {
@@ -110,37 +123,62 @@ impl<'a> AsciiStlParser<'a> {
         })
     }
 
-    /// The rest of the current line (trimmed), consuming its newline — or, if a token of
-    /// the line is one of `stop` (a file written on one line), the text before that token,
-    /// leaving the cursor on it.
-    fn name_on_line(&mut self, stop: &[&str]) -> &'a [u8] {
+    /// The name after `solid`/`endsolid`: the rest of the line (trimmed), consuming its
+    /// newline — unless the file continues on the same line (a file written on one line), in
+    /// which case the name ends before the next structural keyword and the cursor is left on
+    /// it. Only the first [`NAME_WINDOW`] tokens are examined, so this stays linear.
+    fn name_on_line(&mut self, after: NameOf) -> &'a [u8] {
         let start = self.pos;
-        let rest = self.bytes.get(start..).unwrap_or_default();
-        let line_end = start + rest.iter().position(|&b| b == b'\n').unwrap_or(rest.len());
+        let mut toks: Vec<&'a [u8]> = Vec::new();
+        let mut starts: Vec<usize> = Vec::new();
         let mut i = start;
-        while i < line_end {
-            while i < line_end && self.bytes.get(i).is_some_and(|&b| is_space(b)) {
+        let mut line_end = None;
+        while toks.len() < NAME_WINDOW {
+            while let Some(&b) = self.bytes.get(i) {
+                if b == b'\n' || !is_space(b) {
+                    break;
+                }
                 i += 1;
+            }
+            match self.bytes.get(i) {
+                None | Some(b'\n') => {
+                    line_end = Some(i);
+                    break;
+                }
+                Some(_) => {}
             }
             let ts = i;
-            while i < line_end && self.bytes.get(i).is_some_and(|&b| !is_space(b)) {
+            while self.bytes.get(i).is_some_and(|&b| !is_space(b)) {
                 i += 1;
             }
-            let tok = self.bytes.get(ts..i).unwrap_or_default();
-            if !tok.is_empty() && stop.iter().any(|k| tok.eq_ignore_ascii_case(k.as_bytes())) {
-                self.pos = ts;
-                return self.bytes.get(start..ts).unwrap_or_default().trim_ascii();
-            }
+            toks.push(self.bytes.get(ts..i).unwrap_or_default());
+            starts.push(ts);
         }
-        self.pos = line_end;
+        let is = |k: usize, kw: &str| {
+            toks.get(k)
+                .is_some_and(|t| t.eq_ignore_ascii_case(kw.as_bytes()))
+        };
+        let facet_at = |k: usize| is(k, "facet") && (is(k + 1, "normal") || is(k + 1, "outer"));
+        let stop = (0..toks.len()).find(|&k| match after {
+            NameOf::Solid => is(k, "endsolid") || facet_at(k),
+            NameOf::EndSolid => {
+                is(k, "solid") && (k + 1..toks.len()).any(|j| facet_at(j) || is(j, "endsolid"))
+            }
+        });
+        if let Some(&ts) = stop.and_then(|k| starts.get(k)) {
+            self.pos = ts;
+            return self.bytes.get(start..ts).unwrap_or_default().trim_ascii();
+        }
+        let end = line_end.unwrap_or_else(|| {
+            let rest = self.bytes.get(i..).unwrap_or_default();
+            i + rest.iter().position(|&b| b == b'\n').unwrap_or(rest.len())
+        });
+        self.pos = end;
         if self.pos < self.bytes.len() {
             self.pos += 1;
             self.line += 1;
         }
-        self.bytes
-            .get(start..line_end)
-            .unwrap_or_default()
-            .trim_ascii()
+        self.bytes.get(start..end).unwrap_or_default().trim_ascii()
     }
 
     fn syntax(&self, line: usize, expected: &str, found: Option<Token<'_>>) -> MeshError {
@@ -183,7 +221,7 @@ impl<'a> AsciiStlParser<'a> {
             if !tok.is("solid") {
                 return Err(self.syntax(tok.line, "`solid`", Some(tok)));
             }
-            let name = self.name_on_line(&["facet", "endsolid"]);
+            let name = self.name_on_line(NameOf::Solid);
             if header.is_none() {
                 let mut h = b"solid ".to_vec();
                 h.extend_from_slice(name);
@@ -221,7 +259,7 @@ impl<'a> AsciiStlParser<'a> {
         loop {
             let tok = self.need("a solid (no `endsolid`)")?;
             if tok.is("endsolid") {
-                let end = self.name_on_line(&["solid"]);
+                let end = self.name_on_line(NameOf::EndSolid);
                 let end = String::from_utf8_lossy(end);
                 if let Some(n) = name
                     && !end.is_empty()

@@ -6,6 +6,19 @@
 //!
 //! Reading never panics, whatever the bytes: malformed input gives a [`MeshError`] naming
 //! the file and saying how to fix it.
+//!
+//! ```
+//! use kneesim_mesh::{RepairSettings, parse_stl, repair, split_shells};
+//!
+//! let text = b"solid tri\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n\
+//!              vertex 0 1 0\n  endloop\n endfacet\nendsolid tri\n";
+//! let doc = parse_stl(text, "tri.stl")?;
+//! assert_eq!(doc.solids[0].name.as_deref(), Some("tri"));
+//! let (mesh, report) = repair(&doc.solids[0].mesh, &RepairSettings::default());
+//! assert_eq!((report.shells, report.open_shells), (1, 1));
+//! assert_eq!(split_shells(&mesh).len(), 1);
+//! # Ok::<(), kneesim_mesh::MeshError>(())
+//! ```
 #![warn(missing_docs)]
 
 mod ascii_stl_parser;

@@ -40,9 +40,20 @@ fn exercise(bytes: &[u8]) -> bool {
         assert!(
             shells.iter().map(|m| m.triangle_count()).sum::<usize>() <= s.mesh.triangle_count()
         );
+        // Whatever the writers accept, the reader reads back.
+        let n = s.mesh.triangle_count();
         let mut out = Vec::new();
-        let _ = write_stl_binary(&mut out, &s.mesh, &doc.header);
-        let _ = write_stl_ascii(&mut out, &[(s.name.as_deref().unwrap_or(""), &s.mesh)]);
+        if write_stl_binary(&mut out, &s.mesh, &doc.header).is_ok() && n > 0 {
+            let back = parse_stl(&out, "back.stl").expect("binary round trip");
+            assert_eq!(back.triangle_count(), n);
+        }
+        let name = s.name.as_deref().unwrap_or("");
+        out.clear();
+        if write_stl_ascii(&mut out, &[(name, &s.mesh)]).is_ok() && n > 0 {
+            let back = parse_stl(&out, "back.stl").expect("ASCII round trip");
+            assert_eq!(back.triangle_count(), n);
+            assert_eq!(back.solids[0].mesh.vertices, s.mesh.vertices);
+        }
     }
     true
 }

@@ -309,6 +309,33 @@ endloop endfacet endsolid one";
 }
 
 #[test]
+fn ascii_names_containing_keywords_survive() {
+    let m = cube();
+    let bytes = ascii(&[("Solid Body 1", &m), ("facet plate", &m), ("solid", &m)]);
+    let doc = parse_stl(&bytes, "names.stl").unwrap();
+    let names: Vec<_> = doc.solids.iter().map(|s| s.name.as_deref()).collect();
+    assert_eq!(
+        names,
+        [Some("Solid Body 1"), Some("facet plate"), Some("solid")]
+    );
+    assert!(doc.warnings.is_empty(), "{:?}", doc.warnings);
+}
+
+#[test]
+fn many_solids_on_one_line_parse_in_linear_time() {
+    let facet =
+        "facet normal 0 0 1 outer loop vertex 0 0 0 vertex 1 0 0 vertex 0 1 0 endloop endfacet";
+    let one = format!("solid part {facet} endsolid part ");
+    let n = 20_000;
+    let text = one.repeat(n);
+    let t = std::time::Instant::now();
+    let doc = parse_stl(text.as_bytes(), "long.stl").unwrap();
+    assert_eq!(doc.solids.len(), n);
+    assert!(doc.solids.iter().all(|s| s.name.as_deref() == Some("part")));
+    assert!(t.elapsed().as_secs_f64() < 5.0, "took {:?}", t.elapsed());
+}
+
+#[test]
 fn ascii_garbage_line_is_reported_with_line_number() {
     let mut text = String::from_utf8(ascii(&[("a", &cube())])).unwrap();
     let mut lines: Vec<&str> = text.lines().collect();
