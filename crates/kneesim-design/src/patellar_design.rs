@@ -7,7 +7,8 @@ use serde::{Deserialize, Serialize};
 use crate::{DesignError, RevolutionSolid};
 
 /// A dome-shaped patellar button: a spherical central dome blending tangentially into a
-/// conical rim, on a short cylindrical edge.
+/// conical rim, on a short cylindrical edge. The tendon attachments on the bone behind it
+/// follow `kneesim_prosthesis::PATELLA_POLE_DISTANCE` and `PATELLA_CENTRE_DEPTH`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PatellarDesign {
     /// Button radius (m); MODEL.md §3: diameter ≈ 38 mm.
@@ -18,10 +19,6 @@ pub struct PatellarDesign {
     pub dome_radius: f64,
     /// Height of the cylindrical edge (m).
     pub edge_height: f64,
-    /// Thickness of patellar bone behind the button, for the tendon attachments (m).
-    pub bone_thickness: f64,
-    /// Distance of each pole from the patellar centre along the superior axis (m).
-    pub pole_distance: f64,
 }
 
 impl PatellarDesign {

@@ -5,8 +5,10 @@ use std::f64::consts::PI;
 
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::{
-    FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides, Side,
-    TibiaLandmarkOverrides, Units,
+    FemurLandmarkOverrides, LandmarkOverrides, Manifest, PATELLA_CENTRE_DEPTH,
+    PATELLA_POLE_DISTANCE, PatellaLandmarkOverrides, QUADRICEPS_ORIGIN_ANTERIOR,
+    QUADRICEPS_ORIGIN_HEIGHT, Side, TUBEROSITY_ANTERIOR, TUBEROSITY_DEPTH, TibiaLandmarkOverrides,
+    Units,
 };
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -89,8 +91,6 @@ fn standard_patella() -> PatellarDesign {
         height: 9.4 * MM,
         dome_radius: 19.0 * MM,
         edge_height: 2.0 * MM,
-        bone_thickness: 12.0 * MM,
-        pole_distance: 22.0 * MM,
     }
 }
 
@@ -285,7 +285,7 @@ impl ProsthesisDesign {
             inner_depth: 9.0 * MM,
         };
         let trochlea = FemoralShell {
-            curve: arcs(-100.0, &[(150.0, -90.0), (25.0, 35.0)]),
+            curve: arcs(-100.0, &[(150.0, -90.0), (20.0, 35.0)]),
             profile: CoronalProfile {
                 condyle_offset: 16.0 * MM,
                 flat_half_width: 0.0,
@@ -413,38 +413,48 @@ impl ProsthesisDesign {
             medial_condyle_centre: mm(self.femur.crest_centre(ms * d, 0.0) + f),
             lateral_condyle_centre: mm(self.femur.crest_centre(-ms * d, 0.0) + f),
             trochlear_groove: mm(self.femur.groove_point(deg(-90.0)) + f),
-            quadriceps_origin: mm(Point3::new(0.0, 200.0 * MM, 25.0 * MM) + f),
+            quadriceps_origin: mm(Point3::new(
+                0.0,
+                QUADRICEPS_ORIGIN_HEIGHT,
+                QUADRICEPS_ORIGIN_ANTERIOR,
+            ) + f),
             medial_epicondyle: mm(Point3::new(ms * hw, 0.0, 0.0) + f),
             lateral_epicondyle: mm(Point3::new(-ms * hw, 0.0, 0.0) + f),
             hip: None,
         };
         let t = &self.tibia;
+        let (thw, [z0, z1]) = t.footprint();
+        let zc = 0.5 * (z0 + z1);
+        // The same offsets as kneesim-prosthesis's landmark detection.
         let tib = TibiaLandmarkOverrides {
             medial_dwell: mm(t.dwell(ms)),
             lateral_dwell: mm(t.dwell(-ms)),
-            tuberosity: mm(Point3::new(0.0, -35.0 * MM, t.half_depth + 5.0 * MM)),
+            tuberosity: mm(Point3::new(
+                0.0,
+                -TUBEROSITY_DEPTH,
+                z1 + TUBEROSITY_ANTERIOR,
+            )),
             mcl_insertion: mm(Point3::new(
-                ms * (t.half_width - 4.0 * MM),
+                ms * (thw - 4.0 * MM),
                 -55.0 * MM,
-                5.0 * MM,
+                zc + 5.0 * MM,
             )),
             lcl_insertion: mm(Point3::new(
-                -ms * (t.half_width + 2.0 * MM),
+                -ms * (thw + 2.0 * MM),
                 -25.0 * MM,
-                -12.0 * MM,
+                zc - 12.0 * MM,
             )),
             ankle: None,
         };
         // Superior direction of the patella: the J-curve tangent pointing up the trochlea.
         let th = self.patella_angle;
         let sup = Vector3::new(0.0, -th.sin(), th.cos());
-        let p = &self.patella;
-        let centre = base + n * (0.5 * p.bone_thickness);
+        let centre = base + n * PATELLA_CENTRE_DEPTH;
         let pat = PatellaLandmarkOverrides {
-            superior_pole: mm(centre + sup * p.pole_distance),
-            inferior_pole: mm(centre - sup * p.pole_distance),
-            quadriceps_attachment: mm(centre + sup * p.pole_distance),
-            tendon_attachment: mm(centre - sup * p.pole_distance),
+            superior_pole: mm(centre + sup * PATELLA_POLE_DISTANCE),
+            inferior_pole: mm(centre - sup * PATELLA_POLE_DISTANCE),
+            quadriceps_attachment: mm(centre + sup * PATELLA_POLE_DISTANCE),
+            tendon_attachment: mm(centre - sup * PATELLA_POLE_DISTANCE),
             dome_apex: mm(apex),
         };
         Manifest {

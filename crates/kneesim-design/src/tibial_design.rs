@@ -89,6 +89,21 @@ impl TibialDesign {
         Point3::new(sign * self.condyle_offset, 0.0, self.dwell_z)
     }
 
+    /// Medio-lateral half-extent and antero-posterior range `[z_min, z_max]` of the insert
+    /// or bearings (m).
+    pub fn footprint(&self) -> (f64, [f64; 2]) {
+        match self.layout {
+            InsertLayout::Total { .. } => (self.half_width, [-self.half_depth, self.half_depth]),
+            InsertLayout::Bearings {
+                half_width,
+                half_length,
+            } => (
+                self.condyle_offset + half_width,
+                [self.dwell_z - half_length, self.dwell_z + half_length],
+            ),
+        }
+    }
+
     /// Height of the top surface of a total insert at (x, z) (m).
     pub fn top_height(&self, x: f64, z: f64) -> f64 {
         let dish = if x >= 0.0 {

@@ -1,0 +1,402 @@
+//! [`Prosthesis`]: a loaded, checked prosthesis model, and how it is read from files.
+
+use std::path::{Path, PathBuf};
+
+use kneesim_mesh::{
+    RepairReport, RepairSettings, StlDocument, SurfaceMesh, read_stl_file, repair, split_shells,
+};
+use nalgebra::{Point3, Rotation3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::{
+    Anthropometry, Component, ComponentKind, Landmarks, Manifest, ProsthesisError, Side, Units,
+    classify_shells, resolve_landmarks,
+};
+
+/// A prosthesis ready to simulate: three components in metres in the project frame (x
+/// medio-lateral, y superior, z anterior) at their as-assembled pose (the model frame), with
+/// landmarks and segment properties.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Prosthesis {
+    /// Name (manifest `name`, else the file stem).
+    pub name: String,
+    /// Free text from the manifest.
+    pub description: Option<String>,
+    /// Leg side.
+    pub side: Side,
+    /// The file the user gave (STL or manifest).
+    pub source: PathBuf,
+    /// Femoral component.
+    pub femur: Component,
+    /// Tibial component.
+    pub tibia: Component,
+    /// Patellar component.
+    pub patella: Component,
+    /// Landmarks (m, model frame).
+    pub landmarks: Landmarks,
+    /// Segment lengths and mass properties.
+    pub anthropometry: Anthropometry,
+    /// Raw `[squat]` table of the manifest, for the simulation settings.
+    pub squat_settings: Option<toml::Table>,
+}
+
+/// Meshes of one or more files in file units, before conversion.
+struct RawComponents {
+    meshes: [Vec<SurfaceMesh>; 3],
+    sources: [PathBuf; 3],
+}
+
+fn solid_kind(name: &str) -> Option<ComponentKind> {
+    let n = name.to_ascii_lowercase();
+    if n.contains("femur") || n.contains("femoral") {
+        Some(ComponentKind::Femur)
+    } else if n.contains("tibia") || n.contains("tibial") || n.contains("insert") {
+        Some(ComponentKind::Tibia)
+    } else if n.contains("patella") || n.contains("patellar") {
+        Some(ComponentKind::Patella)
+    } else {
+        None
+    }
+}
+
+impl Prosthesis {
+    /// Loads a prosthesis from a `.stl` (all three components; a `name.toml` beside it is read
+    /// as its sidecar manifest) or a `.toml` manifest.
+    pub fn load(path: &Path) -> Result<Self, ProsthesisError> {
+        if path.is_dir() {
+            return Err(ProsthesisError::IsDirectory {
+                path: path.to_path_buf(),
+            });
+        }
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        let (manifest, manifest_path) = match ext.as_deref() {
+            Some("toml") => (Manifest::read(path)?, path.to_path_buf()),
+            Some("stl") => {
+                if !path.exists() {
+                    return Err(ProsthesisError::Io {
+                        path: path.to_path_buf(),
+                        source: std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"),
+                    });
+                }
+                let sidecar = path.with_extension("toml");
+                let mut m = if sidecar.is_file() {
+                    Manifest::read(&sidecar)?
+                } else {
+                    Manifest::default()
+                };
+                if m.components.is_none() {
+                    m.stl = Some(path.file_name().map(PathBuf::from).unwrap_or_default());
+                }
+                (m, sidecar)
+            }
+            _ => {
+                return Err(ProsthesisError::UnknownInputType {
+                    path: path.to_path_buf(),
+                });
+            }
+        };
+        let base = path.parent().unwrap_or(Path::new("."));
+        let stem = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        Self::from_manifest(manifest, &manifest_path, base, &stem, path)
+    }
+
+    /// Builds a prosthesis from a parsed manifest; relative paths are resolved against `base`.
+    pub fn from_manifest(
+        manifest: Manifest,
+        manifest_path: &Path,
+        base: &Path,
+        default_name: &str,
+        source: &Path,
+    ) -> Result<Self, ProsthesisError> {
+        let rotation = manifest
+            .frame
+            .rotation()
+            .map_err(|e| ProsthesisError::Frame {
+                path: manifest_path.to_path_buf(),
+                source: e,
+            })?;
+        let raw = match (&manifest.stl, &manifest.components) {
+            (Some(_), Some(_)) => {
+                return Err(ProsthesisError::ManifestFiles {
+                    path: manifest_path.to_path_buf(),
+                    message: "gives both `stl` and [components]: keep one".into(),
+                });
+            }
+            (None, None) => {
+                return Err(ProsthesisError::ManifestFiles {
+                    path: manifest_path.to_path_buf(),
+                    message: "names no mesh: add `stl = \"file.stl\"` or a [components] table with femur, tibia and patella".into(),
+                });
+            }
+            (Some(stl), None) => Self::read_combined(&base.join(stl), manifest.units, &rotation)?,
+            (None, Some(c)) => {
+                let mut meshes: [Vec<SurfaceMesh>; 3] = Default::default();
+                let sources = [
+                    base.join(&c.femur),
+                    base.join(&c.tibia),
+                    base.join(&c.patella),
+                ];
+                for (k, p) in sources.iter().enumerate() {
+                    let doc = Self::read_doc(p)?;
+                    meshes[k] = vec![doc.merged_mesh()];
+                }
+                RawComponents { meshes, sources }
+            }
+        };
+        let scale = manifest.units.to_metres();
+        let mut comps = Vec::new();
+        for (k, kind) in ComponentKind::ALL.into_iter().enumerate() {
+            let mut merged = SurfaceMesh::default();
+            for m in &raw.meshes[k] {
+                merged.append(m);
+            }
+            let (mut mesh, report) = repair(&merged, &RepairSettings::default());
+            check_units(&mesh, kind, manifest.units, &raw.sources[k])?;
+            mesh.scale(scale);
+            mesh.rotate(&rotation);
+            let shells = split_shells(&mesh);
+            comps.push(Component {
+                kind,
+                mesh,
+                shells,
+                source: raw.sources[k].clone(),
+                repair: report,
+            });
+        }
+        let patella = comps.pop().ok_or_else(|| unreachable_err(source))?;
+        let tibia = comps.pop().ok_or_else(|| unreachable_err(source))?;
+        let femur = comps.pop().ok_or_else(|| unreachable_err(source))?;
+        check_plausible(&femur, &tibia, &patella, source, &manifest)?;
+        let anthropometry = Anthropometry::from_overrides(&manifest.segments)?;
+        let to_model = |p: [f64; 3]| Point3::from(rotation * (Vector3::from(p) * scale));
+        let landmarks = resolve_landmarks(
+            &femur.mesh,
+            &tibia.mesh,
+            &patella.mesh,
+            manifest.side,
+            &anthropometry,
+            &manifest.landmarks,
+            &to_model,
+            source,
+        )?;
+        Ok(Self {
+            name: manifest
+                .name
+                .clone()
+                .unwrap_or_else(|| default_name.to_string()),
+            description: manifest.description.clone(),
+            side: manifest.side,
+            source: source.to_path_buf(),
+            femur,
+            tibia,
+            patella,
+            landmarks,
+            anthropometry,
+            squat_settings: manifest.squat.clone(),
+        })
+    }
+
+    fn read_doc(path: &Path) -> Result<StlDocument, ProsthesisError> {
+        if path.is_dir() {
+            return Err(ProsthesisError::IsDirectory {
+                path: path.to_path_buf(),
+            });
+        }
+        Ok(read_stl_file(path)?)
+    }
+
+    /// Reads one STL holding all three components: named solids if every solid's name says
+    /// which component it is, else connected shells classified by position.
+    fn read_combined(
+        path: &Path,
+        units: Units,
+        rotation: &Rotation3<f64>,
+    ) -> Result<RawComponents, ProsthesisError> {
+        let doc = Self::read_doc(path)?;
+        let sources = [path.to_path_buf(), path.to_path_buf(), path.to_path_buf()];
+        let kinds: Vec<Option<ComponentKind>> = doc
+            .solids
+            .iter()
+            .map(|s| s.name.as_deref().and_then(solid_kind))
+            .collect();
+        if doc.solids.len() >= 3 && kinds.iter().all(Option::is_some) {
+            let mut meshes: [Vec<SurfaceMesh>; 3] = Default::default();
+            for (s, k) in doc.solids.iter().zip(&kinds) {
+                if let Some(k) = k {
+                    meshes[*k as usize].push(s.mesh.clone());
+                }
+            }
+            if let Some(missing) = ComponentKind::ALL
+                .iter()
+                .find(|k| meshes[**k as usize].is_empty())
+            {
+                return Err(ProsthesisError::Components {
+                    path: path.to_path_buf(),
+                    message: format!(
+                        "named solids give no {}: name one solid `{}`",
+                        missing.name(),
+                        missing.name()
+                    ),
+                });
+            }
+            return Ok(RawComponents { meshes, sources });
+        }
+        // Classify in the project frame and metres, then hand back file-unit meshes.
+        let (welded, _) = repair(&doc.merged_mesh(), &RepairSettings::default());
+        let scale = units.to_metres();
+        let mut shells = split_shells(&welded);
+        for s in &mut shells {
+            s.scale(scale);
+            s.rotate(rotation);
+        }
+        let classified = classify_shells(shells, path)?;
+        let inv = rotation.inverse();
+        let meshes = classified.map(|group| {
+            group
+                .into_iter()
+                .map(|mut m| {
+                    m.rotate(&inv);
+                    m.scale(1.0 / scale);
+                    m
+                })
+                .collect()
+        });
+        Ok(RawComponents { meshes, sources })
+    }
+
+    /// The component of the given kind.
+    pub fn component(&self, kind: ComponentKind) -> &Component {
+        match kind {
+            ComponentKind::Femur => &self.femur,
+            ComponentKind::Tibia => &self.tibia,
+            ComponentKind::Patella => &self.patella,
+        }
+    }
+
+    /// Total triangle count of the three components.
+    pub fn triangle_count(&self) -> usize {
+        self.femur.mesh.triangle_count()
+            + self.tibia.mesh.triangle_count()
+            + self.patella.mesh.triangle_count()
+    }
+
+    /// What the repairs changed, per component.
+    pub fn repairs(&self) -> [(ComponentKind, &RepairReport); 3] {
+        [
+            (ComponentKind::Femur, &self.femur.repair),
+            (ComponentKind::Tibia, &self.tibia.repair),
+            (ComponentKind::Patella, &self.patella.repair),
+        ]
+    }
+}
+
+fn unreachable_err(path: &Path) -> ProsthesisError {
+    ProsthesisError::Components {
+        path: path.to_path_buf(),
+        message: "internal: component missing".into(),
+    }
+}
+
+/// Errors if the component's size is implausible in its declared unit, naming the unit it
+/// looks like.
+fn check_units(
+    mesh: &SurfaceMesh,
+    kind: ComponentKind,
+    units: Units,
+    path: &Path,
+) -> Result<(), ProsthesisError> {
+    let extent = mesh.aabb().map_or(0.0, |b| b.max_extent());
+    let (lo, hi) = kind.plausible_extent();
+    let fits = |u: Units| {
+        let e = extent * u.to_metres();
+        e >= lo && e <= hi
+    };
+    if fits(units) {
+        return Ok(());
+    }
+    let suggested = [Units::Mm, Units::M].into_iter().find(|u| fits(*u));
+    match suggested {
+        Some(s) => Err(ProsthesisError::Units {
+            path: path.to_path_buf(),
+            component: kind.name(),
+            extent,
+            declared: units.name(),
+            suggested: s.name(),
+        }),
+        None => Err(ProsthesisError::Implausible {
+            path: path.to_path_buf(),
+            problem: format!(
+                "the {} is {:.4} {} across, implausible in millimetres and in metres",
+                kind.name(),
+                extent,
+                units.name()
+            ),
+            fix: format!(
+                "check the export scale (expected {:.0}–{:.0} mm)",
+                lo * 1e3,
+                hi * 1e3
+            ),
+        }),
+    }
+}
+
+/// Femur above tibia, patella in front of the femur, condyles on both sides of the tibial
+/// mid-plane; otherwise the frame (or the files) are wrong.
+fn check_plausible(
+    femur: &Component,
+    tibia: &Component,
+    patella: &Component,
+    path: &Path,
+    manifest: &Manifest,
+) -> Result<(), ProsthesisError> {
+    let centre = |c: &Component| {
+        c.mesh
+            .aabb()
+            .map(|b| b.center())
+            .unwrap_or_else(Point3::origin)
+    };
+    let (f, t, p) = (centre(femur), centre(tibia), centre(patella));
+    let frame = manifest.frame.describe();
+    let axis_name = |v: Vector3<f64>| {
+        let i = v.iamax();
+        let sign = if v[i] >= 0.0 { "+" } else { "-" };
+        format!("{sign}{}", ["x", "y", "z"][i])
+    };
+    let up = f - t;
+    let fix = |what: &str, dir: Vector3<f64>| {
+        format!(
+            "with frame = {frame} the {what} points along {} of the project frame; set `frame` in the manifest (\"kneesim\": x medio-lateral, y superior, z anterior; \"opensim\": x anterior, y superior, z right; or an explicit rotation)",
+            axis_name(dir)
+        )
+    };
+    if !(up.y > 0.0 && up.y.abs() >= up.x.abs() && up.y.abs() >= up.z.abs() * 0.5) {
+        return Err(ProsthesisError::Implausible {
+            path: path.to_path_buf(),
+            problem: "the femoral component is not above the tibial component".into(),
+            fix: fix("direction from tibia to femur", up),
+        });
+    }
+    let ant = p - f;
+    if !(ant.z > 0.0 && ant.z.abs() >= ant.x.abs()) {
+        return Err(ProsthesisError::Implausible {
+            path: path.to_path_buf(),
+            problem: "the patellar component is not in front of the femoral component".into(),
+            fix: fix("direction from femur to patella", ant),
+        });
+    }
+    let fb = femur.mesh.aabb();
+    if !fb.is_some_and(|b| b.min.x < t.x && b.max.x > t.x) {
+        return Err(ProsthesisError::Implausible {
+            path: path.to_path_buf(),
+            problem: "the femoral component does not span both sides of the tibial mid-plane (no medial and lateral condyle)".into(),
+            fix: "check that x is the medio-lateral axis (`frame`) and that the tibia file is the matching insert".into(),
+        });
+    }
+    Ok(())
+}

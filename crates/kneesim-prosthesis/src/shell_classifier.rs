@@ -1,0 +1,75 @@
+//! Splitting one STL into femur, tibia and patella by the position of its shells.
+
+use std::path::Path;
+
+use kneesim_mesh::SurfaceMesh;
+
+use crate::ProsthesisError;
+
+/// Shells of one file assigned to the three bodies: `[femur, tibia, patella]`.
+pub type ClassifiedShells = [Vec<SurfaceMesh>; 3];
+
+fn bbox_centre(m: &SurfaceMesh) -> nalgebra::Point3<f64> {
+    m.aabb()
+        .map(|b| b.center())
+        .unwrap_or_else(nalgebra::Point3::origin)
+}
+
+/// Assigns connected shells (metres, project frame) to the three bodies by position:
+/// 1. the patella is the most anterior shell (largest bounding-box centre z), together with
+///    any shell whose centre lies inside its bounding box;
+/// 2. the other shells split into the femur (upper) and the tibia (lower) at the largest gap
+///    between their sorted bounding-box centre heights (y).
+///
+/// Errors when fewer than three shells are given or a body would be empty.
+pub fn classify_shells(
+    shells: Vec<SurfaceMesh>,
+    path: &Path,
+) -> Result<ClassifiedShells, ProsthesisError> {
+    if shells.len() < 3 {
+        return Err(ProsthesisError::Components {
+            path: path.to_path_buf(),
+            message: format!(
+                "found {} connected shell(s), but a prosthesis needs at least three (femur, tibia, patella): \
+                 export all three components into the file, use named solids (`solid femur` …), or list one file \
+                 per component under [components] in a manifest",
+                shells.len()
+            ),
+        });
+    }
+    let centres: Vec<_> = shells.iter().map(bbox_centre).collect();
+    let patella_idx = (0..shells.len())
+        .max_by(|&a, &b| centres[a].z.total_cmp(&centres[b].z))
+        .unwrap_or(0);
+    let pbox = shells[patella_idx].aabb();
+    let inside = |i: usize| {
+        pbox.is_some_and(|b| {
+            let c = centres[i];
+            (0..3).all(|k| c[k] >= b.min[k] && c[k] <= b.max[k])
+        })
+    };
+    let mut patella = Vec::new();
+    let mut rest = Vec::new();
+    for (i, s) in shells.into_iter().enumerate() {
+        if i == patella_idx || inside(i) {
+            patella.push(s)
+        } else {
+            rest.push((centres[i].y, s))
+        }
+    }
+    if rest.len() < 2 {
+        return Err(ProsthesisError::Components {
+            path: path.to_path_buf(),
+            message: "after taking the most anterior shell as the patella, fewer than two shells remain for the femur \
+                      and tibia: check the file holds all three components"
+                .into(),
+        });
+    }
+    rest.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let split = (1..rest.len())
+        .max_by(|&a, &b| (rest[a].0 - rest[a - 1].0).total_cmp(&(rest[b].0 - rest[b - 1].0)))
+        .unwrap_or(1);
+    let femur: Vec<_> = rest.split_off(split).into_iter().map(|(_, s)| s).collect();
+    let tibia: Vec<_> = rest.into_iter().map(|(_, s)| s).collect();
+    Ok([femur, tibia, patella])
+}
