@@ -14,8 +14,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use clap::Parser;
 use kneesim::analytic::{
-    FlexionAngle, Force, MonteCarlo, MonteCarloResult, MonteCarloSettings, Parameter, Peak,
-    SensitivityAnalysis, SquatComparison, THESIS_TABLE_4_1,
+    FlexionAngle, Force, ForceValues, MonteCarlo, MonteCarloResult, MonteCarloSettings, Parameter,
+    Peak, SensitivityAnalysis, SquatComparison, THESIS_TABLE_4_1,
 };
 use kneesim::plot::{Band, LegendPosition, LineChart, Rgb, Series, SeriesStyle};
 
@@ -39,6 +39,10 @@ struct Args {
     /// Monte Carlo seed (the bands are deterministic for a seed).
     #[arg(long, default_value_t = 2013)]
     seed: u64,
+    /// Factor on the Table 3.6 SDs: 1 = spread of individual subjects; 0.25 = 1/√16 = standard
+    /// error of the 16-subject mean curves.
+    #[arg(long, default_value_t = 1.0)]
+    sd_scale: f64,
     /// Body weight [N] for the net knee moment plot (Fig. 4.1).
     #[arg(long, default_value_t = 800.0)]
     body_weight_n: f64,
@@ -52,7 +56,7 @@ struct Row {
     moment_non_per_bw_m: f64,
     ys_m: f64,
     band: MonteCarloResult,
-    linearised_sd: kneesim::analytic::ForceValues,
+    linearised_sd: ForceValues,
     delta: Option<kneesim::analytic::Table41Row>,
 }
 
@@ -64,6 +68,7 @@ fn main() -> Result<()> {
         MonteCarloSettings {
             samples: args.samples,
             seed: args.seed,
+            sd_scale: args.sd_scale,
             ..MonteCarloSettings::default()
         },
     )
@@ -109,11 +114,25 @@ fn evaluate(comparison: &SquatComparison, mc: &MonteCarlo, step_deg: f64) -> Res
                 moment_non_per_bw_m: comparison.fekete.net_knee_moment_per_bw_m(deg)?,
                 ys_m: comparison.fekete.ys_m(deg)?,
                 band: mc.at(deg)?,
-                linearised_sd: SensitivityAnalysis::at(&comparison.fekete, deg)?.linearised_sd,
+                linearised_sd: scaled(
+                    SensitivityAnalysis::at(&comparison.fekete, deg)?.linearised_sd,
+                    mc.settings().sd_scale,
+                ),
                 delta: comparison.table_4_1_row(deg).ok(),
             })
         })
         .collect()
+}
+
+/// An angle for the CSV: at most 6 decimals, no trailing zeros (`30`, `0.3`).
+fn angle_label(deg: f64) -> String {
+    let s = format!("{deg:.6}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// Linearised SDs for SDs scaled by `scale` (first-order propagation is linear in the SDs).
+fn scaled(v: ForceValues, scale: f64) -> ForceValues {
+    ForceValues::from_fn(|f| v.get(f) * scale)
 }
 
 fn write_csv(out: &mut String, rows: &[Row]) -> Result<()> {
@@ -136,7 +155,7 @@ fn write_csv(out: &mut String, rows: &[Row]) -> Result<()> {
         write!(
             out,
             "{},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6},{:.6}",
-            r.flexion_deg,
+            angle_label(r.flexion_deg),
             f.fq_bw,
             f.fpt_bw,
             f.fpf_bw,
@@ -273,8 +292,7 @@ fn write_summaries(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Re
             cells[0], cells[1], cells[2], cells[3]
         )
     };
-    let all =
-        |v: kneesim::analytic::ForceValues| [Some(v.fpf), Some(v.fpt), Some(v.ftf), Some(v.fq)];
+    let all = |v: ForceValues| [Some(v.fpf), Some(v.fpt), Some(v.ftf), Some(v.fq)];
     writeln!(
         out,
         "{}",
@@ -355,9 +373,10 @@ fn write_summaries(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Re
     writeln!(
         out,
         "\nSensitivity ∂F/∂p·SD_p [BW per 1 SD of p] and uncertainty (linearised ±1 SD; Monte Carlo \
-         5–95 %, {} samples, seed {}):",
+         5–95 %, {} samples, seed {}, SD scale {}):",
         mc.settings().samples,
-        mc.settings().seed
+        mc.settings().seed,
+        mc.settings().sd_scale
     )?;
     for deg in [30.0, 60.0, 90.0, 120.0] {
         let s = SensitivityAnalysis::at(&c.fekete, deg)?;
@@ -387,7 +406,7 @@ fn write_summaries(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Re
                 out,
                 " | {:>6.3} {:>6.3} | {:>6.3} {:>13}",
                 band.nominal,
-                s.linearised_sd.get(force),
+                s.linearised_sd.get(force) * mc.settings().sd_scale,
                 band.median,
                 format!("{:.3}–{:.3}", band.lower, band.upper)
             )?;

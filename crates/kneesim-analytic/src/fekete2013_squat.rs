@@ -28,9 +28,19 @@ use crate::{AnalyticError, Fekete2013Forces, Fekete2013Parameters, FlexionAngle,
 /// otherwise an error is returned), and Eq. 3.12 against 3.10–3.11. Note `β + δ + γ = β + α`.
 ///
 /// Valid for `0° ≤ α ≤ 120°` (the thesis's applicability limit; the λ fits were observed over
-/// 40°–160°); other angles give [`AnalyticError::FlexionOutOfRange`]. Where the thesis's own
-/// tables and figures disagree with these equations is documented in `DISCREPANCIES.md`:
-/// e.g. at 90° the equations give Fpf = 4.94 BW where Table 4.2 prints 3.51 BW.
+/// 40°–160°); other angles give [`AnalyticError::FlexionOutOfRange`].
+///
+/// # Discrepancies with the thesis's own numbers
+///
+/// The equations are evaluated as printed, not tuned to the thesis's tables. They differ from
+/// them as follows (details and hypotheses in `DISCREPANCIES.md` beside `Cargo.toml`):
+///
+/// * Table 4.2 at 90° prints Fpf 3.51, Fpt 3.9, Ftf 4.86, Fq 3.52 BW; the equations give
+///   **4.942**, 4.025, 4.968, 3.497 BW.
+/// * §4.1.2 quotes peaks Fpt 6.8, Ftf 7.8 BW at 120° and Fpf ≈ 3.6 BW near 110°; the equations
+///   give 7.405, 8.389 and **8.809** BW, all at 120°.
+/// * Fq is 3.634 BW at 120° as the thesis says ("3.63 BW"), but its maximum is 3.700 BW at
+///   109.4°, not at 120°.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Fekete2013Squat {
     parameters: Fekete2013Parameters,

@@ -11,6 +11,7 @@ use crate::AnalyticError;
 /// *expressed in degrees*; they read [`FlexionAngle::degrees`].
 #[derive(Debug, Clone, Copy, PartialEq, PartialOrd)]
 pub struct FlexionAngle {
+    degrees: f64,
     radians: f64,
 }
 
@@ -41,6 +42,7 @@ impl FlexionAngle {
             });
         }
         Ok(Self {
+            degrees: flexion_deg,
             radians: flexion_deg.to_radians(),
         })
     }
@@ -56,7 +58,8 @@ impl FlexionAngle {
                 value: flexion_rad,
             });
         }
-        Self::from_degrees(flexion_rad.to_degrees()).map(|_| Self {
+        Self::from_degrees(flexion_rad.to_degrees()).map(|a| Self {
+            degrees: a.degrees,
             radians: flexion_rad,
         })
     }
@@ -67,10 +70,11 @@ impl FlexionAngle {
         self.radians
     }
 
-    /// The angle in degrees (the unit of the thesis's fits and tables).
+    /// The angle in degrees (the unit of the thesis's fits and tables), exactly as given to
+    /// [`FlexionAngle::from_degrees`].
     #[must_use]
     pub fn degrees(self) -> f64 {
-        self.radians.to_degrees()
+        self.degrees
     }
 
     /// Angles from `start_deg` to `end_deg` inclusive every `step_deg` (the last one is
@@ -143,7 +147,8 @@ mod tests {
     fn degrees_radians_round_trip() {
         let a = FlexionAngle::from_degrees(90.0).unwrap();
         assert!((a.radians() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
-        assert!((a.degrees() - 90.0).abs() < 1e-12);
+        assert_eq!(a.degrees(), 90.0);
+        assert_eq!(FlexionAngle::from_degrees(30.0).unwrap().degrees(), 30.0);
     }
 
     #[test]

@@ -13,8 +13,9 @@ use crate::{
 ///
 /// **Uncertainty model.** The SD column of Table 3.6 is the between-subject scatter of each
 /// quantity about its fit. Each sample is one "subject": seven independent standard normal
-/// numbers `z_i`, and the quantity `i` at every angle is `C1 + C2·α + SD_i·z_i` (a per-subject
-/// offset of the fitted line; β offset in degrees). The same draws are reused at every angle
+/// numbers `z_i`, and the quantity `i` at every angle is `C1 + C2·α + s·SD_i·z_i` (a per-subject
+/// offset of the fitted line; β offset in degrees; `s` = [`MonteCarloSettings::sd_scale`],
+/// 1 by default). The same draws are reused at every angle
 /// (common random numbers), so a band over a sweep is smooth and each sample is a coherent
 /// curve. Correlations between the quantities are not given in the thesis and are taken as
 /// zero. Normal deviates come from the Box–Muller transform of a ChaCha8 stream seeded with
@@ -67,7 +68,7 @@ impl MonteCarlo {
         let z = self.draws.get(index)?;
         let nominal = SquatGeometry::nominal(&self.parameters, flexion);
         Some(Parameter::ALL.iter().zip(z).fold(nominal, |g, (p, z)| {
-            p.shifted(&g, p.fit(&self.parameters).sd * z)
+            p.shifted(&g, self.settings.sd_scale * p.fit(&self.parameters).sd * z)
         }))
     }
 
@@ -217,6 +218,36 @@ mod tests {
         assert_eq!(r.accepted, r.samples);
         assert!((r.fpf.upper - r.fpf.lower).abs() < 1e-12);
         assert!((r.fpf.mean - r.fpf.nominal).abs() < 1e-12);
+    }
+
+    #[test]
+    fn sd_scale_narrows_band() {
+        let p = Fekete2013Parameters::default();
+        let wide = MonteCarlo::new(&p, MonteCarloSettings::default()).unwrap();
+        let narrow = MonteCarlo::new(
+            &p,
+            MonteCarloSettings {
+                sd_scale: 0.25,
+                ..MonteCarloSettings::default()
+            },
+        )
+        .unwrap();
+        let (w, n) = (wide.at(90.0).unwrap(), narrow.at(90.0).unwrap());
+        for force in Force::ALL {
+            let (bw, bn) = (w.band(force), n.band(force));
+            assert!(bn.upper - bn.lower < bw.upper - bw.lower, "{force}");
+            assert!(bn.contains(bn.nominal));
+        }
+        assert!(
+            MonteCarlo::new(
+                &p,
+                MonteCarloSettings {
+                    sd_scale: -1.0,
+                    ..MonteCarloSettings::default()
+                }
+            )
+            .is_err()
+        );
     }
 
     #[test]

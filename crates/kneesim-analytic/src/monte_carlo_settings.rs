@@ -7,7 +7,8 @@ use crate::AnalyticError;
 /// Settings of [`crate::MonteCarlo`]: sample count, seed (the run is deterministic for a given
 /// seed: ChaCha8 generator) and the two quantiles that bound the reported band.
 ///
-/// Defaults: 4000 samples, seed 2013, band = 5 %–95 % quantiles.
+/// Defaults: 4000 samples, seed 2013, band = 5 %–95 % quantiles, SDs as printed
+/// (`sd_scale = 1`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct MonteCarloSettings {
@@ -19,6 +20,10 @@ pub struct MonteCarloSettings {
     pub lower_quantile: f64,
     /// Upper quantile of the band, in `(lower_quantile, 1]` (default 0.95).
     pub upper_quantile: f64,
+    /// Factor applied to every Table 3.6 SD (default 1: the between-subject scatter, i.e. the
+    /// spread of individual squatters). `0.25 = 1/√16` gives instead the standard error of
+    /// the mean curves of the 16 subjects, i.e. the uncertainty of the model's nominal curves.
+    pub sd_scale: f64,
 }
 
 impl Default for MonteCarloSettings {
@@ -28,6 +33,7 @@ impl Default for MonteCarloSettings {
             seed: 2013,
             lower_quantile: 0.05,
             upper_quantile: 0.95,
+            sd_scale: 1.0,
         }
     }
 }
@@ -47,6 +53,11 @@ impl MonteCarloSettings {
         if !(lo.is_finite() && hi.is_finite() && (0.0..1.0).contains(&lo) && lo < hi && hi <= 1.0) {
             return Err(AnalyticError::InvalidSettings(
                 "quantiles must satisfy 0 ≤ lower < upper ≤ 1",
+            ));
+        }
+        if !(self.sd_scale.is_finite() && self.sd_scale >= 0.0) {
+            return Err(AnalyticError::InvalidSettings(
+                "sd_scale must be a non-negative finite factor",
             ));
         }
         Ok(())

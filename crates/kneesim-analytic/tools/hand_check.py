@@ -82,3 +82,43 @@ if __name__ == "__main__":
     for key in ["fq", "fpt", "fpf"]:
         v = max((mason(a)[key], a) for a in grid)
         print(f"Mason {key}: max {v[0]:.4f} at {v[1]}")
+
+
+def hypotheses():
+    """Numbers for DISCREPANCIES.md: what would reproduce the thesis's printed values."""
+    from math import asin
+    print("\nHypotheses (not used by the code)")
+    # Fpf as Fq*k (Van Eijden ratio applied to the non-standard Fq)
+    for a in [90, 100, 110, 120]:
+        f = fekete(a)
+        print(f"a={a}: Fq*k = {f['fq'] * cub(K, a):.4f}")
+    grid = [i / 10 for i in range(0, 1201)]
+    v = max((fekete(a)["fq"] * cub(K, a), a) for a in grid)
+    print(f"max Fq*k = {v[0]:.4f} at {v[1]}")
+    # cos angle needed in Eq. 3.12 to give 3.51 at 90 deg
+    f = fekete(90)
+    c = (f["fq"] ** 2 + f["fpt"] ** 2 - 3.51**2) / (2 * f["fq"] * f["fpt"])
+    print(f"Eq.3.12 angle giving Fpf(90)=3.51: {degrees(acos(c)):.2f} deg (printed beta+alpha = {f['beta'] + 90:.2f})")
+    # beta that gives the printed Fpt at 90 (3.9) and 120 (6.8)
+    for a, target in [(90, 3.9), (120, 6.8)]:
+        lo, hi = -35.0, 30.0  # Fpt decreases monotonically in beta here (D > 0)
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            if fekete(a, beta=mid)["fpt"] > target:
+                lo = mid
+            else:
+                hi = mid
+        f = fekete(a, beta=lo)
+        print(f"a={a}: beta for Fpt={target}: {lo:.3f} deg (fit {lin(BETA, a):.3f}; diff {lo - lin(BETA, a):+.3f}); Ftf then {f['ftf']:.3f}, Fpf then {f['fpf']:.3f}")
+    # Table 4.1 dM ~ 1 - lambda3 ?
+    for a in [30, 60, 90, 120]:
+        print(f"a={a}: 1 - lambda3 = {(1 - lin(L3, a)) * 100:.1f}%")
+    # Table 3.8 at 160 (outside the model's range; linear fits extrapolated)
+    f = fekete(160)
+    print(f"a=160 (extrapolated): dYs={(1 - f['ys'] / (L30 * sin(radians(80)))) * 100:.2f}%")
+
+
+from math import acos  # noqa: E402
+
+if __name__ == "__main__":
+    hypotheses()

@@ -269,9 +269,10 @@ impl LineChart {
                 LinePattern::Solid => {
                     chart.draw_series(runs.into_iter().map(|run| PathElement::new(run, style)))
                 }
-                LinePattern::Dashed => chart.draw_series(runs.into_iter().map(|run| {
-                    plotters::element::DashedPathElement::new(run, 8, 5, style)
-                })),
+                LinePattern::Dashed => chart.draw_series(
+                    runs.into_iter()
+                        .map(|run| plotters::element::DashedPathElement::new(run, 8, 5, style)),
+                ),
             }
             .map_err(draw_error)?;
             let pattern = s.style.pattern;
