@@ -252,7 +252,7 @@ fn write_summaries(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Re
     )?;
     writeln!(
         out,
-        "{:>5} | {:>13} | {:>22} | {:>13} {:>13} {:>13}",
+        "{:>5} | {:>12} | {:>24} | {:>12} {:>12} {:>12}",
         "α[°]", "ΔM_N", "ΔFq=ΔFpt=ΔFpf Mason+4.1", "ΔFq Fekete", "ΔFpt Fekete", "ΔFpf Fekete"
     )?;
     for printed in THESIS_TABLE_4_1 {

@@ -27,6 +27,14 @@ use crate::{AnalyticError, Fekete2013Forces, Fekete2013Parameters, FlexionAngle,
 /// (they are equivalent whenever `cosβ`, `cosγ` and the Eq. 3.6 denominator are positive;
 /// otherwise an error is returned), and Eq. 3.12 against 3.10–3.11. Note `β + δ + γ = β + α`.
 ///
+/// ```
+/// use kneesim_analytic::Fekete2013Squat;
+/// let f = Fekete2013Squat::default().forces(90.0)?; // flexion in degrees
+/// assert!((f.fq_bw - 3.4968).abs() < 1e-4);          // quadriceps force per BW
+/// assert!(Fekete2013Squat::default().forces(130.0).is_err()); // no extrapolation
+/// # Ok::<(), kneesim_analytic::AnalyticError>(())
+/// ```
+///
 /// Valid for `0° ≤ α ≤ 120°` (the thesis's applicability limit; the λ fits were observed over
 /// 40°–160°); other angles give [`AnalyticError::FlexionOutOfRange`].
 ///

@@ -17,6 +17,8 @@
 //! extrapolated. Where the thesis's printed tables and figures disagree with its printed
 //! equations is documented, with numbers, in `DISCREPANCIES.md` beside this crate's manifest.
 
+#![warn(missing_docs)]
+
 mod analytic_error;
 mod cubic_fit;
 mod fekete2013_forces;

@@ -12,7 +12,7 @@ use crate::AnalyticError;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct MonteCarloSettings {
-    /// Number of parameter sets drawn (≥ 2, ≤ 10 000 000).
+    /// Number of parameter sets drawn (≥ 2, ≤ 1 000 000).
     pub samples: usize,
     /// Seed of the ChaCha8 random number generator.
     pub seed: u64,
@@ -44,9 +44,9 @@ impl MonteCarloSettings {
     /// # Errors
     /// [`AnalyticError::InvalidSettings`].
     pub fn validate(&self) -> Result<(), AnalyticError> {
-        if !(2..=10_000_000).contains(&self.samples) {
+        if !(2..=1_000_000).contains(&self.samples) {
             return Err(AnalyticError::InvalidSettings(
-                "Monte Carlo sample count must be between 2 and 10 000 000",
+                "Monte Carlo sample count must be between 2 and 1 000 000",
             ));
         }
         let (lo, hi) = (self.lower_quantile, self.upper_quantile);

@@ -6,6 +6,8 @@
 //! `ab_glyph` from DejaVu Sans embedded at compile time (from the `dejavu` crate), so output
 //! needs no system fonts. Errors are typed ([`PlotError`]).
 
+#![warn(missing_docs)]
+
 mod atomic_write;
 mod band;
 mod embedded_font;

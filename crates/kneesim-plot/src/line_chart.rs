@@ -472,6 +472,29 @@ mod tests {
     }
 
     #[test]
+    fn degenerate_data_does_not_panic() {
+        let one = LineChart::new("one point", "x", "y").with_series(
+            Series::new("p", vec![(1.0, 1.0)])
+                .with_style(SeriesStyle::dashed().with_band(Band::new(vec![(1.0, 0.5, 1.5)]))),
+        );
+        one.render_png().unwrap();
+        one.render_svg().unwrap();
+        let empty_series = LineChart::new("e", "x", "y")
+            .with_series(Series::new("empty", vec![]))
+            .with_series(Series::new("v", vec![(0.0, 0.0), (0.0, 5.0)]));
+        empty_series.render_png().unwrap();
+        // A curve far outside an explicit range is clipped away, not drawn over the margins.
+        let out = sample().with_ranges(Some((0.0, 120.0)), Some((100.0, 200.0)));
+        out.render_png().unwrap();
+        assert!(matches!(
+            LineChart::new("e", "x", "y")
+                .with_series(Series::new("empty", vec![]))
+                .render_svg(),
+            Err(PlotError::Empty { .. })
+        ));
+    }
+
+    #[test]
     fn tick_labels() {
         assert_eq!(tick_label(20.0), "20");
         assert_eq!(tick_label(2.5), "2.5");
