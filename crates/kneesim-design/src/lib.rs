@@ -4,6 +4,9 @@
 //! All lengths are metres, angles radians. A design builds closed, outward-oriented solids:
 //! femoral components are a [`CoronalProfile`] swept along a [`JCurve`] ([`SweptSolid`]), tibial
 //! inserts are [`HeightfieldSolid`]s, patellar buttons [`RevolutionSolid`]s.
+// `!(x > 0.0)` is deliberate throughout: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![warn(missing_docs)]
 
 mod coronal_profile;
 mod design_error;

@@ -4,16 +4,24 @@
 //!
 //! Inside this crate everything is SI (metres) in the project frame: x medio-lateral (flexion
 //! axis, +x = the subject's left), y superior, z anterior.
+// `!(x > 0.0)` is deliberate throughout: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![warn(missing_docs)]
 
 mod anthropometry;
 mod circle_fit;
 mod component;
+mod contact_surfaces;
 mod frame;
 mod landmark_detection;
 mod landmarks;
 mod manifest;
+mod model_check;
+mod multibody_layout;
+pub mod parry_bridge;
 mod prosthesis;
 mod prosthesis_error;
+mod seating;
 mod shell_classifier;
 mod side;
 mod units;
@@ -21,6 +29,7 @@ mod units;
 pub use anthropometry::{Anthropometry, STANDARD_GRAVITY, SegmentMass};
 pub use circle_fit::CircleFit;
 pub use component::{Component, ComponentKind};
+pub use contact_surfaces::{ContactSurfaces, CropSettings};
 pub use frame::{Frame, FrameError, NamedFrame};
 pub use landmark_detection::{
     PATELLA_CENTRE_DEPTH, PATELLA_POLE_DISTANCE, QUADRICEPS_ORIGIN_ANTERIOR,
@@ -31,8 +40,11 @@ pub use manifest::{
     ComponentFiles, FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides,
     SegmentOverrides, TibiaLandmarkOverrides,
 };
+pub use model_check::ModelCheck;
+pub use multibody_layout::{ContactSpec, ForceElementSpec, JointSpec, MultibodyLayout};
 pub use prosthesis::Prosthesis;
 pub use prosthesis_error::ProsthesisError;
+pub use seating::{SeatedPose, SeatingSettings};
 pub use shell_classifier::{ClassifiedShells, classify_shells};
 pub use side::{Compartment, Side};
 pub use units::Units;

@@ -1,0 +1,79 @@
+//! Seating the generated stand-ins: both condyles touch without penetration, the patellar
+//! tendon has its length, the hip is above the ankle, and `verify` counts 13 DoF.
+
+use kneesim_design::{ProsthesisDesign, Resolution};
+use kneesim_prosthesis::{
+    ContactSurfaces, CropSettings, ModelCheck, MultibodyLayout, Prosthesis, SeatedPose,
+    SeatingSettings,
+};
+
+fn load(design: &ProsthesisDesign, resolution: Resolution) -> (Prosthesis, tempfile::TempDir) {
+    let g = design.generate(resolution).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    g.write(dir.path()).unwrap();
+    let p = Prosthesis::load(&dir.path().join(format!("{}.stl", g.name))).unwrap();
+    (p, dir)
+}
+
+#[test]
+fn every_family_seats_at_20_degrees_and_verifies() {
+    for design in ProsthesisDesign::shipped() {
+        let (p, _dir) = load(&design, Resolution::Shipped);
+        let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
+        let settings = SeatingSettings::default();
+        let t0 = std::time::Instant::now();
+        let seated = SeatedPose::seat(&p, &surfaces, &settings)
+            .unwrap_or_else(|e| panic!("{}: {e}", p.name));
+        let secs = t0.elapsed().as_secs_f64();
+        let [gm, gl] = seated.compartment_gaps;
+        println!(
+            "{}: gaps {:.4}/{:.4} mm, patella gap {:.4} mm, tendon {:.2} mm, AP shift {:.2} mm, roll {:.3}°, tilt {:.2}° ({secs:.2} s)",
+            p.name,
+            gm * 1e3,
+            gl * 1e3,
+            seated.patella_gap * 1e3,
+            seated.tendon_length * 1e3,
+            seated.femur_ap_shift * 1e3,
+            seated.femur_roll.to_degrees(),
+            seated.tibia_tilt.to_degrees()
+        );
+        // Touching: within 10 µm in both compartments and at the patella.
+        assert!(
+            gm < 1e-5 && gl < 1e-5,
+            "{}: compartment gaps {gm} {gl}",
+            p.name
+        );
+        assert!(
+            seated.patella_gap < 1e-5,
+            "{}: patella gap {}",
+            p.name,
+            seated.patella_gap
+        );
+        assert!((seated.tendon_length - p.anthropometry.patellar_tendon_length).abs() < 1e-6);
+        // Relative flexion of the femur to the tibia is the requested 20°.
+        let rel = seated.tibia.inverse() * seated.femur;
+        let angle = rel.rotation.scaled_axis();
+        assert!(
+            (angle.x + 20f64.to_radians()).abs() < 0.5f64.to_radians(),
+            "{}: {angle:?}",
+            p.name
+        );
+        // Hip above ankle.
+        let hip = seated.femur * p.landmarks.femur.hip;
+        let ankle = seated.tibia * p.landmarks.tibia.ankle;
+        assert!(
+            (hip.x - ankle.x).abs() < 1e-6 && (hip.z - ankle.z).abs() < 1e-9,
+            "{}",
+            p.name
+        );
+        assert!(
+            (ankle - p.landmarks.tibia.ankle).norm() < 1e-12,
+            "the ankle stays put"
+        );
+        let layout = MultibodyLayout::thesis(&p.anthropometry, false, false);
+        let check = ModelCheck::verify(&p, &layout, &surfaces, &seated, 1e-5).unwrap();
+        print!("{check}");
+        assert_eq!(check.degrees_of_freedom, 13);
+        assert!(check.is_ok(), "{}: {check}", p.name);
+    }
+}

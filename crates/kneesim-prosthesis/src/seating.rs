@@ -1,0 +1,320 @@
+//! [`SeatedPose`]: the start pose of the squat — femur on tibia at the initial flexion with
+//! both condyles touching, patella on the trochlea with the patellar tendon at its length, and
+//! the hip above the ankle.
+
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use parry3d_f64::query::{self, ShapeCastOptions};
+use parry3d_f64::shape::TriMesh;
+use serde::{Deserialize, Serialize};
+
+use crate::parry_bridge::{to_glam_vector, to_pose, to_trimesh};
+use crate::{Compartment, ContactSurfaces, Prosthesis, ProsthesisError};
+
+/// Settings of the seating search.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SeatingSettings {
+    /// Knee flexion of the start pose (degrees, at this boundary); the thesis starts at 20°.
+    pub flexion_deg: f64,
+    /// Gap left between touching surfaces (m): touching without penetration.
+    pub contact_gap: f64,
+    /// Antero-posterior search range of the femur on the tibia, ± (m).
+    pub ap_range: f64,
+    /// Varus–valgus search range, ± (degrees).
+    pub roll_range_deg: f64,
+    /// Search range of the patella along the trochlea, ± (degrees about the flexion axis).
+    pub patella_range_deg: f64,
+}
+
+impl Default for SeatingSettings {
+    fn default() -> Self {
+        Self {
+            flexion_deg: 20.0,
+            contact_gap: 1e-6,
+            ap_range: 0.02,
+            roll_range_deg: 4.0,
+            patella_range_deg: 90.0,
+        }
+    }
+}
+
+/// Poses mapping each body's model-frame coordinates to the world frame (x medio-lateral,
+/// y vertical up, z anterior; the world origin is the model origin, so the ankle stays where
+/// the model puts it), plus what the seating measured.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SeatedPose {
+    /// Knee flexion (rad): rotation of the femur relative to the tibia about x.
+    pub flexion: f64,
+    /// Femur pose.
+    pub femur: Isometry3<f64>,
+    /// Tibia pose.
+    pub tibia: Isometry3<f64>,
+    /// Patella pose.
+    pub patella: Isometry3<f64>,
+    /// Femur–tibia distance per compartment, medial then lateral (m).
+    pub compartment_gaps: [f64; 2],
+    /// Femur–patella distance (m).
+    pub patella_gap: f64,
+    /// Patellar tendon length at this pose (m).
+    pub tendon_length: f64,
+    /// Forward tilt of the tibia from vertical (rad), putting the hip above the ankle.
+    pub tibia_tilt: f64,
+    /// Antero-posterior shift of the femur on the tibia found by the search (m).
+    pub femur_ap_shift: f64,
+    /// Varus–valgus roll of the femur found by the search (rad).
+    pub femur_roll: f64,
+}
+
+struct Shapes {
+    femur: TriMesh,
+    tibia: TriMesh,
+    patella: TriMesh,
+    femur_c: [TriMesh; 2],
+    tibia_c: [TriMesh; 2],
+}
+
+fn rotation_about(point: Point3<f64>, axis: Vector3<f64>, angle: f64) -> Isometry3<f64> {
+    let r = UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle);
+    Translation3::from(point.coords) * r * Translation3::from(-point.coords)
+}
+
+/// Distance travelled by `moving` (at `pose`) along `dir` before touching `fixed` (at
+/// identity), stopping `gap` short; `None` if it never touches within `max`.
+fn cast(
+    moving: &TriMesh,
+    pose: &Isometry3<f64>,
+    dir: Vector3<f64>,
+    fixed: &TriMesh,
+    gap: f64,
+    max: f64,
+) -> Option<f64> {
+    let options = ShapeCastOptions {
+        max_time_of_impact: max,
+        target_distance: gap,
+        stop_at_penetration: true,
+        compute_impact_geometry_on_penetration: false,
+    };
+    let hit = query::cast_shapes(
+        &to_pose(pose),
+        to_glam_vector(&dir),
+        moving,
+        &to_pose(&Isometry3::identity()),
+        to_glam_vector(&Vector3::zeros()),
+        fixed,
+        options,
+    );
+    hit.ok().flatten().map(|h| h.time_of_impact)
+}
+
+fn distance(a: &TriMesh, pose: &Isometry3<f64>, b: &TriMesh) -> f64 {
+    query::distance(&to_pose(pose), a, &to_pose(&Isometry3::identity()), b)
+        .map_or(f64::NAN, |d| d.distance)
+}
+
+/// Golden-section minimisation of `f` on `[a, b]`.
+fn golden(mut a: f64, mut b: f64, iterations: usize, f: &mut dyn FnMut(f64) -> f64) -> f64 {
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
+    let (mut fc, mut fd) = (f(c), f(d));
+    for _ in 0..iterations {
+        if fc < fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - g * (b - a);
+            fc = f(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + g * (b - a);
+            fd = f(d);
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// Root of `f` on `[a, b]` by scanning for a sign change then bisecting; `None` if none.
+fn root(a: f64, b: f64, steps: usize, f: &mut dyn FnMut(f64) -> f64) -> Option<f64> {
+    let mut x0 = a;
+    let mut f0 = f(a);
+    for i in 1..=steps {
+        let x1 = a + (b - a) * i as f64 / steps as f64;
+        let f1 = f(x1);
+        if f0.is_finite() && f1.is_finite() && f0 * f1 <= 0.0 {
+            let (mut lo, mut hi, mut flo) = (x0, x1, f0);
+            for _ in 0..60 {
+                let m = 0.5 * (lo + hi);
+                let fm = f(m);
+                if fm * flo <= 0.0 {
+                    hi = m;
+                } else {
+                    lo = m;
+                    flo = fm;
+                }
+            }
+            return Some(0.5 * (lo + hi));
+        }
+        x0 = x1;
+        f0 = f1;
+    }
+    None
+}
+
+impl SeatedPose {
+    /// Seats the prosthesis: the femur is flexed by `flexion_deg` about the flexion axis
+    /// through the knee centre, dropped vertically onto the tibia (shape casts, leaving
+    /// `contact_gap`), moved antero-posteriorly to the lowest resting height (the equilibrium
+    /// under a vertical load) and rolled in varus–valgus until both compartments touch; the
+    /// patella is rotated along the trochlea about the flexion axis and cast onto the femur
+    /// until the patellar tendon has its length; finally the whole leg is rotated about the
+    /// ankle so the hip is vertically above it.
+    pub fn seat(
+        p: &Prosthesis,
+        surfaces: &ContactSurfaces,
+        s: &SeatingSettings,
+    ) -> Result<Self, ProsthesisError> {
+        if !(s.flexion_deg.is_finite() && (0.0..=160.0).contains(&s.flexion_deg)) {
+            return Err(ProsthesisError::Parameter {
+                name: "seating.flexion_deg",
+                value: s.flexion_deg,
+                reason: "initial flexion must be within 0°–160°".into(),
+            });
+        }
+        let err = |m: String| ProsthesisError::Seating(format!("{}: {m}", p.name));
+        for (name, m) in [
+            ("medial femoral", &surfaces.femur_medial),
+            ("lateral femoral", &surfaces.femur_lateral),
+            ("medial tibial", &surfaces.tibia_medial),
+            ("lateral tibial", &surfaces.tibia_lateral),
+            ("patellar", &surfaces.patella),
+        ] {
+            if m.is_empty() {
+                return Err(err(format!(
+                    "the {name} articular surface is empty: check the frame and the side"
+                )));
+            }
+        }
+        let sh = Shapes {
+            femur: to_trimesh(&surfaces.femur_all())?,
+            tibia: to_trimesh(&surfaces.tibia_all())?,
+            patella: to_trimesh(&surfaces.patella)?,
+            femur_c: [
+                to_trimesh(&surfaces.femur_medial)?,
+                to_trimesh(&surfaces.femur_lateral)?,
+            ],
+            tibia_c: [
+                to_trimesh(&surfaces.tibia_medial)?,
+                to_trimesh(&surfaces.tibia_lateral)?,
+            ],
+        };
+        let lm = &p.landmarks;
+        let flexion = s.flexion_deg.to_radians();
+        let knee = lm.femur.knee_centre();
+        let flex = rotation_about(knee, Vector3::x(), -flexion);
+        let lift = 0.03;
+        let down = -Vector3::y();
+        // Femur pose for an AP shift and a roll, lifted clear, before dropping.
+        let raised = |dz: f64, roll: f64| {
+            let contact = knee - Vector3::y() * 0.03;
+            Translation3::new(0.0, lift, dz) * rotation_about(contact, Vector3::z(), roll) * flex
+        };
+        let drop = |pose: Isometry3<f64>| -> Option<Isometry3<f64>> {
+            let t =
+                cast(&sh.femur, &pose, down, &sh.tibia, s.contact_gap, 0.2).filter(|&t| t > 0.0)?;
+            Some(Translation3::from(down * t) * pose)
+        };
+        let height = |pose: &Isometry3<f64>| (pose * knee).y;
+        let mut resting = |dz: f64| drop(raised(dz, 0.0)).map_or(f64::INFINITY, |q| height(&q));
+        let dz = golden(-s.ap_range, s.ap_range, 40, &mut resting);
+        if !resting(dz).is_finite() {
+            return Err(err(
+                "the femur does not land on the tibia when dropped: check the frame".into(),
+            ));
+        }
+        let gaps =
+            |pose: &Isometry3<f64>| [0, 1].map(|c| distance(&sh.femur_c[c], pose, &sh.tibia_c[c]));
+        let mut roll_residual = |roll: f64| {
+            drop(raised(dz, roll)).map_or(f64::NAN, |q| {
+                let g = gaps(&q);
+                g[0] - g[1]
+            })
+        };
+        let roll_range = s.roll_range_deg.to_radians();
+        let roll = if roll_residual(0.0).abs() <= 10.0 * s.contact_gap {
+            0.0
+        } else {
+            root(-roll_range, roll_range, 16, &mut roll_residual).ok_or_else(|| {
+                err(format!(
+                    "no varus–valgus roll within ±{}° lets both condyles touch",
+                    s.roll_range_deg
+                ))
+            })?
+        };
+        let femur = drop(raised(dz, roll))
+            .ok_or_else(|| err("femur lost the tibia after rolling".into()))?;
+        let compartment_gaps = gaps(&femur);
+
+        // Patella: carried with the femur, rotated about the femoral flexion axis, cast onto it.
+        let knee_w = femur * knee;
+        let length = p.anthropometry.patellar_tendon_length;
+        // `cast` holds `fixed` at identity, so the patella is cast in the femur's frame.
+        let place_on_femur = |beta: f64| -> Option<Isometry3<f64>> {
+            let in_femur = |q: Isometry3<f64>| femur.inverse() * q;
+            let pose = rotation_about(knee_w, Vector3::x(), beta) * femur;
+            let apex = pose * lm.patella.dome_apex;
+            let dir_w = (knee_w - apex).try_normalize(1e-12)?;
+            let back_w = Translation3::from(-dir_w * 0.05) * pose;
+            let dir_f = femur.inverse_transform_vector(&dir_w);
+            let t = cast(
+                &sh.patella,
+                &in_femur(back_w),
+                dir_f,
+                &sh.femur,
+                s.contact_gap,
+                0.1,
+            )
+            .filter(|&t| t > 0.0)?;
+            Some(Translation3::from(dir_w * t) * back_w)
+        };
+        let tendon =
+            |q: &Isometry3<f64>| (q * lm.patella.tendon_attachment - lm.tibia.tuberosity).norm();
+        let range = s.patella_range_deg.to_radians();
+        let mut residual =
+            |beta: f64| place_on_femur(beta).map_or(f64::NAN, |q| tendon(&q) - length);
+        let beta = root(-range, range, 36, &mut residual).ok_or_else(|| {
+            err(format!(
+                "the patellar tendon cannot reach its length {:.1} mm with the patella on the trochlea: set [segments] patellar_tendon_length_m or the tibial tuberosity landmark",
+                length * 1e3
+            ))
+        })?;
+        let patella =
+            place_on_femur(beta).ok_or_else(|| err("patella lost the trochlea".into()))?;
+        let tendon_length = tendon(&patella);
+        let patella_gap = distance(&sh.patella, &(femur.inverse() * patella), &sh.femur);
+
+        // Whole leg about the ankle so the hip is vertically above it.
+        let ankle = lm.tibia.ankle;
+        let hip = femur * lm.femur.hip;
+        let v = hip - ankle;
+        let tilt = (-v.z).atan2(v.y);
+        let g = rotation_about(ankle, Vector3::x(), tilt);
+        Ok(Self {
+            flexion,
+            femur: g * femur,
+            tibia: g,
+            patella: g * patella,
+            compartment_gaps,
+            patella_gap,
+            tendon_length,
+            tibia_tilt: tilt,
+            femur_ap_shift: dz,
+            femur_roll: roll,
+        })
+    }
+
+    /// Femur–tibia gap of one compartment (m).
+    pub fn gap(&self, c: Compartment) -> f64 {
+        self.compartment_gaps[c as usize]
+    }
+}
