@@ -28,7 +28,9 @@ struct Args {
 
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
-    let out = args.out.unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets"));
+    let out = args
+        .out
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets"));
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let resolution = match args.resolution {
         Res::Coarse => Resolution::Coarse,
@@ -36,9 +38,13 @@ fn main() -> anyhow::Result<()> {
         Res::Scan => Resolution::Scan,
     };
     for design in ProsthesisDesign::shipped() {
-        let g = design.generate(resolution).with_context(|| format!("generating {}", design.name))?;
-        g.write(&out).with_context(|| format!("writing {}", design.name))?;
-        let count = |v: &[kneesim::mesh::SurfaceMesh]| v.iter().map(|m| m.triangle_count()).sum::<usize>();
+        let g = design
+            .generate(resolution)
+            .with_context(|| format!("generating {}", design.name))?;
+        g.write(&out)
+            .with_context(|| format!("writing {}", design.name))?;
+        let count =
+            |v: &[kneesim::mesh::SurfaceMesh]| v.iter().map(|m| m.triangle_count()).sum::<usize>();
         println!(
             "{:<26} femur {:>6} tibia {:>6} patella {:>5} triangles -> {}",
             g.name,

@@ -68,9 +68,10 @@ impl HeightfieldSolid<'_> {
             let r1 = (r + 1) % n;
             let (t0, t1) = (top(ring[r].0, ring[r].1), top(ring[r1].0, ring[r1].1));
             let (b0, b1) = (base + r as u32, base + r1 as u32);
-            mesh.triangles.push([t0, b0, b1]);
-            mesh.triangles.push([t0, b1, t1]);
-            mesh.triangles.push([centre, b1, b0]);
+            // The ring runs clockwise seen from above: walls face out, the bottom down.
+            mesh.triangles.push([t0, b1, b0]);
+            mesh.triangles.push([t0, t1, b1]);
+            mesh.triangles.push([centre, b0, b1]);
         }
         if mesh.signed_volume() < 0.0 {
             mesh.flip();

@@ -232,7 +232,7 @@ impl ProsthesisDesign {
     }
 
     /// Family 3 (Biotech TP P/S stand-in): the primary femur with a deeper intercondylar
-    /// groove (R 12 mm) and a 5 mm cam at 105°, on a flatter insert (sagittal R 55 mm) with a
+    /// groove (R 12 mm) and a 5 mm cam at 105° standing 6.5 mm out of it, on a flatter insert (sagittal R 55 mm) with a
     /// 14 mm wide post.
     pub fn posterior_stabilised() -> Self {
         let mut d = Self::multi_radius_primary();
@@ -243,7 +243,7 @@ impl ProsthesisDesign {
         d.femur.cam = Some(CamDesign {
             angle: deg(105.0),
             radius: 5.0 * MM,
-            protrusion: 4.0 * MM,
+            protrusion: 6.5 * MM,
             half_length: 6.0 * MM,
         });
         let dish = DishDesign {

@@ -1,0 +1,181 @@
+//! Generated solids are closed and outward-oriented, and the intended radii fit back.
+
+use kneesim_design::{Family, FemoralDesign, ProsthesisDesign, Resolution};
+use kneesim_mesh::SurfaceMesh;
+use kneesim_prosthesis::CircleFit;
+use nalgebra::{
+    DMatrix, DVector, Isometry3, Point3, Translation3, UnitQuaternion, Vector2, Vector3,
+};
+
+/// Least-squares sphere (centre, radius) through points.
+fn sphere_fit(points: &[Point3<f64>]) -> (Point3<f64>, f64) {
+    let a = DMatrix::from_fn(points.len(), 4, |i, j| {
+        let p = points[i];
+        [2.0 * p.x, 2.0 * p.y, 2.0 * p.z, 1.0][j]
+    });
+    let b = DVector::from_fn(points.len(), |i, _| points[i].coords.norm_squared());
+    let x = a.svd(true, true).solve(&b, 1e-15).unwrap();
+    let c = Point3::new(x[0], x[1], x[2]);
+    (c, (x[3] + c.coords.norm_squared()).sqrt())
+}
+
+#[test]
+fn every_shell_is_closed_and_outward() {
+    for d in ProsthesisDesign::shipped() {
+        let g = d.generate(Resolution::Coarse).unwrap();
+        for (i, m) in g.femur.iter().chain(&g.tibia).chain(&g.patella).enumerate() {
+            assert!(m.is_closed(), "{} shell {i} is open", d.name);
+            assert!(
+                m.signed_volume() > 0.0,
+                "{} shell {i} is inside out",
+                d.name
+            );
+            let (_, report) = kneesim_mesh::repair(m, &Default::default());
+            assert_eq!(
+                report.flipped_triangles, 0,
+                "{} shell {i} has inconsistent winding",
+                d.name
+            );
+            assert_eq!(report.non_manifold_edges, 0, "{} shell {i}", d.name);
+        }
+    }
+}
+
+#[test]
+fn scan_resolution_has_at_least_50k_femoral_triangles() {
+    let g = ProsthesisDesign::multi_radius_primary()
+        .generate(Resolution::Scan)
+        .unwrap();
+    let n: usize = g.femur.iter().map(SurfaceMesh::triangle_count).sum();
+    assert!(n >= 50_000, "{n}");
+}
+
+#[test]
+fn single_radius_crest_fits_back_to_38_mm() {
+    let d = ProsthesisDesign::single_radius_prototype();
+    let g = d.generate(Resolution::Shipped).unwrap();
+    let f = d.femur_offset();
+    let x = f.x + d.femur.condyle_offset;
+    // Crest vertices: on the condyle's crest line (x = condyle offset lies on the x grid:
+    // 68 mm wide / 34 steps), distal–posterior part.
+    let pts: Vec<Vector2<f64>> = g.femur[0]
+        .vertices
+        .iter()
+        .filter(|p| (p.x - x).abs() < 1e-9 && p.y < f.y + 0.01 && p.z < f.z + 0.01)
+        .map(|p| Vector2::new(p.y, p.z))
+        .filter(|q| ((q - Vector2::new(f.y, f.z)).norm() - 0.038).abs() < 1e-3)
+        .collect();
+    assert!(pts.len() > 20, "{}", pts.len());
+    let fit = CircleFit::fit(&pts).unwrap();
+    assert!((fit.radius - 0.038).abs() < 1e-9, "{}", fit.radius);
+    assert!((fit.centre - Vector2::new(f.y, f.z)).norm() < 1e-9);
+}
+
+#[test]
+fn spherical_condyle_and_patellar_dome_fit_back() {
+    let d = ProsthesisDesign::spherical_unicondylar();
+    let g = d.generate(Resolution::Shipped).unwrap();
+    let f = d.femur_offset();
+    let centre = Point3::new(d.femur.condyle_offset, f.y, f.z);
+    let outer: Vec<_> = g.femur[0]
+        .vertices
+        .iter()
+        .copied()
+        .filter(|p| ((p - centre).norm() - 0.023).abs() < 1e-4)
+        .collect();
+    assert!(outer.len() > 100);
+    let (c, r) = sphere_fit(&outer);
+    assert!(
+        (r - 0.023).abs() < 1e-9 && (c - centre).norm() < 1e-9,
+        "{r} {c:?}"
+    );
+    // Dome: vertices with t above the cone hand-over are on a sphere of radius 19 mm.
+    let apex = g
+        .manifest
+        .landmarks
+        .patella
+        .dome_apex
+        .map(|a| Point3::new(a[0], a[1], a[2]) * 1e-3)
+        .unwrap();
+    let dome: Vec<_> = g.patella[0]
+        .vertices
+        .iter()
+        .copied()
+        .filter(|p| (p - apex).norm() < 0.006)
+        .collect();
+    let (_, r) = sphere_fit(&dome);
+    assert!((r - 0.019).abs() < 1e-6, "dome radius {r}");
+    assert_eq!(d.family, Family::SphericalUnicondylar);
+}
+
+#[test]
+fn tibial_dish_sagittal_radius_fits_back() {
+    let d = ProsthesisDesign::multi_radius_primary();
+    let g = d.generate(Resolution::Shipped).unwrap();
+    let x = d.tibia.condyle_offset; // +x = medial on this right knee; 74 mm / 37 steps puts x = 25 mm on the grid? check below
+    let top: Vec<_> = g.tibia[0]
+        .vertices
+        .iter()
+        .copied()
+        .filter(|p| p.y > 0.0 - 1e-12 && p.y < 0.0119)
+        .collect();
+    let nearest = top
+        .iter()
+        .map(|p| (p.x - x).abs())
+        .fold(f64::INFINITY, f64::min);
+    let pts: Vec<Vector2<f64>> = top
+        .iter()
+        .filter(|p| ((p.x - x).abs() - nearest).abs() < 1e-12 && p.x > 0.0)
+        .map(|p| Vector2::new(p.y - d.tibia.dish_plus_x.rise(p.x - x, 0.0), p.z))
+        .collect();
+    assert!(pts.len() > 10, "{}", pts.len());
+    let fit = CircleFit::fit(&pts).unwrap();
+    assert!(
+        (fit.radius - d.tibia.dish_plus_x.sagittal_radius).abs() < 1e-6,
+        "{}",
+        fit.radius
+    );
+    assert!((fit.centre.y - d.tibia.dwell_z).abs() < 1e-6);
+}
+
+#[test]
+fn posterior_stabilised_cam_clears_the_post_in_early_flexion_and_engages_late() {
+    let d = ProsthesisDesign::posterior_stabilised();
+    let g = d.generate(Resolution::Shipped).unwrap();
+    let cam = to_parry(g.femur.last().unwrap());
+    let post = to_parry(g.tibia.last().unwrap());
+    let knee = Point3::from(d.femur_offset());
+    let mut first_contact = None;
+    for step in 0..=26 {
+        let alpha = (5.0 * step as f64).to_radians();
+        let r = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -alpha);
+        let pose: Isometry3<f64> =
+            Translation3::from(knee.coords) * r * Translation3::from(-knee.coords);
+        let dist = parry3d_f64::query::distance(
+            &kneesim_prosthesis::parry_bridge::to_pose(&pose),
+            &cam,
+            &kneesim_prosthesis::parry_bridge::to_pose(&Isometry3::identity()),
+            &post,
+        )
+        .unwrap()
+        .distance;
+        println!("{:.0}° cam–post {:.2} mm", alpha.to_degrees(), dist * 1e3);
+        if alpha.to_degrees() < 60.0 {
+            assert!(
+                dist > 2e-3,
+                "cam touches the post at {:.0}°: {dist}",
+                alpha.to_degrees()
+            );
+        }
+        if dist < 1e-3 && first_contact.is_none() {
+            first_contact = Some(alpha.to_degrees());
+        }
+    }
+    let a = first_contact.expect("cam never reaches the post");
+    assert!((65.0..=110.0).contains(&a), "cam engages at {a}°");
+    let _ = FemoralDesign::normal(0.0);
+}
+
+fn to_parry(m: &SurfaceMesh) -> parry3d_f64::shape::TriMesh {
+    kneesim_prosthesis::parry_bridge::to_trimesh(m).unwrap()
+}

@@ -1,0 +1,61 @@
+//! The committed prostheses in `assets/` are exactly what the generator produces, and they
+//! load through the real loader.
+
+use std::path::PathBuf;
+
+use kneesim::design::{ProsthesisDesign, Resolution};
+use kneesim::prosthesis::Prosthesis;
+
+fn assets() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets")
+}
+
+#[test]
+fn committed_assets_equal_the_generator_output() {
+    let mut total = 0u64;
+    for d in ProsthesisDesign::shipped() {
+        let g = d.generate(Resolution::Shipped).unwrap();
+        let stl = std::fs::read(assets().join(format!("{}.stl", g.name))).unwrap();
+        let toml = std::fs::read_to_string(assets().join(format!("{}.toml", g.name))).unwrap();
+        assert!(
+            stl == g.stl_bytes(),
+            "assets/{}.stl differs from the generator: run `cargo run --release --example generate_assets`",
+            g.name
+        );
+        assert_eq!(
+            toml,
+            g.sidecar_toml(),
+            "assets/{}.toml differs from the generator",
+            g.name
+        );
+        total += stl.len() as u64;
+    }
+    assert!(
+        total < 4_000_000,
+        "shipped assets are {total} bytes: keep them small"
+    );
+}
+
+#[test]
+fn shipped_assets_load_with_their_sidecars() {
+    for d in ProsthesisDesign::shipped() {
+        let p = Prosthesis::load(&assets().join(format!("{}.stl", d.name))).unwrap();
+        assert_eq!(p.name, d.name);
+        assert!(p.description.is_some());
+        for (kind, r) in p.repairs() {
+            assert_eq!(
+                r.degenerate_triangles_removed,
+                0,
+                "{} {}",
+                d.name,
+                kind.name()
+            );
+            assert_eq!(r.open_shells, 0, "{} {}", d.name, kind.name());
+        }
+    }
+    assert!(
+        assets()
+            .join(format!("{}.stl", ProsthesisDesign::default_name()))
+            .is_file()
+    );
+}
