@@ -30,4 +30,4 @@ pub use prosthesis_design::{Family, GeneratedProsthesis, ProsthesisDesign};
 pub use resolution::Resolution;
 pub use revolution_solid::RevolutionSolid;
 pub use swept_solid::SweptSolid;
-pub use tibial_design::{DishDesign, InsertLayout, PostDesign, TibialDesign};
+pub use tibial_design::{DishDesign, FemoralClearance, InsertLayout, PostDesign, TibialDesign};

@@ -14,8 +14,8 @@ use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    CamDesign, CoronalProfile, DesignError, DishDesign, FemoralDesign, FemoralShell, InsertLayout,
-    JArc, JCurve, PatellarDesign, PostDesign, Resolution, TibialDesign,
+    CamDesign, CoronalProfile, DesignError, DishDesign, FemoralClearance, FemoralDesign,
+    FemoralShell, InsertLayout, JArc, JCurve, PatellarDesign, PostDesign, Resolution, TibialDesign,
 };
 
 const MM: f64 = 1e-3;
@@ -95,6 +95,7 @@ fn standard_patella() -> PatellarDesign {
 }
 
 fn total_insert(
+    femur: &CoronalProfile,
     dish_medial: DishDesign,
     dish_lateral: DishDesign,
     post: Option<PostDesign>,
@@ -104,7 +105,7 @@ fn total_insert(
         half_width: 37.0 * MM,
         half_depth: 23.5 * MM,
         thickness: 10.0 * MM,
-        condyle_offset: 25.0 * MM,
+        condyle_offset: femur.condyle_offset,
         dwell_z: -6.0 * MM,
         rim_height: 12.0 * MM,
         dish_plus_x: dish_medial,
@@ -114,6 +115,10 @@ fn total_insert(
             eminence_half_width: 4.0 * MM,
         },
         post,
+        femoral_clearance: Some(FemoralClearance {
+            profile: *femur,
+            radius: 150.0 * MM,
+        }),
     }
 }
 
@@ -178,8 +183,7 @@ impl ProsthesisDesign {
             sagittal_radius: 47.5 * MM,
             coronal_radius: 36.0 * MM,
         };
-        let mut tibia = total_insert(dish, dish, None);
-        tibia.condyle_offset = 24.0 * MM;
+        let mut tibia = total_insert(&profile, dish, dish, None);
         Self {
             name: "single-radius-prototype".into(),
             family: Family::SingleRadiusPrototype,
@@ -221,6 +225,7 @@ impl ProsthesisDesign {
             side: Side::Right,
             femur: total_femur(curve, profile, 35.0 * MM, None),
             tibia: total_insert(
+                &profile,
                 DishDesign { sagittal_radius: 40.0 * MM, coronal_radius: 38.0 * MM },
                 DishDesign { sagittal_radius: 45.0 * MM, coronal_radius: 38.0 * MM },
                 None,
@@ -250,7 +255,9 @@ impl ProsthesisDesign {
             sagittal_radius: 55.0 * MM,
             coronal_radius: 40.0 * MM,
         };
+        let profile = d.femur.shells[0].profile;
         d.tibia = total_insert(
+            &profile,
             dish,
             dish,
             Some(PostDesign {
@@ -316,6 +323,7 @@ impl ProsthesisDesign {
                 dish_minus_x: bearing,
                 layout: InsertLayout::Bearings { half_width: 10.5 * MM, half_length: 16.0 * MM },
                 post: None,
+                femoral_clearance: None,
             },
             patella: standard_patella(),
             assembly_gap: 1.0 * MM,
@@ -348,8 +356,7 @@ impl ProsthesisDesign {
             sagittal_radius: 58.0 * MM,
             coronal_radius: 60.0 * MM,
         };
-        let mut tibia = total_insert(dish, dish, None);
-        tibia.condyle_offset = 24.0 * MM;
+        let mut tibia = total_insert(&profile, dish, dish, None);
         Self {
             name: "multi-radius-flat".into(),
             family: Family::MultiRadiusFlat,

@@ -4,7 +4,7 @@ use kneesim_mesh::SurfaceMesh;
 use nalgebra::Point3;
 use serde::{Deserialize, Serialize};
 
-use crate::{DesignError, HeightfieldSolid};
+use crate::{CoronalProfile, DesignError, HeightfieldSolid};
 
 /// Shape of one tibial dish (compartment).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -20,9 +20,35 @@ impl DishDesign {
     /// (antero-posterior) from it (m). Separable toroidal approximation:
     /// `R_s − √(R_s² − dz²) + R_c − √(R_c² − dx²)`.
     pub fn rise(&self, dx: f64, dz: f64) -> f64 {
-        let arc = |r: f64, u: f64| r - (r * r - (u * u).min(r * r)).sqrt();
-        arc(self.sagittal_radius, dz) + arc(self.coronal_radius, dx)
+        self.sagittal_rise(dz) + self.coronal_rise(dx)
     }
+
+    /// Sagittal part of [`rise`](Self::rise) (m).
+    pub fn sagittal_rise(&self, dz: f64) -> f64 {
+        arc_rise(self.sagittal_radius, dz)
+    }
+
+    /// Coronal part of [`rise`](Self::rise) (m).
+    pub fn coronal_rise(&self, dx: f64) -> f64 {
+        arc_rise(self.coronal_radius, dx)
+    }
+}
+
+/// Rise of a circle of radius `r` at distance `u` from its lowest point (clamped at `r`).
+fn arc_rise(r: f64, u: f64) -> f64 {
+    r - (r * r - (u * u).min(r * r)).sqrt()
+}
+
+/// Keeps an insert's coronal profile below the femoral component's: the coronal rise at `x`
+/// never exceeds the femoral recess `−offset(x)` less `dx² / (2·radius)`, `dx` the distance from
+/// the condyle crest, so in any flexion the femur touches at the crest line, not on the
+/// flanks of the eminence.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FemoralClearance {
+    /// The femoral coronal profile the insert must clear.
+    pub profile: CoronalProfile,
+    /// Radius of the clearance parabola (m): larger is closer.
+    pub radius: f64,
 }
 
 /// A tibial posterior-stabilising post: a block rising between the compartments.
@@ -81,6 +107,8 @@ pub struct TibialDesign {
     pub layout: InsertLayout,
     /// Posterior-stabilising post.
     pub post: Option<PostDesign>,
+    /// Coronal clearance to the femoral component, for total inserts.
+    pub femoral_clearance: Option<FemoralClearance>,
 }
 
 impl TibialDesign {
@@ -111,7 +139,14 @@ impl TibialDesign {
         } else {
             &self.dish_minus_x
         };
-        let rise = dish.rise(x.abs() - self.condyle_offset, z - self.dwell_z);
+        let dx = x.abs() - self.condyle_offset;
+        let mut coronal = dish.coronal_rise(dx);
+        if let Some(c) = &self.femoral_clearance {
+            coronal = coronal
+                .min(-c.profile.offset(x) - dx * dx / (2.0 * c.radius))
+                .max(0.0);
+        }
+        let rise = dish.sagittal_rise(z - self.dwell_z) + coronal;
         let cap = match self.layout {
             InsertLayout::Total {
                 eminence_height,

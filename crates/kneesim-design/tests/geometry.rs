@@ -179,3 +179,28 @@ fn posterior_stabilised_cam_clears_the_post_in_early_flexion_and_engages_late() 
 fn to_parry(m: &SurfaceMesh) -> parry3d_f64::shape::TriMesh {
     kneesim_prosthesis::parry_bridge::to_trimesh(m).unwrap()
 }
+
+#[test]
+fn total_inserts_clear_the_femur_away_from_the_condyle_crests() {
+    for d in ProsthesisDesign::shipped() {
+        let Some(_) = d.tibia.femoral_clearance else {
+            continue;
+        };
+        let p = d.femur.condyles().profile;
+        let hw = d.femur.half_width().min(d.tibia.half_width);
+        for i in 0..=200 {
+            let x = -hw + 2.0 * hw * i as f64 / 200.0;
+            let recess = -p.offset(x);
+            let rise = d.tibia.top_height(x, d.tibia.dwell_z);
+            let dx = (x.abs() - p.condyle_offset).abs() - p.flat_half_width;
+            if dx > 1e-3 {
+                assert!(
+                    recess - rise > 0.0,
+                    "{}: femur meets the insert at x = {:.1} mm",
+                    d.name,
+                    x * 1e3
+                );
+            }
+        }
+    }
+}

@@ -50,6 +50,26 @@ fn every_family_seats_at_20_degrees_and_verifies() {
             seated.patella_gap
         );
         assert!((seated.tendon_length - p.anthropometry.patellar_tendon_length).abs() < 1e-6);
+        // Each compartment touches at the bottom of its dish (within 1 mm of the dwell height and
+        // on the condyle's crest band, ≤ 9 mm from the dwell point), not on the eminence or a rim.
+        for (c, contact) in seated.compartment_contacts.iter().enumerate() {
+            let local = seated.tibia.inverse_transform_point(contact);
+            let dwell = if c == 0 {
+                p.landmarks.tibia.medial_dwell
+            } else {
+                p.landmarks.tibia.lateral_dwell
+            };
+            assert!(
+                (local.x - dwell.x).abs() < 9e-3,
+                "{}: compartment {c} touches at {local:?}, dwell {dwell:?}",
+                p.name
+            );
+            assert!(
+                local.y - dwell.y < 1e-3,
+                "{}: compartment {c} touches high at {local:?}",
+                p.name
+            );
+        }
         // Relative flexion of the femur to the tibia is the requested 20°.
         let rel = seated.tibia.inverse() * seated.femur;
         let angle = rel.rotation.scaled_axis();

@@ -7,7 +7,7 @@ use parry3d_f64::query::{self, ShapeCastOptions};
 use parry3d_f64::shape::TriMesh;
 use serde::{Deserialize, Serialize};
 
-use crate::parry_bridge::{to_glam_vector, to_pose, to_trimesh};
+use crate::parry_bridge::{to_glam_vector, to_point, to_pose, to_trimesh};
 use crate::{Compartment, ContactSurfaces, Prosthesis, ProsthesisError};
 
 /// Settings of the seating search.
@@ -53,6 +53,8 @@ pub struct SeatedPose {
     pub patella: Isometry3<f64>,
     /// Femur–tibia distance per compartment, medial then lateral (m).
     pub compartment_gaps: [f64; 2],
+    /// Where the femur touches each compartment, medial then lateral (world, m).
+    pub compartment_contacts: [Point3<f64>; 2],
     /// Femur–patella distance (m).
     pub patella_gap: f64,
     /// Patellar tendon length at this pose (m).
@@ -106,6 +108,21 @@ fn cast(
     hit.ok().flatten().map(|h| h.time_of_impact)
 }
 
+/// Midpoint of the closest points of `a` (at `pose`) and `b` (at identity), if within `max`.
+fn closest_midpoint(
+    a: &TriMesh,
+    pose: &Isometry3<f64>,
+    b: &TriMesh,
+    max: f64,
+) -> Option<Point3<f64>> {
+    match query::closest_points(&to_pose(pose), a, &to_pose(&Isometry3::identity()), b, max) {
+        Ok(query::ClosestPoints::WithinMargin(p1, p2)) => {
+            Some(nalgebra::center(&to_point(p1), &to_point(p2)))
+        }
+        _ => None,
+    }
+}
+
 fn distance(a: &TriMesh, pose: &Isometry3<f64>, b: &TriMesh) -> f64 {
     query::distance(&to_pose(pose), a, &to_pose(&Isometry3::identity()), b)
         .map_or(f64::NAN, |d| d.distance)
@@ -143,7 +160,7 @@ fn root(a: f64, b: f64, steps: usize, f: &mut dyn FnMut(f64) -> f64) -> Option<f
         let f1 = f(x1);
         if f0.is_finite() && f1.is_finite() && f0 * f1 <= 0.0 {
             let (mut lo, mut hi, mut flo) = (x0, x1, f0);
-            for _ in 0..60 {
+            for _ in 0..45 {
                 let m = 0.5 * (lo + hi);
                 let fm = f(m);
                 if fm * flo <= 0.0 {
@@ -226,7 +243,7 @@ impl SeatedPose {
         };
         let height = |pose: &Isometry3<f64>| (pose * knee).y;
         let mut resting = |dz: f64| drop(raised(dz, 0.0)).map_or(f64::INFINITY, |q| height(&q));
-        let dz = golden(-s.ap_range, s.ap_range, 40, &mut resting);
+        let dz = golden(-s.ap_range, s.ap_range, 28, &mut resting);
         if !resting(dz).is_finite() {
             return Err(err(
                 "the femur does not land on the tibia when dropped: check the frame".into(),
@@ -254,6 +271,16 @@ impl SeatedPose {
         let femur = drop(raised(dz, roll))
             .ok_or_else(|| err("femur lost the tibia after rolling".into()))?;
         let compartment_gaps = gaps(&femur);
+        let mut contacts = [Point3::origin(); 2];
+        for c in 0..2 {
+            contacts[c] = closest_midpoint(&sh.femur_c[c], &femur, &sh.tibia_c[c], 1e-3)
+                .ok_or_else(|| {
+                    err(format!(
+                        "the {} compartment does not touch",
+                        Compartment::BOTH[c].name()
+                    ))
+                })?;
+        }
 
         // Patella: carried with the femur, rotated about the femoral flexion axis, cast onto it.
         let knee_w = femur * knee;
@@ -282,7 +309,7 @@ impl SeatedPose {
         let range = s.patella_range_deg.to_radians();
         let mut residual =
             |beta: f64| place_on_femur(beta).map_or(f64::NAN, |q| tendon(&q) - length);
-        let beta = root(-range, range, 36, &mut residual).ok_or_else(|| {
+        let beta = root(-range, range, 18, &mut residual).ok_or_else(|| {
             err(format!(
                 "the patellar tendon cannot reach its length {:.1} mm with the patella on the trochlea: set [segments] patellar_tendon_length_m or the tibial tuberosity landmark",
                 length * 1e3
@@ -305,6 +332,7 @@ impl SeatedPose {
             tibia: g,
             patella: g * patella,
             compartment_gaps,
+            compartment_contacts: contacts.map(|p| g * p),
             patella_gap,
             tendon_length,
             tibia_tilt: tilt,

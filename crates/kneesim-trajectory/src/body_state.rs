@@ -1,0 +1,38 @@
+//! [`BodyState`]: pose and velocities of one rigid body at one instant.
+
+use nalgebra::{Isometry3, Point3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// Kinematic state of a rigid body, world frame (x medio-lateral, y up, z anterior), SI.
+///
+/// The body's local frame is the model frame of the loaded prosthesis, so `pose` maps mesh and
+/// landmark coordinates to the world.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct BodyState {
+    /// Body pose: model frame → world (m).
+    pub pose: Isometry3<f64>,
+    /// Linear velocity of the centre of mass (m/s).
+    pub linvel: Vector3<f64>,
+    /// Angular velocity (rad/s), world frame.
+    pub angvel: Vector3<f64>,
+    /// Centre of mass in the world (m).
+    pub com: Point3<f64>,
+}
+
+impl BodyState {
+    /// Velocity of the material point of this body currently at world point `p` (m/s):
+    /// `v = v_com + ω × (p − r_com)` (thesis Eqs. 3.47–3.48).
+    pub fn velocity_at(&self, p: &Point3<f64>) -> Vector3<f64> {
+        self.linvel + self.angvel.cross(&(p - self.com))
+    }
+
+    /// World point of a body-local (model-frame) point.
+    pub fn to_world(&self, local: &Point3<f64>) -> Point3<f64> {
+        self.pose * local
+    }
+
+    /// Body-local (model-frame) coordinates of a world point.
+    pub fn to_local(&self, world: &Point3<f64>) -> Point3<f64> {
+        self.pose.inverse_transform_point(world)
+    }
+}

@@ -1,0 +1,96 @@
+//! [`ContactPoint`] and [`ContactSet`]: recorded contact between two bodies.
+
+use nalgebra::{Point3, Vector3};
+use serde::{Deserialize, Serialize};
+
+/// One solver contact point between a femoral surface and the other body.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ContactPoint {
+    /// Contact point in the world, midway between the two surface points (m).
+    pub world: Point3<f64>,
+    /// The femoral surface point in the femur's local (model) frame (m).
+    pub on_femur: Point3<f64>,
+    /// The other body's surface point in that body's local (model) frame (m).
+    pub on_other: Point3<f64>,
+    /// Unit contact normal in the world, pointing from the other body to the femur (the
+    /// direction of the normal force on the femur).
+    pub normal: Vector3<f64>,
+    /// Normal force magnitude (N, ≥ 0).
+    pub normal_force: f64,
+    /// Friction force on the femur (N, world, tangent to the contact).
+    pub friction_force: Vector3<f64>,
+    /// Penetration depth (m, > 0 when the surfaces overlap, < 0 for a gap).
+    pub penetration: f64,
+}
+
+/// All contact points of one collider pair (e.g. the medial compartment) at one instant.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct ContactSet {
+    /// Individual solver contacts.
+    pub points: Vec<ContactPoint>,
+}
+
+impl ContactSet {
+    /// Total force on the femur: normal plus friction (N, world).
+    pub fn total_force(&self) -> Vector3<f64> {
+        self.points
+            .iter()
+            .map(|p| p.normal * p.normal_force + p.friction_force)
+            .sum()
+    }
+
+    /// Sum of the normal-force magnitudes (N).
+    pub fn normal_force(&self) -> f64 {
+        self.points.iter().map(|p| p.normal_force).sum()
+    }
+
+    /// Sum of the friction-force magnitudes (N).
+    pub fn friction_force(&self) -> f64 {
+        self.points.iter().map(|p| p.friction_force.norm()).sum()
+    }
+
+    /// Largest penetration (m; negative if all points have a gap; 0 if there are none).
+    pub fn max_penetration(&self) -> f64 {
+        self.points
+            .iter()
+            .map(|p| p.penetration)
+            .fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.max(d))))
+            .unwrap_or(0.0)
+    }
+
+    /// The contact point of the compartment: the normal-force-weighted centroid of the points
+    /// that carry force (world, m); with a single loaded point, that point; `None` when no point
+    /// carries force.
+    pub fn centroid(&self) -> Option<Point3<f64>> {
+        self.weighted(|p| p.world.coords)
+    }
+
+    /// Normal-force-weighted centroid of the femoral surface points (femur frame).
+    pub fn centroid_on_femur(&self) -> Option<Point3<f64>> {
+        self.weighted(|p| p.on_femur.coords)
+    }
+
+    /// Normal-force-weighted centroid of the other body's surface points (its frame).
+    pub fn centroid_on_other(&self) -> Option<Point3<f64>> {
+        self.weighted(|p| p.on_other.coords)
+    }
+
+    /// Normal-force-weighted mean normal (unit), `None` without force.
+    pub fn mean_normal(&self) -> Option<Vector3<f64>> {
+        let n: Vector3<f64> = self.points.iter().map(|p| p.normal * p.normal_force).sum();
+        n.try_normalize(1e-12)
+    }
+
+    fn weighted(&self, f: impl Fn(&ContactPoint) -> Vector3<f64>) -> Option<Point3<f64>> {
+        let w: f64 = self.normal_force();
+        (w > 0.0).then(|| {
+            Point3::from(
+                self.points
+                    .iter()
+                    .map(|p| f(p) * p.normal_force)
+                    .sum::<Vector3<f64>>()
+                    / w,
+            )
+        })
+    }
+}
