@@ -183,7 +183,7 @@ impl ProsthesisDesign {
             sagittal_radius: 47.5 * MM,
             coronal_radius: 36.0 * MM,
         };
-        let mut tibia = total_insert(&profile, dish, dish, None);
+        let tibia = total_insert(&profile, dish, dish, None);
         Self {
             name: "single-radius-prototype".into(),
             family: Family::SingleRadiusPrototype,
@@ -356,7 +356,7 @@ impl ProsthesisDesign {
             sagittal_radius: 58.0 * MM,
             coronal_radius: 60.0 * MM,
         };
-        let mut tibia = total_insert(&profile, dish, dish, None);
+        let tibia = total_insert(&profile, dish, dish, None);
         Self {
             name: "multi-radius-flat".into(),
             family: Family::MultiRadiusFlat,

@@ -272,8 +272,8 @@ impl SeatedPose {
             .ok_or_else(|| err("femur lost the tibia after rolling".into()))?;
         let compartment_gaps = gaps(&femur);
         let mut contacts = [Point3::origin(); 2];
-        for c in 0..2 {
-            contacts[c] = closest_midpoint(&sh.femur_c[c], &femur, &sh.tibia_c[c], 1e-3)
+        for (c, contact) in contacts.iter_mut().enumerate() {
+            *contact = closest_midpoint(&sh.femur_c[c], &femur, &sh.tibia_c[c], 1e-3)
                 .ok_or_else(|| {
                     err(format!(
                         "the {} compartment does not touch",

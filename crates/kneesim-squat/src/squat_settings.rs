@@ -1,0 +1,306 @@
+//! [`SquatSettings`]: every parameter of the squat, with the thesis's values as defaults.
+//!
+//! Field names carry their units (they are the TOML/CLI boundary); [`SquatSettings::validate`]
+//! checks ranges and the simulation converts to SI.
+
+use serde::{Deserialize, Serialize};
+
+use crate::SquatError;
+
+/// How the knee is driven through the squat.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case", tag = "mode")]
+pub enum Drive {
+    /// The thesis's literal setting: the ramped body weight flexes the knee against a
+    /// quadriceps spring of fixed rest length (the length at the seated pose less
+    /// `preload_n` / k). Runs for `duration_s`.
+    LoadDriven {
+        /// Simulated duration (s).
+        duration_s: f64,
+        /// Initial quadriceps tension (N) built into the rest length.
+        preload_n: f64,
+    },
+    /// A knee-rig style controlled descent (the default): the full body-weight load stays on
+    /// while the quadriceps rest length is paid out by a PID controller that makes the flexion
+    /// follow a ramp at `flexion_rate_deg_s` from the initial to `final_flexion_deg`, after
+    /// holding the initial flexion for `settle_s` once the load is on. The rest length is
+    /// `l₀ − F₀·ramp(t)/k + Kp·(e + ∫e dt / Ti + Td·ė)`, `e` the flexion error, `F₀` the
+    /// virtual-work estimate of the initial quadriceps tension. The proportional term makes the
+    /// quadriceps stiffer than the load's destabilising moment (a 40 N/mm spring alone lets the
+    /// loaded knee collapse), the derivative term damps it.
+    Controlled {
+        /// Flexion rate of the descent (°/s).
+        flexion_rate_deg_s: f64,
+        /// Flexion at which the run stops (°).
+        final_flexion_deg: f64,
+        /// Hold at the initial flexion after the load ramp (s).
+        settle_s: f64,
+        /// Proportional gain Kp: rest-length change per degree of flexion error (mm/°).
+        gain_mm_per_deg: f64,
+        /// Integral time Ti (s).
+        integral_time_s: f64,
+        /// Derivative time Td (s).
+        derivative_time_s: f64,
+    },
+}
+
+impl Default for Drive {
+    fn default() -> Self {
+        Drive::Controlled {
+            flexion_rate_deg_s: 50.0,
+            final_flexion_deg: 121.0,
+            settle_s: 0.15,
+            gain_mm_per_deg: 10.0,
+            integral_time_s: 0.2,
+            derivative_time_s: 0.05,
+        }
+    }
+}
+
+/// Numerical settings of rapier for millimetre-scale contact between meshes. Rapier's defaults
+/// are unusable here (a 2 cm prediction distance makes millions of contact manifolds); these
+/// were chosen by measurement (see the crate's README).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SolverSettings {
+    /// Time step (s).
+    pub dt_s: f64,
+    /// Contact prediction distance (m).
+    pub prediction_distance_m: f64,
+    /// Allowed penetration before correction (m).
+    pub allowed_linear_error_m: f64,
+    /// Largest velocity the position correction may use (m/s).
+    pub max_corrective_velocity_m_s: f64,
+    /// Natural frequency of the contact constraint softness (Hz).
+    pub contact_natural_frequency_hz: f64,
+    /// Solver iterations per step.
+    pub solver_iterations: usize,
+    /// Merge contacts within a normal cone into at most four per manifold (faster, fewer
+    /// points).
+    pub contact_clustering: bool,
+    /// Smallest patella mass the solver is given (kg); a lighter anthropometric patella is
+    /// scaled up to it, inertia with it (same radii of gyration). Mass scaling: the 0.05 kg
+    /// patella between the 40 N/mm quadriceps and the rigid tendon has a natural frequency
+    /// near 1/dt and is not resolved at dt = 1 ms; at quasi-static speeds the patella's
+    /// inertial force (m·a ≈ 3 kg × 0.05 m/s²) is negligible next to its kN loads.
+    pub patella_min_mass_kg: f64,
+}
+
+impl Default for SolverSettings {
+    fn default() -> Self {
+        Self {
+            dt_s: 5e-4,
+            prediction_distance_m: 1e-4,
+            allowed_linear_error_m: 1e-5,
+            max_corrective_velocity_m_s: 0.05,
+            contact_natural_frequency_hz: 300.0,
+            solver_iterations: 24,
+            contact_clustering: true,
+            patella_min_mass_kg: 3.0,
+        }
+    }
+}
+
+/// Limits beyond which the run stops with a [`SquatError::Unhealthy`] instead of producing
+/// wrong numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct HealthSettings {
+    /// Largest tolerated femur–tibia or femur–patella penetration (m).
+    pub max_penetration_m: f64,
+    /// A condyle (or the patella) may carry no load for at most this long (s) once the load
+    /// is on.
+    pub max_contact_loss_s: f64,
+    /// Largest medio-lateral offset of the patella from the femoral mid-plane (m).
+    pub max_patella_offset_m: f64,
+    /// Kinetic energy may not exceed this fraction of the work done by the load plus 1 J.
+    pub max_kinetic_to_work: f64,
+}
+
+impl Default for HealthSettings {
+    fn default() -> Self {
+        Self {
+            max_penetration_m: 5e-4,
+            max_contact_loss_s: 0.05,
+            max_patella_offset_m: 0.015,
+            max_kinetic_to_work: 0.5,
+        }
+    }
+}
+
+/// All settings of a squat run (thesis values by default, MODEL.md §1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SquatSettings {
+    /// How the knee is driven.
+    pub drive: Drive,
+    /// Body weight (N); `None` uses the prosthesis's anthropometry (800 N by default).
+    pub body_weight_n: Option<f64>,
+    /// Duration of the STEP ramp of the load (s); thesis 0.03.
+    pub load_ramp_s: f64,
+    /// Quadriceps (rectus femoris) stiffness (N/mm); thesis 40 (literature 15–83).
+    pub quadriceps_stiffness_n_per_mm: f64,
+    /// Damping of all tendons and ligaments (N·s/mm); thesis 0.15.
+    pub tendon_damping_ns_per_mm: f64,
+    /// Model the collateral ligaments (thesis 4.2.2.1).
+    pub ligaments: bool,
+    /// Medial collateral ligament stiffness (N/mm); thesis 134.
+    pub mcl_stiffness_n_per_mm: f64,
+    /// Lateral collateral ligament stiffness (N/mm); thesis 114.
+    pub lcl_stiffness_n_per_mm: f64,
+    /// Static Coulomb friction coefficient; thesis 0.003.
+    pub static_friction: f64,
+    /// Dynamic Coulomb friction coefficient; thesis 0.001.
+    pub dynamic_friction: f64,
+    /// Slip speed over which friction blends from static to dynamic (m/s).
+    pub stiction_velocity_m_s: f64,
+    /// Apply gravity to the segment masses (off by default: the 800 N load stands for the
+    /// body weight above the knee).
+    pub gravity: bool,
+    /// Initial flexion (°); thesis 20.
+    pub initial_flexion_deg: f64,
+    /// Record every this many steps.
+    pub record_every: usize,
+    /// Stop after this much simulated time whatever happens (s).
+    pub max_time_s: f64,
+    /// Rapier settings.
+    pub solver: SolverSettings,
+    /// Health limits.
+    pub health: HealthSettings,
+}
+
+impl Default for SquatSettings {
+    fn default() -> Self {
+        Self {
+            drive: Drive::default(),
+            body_weight_n: None,
+            load_ramp_s: 0.03,
+            quadriceps_stiffness_n_per_mm: 40.0,
+            tendon_damping_ns_per_mm: 0.15,
+            ligaments: false,
+            mcl_stiffness_n_per_mm: 134.0,
+            lcl_stiffness_n_per_mm: 114.0,
+            static_friction: 0.003,
+            dynamic_friction: 0.001,
+            stiction_velocity_m_s: 1e-3,
+            gravity: false,
+            initial_flexion_deg: 20.0,
+            record_every: 1,
+            max_time_s: 10.0,
+            solver: SolverSettings::default(),
+            health: HealthSettings::default(),
+        }
+    }
+}
+
+impl SquatSettings {
+    /// Parses settings from a TOML table (a manifest's `[squat]`, or a settings file).
+    pub fn from_toml_table(table: &toml::Table) -> Result<Self, SquatError> {
+        let text = toml::to_string(table).map_err(|e| SquatError::Settings(e.to_string()))?;
+        toml::from_str(&text).map_err(|e| SquatError::Settings(e.to_string()))
+    }
+
+    /// Checks every value is in its valid range.
+    pub fn validate(&self) -> Result<(), SquatError> {
+        let range = |name: &str, v: f64, lo: f64, hi: f64| -> Result<(), SquatError> {
+            if v.is_finite() && v >= lo && v <= hi {
+                Ok(())
+            } else {
+                Err(SquatError::Settings(format!(
+                    "{name} = {v} is outside [{lo}, {hi}]"
+                )))
+            }
+        };
+        if let Some(bw) = self.body_weight_n {
+            range("body_weight_n", bw, 1.0, 1e4)?;
+        }
+        range("load_ramp_s", self.load_ramp_s, 0.0, 10.0)?;
+        range(
+            "quadriceps_stiffness_n_per_mm",
+            self.quadriceps_stiffness_n_per_mm,
+            1e-3,
+            1e4,
+        )?;
+        range(
+            "tendon_damping_ns_per_mm",
+            self.tendon_damping_ns_per_mm,
+            0.0,
+            1e3,
+        )?;
+        range(
+            "mcl_stiffness_n_per_mm",
+            self.mcl_stiffness_n_per_mm,
+            0.0,
+            1e4,
+        )?;
+        range(
+            "lcl_stiffness_n_per_mm",
+            self.lcl_stiffness_n_per_mm,
+            0.0,
+            1e4,
+        )?;
+        range("static_friction", self.static_friction, 0.0, 2.0)?;
+        range(
+            "dynamic_friction",
+            self.dynamic_friction,
+            0.0,
+            self.static_friction.max(0.0),
+        )?;
+        range(
+            "stiction_velocity_m_s",
+            self.stiction_velocity_m_s,
+            1e-9,
+            10.0,
+        )?;
+        range("initial_flexion_deg", self.initial_flexion_deg, 0.0, 160.0)?;
+        range("max_time_s", self.max_time_s, 1e-3, 1e4)?;
+        range("solver.dt_s", self.solver.dt_s, 1e-6, 1e-2)?;
+        range(
+            "solver.prediction_distance_m",
+            self.solver.prediction_distance_m,
+            0.0,
+            0.01,
+        )?;
+        range(
+            "solver.patella_min_mass_kg",
+            self.solver.patella_min_mass_kg,
+            0.0,
+            100.0,
+        )?;
+        if self.record_every == 0 || self.solver.solver_iterations == 0 {
+            return Err(SquatError::Settings(
+                "record_every and solver.solver_iterations must be at least 1".into(),
+            ));
+        }
+        match self.drive {
+            Drive::LoadDriven {
+                duration_s,
+                preload_n,
+            } => {
+                range("drive.duration_s", duration_s, 1e-3, 1e4)?;
+                range("drive.preload_n", preload_n, 0.0, 1e5)?;
+            }
+            Drive::Controlled {
+                flexion_rate_deg_s,
+                final_flexion_deg,
+                settle_s,
+                gain_mm_per_deg,
+                integral_time_s,
+                derivative_time_s,
+            } => {
+                range("drive.flexion_rate_deg_s", flexion_rate_deg_s, 1e-3, 1e4)?;
+                range(
+                    "drive.final_flexion_deg",
+                    final_flexion_deg,
+                    self.initial_flexion_deg,
+                    160.0,
+                )?;
+                range("drive.settle_s", settle_s, 0.0, 100.0)?;
+                range("drive.gain_mm_per_deg", gain_mm_per_deg, 0.0, 1e3)?;
+                range("drive.integral_time_s", integral_time_s, 1e-3, 1e3)?;
+                range("drive.derivative_time_s", derivative_time_s, 0.0, 10.0)?;
+            }
+        }
+        Ok(())
+    }
+}
