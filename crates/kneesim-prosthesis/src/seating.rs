@@ -273,13 +273,14 @@ impl SeatedPose {
         let compartment_gaps = gaps(&femur);
         let mut contacts = [Point3::origin(); 2];
         for (c, contact) in contacts.iter_mut().enumerate() {
-            *contact = closest_midpoint(&sh.femur_c[c], &femur, &sh.tibia_c[c], 1e-3)
-                .ok_or_else(|| {
+            *contact = closest_midpoint(&sh.femur_c[c], &femur, &sh.tibia_c[c], 1e-3).ok_or_else(
+                || {
                     err(format!(
                         "the {} compartment does not touch",
                         Compartment::BOTH[c].name()
                     ))
-                })?;
+                },
+            )?;
         }
 
         // Patella: carried with the femur, rotated about the femoral flexion axis, cast onto it.

@@ -6,6 +6,7 @@
 mod body_state;
 mod contact_point;
 mod force_element_state;
+mod force_table;
 mod sample;
 mod trajectory;
 mod trajectory_error;
@@ -13,6 +14,7 @@ mod trajectory_error;
 pub use body_state::BodyState;
 pub use contact_point::{ContactPoint, ContactSet};
 pub use force_element_state::ForceElementState;
+pub use force_table::ForceRow;
 pub use sample::Sample;
 pub use trajectory::{BodyMasses, TRAJECTORY_FORMAT, Trajectory};
 pub use trajectory_error::TrajectoryError;

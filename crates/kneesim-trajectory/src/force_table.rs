@@ -1,0 +1,76 @@
+//! [`ForceRow`]: the forces of a recorded squat per body weight, against flexion.
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Sample, Trajectory};
+
+/// Forces of one sample over body weight, with the flexion they go with.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ForceRow {
+    /// Time (s).
+    pub time_s: f64,
+    /// Knee flexion (°): angle of the femoral long axis to the tibial one in the tibia's
+    /// sagittal plane.
+    pub flexion_deg: f64,
+    /// Medial tibiofemoral contact force / BW.
+    pub ftf_medial_bw: f64,
+    /// Lateral tibiofemoral contact force / BW.
+    pub ftf_lateral_bw: f64,
+    /// Total tibiofemoral force (both compartments and cam–post) / BW.
+    pub ftf_bw: f64,
+    /// Quadriceps force / BW.
+    pub fq_bw: f64,
+    /// Patellar tendon force / BW.
+    pub fpt_bw: f64,
+    /// Patellofemoral contact force / BW.
+    pub fpf_bw: f64,
+}
+
+impl ForceRow {
+    /// CSV header (units in the column names).
+    pub const CSV_HEADER: &'static str =
+        "time_s,flexion_deg,ftf_medial_bw,ftf_lateral_bw,ftf_bw,fq_bw,fpt_bw,fpf_bw";
+
+    /// Flexion of a sample (rad).
+    pub fn flexion(s: &Sample) -> f64 {
+        let y = s.tibia.pose.rotation.inverse() * (s.femur.pose.rotation * nalgebra::Vector3::y());
+        (-y.z).atan2(y.y)
+    }
+
+    /// The row of one sample for body weight `bw` (N).
+    pub fn of(s: &Sample, bw: f64) -> Self {
+        Self {
+            time_s: s.time,
+            flexion_deg: Self::flexion(s).to_degrees(),
+            ftf_medial_bw: s.medial.total_force().norm() / bw,
+            ftf_lateral_bw: s.lateral.total_force().norm() / bw,
+            ftf_bw: s.tibiofemoral_force().norm() / bw,
+            fq_bw: s.quadriceps.force / bw,
+            fpt_bw: s.patellar_tendon.force / bw,
+            fpf_bw: s.patellofemoral.total_force().norm() / bw,
+        }
+    }
+
+    /// One row per sample.
+    pub fn table(t: &Trajectory) -> Vec<Self> {
+        t.samples
+            .iter()
+            .map(|s| Self::of(s, t.body_weight))
+            .collect()
+    }
+
+    /// The row as a CSV line.
+    pub fn csv_line(&self) -> String {
+        format!(
+            "{:.5},{:.4},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5}",
+            self.time_s,
+            self.flexion_deg,
+            self.ftf_medial_bw,
+            self.ftf_lateral_bw,
+            self.ftf_bw,
+            self.fq_bw,
+            self.fpt_bw,
+            self.fpf_bw
+        )
+    }
+}
