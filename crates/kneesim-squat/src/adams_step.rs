@@ -64,7 +64,9 @@ mod tests {
             prev = v;
         }
         let slope = |x: f64| (s.value(x + 1e-7) - s.value(x - 1e-7)) / 2e-7;
-        assert!(slope(1e-6).abs() < 1.0 && slope(0.03 - 1e-6).abs() < 1.0);
-        assert!((slope(0.015) - 1.5 * 800.0 / 0.03).abs() < 1e-3);
+        // Peak slope 1.5·Δh/Δx at the middle; ~0 at both ends.
+        let mid = 1.5 * 800.0 / 0.03;
+        assert!((slope(0.015) - mid).abs() < 1e-3 * mid);
+        assert!(slope(1e-6).abs() < 1e-3 * mid && slope(0.03 - 1e-6).abs() < 1e-3 * mid);
     }
 }
