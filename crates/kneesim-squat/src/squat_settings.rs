@@ -24,10 +24,12 @@ pub enum Drive {
     /// while the quadriceps rest length is paid out by a PID controller that makes the flexion
     /// follow a ramp at `flexion_rate_deg_s` from the initial to `final_flexion_deg`, after
     /// holding the initial flexion for `settle_s` once the load is on. The rest length is
-    /// `l₀ − F₀·ramp(t)/k + Kp·(e + ∫e dt / Ti + Td·ė)`, `e` the flexion error, `F₀` the
-    /// virtual-work estimate of the initial quadriceps tension. The proportional term makes the
-    /// quadriceps stiffer than the load's destabilising moment (a 40 N/mm spring alone lets the
-    /// loaded knee collapse), the derivative term damps it.
+    /// `l₀ − F₀·ramp(t)/k + u`, `F₀` the virtual-work estimate of the initial quadriceps
+    /// tension, and `u` an incremental PID on the flexion error `e`:
+    /// `du = Kp·s·(de + e·dt/Ti + Td·dė)`, gain-scheduled by `s = max(1, F_q/F₀)` because the
+    /// load's destabilising moment grows with the forces in the knee. The proportional term
+    /// makes the quadriceps stiffer than that moment (a 40 N/mm spring alone lets the loaded
+    /// knee collapse), the derivative term damps it.
     Controlled {
         /// Flexion rate of the descent (°/s).
         flexion_rate_deg_s: f64,
@@ -89,11 +91,11 @@ pub struct SolverSettings {
 impl Default for SolverSettings {
     fn default() -> Self {
         Self {
-            dt_s: 5e-4,
+            dt_s: 2.5e-4,
             prediction_distance_m: 1e-4,
             allowed_linear_error_m: 1e-5,
             max_corrective_velocity_m_s: 0.05,
-            contact_natural_frequency_hz: 300.0,
+            contact_natural_frequency_hz: 600.0,
             solver_iterations: 24,
             contact_clustering: true,
             patella_min_mass_kg: 3.0,

@@ -193,7 +193,7 @@ impl SquatSimulation {
         let controlled = matches!(settings.drive, Drive::Controlled { .. });
         let t_start = settings.load_ramp_s + settle;
         let hip_height0 = (seated.femur * lm.femur.hip).y;
-        let mut integral = 0.0;
+        let (mut e_prev, mut de_prev) = (0.0, 0.0);
         let mut correction = 0.0;
         let mut prev_vel = [Vector3::zeros(); 3];
         let wall = Instant::now();
@@ -219,9 +219,13 @@ impl SquatSimulation {
                 } else {
                     rate
                 };
+                // Incremental PID, gain scheduled with the quadriceps tension: the load's
+                // destabilising moment grows with the forces in the knee.
                 let e = target - flexion;
-                integral += e * dt;
-                correction = kp * (e + integral / ti + td * (target_rate - world.flexion_rate()));
+                let de = target_rate - world.flexion_rate();
+                let schedule = (world.quadriceps().force / preload.max(1.0)).max(1.0);
+                correction += kp * schedule * ((e - e_prev) + e * dt / ti + td * (de - de_prev));
+                (e_prev, de_prev) = (e, de);
             }
             world.set_quadriceps_rest_length(l_quad - preload * (load / w) / k + correction);
             world.step(load);
