@@ -1,0 +1,98 @@
+//! [`ChiTable`]: χ(α) and the forces on flexion bins, and its CSV file.
+
+use std::io::Write;
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::{ChiBin, FlexionMeasure, SlideRollError};
+
+/// Header of `chi.csv`: the required columns, then the flexion by both measures and
+/// their difference (°), the Eq. 3.51 validity residuals (m/s) and the sample count.
+pub const CHI_CSV_HEADER: &str = "flexion_deg,chi_medial,chi_lateral,chi_path_medial,chi_path_lateral,ftf_medial_bw,ftf_lateral_bw,ftf_bw,fq_bw,fpt_bw,fpf_bw,flexion_eq357_deg,flexion_gs_deg,flexion_difference_deg,validity_medial_mps,validity_lateral_mps,samples";
+
+/// χ(α) table: consecutive bins of equal width from the first to the deepest flexion of the
+/// monotonic descent.
+///
+/// **Bin width.** A bin's χ is a ratio of sums, so the χ of a bin made of several narrower ones
+/// is the Δs_tibia-weighted mean of theirs (χ_path: Δs_femur-weighted). Widening the bins
+/// therefore only averages — it does not bias — while narrowing them shows more of the
+/// facet-to-facet noise and leaves more bins empty where Δs falls below `min_arc_length`. See
+/// [`SlideRollAnalysis::bin_width_study`](crate::SlideRollAnalysis::bin_width_study).
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+pub struct ChiTable {
+    /// Bin width (°).
+    pub bin_width_deg: f64,
+    /// The flexion measure the bins are laid on.
+    pub measure: FlexionMeasure,
+    /// The bins, increasing flexion.
+    pub bins: Vec<ChiBin>,
+}
+
+fn opt(v: Option<f64>, decimals: usize) -> String {
+    match v {
+        Some(x) if x.is_finite() => format!("{x:.decimals$}"),
+        _ => String::new(),
+    }
+}
+
+impl ChiTable {
+    /// The bin containing `flexion_deg` (°), if any.
+    pub fn at(&self, flexion_deg: f64) -> Option<&ChiBin> {
+        self.bins
+            .iter()
+            .find(|b| b.flexion_lo_deg <= flexion_deg && flexion_deg < b.flexion_hi_deg)
+    }
+
+    /// The table as CSV text ([`CHI_CSV_HEADER`], one line per bin, empty fields for `None`).
+    pub fn csv_string(&self) -> String {
+        let mut out = String::from(CHI_CSV_HEADER);
+        out.push('\n');
+        for b in &self.bins {
+            let fields = [
+                format!("{:.4}", b.flexion_deg),
+                opt(b.medial.chi, 6),
+                opt(b.lateral.chi, 6),
+                opt(b.medial.chi_path, 6),
+                opt(b.lateral.chi_path, 6),
+                opt(b.ftf_medial_bw, 5),
+                opt(b.ftf_lateral_bw, 5),
+                opt(b.ftf_bw, 5),
+                opt(b.fq_bw, 5),
+                opt(b.fpt_bw, 5),
+                opt(b.fpf_bw, 5),
+                opt(b.flexion_eq357_deg, 4),
+                opt(b.flexion_gs_deg, 4),
+                opt(b.flexion_difference_deg, 5),
+                opt(b.medial.validity_residual, 9),
+                opt(b.lateral.validity_residual, 9),
+                b.samples.to_string(),
+            ];
+            out.push_str(&fields.join(","));
+            out.push('\n');
+        }
+        out
+    }
+
+    /// Writes [`csv_string`](Self::csv_string) to `path` atomically (temporary file in the same
+    /// directory, then rename).
+    pub fn write_csv(&self, path: &Path) -> Result<(), SlideRollError> {
+        let io = |e: std::io::Error| SlideRollError::Io {
+            path: path.to_path_buf(),
+            source: e,
+        };
+        let mut tmp_name = path.file_name().unwrap_or_default().to_os_string();
+        tmp_name.push(".tmp");
+        let tmp = path.with_file_name(tmp_name);
+        let result = (|| {
+            let mut f = std::fs::File::create(&tmp)?;
+            f.write_all(self.csv_string().as_bytes())?;
+            f.sync_all()?;
+            std::fs::rename(&tmp, path)
+        })();
+        if result.is_err() {
+            let _ = std::fs::remove_file(&tmp);
+        }
+        result.map_err(io)
+    }
+}

@@ -1,0 +1,312 @@
+//! [`ContactTrack`]: one compartment's contact point along the whole run, with the thesis arc
+//! lengths (Eqs. 3.52–3.53) and the contact-path arc lengths.
+
+use kneesim_prosthesis::Compartment;
+use kneesim_trajectory::{ContactSet, Trajectory};
+use nalgebra::{Point3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::{JointCoordinateSystem, Settings, TrackPoint};
+
+/// One compartment's contact over the run, one entry per sample.
+///
+/// **Contact point.** The normal-force-weighted centroid of the compartment's femur–tibia
+/// contact points ([`ContactSet::centroid`] and its femoral/tibial counterparts); with a single
+/// loaded point, that point. A sample whose set is empty, carries no normal force, or yields a
+/// non-finite centroid or no mean normal has no contact (`None`): it breaks the arc-length
+/// integration (no increment spans it).
+///
+/// **Thesis arc lengths** (Eqs. 3.52–3.53): `s_femur = ∫v_CF·e_C dt`, `s_tibia = ∫v_CT·e_C dt`,
+/// trapezoid rule between consecutive samples that both have a contact and a tangent.
+///
+/// **Tangent e_C.** The chord of the world contact path from the last earlier to the first later
+/// sample at least `tangent_chord/2` from the current point (same contact run, at most
+/// `tangent_max_half_window` samples away), projected on the tangent plane (⟂ the mean normal,
+/// as the split into tangential 3.49–3.50 and normal 3.51 components presumes) and oriented
+/// towards the tibia's posterior (so a reversal of the path changes the sign of the increments
+/// instead of being counted as forward travel). If the contact point does not move in the world,
+/// the tangential part of the relative velocity `v_CF − v_CT` is used, else the previous
+/// sample's tangent, else none.
+///
+/// **Contact-path arc lengths.** Increments of the contact point in each body's own frame:
+/// `|Δp_femur|` signed by the flexion-wise direction `e1 × (p − o)` on the femur,
+/// `|Δp_tibia|` signed by the tibia's posterior direction — signed so that a path that goes back
+/// and forth nets out. The lengths are those of the polygon through the sampled points
+/// (chords), short of the arc by (Δθ)²/24 per step on a circle (4e-8 for 1 mrad steps).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ContactTrack {
+    /// The compartment.
+    pub compartment: Compartment,
+    /// Contact per sample (`None` = no contact).
+    pub points: Vec<Option<TrackPoint>>,
+    /// Thesis s_femur (m, Eq. 3.52), cumulative within each integration segment.
+    pub s_femur: Vec<Option<f64>>,
+    /// Thesis s_tibia (m, Eq. 3.53), cumulative within each integration segment.
+    pub s_tibia: Vec<Option<f64>>,
+    /// Signed contact-path arc length on the femur (m, femur frame), cumulative within a run.
+    pub path_femur: Vec<Option<f64>>,
+    /// Signed contact-path arc length on the tibia (m, tibia frame), cumulative within a run.
+    pub path_tibia: Vec<Option<f64>>,
+    thesis_segment: Vec<usize>,
+    path_segment: Vec<usize>,
+}
+
+struct Raw {
+    world: Point3<f64>,
+    on_femur: Point3<f64>,
+    on_tibia: Point3<f64>,
+    normal: Vector3<f64>,
+}
+
+fn finite(p: &Point3<f64>) -> bool {
+    p.coords.iter().all(|c| c.is_finite())
+}
+
+fn raw(set: &ContactSet) -> Option<Raw> {
+    let r = Raw {
+        world: set.centroid()?,
+        on_femur: set.centroid_on_femur()?,
+        on_tibia: set.centroid_on_other()?,
+        normal: set.mean_normal()?,
+    };
+    (finite(&r.world)
+        && finite(&r.on_femur)
+        && finite(&r.on_tibia)
+        && r.normal.iter().all(|c| c.is_finite()))
+    .then_some(r)
+}
+
+/// Runs of consecutive `Some`: (start, end exclusive).
+fn runs<T>(v: &[Option<T>]) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (i, x) in v.iter().enumerate() {
+        match (x.is_some(), start) {
+            (true, None) => start = Some(i),
+            (false, Some(s)) => {
+                out.push((s, i));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(s) = start {
+        out.push((s, v.len()));
+    }
+    out
+}
+
+fn smooth(raws: &mut [Option<Raw>], half: usize) {
+    if half == 0 {
+        return;
+    }
+    for (a, b) in runs(raws) {
+        let pts: Vec<[Vector3<f64>; 3]> = raws[a..b]
+            .iter()
+            .flatten()
+            .map(|r| [r.world.coords, r.on_femur.coords, r.on_tibia.coords])
+            .collect();
+        for (k, r) in raws[a..b].iter_mut().flatten().enumerate() {
+            let lo = k.saturating_sub(half);
+            let hi = (k + half + 1).min(pts.len());
+            let n = (hi - lo) as f64;
+            let mut m = [Vector3::zeros(); 3];
+            for p in &pts[lo..hi] {
+                for c in 0..3 {
+                    m[c] += p[c];
+                }
+            }
+            r.world = Point3::from(m[0] / n);
+            r.on_femur = Point3::from(m[1] / n);
+            r.on_tibia = Point3::from(m[2] / n);
+        }
+    }
+}
+
+fn signed_len(d: Vector3<f64>, reference: Vector3<f64>) -> f64 {
+    let l = d.norm();
+    if d.dot(&reference) < 0.0 { -l } else { l }
+}
+
+impl ContactTrack {
+    /// Builds the track of compartment `c` over the trajectory. The trajectory's femur and
+    /// tibia states must be finite (checked by [`SlideRollAnalysis::run`](crate::SlideRollAnalysis)).
+    pub fn build(
+        traj: &Trajectory,
+        c: Compartment,
+        jcs: &JointCoordinateSystem,
+        settings: &Settings,
+    ) -> Self {
+        let n = traj.samples.len();
+        let mut raws: Vec<Option<Raw>> =
+            traj.samples.iter().map(|s| raw(s.compartment(c))).collect();
+        smooth(&mut raws, settings.smoothing_half_window);
+
+        // Material velocities and the validity residual.
+        let mut points: Vec<Option<TrackPoint>> = raws
+            .iter()
+            .zip(&traj.samples)
+            .map(|(r, s)| {
+                r.as_ref().map(|r| {
+                    let v_femur = s.femur.velocity_at(&r.world);
+                    let v_tibia = s.tibia.velocity_at(&r.world);
+                    TrackPoint {
+                        world: r.world,
+                        on_femur: r.on_femur,
+                        on_tibia: r.on_tibia,
+                        normal: r.normal,
+                        v_femur,
+                        v_tibia,
+                        tangent: None,
+                        v_femur_t: 0.0,
+                        v_tibia_t: 0.0,
+                        normal_residual: (v_femur - v_tibia).dot(&r.normal),
+                    }
+                })
+            })
+            .collect();
+
+        // Tangent of the world contact path.
+        let half_chord = 0.5 * settings.tangent_chord;
+        let maxw = settings.tangent_max_half_window.max(1);
+        for (a, b) in runs(&points) {
+            let mut previous: Option<Vector3<f64>> = None;
+            for i in a..b {
+                let p = points[i].expect("inside a run");
+                let ri = p.world;
+                let mut j = i;
+                while j > a && i - j < maxw {
+                    j -= 1;
+                    if (points[j].expect("run").world - ri).norm() >= half_chord {
+                        break;
+                    }
+                }
+                let mut k = i;
+                while k + 1 < b && k - i < maxw {
+                    k += 1;
+                    if (points[k].expect("run").world - ri).norm() >= half_chord {
+                        break;
+                    }
+                }
+                let nrm = p.normal;
+                let tangential = |v: Vector3<f64>| v - nrm * nrm.dot(&v);
+                let chord =
+                    tangential(points[k].expect("run").world - points[j].expect("run").world);
+                let posterior = traj.samples[i].tibia.pose.rotation * jcs.tibia_posterior();
+                let e = chord
+                    .try_normalize(1e-12)
+                    .or_else(|| tangential(p.v_femur - p.v_tibia).try_normalize(1e-12))
+                    .or_else(|| previous.and_then(|e| tangential(e).try_normalize(1e-9)))
+                    .map(|e| if e.dot(&posterior) < 0.0 { -e } else { e });
+                previous = e.or(previous);
+                if let Some(q) = points[i].as_mut() {
+                    q.tangent = e;
+                    if let Some(e) = e {
+                        q.v_femur_t = q.v_femur.dot(&e);
+                        q.v_tibia_t = q.v_tibia.dot(&e);
+                    }
+                }
+            }
+        }
+
+        // Thesis arc lengths: trapezoid within segments where contact and tangent exist.
+        let mut s_femur = vec![None; n];
+        let mut s_tibia = vec![None; n];
+        let mut thesis_segment = vec![usize::MAX; n];
+        let mut seg = 0usize;
+        for i in 0..n {
+            let Some(p) = points[i].filter(|p| p.tangent.is_some()) else {
+                continue;
+            };
+            let prev = (i > 0)
+                .then(|| points[i - 1].filter(|q| q.tangent.is_some()))
+                .flatten();
+            match (
+                prev,
+                s_femur.get(i.wrapping_sub(1)).copied().flatten(),
+                s_tibia.get(i.wrapping_sub(1)).copied().flatten(),
+            ) {
+                (Some(q), Some(sf), Some(st)) => {
+                    let dt = traj.samples[i].time - traj.samples[i - 1].time;
+                    s_femur[i] = Some(sf + 0.5 * (q.v_femur_t + p.v_femur_t) * dt);
+                    s_tibia[i] = Some(st + 0.5 * (q.v_tibia_t + p.v_tibia_t) * dt);
+                    thesis_segment[i] = seg;
+                }
+                _ => {
+                    seg += 1;
+                    s_femur[i] = Some(0.0);
+                    s_tibia[i] = Some(0.0);
+                    thesis_segment[i] = seg;
+                }
+            }
+        }
+
+        // Contact-path arc lengths in each body's frame.
+        let mut path_femur = vec![None; n];
+        let mut path_tibia = vec![None; n];
+        let mut path_segment = vec![usize::MAX; n];
+        let posterior = jcs.tibia_posterior();
+        for (run, (a, b)) in runs(&points).into_iter().enumerate() {
+            let (mut pf, mut pt) = (0.0, 0.0);
+            for i in a..b {
+                if i > a {
+                    let (p, q) = (points[i].expect("run"), points[i - 1].expect("run"));
+                    let mid = nalgebra::center(&p.on_femur, &q.on_femur);
+                    pf += signed_len(p.on_femur - q.on_femur, jcs.femur_flexion_direction(&mid));
+                    pt += signed_len(p.on_tibia - q.on_tibia, posterior);
+                }
+                path_femur[i] = Some(pf);
+                path_tibia[i] = Some(pt);
+                path_segment[i] = run;
+            }
+        }
+
+        Self {
+            compartment: c,
+            points,
+            s_femur,
+            s_tibia,
+            path_femur,
+            path_tibia,
+            thesis_segment,
+            path_segment,
+        }
+    }
+
+    /// Thesis increments (Δs_femur, Δs_tibia) from sample `j` to sample `i` (m, Eqs. 3.55–3.56);
+    /// `None` unless both lie in the same integration segment.
+    pub fn thesis_increment(&self, j: usize, i: usize) -> Option<(f64, f64)> {
+        let same = self.thesis_segment.get(i)? == self.thesis_segment.get(j)?;
+        (same).then_some(())?;
+        Some((
+            self.s_femur[i]? - self.s_femur[j]?,
+            self.s_tibia[i]? - self.s_tibia[j]?,
+        ))
+    }
+
+    /// Contact-path increments (Δs_femur, Δs_tibia) from sample `j` to sample `i` (m, each in
+    /// its body's frame); `None` unless both lie in the same contact run.
+    pub fn path_increment(&self, j: usize, i: usize) -> Option<(f64, f64)> {
+        let same = self.path_segment.get(i)? == self.path_segment.get(j)?;
+        (same).then_some(())?;
+        Some((
+            self.path_femur[i]? - self.path_femur[j]?,
+            self.path_tibia[i]? - self.path_tibia[j]?,
+        ))
+    }
+
+    /// Largest |validity residual| of Eq. 3.51 over the samples with contact (m/s); 0 without
+    /// contact.
+    pub fn max_normal_residual(&self) -> f64 {
+        self.points
+            .iter()
+            .flatten()
+            .map(|p| p.normal_residual.abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// Number of samples with contact.
+    pub fn contact_samples(&self) -> usize {
+        self.points.iter().flatten().count()
+    }
+}

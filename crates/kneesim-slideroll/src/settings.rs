@@ -1,0 +1,73 @@
+//! [`Settings`]: parameters of the sliding-rolling post-processor.
+
+use serde::{Deserialize, Serialize};
+
+use crate::{FlexionMeasure, SlideRollError};
+
+/// Parameters of the post-processor. Missing fields take their defaults when deserialised.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// Width of the flexion bins (°). Bins are `[k·w, (k+1)·w)`, reported at their centre.
+    pub bin_width_deg: f64,
+    /// Smallest |Δs| (m) of a bin's denominator (Δs_tibia for the thesis χ, Δs_femur for
+    /// χ_path) for which a ratio is reported; below it the bin's χ is `None`.
+    pub min_arc_length: f64,
+    /// Chord length (m) over which the tangent e_C of the contact path in the absolute frame is
+    /// taken: the chord runs from the last earlier to the first later sample at least half this
+    /// distance from the current contact point (within the same contact run). This smooths the
+    /// facet-to-facet jumps of the contact point without moving it.
+    pub tangent_chord: f64,
+    /// Largest number of samples searched on each side for the tangent chord.
+    pub tangent_max_half_window: usize,
+    /// Half width (samples) of a centred moving average applied to the contact point (world,
+    /// femur-local and tibia-local) within each contact run; 0 (default) = no smoothing, so the
+    /// real irregularities stay visible.
+    pub smoothing_half_window: usize,
+    /// The flexion measure the bins are laid on.
+    pub flexion_measure: FlexionMeasure,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            bin_width_deg: 1.0,
+            min_arc_length: 1e-6,
+            tangent_chord: 0.5e-3,
+            tangent_max_half_window: 200,
+            smoothing_half_window: 0,
+            flexion_measure: FlexionMeasure::Integrated,
+        }
+    }
+}
+
+impl Settings {
+    /// Checks that every value is finite and in range.
+    pub fn validate(&self) -> Result<(), SlideRollError> {
+        check_bin_width(self.bin_width_deg)?;
+        if !(self.min_arc_length.is_finite() && self.min_arc_length >= 0.0) {
+            return Err(SlideRollError::InvalidSettings(format!(
+                "min_arc_length must be finite and ≥ 0 (got {})",
+                self.min_arc_length
+            )));
+        }
+        if !(self.tangent_chord.is_finite() && self.tangent_chord >= 0.0) {
+            return Err(SlideRollError::InvalidSettings(format!(
+                "tangent_chord must be finite and ≥ 0 (got {})",
+                self.tangent_chord
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Checks a bin width (°): finite, at least 1e-6°.
+pub(crate) fn check_bin_width(w: f64) -> Result<(), SlideRollError> {
+    if w.is_finite() && w >= 1e-6 {
+        Ok(())
+    } else {
+        Err(SlideRollError::InvalidSettings(format!(
+            "bin width must be finite and ≥ 1e-6° (got {w})"
+        )))
+    }
+}

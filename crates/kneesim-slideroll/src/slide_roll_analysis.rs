@@ -1,0 +1,279 @@
+//! [`SlideRollAnalysis`]: the whole post-processing of one trajectory.
+
+use kneesim_prosthesis::{Compartment, Side};
+use kneesim_trajectory::{ForceRow, Trajectory};
+use serde::{Deserialize, Serialize};
+
+use crate::settings::check_bin_width;
+use crate::{
+    ChiBin, ChiTable, ContactTrack, FlexionTrack, JointCoordinateSystem, MonotonicDescent,
+    Settings, SlideRollError,
+};
+
+/// Largest number of bins a table may have.
+const MAX_BINS: f64 = 1.0e6;
+
+/// The post-processed trajectory: flexion tracks, contact tracks per compartment, the monotonic
+/// descent, the force rows and the χ table at the settings' bin width.
+///
+/// **Binning.** Increments between consecutive records of the monotonic descent
+/// ([`MonotonicDescent`]) of the chosen flexion measure go to the bin that contains the mean
+/// flexion of their two ends; bins are `[k·w, (k+1)·w)`. Forces and flexions are means over the
+/// record samples in the bin (for forces, [`ForceRow::of`] with the trajectory's body weight).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SlideRollAnalysis {
+    /// The settings used.
+    pub settings: Settings,
+    /// Leg side.
+    pub side: Side,
+    /// Joint coordinate system from the landmarks.
+    pub jcs: JointCoordinateSystem,
+    /// Flexion per sample by both measures.
+    pub flexion: FlexionTrack,
+    /// Medial contact track.
+    pub medial: ContactTrack,
+    /// Lateral contact track.
+    pub lateral: ContactTrack,
+    /// The record samples of the binning flexion.
+    pub descent: MonotonicDescent,
+    /// Forces per body weight for every sample.
+    pub forces: Vec<ForceRow>,
+    /// χ table at `settings.bin_width_deg`.
+    pub table: ChiTable,
+}
+
+fn finite3(v: &nalgebra::Vector3<f64>) -> bool {
+    v.iter().all(|c| c.is_finite())
+}
+
+fn check(traj: &Trajectory) -> Result<(), SlideRollError> {
+    if !(traj.body_weight.is_finite() && traj.body_weight > 0.0) {
+        return Err(SlideRollError::InvalidBodyWeight(traj.body_weight));
+    }
+    if !traj.initial_flexion.is_finite() {
+        return Err(SlideRollError::NonFinite {
+            index: 0,
+            what: "initial flexion",
+        });
+    }
+    let mut last = f64::NEG_INFINITY;
+    for (index, s) in traj.samples.iter().enumerate() {
+        if !s.time.is_finite() {
+            return Err(SlideRollError::NonFinite {
+                index,
+                what: "time",
+            });
+        }
+        if s.time < last {
+            return Err(SlideRollError::TimeNotIncreasing {
+                index,
+                time: s.time,
+            });
+        }
+        last = s.time;
+        for (b, what) in [(&s.femur, "femur state"), (&s.tibia, "tibia state")] {
+            let ok = finite3(&b.pose.translation.vector)
+                && b.pose.rotation.coords.iter().all(|c| c.is_finite())
+                && finite3(&b.linvel)
+                && finite3(&b.angvel)
+                && finite3(&b.com.coords);
+            if !ok {
+                return Err(SlideRollError::NonFinite { index, what });
+            }
+        }
+    }
+    Ok(())
+}
+
+#[derive(Default, Clone, Copy)]
+struct Mean {
+    sum: f64,
+    n: usize,
+}
+
+impl Mean {
+    fn add(&mut self, v: f64) {
+        if v.is_finite() {
+            self.sum += v;
+            self.n += 1;
+        }
+    }
+    fn get(self) -> Option<f64> {
+        (self.n > 0).then(|| self.sum / self.n as f64)
+    }
+}
+
+impl SlideRollAnalysis {
+    /// Post-processes a trajectory. Errors on invalid settings, degenerate landmarks, a
+    /// non-positive body weight, non-finite femur/tibia states or decreasing times; any other
+    /// trajectory (empty, one sample, no contact) gives a result, with `None` where a quantity
+    /// is undefined and never a NaN or infinity.
+    pub fn run(traj: &Trajectory, settings: &Settings) -> Result<Self, SlideRollError> {
+        settings.validate()?;
+        check(traj)?;
+        let jcs = JointCoordinateSystem::from_landmarks(&traj.landmarks, traj.side)?;
+        let flexion = FlexionTrack::build(traj, &jcs);
+        let medial = ContactTrack::build(traj, Compartment::Medial, &jcs, settings);
+        let lateral = ContactTrack::build(traj, Compartment::Lateral, &jcs, settings);
+        let descent = MonotonicDescent::of(&flexion.measure(settings.flexion_measure));
+        let forces = ForceRow::table(traj);
+        let mut out = Self {
+            settings: settings.clone(),
+            side: traj.side,
+            jcs,
+            flexion,
+            medial,
+            lateral,
+            descent,
+            forces,
+            table: ChiTable::default(),
+        };
+        out.table = out.table_for_width(settings.bin_width_deg)?;
+        Ok(out)
+    }
+
+    /// The contact track of a compartment.
+    pub fn track(&self, c: Compartment) -> &ContactTrack {
+        match c {
+            Compartment::Medial => &self.medial,
+            Compartment::Lateral => &self.lateral,
+        }
+    }
+
+    /// Largest |Eq. 3.51 residual| of a compartment over the whole run (m/s).
+    pub fn max_normal_residual(&self, c: Compartment) -> f64 {
+        self.track(c).max_normal_residual()
+    }
+
+    /// The χ table re-binned at `bin_width_deg` (°), same settings otherwise.
+    pub fn table_for_width(&self, bin_width_deg: f64) -> Result<ChiTable, SlideRollError> {
+        check_bin_width(bin_width_deg)?;
+        let measure = self.settings.flexion_measure;
+        let alpha_deg: Vec<f64> = self
+            .flexion
+            .measure(measure)
+            .iter()
+            .map(|a| a.to_degrees())
+            .collect();
+        let mut table = ChiTable {
+            bin_width_deg,
+            measure,
+            bins: Vec::new(),
+        };
+        let (Some(&first), Some(&last)) =
+            (self.descent.indices.first(), self.descent.indices.last())
+        else {
+            return Ok(table);
+        };
+        let w = bin_width_deg;
+        let k0 = (alpha_deg[first] / w).floor();
+        let k1 = (alpha_deg[last] / w).floor();
+        let count = k1 - k0 + 1.0;
+        if !(count.is_finite() && count <= MAX_BINS) {
+            return Err(SlideRollError::TooManyBins {
+                bins: count,
+                width_deg: w,
+            });
+        }
+        let count = count as usize;
+        table.bins = (0..count)
+            .map(|k| {
+                let lo = (k0 + k as f64) * w;
+                ChiBin {
+                    flexion_deg: lo + 0.5 * w,
+                    flexion_lo_deg: lo,
+                    flexion_hi_deg: lo + w,
+                    ..ChiBin::default()
+                }
+            })
+            .collect();
+        let bin_of = |a: f64| -> Option<usize> {
+            let k = (a / w).floor() - k0;
+            (k >= 0.0 && k < count as f64).then_some(k as usize)
+        };
+
+        // Arc-length increments between consecutive records.
+        for (j, i) in self.descent.increments() {
+            let Some(b) = bin_of(0.5 * (alpha_deg[j] + alpha_deg[i])) else {
+                continue;
+            };
+            for c in Compartment::BOTH {
+                let track = self.track(c);
+                let cb = table.bins[b].compartment_mut(c);
+                if let Some((df, dt)) = track.thesis_increment(j, i) {
+                    cb.ds_femur += df;
+                    cb.ds_tibia += dt;
+                    cb.increments += 1;
+                }
+                if let Some((df, dt)) = track.path_increment(j, i) {
+                    cb.ds_path_femur += df;
+                    cb.ds_path_tibia += dt;
+                    cb.path_increments += 1;
+                }
+            }
+        }
+
+        // Means over the record samples.
+        let n = table.bins.len();
+        let mut means = vec![[Mean::default(); 9]; n];
+        for &i in &self.descent.indices {
+            let Some(b) = bin_of(alpha_deg[i]) else {
+                continue;
+            };
+            table.bins[b].samples += 1;
+            let f = &self.forces[i];
+            let m = &mut means[b];
+            let gs = self.flexion.joint[i].flexion.to_degrees();
+            let eq = self.flexion.integrated[i].to_degrees();
+            for (k, v) in [
+                f.ftf_medial_bw,
+                f.ftf_lateral_bw,
+                f.ftf_bw,
+                f.fq_bw,
+                f.fpt_bw,
+                f.fpf_bw,
+                eq,
+                gs,
+                eq - gs,
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                m[k].add(v);
+            }
+            for c in Compartment::BOTH {
+                if let Some(p) = &self.track(c).points[i] {
+                    let r = p.normal_residual.abs();
+                    if r.is_finite() {
+                        let cb = table.bins[b].compartment_mut(c);
+                        cb.validity_residual = Some(cb.validity_residual.map_or(r, |x| x.max(r)));
+                    }
+                }
+            }
+        }
+        let min = self.settings.min_arc_length;
+        for (bin, m) in table.bins.iter_mut().zip(means) {
+            bin.ftf_medial_bw = m[0].get();
+            bin.ftf_lateral_bw = m[1].get();
+            bin.ftf_bw = m[2].get();
+            bin.fq_bw = m[3].get();
+            bin.fpt_bw = m[4].get();
+            bin.fpf_bw = m[5].get();
+            bin.flexion_eq357_deg = m[6].get();
+            bin.flexion_gs_deg = m[7].get();
+            bin.flexion_difference_deg = m[8].get();
+            bin.medial.finish(min);
+            bin.lateral.finish(min);
+        }
+        Ok(table)
+    }
+
+    /// The χ table at each of several bin widths (°), to show how χ depends on the width (see
+    /// [`ChiTable`]: wider bins are increment-weighted means of narrower aligned ones).
+    pub fn bin_width_study(&self, widths_deg: &[f64]) -> Result<Vec<ChiTable>, SlideRollError> {
+        widths_deg
+            .iter()
+            .map(|&w| self.table_for_width(w))
+            .collect()
+    }
+}
