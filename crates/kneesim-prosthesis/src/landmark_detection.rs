@@ -15,10 +15,19 @@ pub const TUBEROSITY_DEPTH: f64 = 0.035;
 /// Distance of the tuberosity in front of the insert's anterior edge (m).
 pub const TUBEROSITY_ANTERIOR: f64 = 0.005;
 /// Height of the quadriceps origin above the knee centre along the femoral axis (m).
-pub const QUADRICEPS_ORIGIN_HEIGHT: f64 = 0.200;
-/// Anterior offset of the quadriceps origin from the knee centre (m): the anterior femoral
-/// shaft, so the spring runs close to and in front of the femoral axis.
-pub const QUADRICEPS_ORIGIN_ANTERIOR: f64 = 0.025;
+///
+/// The quadriceps is a straight spring from the patella's superior pole to the point where the
+/// quadriceps tendon leaves the anterior distal femur: 60 mm above and 45 mm in front of the
+/// knee centre. Beyond it the muscle runs along the femoral axis; that segment has constant
+/// length and, being collinear with its own force, no moment, so attaching the spring there is
+/// equivalent to a frictionless wrap over the femur. A straight spring to an origin on the
+/// femoral shaft (200 mm up, 25 mm in front) passes through the femoral component beyond about
+/// 60° of flexion: it then pulls the patella distally past the end of the trochlea and the
+/// patella jams near 90° (measured, `docs/notes/squat-simulation.md`).
+pub const QUADRICEPS_ORIGIN_HEIGHT: f64 = 0.060;
+/// Anterior offset of the quadriceps origin from the knee centre (m); see
+/// [`QUADRICEPS_ORIGIN_HEIGHT`].
+pub const QUADRICEPS_ORIGIN_ANTERIOR: f64 = 0.045;
 /// Distance of each patellar pole from the patellar centre along its superior axis (m): half
 /// of a 44 mm patella.
 pub const PATELLA_POLE_DISTANCE: f64 = 0.022;

@@ -17,8 +17,8 @@ pub struct FemurLandmarks {
     pub lateral_condyle_centre: Point3<f64>,
     /// Deepest point of the trochlear groove (patellar track) on the anterior flange.
     pub trochlear_groove: Point3<f64>,
-    /// Femoral origin of the quadriceps (rectus femoris) spring, on the femoral shaft so that
-    /// the spring runs close to the femoral axis.
+    /// Femoral end of the quadriceps (rectus femoris) spring: where the quadriceps tendon
+    /// leaves the anterior distal femur (see `QUADRICEPS_ORIGIN_HEIGHT`).
     pub quadriceps_origin: Point3<f64>,
     /// Medial epicondyle (origin of the medial collateral ligament).
     pub medial_epicondyle: Point3<f64>,

@@ -100,19 +100,24 @@ fn constraints_springs_load_and_load_path() {
         vertical.abs() < 0.05 * w,
         "vertical imbalance on the femur {vertical:.1} N"
     );
-    // Patella equilibrium: quadriceps, tendon and patellofemoral contact balance (mass-scaled
-    // patella, quasi-static). 10 %: the spring and tendon forces are read from the last of the
-    // solver's substeps, the contact forces from the whole step (measured 5.7 % at the defaults).
-    let patella = mean(&|x| {
-        let q = (x.quadriceps.from - x.quadriceps.to).normalize() * x.quadriceps.force;
-        let t =
-            (x.patellar_tendon.from - x.patellar_tendon.to).normalize() * x.patellar_tendon.force;
-        (q + t - x.patellofemoral.total_force()).norm()
-    });
+    // Patella equilibrium: quadriceps, tendon and patellofemoral contact balance on average over
+    // the hold (mass-scaled patella, quasi-static; the per-step read-back fluctuates because the
+    // spring and tendon forces come from the last solver substep, the contacts from the step).
+    let residual = hold
+        .iter()
+        .map(|x| {
+            let q = (x.quadriceps.from - x.quadriceps.to).normalize() * x.quadriceps.force;
+            let t = (x.patellar_tendon.from - x.patellar_tendon.to).normalize()
+                * x.patellar_tendon.force;
+            q + t - x.patellofemoral.total_force()
+        })
+        .sum::<nalgebra::Vector3<f64>>()
+        / hold.len() as f64;
     let fq = mean(&|x| x.quadriceps.force);
     assert!(
-        patella < 0.10 * fq,
-        "patella imbalance {patella:.1} N of {fq:.1} N"
+        residual.norm() < 0.05 * fq,
+        "patella imbalance {:.1} N of {fq:.1} N",
+        residual.norm()
     );
     // Tibia: moments about the ankle balance (spherical joint: no moment).
     let moment = mean(&|x| {
