@@ -30,7 +30,7 @@ pub struct CompartmentBin {
 
 /// `(den − other)/den` when |den| ≥ min and the result is finite.
 pub(crate) fn ratio(den: f64, other: f64, count: usize, min: f64) -> Option<f64> {
-    if count == 0 || !(den.abs() >= min) || den == 0.0 {
+    if count == 0 || !den.is_finite() || den.abs() < min || den == 0.0 {
         return None;
     }
     let r = (den - other) / den;
