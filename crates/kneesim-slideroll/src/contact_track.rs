@@ -172,26 +172,29 @@ impl ContactTrack {
         for (a, b) in runs(&points) {
             let mut previous: Option<Vector3<f64>> = None;
             for i in a..b {
-                let p = points[i].expect("inside a run");
+                let Some(p) = points[i] else { continue };
                 let ri = p.world;
+                let far = |m: usize| points[m].is_some_and(|q| (q.world - ri).norm() >= half_chord);
                 let mut j = i;
                 while j > a && i - j < maxw {
                     j -= 1;
-                    if (points[j].expect("run").world - ri).norm() >= half_chord {
+                    if far(j) {
                         break;
                     }
                 }
                 let mut k = i;
                 while k + 1 < b && k - i < maxw {
                     k += 1;
-                    if (points[k].expect("run").world - ri).norm() >= half_chord {
+                    if far(k) {
                         break;
                     }
                 }
                 let nrm = p.normal;
                 let tangential = |v: Vector3<f64>| v - nrm * nrm.dot(&v);
-                let chord =
-                    tangential(points[k].expect("run").world - points[j].expect("run").world);
+                let chord = match (points[k], points[j]) {
+                    (Some(pk), Some(pj)) => tangential(pk.world - pj.world),
+                    _ => Vector3::zeros(),
+                };
                 let posterior = traj.samples[i].tibia.pose.rotation * jcs.tibia_posterior();
                 let e = chord
                     .try_normalize(1e-12)
@@ -249,8 +252,11 @@ impl ContactTrack {
         for (run, (a, b)) in runs(&points).into_iter().enumerate() {
             let (mut pf, mut pt) = (0.0, 0.0);
             for i in a..b {
-                if i > a {
-                    let (p, q) = (points[i].expect("run"), points[i - 1].expect("run"));
+                if let (true, Some(p), Some(q)) = (
+                    i > a,
+                    points[i],
+                    points.get(i.wrapping_sub(1)).copied().flatten(),
+                ) {
                     let mid = nalgebra::center(&p.on_femur, &q.on_femur);
                     pf += signed_len(p.on_femur - q.on_femur, jcs.femur_flexion_direction(&mid));
                     pt += signed_len(p.on_tibia - q.on_tibia, posterior);
