@@ -86,6 +86,12 @@ pub struct SolverSettings {
     /// near 1/dt and is not resolved at dt = 1 ms; at quasi-static speeds the patella's
     /// inertial force (m·a ≈ 3 kg × 0.05 m/s²) is negligible next to its kN loads.
     pub patella_min_mass_kg: f64,
+    /// Angular velocity damping of the patella (1/s; rapier's `angular_damping`). A dome
+    /// touching the groove at one point can rock about it; on the posterior-stabilised
+    /// stand-in the patella spins up to 180 rad/s within 0.1 s without damping, while 500/s
+    /// lets the run reach 83° (damping torque ≈ 1 % of the tendon torques at 1 rad/s). Off by
+    /// default: on the default prosthesis 500/s stops the run at 99° instead of 117°.
+    pub patella_angular_damping_per_s: f64,
 }
 
 impl Default for SolverSettings {
@@ -99,6 +105,7 @@ impl Default for SolverSettings {
             solver_iterations: 24,
             contact_clustering: true,
             patella_min_mass_kg: 3.0,
+            patella_angular_damping_per_s: 0.0,
         }
     }
 }

@@ -159,9 +159,9 @@ impl SquatWorld {
             patella_mass.mass *= f;
             patella_mass.inertia *= f;
         }
-        let patella = world
-            .bodies
-            .insert(body(&seated.patella, patella_com, &patella_mass));
+        let mut patella_body = body(&seated.patella, patella_com, &patella_mass);
+        patella_body.set_angular_damping(s.patella_angular_damping_per_s);
+        let patella = world.bodies.insert(patella_body);
 
         // Groups: femur 1 meets tibia 2 and patella 3; tibia and patella never meet.
         let g = |m: Group, f: Group| InteractionGroups::new(m, f, InteractionTestMode::And);
