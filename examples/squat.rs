@@ -1,22 +1,21 @@
 //! Runs the squat on a prosthesis and writes the results.
 //!
-//! `cargo run --release --example squat -- [prosthesis.stl | prosthesis.toml] [--out DIR]`
+//! `cargo run --release --example squat -- [prosthesis.stl | prosthesis.toml] [--out DIR]
+//! [--reanalyse DIR] [--bin-width-deg W] [--smoothing N]`
 //!
-//! Writes to `--out` (default `results/<prosthesis>/`): `trajectory.json` (or
-//! `trajectory-partial.json` when a health check stops the run), `forces.csv` (forces per body
-//! weight against flexion) and `forces.svg`/`forces.png` (the multibody forces over the
-//! analytical model of Fekete 2013), then prints a summary.
+//! Writes to `--out` (default `results/<prosthesis>/`) `trajectory.json` (or
+//! `trajectory-partial.json` when a health check stops the run) and the report of
+//! `kneesim-report`: `forces.csv/.svg/.png`, `chi.csv/.svg/.png`, `summary.json`.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use clap::Parser;
-use kneesim::analytic::Fekete2013Squat;
-use kneesim::plot::{LineChart, Rgb, Series, SeriesStyle};
 use kneesim::prosthesis::Prosthesis;
-use kneesim::slideroll::{Settings as SlideRollSettings, SlideRollAnalysis};
+use kneesim::report::{ReportSummary, SquatReport};
+use kneesim::slideroll::Settings as SlideRollSettings;
 use kneesim::squat::{Drive, SquatError, SquatSettings, SquatSimulation};
-use kneesim::trajectory::{ForceRow, Trajectory};
+use kneesim::trajectory::Trajectory;
 
 #[derive(Parser)]
 #[command(about = "Simulate a knee prosthesis through a squat (Fekete 2013 multibody model)")]
@@ -38,128 +37,54 @@ struct Args {
     smoothing: usize,
 }
 
-fn write_forces(tr: &Trajectory, out: &Path, descent_from_s: f64) -> anyhow::Result<()> {
-    let rows = ForceRow::table(tr);
-    let mut csv = String::from(ForceRow::CSV_HEADER);
-    csv.push('\n');
-    for r in &rows {
-        csv.push_str(&r.csv_line());
-        csv.push('\n');
-    }
-    kneesim::plot::write_atomically(&out.join("forces.csv"), csv.as_bytes())?;
-    // Plot every tenth sample of the multibody forces over the analytical model.
-    // Every tenth sample of the descent (after the load ramp and hold).
-    let pick = |f: fn(&ForceRow) -> f64| {
-        rows.iter()
-            .filter(|r| r.time_s >= descent_from_s)
-            .step_by(10)
-            .map(|r| (r.flexion_deg, f(r)))
-            .collect::<Vec<_>>()
-    };
-    let analytic = Fekete2013Squat::default();
-    let model = |f: fn(&kneesim::analytic::Fekete2013Forces) -> f64| {
-        (20..=120)
-            .filter_map(|a| analytic.forces(a as f64).ok().map(|x| (a as f64, f(&x))))
-            .collect::<Vec<_>>()
-    };
-    let chart = LineChart::new(
-        format!("{}: forces in the squat", tr.prosthesis),
-        "flexion (°)",
-        "force / body weight",
-    )
-    .with_series(
-        Series::new("Ftf multibody", pick(|r| r.ftf_bw))
-            .with_style(SeriesStyle::solid().with_color(Rgb::palette(0))),
-    )
-    .with_series(
-        Series::new("Fq multibody", pick(|r| r.fq_bw))
-            .with_style(SeriesStyle::solid().with_color(Rgb::palette(1))),
-    )
-    .with_series(
-        Series::new("Fpt multibody", pick(|r| r.fpt_bw))
-            .with_style(SeriesStyle::solid().with_color(Rgb::palette(2))),
-    )
-    .with_series(
-        Series::new("Ftf analytical", model(|x| x.ftf_bw))
-            .with_style(SeriesStyle::dashed().with_color(Rgb::palette(0))),
-    )
-    .with_series(
-        Series::new("Fq analytical", model(|x| x.fq_bw))
-            .with_style(SeriesStyle::dashed().with_color(Rgb::palette(1))),
-    )
-    .with_series(
-        Series::new("Fpt analytical", model(|x| x.fpt_bw))
-            .with_style(SeriesStyle::dashed().with_color(Rgb::palette(2))),
-    )
-    .with_ranges(Some((20.0, 120.0)), None);
-    chart.write_svg(out.join("forces.svg"))?;
-    chart.write_png(out.join("forces.png"))?;
-    Ok(())
-}
-
-/// χ(α) per compartment (`chi.csv`, `chi.svg`, `chi.png`); prints χ at 20°, 40°, … 120°.
-fn write_chi(tr: &Trajectory, out: &Path, args: &Args) -> anyhow::Result<()> {
+fn report(
+    args: &Args,
+    tr: &Trajectory,
+    dir: &Path,
+    descent_from_s: f64,
+    simulation: Option<serde_json::Value>,
+) -> anyhow::Result<ReportSummary> {
     let settings = SlideRollSettings {
         bin_width_deg: args.bin_width_deg,
         smoothing_half_window: args.smoothing,
         ..SlideRollSettings::default()
     };
-    let analysis = SlideRollAnalysis::run(tr, &settings)?;
-    let table = &analysis.table;
-    table.write_csv(&out.join("chi.csv"))?;
-    let series = |name: &str,
-                  f: fn(&kneesim::slideroll::ChiBin) -> Option<f64>,
-                  color: usize,
-                  dashed: bool| {
-        let pts = table
-            .bins
-            .iter()
-            .filter_map(|b| f(b).map(|v| (b.flexion_deg, v)))
-            .collect();
-        let style = if dashed {
-            SeriesStyle::dashed()
-        } else {
-            SeriesStyle::solid()
-        };
-        Series::new(name, pts).with_style(style.with_color(Rgb::palette(color)))
-    };
-    let chart = LineChart::new(
-        format!("{}: sliding-rolling ratio", tr.prosthesis),
-        "flexion (°)",
-        "χ (0 rolling, 1 sliding)",
-    )
-    .with_series(series("χ_path medial", |b| b.medial.chi_path, 0, false))
-    .with_series(series("χ_path lateral", |b| b.lateral.chi_path, 1, false))
-    .with_series(series(
-        "χ thesis Eq. 3.56 medial",
-        |b| b.medial.chi,
-        0,
-        true,
-    ))
-    .with_series(series(
-        "χ thesis Eq. 3.56 lateral",
-        |b| b.lateral.chi,
-        1,
-        true,
-    ))
-    .with_ranges(Some((20.0, 120.0)), None);
-    chart.write_svg(out.join("chi.svg"))?;
-    chart.write_png(out.join("chi.png"))?;
-    let show = |v: Option<f64>| v.map_or("   –  ".to_string(), |v| format!("{v:6.3}"));
-    println!("flexion_deg  chi_path_medial chi_path_lateral chi_medial chi_lateral ftf_bw");
-    for a in [20.0, 40.0, 60.0, 80.0, 100.0, 120.0] {
-        if let Some(b) = table.at(a) {
-            println!(
-                "{a:11.0}  {}          {}           {}     {}     {}",
-                show(b.medial.chi_path),
-                show(b.lateral.chi_path),
-                show(b.medial.chi),
-                show(b.lateral.chi),
-                show(b.ftf_bw)
-            );
-        }
+    let summary = SquatReport {
+        trajectory: tr,
+        settings,
+        descent_from_s,
     }
-    Ok(())
+    .write(dir, simulation)?;
+    let show = |v: Option<f64>| v.map_or("     –".to_string(), |v| format!("{v:6.3}"));
+    println!("flexion_deg  chi_path_medial  chi_path_lateral  chi_medial  chi_lateral");
+    for c in &summary.chi {
+        println!(
+            "{:11.0}  {:>15}  {:>16}  {:>10}  {:>11}",
+            c.flexion_deg,
+            show(c.chi_path_medial),
+            show(c.chi_path_lateral),
+            show(c.chi_medial),
+            show(c.chi_lateral)
+        );
+    }
+    println!(
+        "flexion {:.1}° → {:.1}°, peak Ftf {:.2} BW at {:.1}°, max penetration {:.3} mm, {} samples",
+        summary.flexion_range_deg[0],
+        summary.flexion_range_deg[1],
+        summary.peak_ftf_bw,
+        summary.peak_ftf_flexion_deg,
+        summary.max_penetration_mm,
+        summary.samples
+    );
+    Ok(summary)
+}
+
+/// Start of the descent: after the load ramp and the hold of the controlled drive (s).
+fn descent_start(s: &SquatSettings) -> f64 {
+    match s.drive {
+        Drive::Controlled { settle_s, .. } => s.load_ramp_s + settle_s,
+        Drive::LoadDriven { .. } => 0.0,
+    }
 }
 
 fn main() -> anyhow::Result<()> {
@@ -174,14 +99,15 @@ fn main() -> anyhow::Result<()> {
         };
         let tr = Trajectory::read_json(&path)
             .with_context(|| format!("re-analysing {}", dir.display()))?;
-        write_forces(&tr, dir, 0.0)?;
-        write_chi(&tr, dir, &args)?;
-        println!(
-            "re-analysed {} ({} samples) into {}",
-            path.display(),
-            tr.samples.len(),
-            dir.display()
-        );
+        let recorded: Option<SquatSettings> = serde_json::from_value(tr.settings.clone()).ok();
+        report(
+            &args,
+            &tr,
+            dir,
+            recorded.as_ref().map_or(0.0, descent_start),
+            None,
+        )?;
+        println!("re-analysed {} into {}", path.display(), dir.display());
         return Ok(());
     }
     let input = args
@@ -198,10 +124,7 @@ fn main() -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| root.join("results").join(&p.name));
-    let descent_from_s = match settings.drive {
-        Drive::Controlled { settle_s, .. } => settings.load_ramp_s + settle_s,
-        Drive::LoadDriven { .. } => 0.0,
-    };
+    let descent_from_s = descent_start(&settings);
     eprintln!("{}: {} triangles, simulating…", p.name, p.triangle_count());
     let result = SquatSimulation::run(&p, &settings, &mut |pr| {
         eprint!(
@@ -211,29 +134,33 @@ fn main() -> anyhow::Result<()> {
     });
     eprintln!();
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    let run = match result {
-        Ok(run) => run,
+    match result {
+        Ok(run) => {
+            run.trajectory.write_json(&out.join("trajectory.json"))?;
+            report(
+                &args,
+                &run.trajectory,
+                &out,
+                descent_from_s,
+                Some(serde_json::to_value(&run.summary)?),
+            )?;
+            println!("{}", serde_json::to_string_pretty(&run.summary)?);
+            println!("results in {}", out.display());
+            Ok(())
+        }
         Err(SquatError::Unhealthy {
             time,
             flexion_deg,
             problem,
             trajectory,
         }) => {
-            let partial = out.join("trajectory-partial.json");
-            trajectory.write_json(&partial)?;
-            write_forces(&trajectory, &out, descent_from_s)?;
-            write_chi(&trajectory, &out, &args)?;
+            trajectory.write_json(&out.join("trajectory-partial.json"))?;
+            report(&args, &trajectory, &out, descent_from_s, None)?;
             anyhow::bail!(
-                "simulation stopped at t = {time:.4} s, flexion {flexion_deg:.1}°: {problem}\n(partial trajectory and forces up to there in {})",
+                "simulation stopped at t = {time:.4} s, flexion {flexion_deg:.1}°: {problem}\n(partial trajectory and report up to there in {})",
                 out.display()
-            );
+            )
         }
-        Err(e) => return Err(e.into()),
-    };
-    run.trajectory.write_json(&out.join("trajectory.json"))?;
-    write_forces(&run.trajectory, &out, descent_from_s)?;
-    write_chi(&run.trajectory, &out, &args)?;
-    println!("{}", serde_json::to_string_pretty(&run.summary)?);
-    println!("results in {}", out.display());
-    Ok(())
+        Err(e) => Err(e.into()),
+    }
 }

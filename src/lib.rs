@@ -8,6 +8,7 @@ pub use kneesim_design as design;
 pub use kneesim_mesh as mesh;
 pub use kneesim_plot as plot;
 pub use kneesim_prosthesis as prosthesis;
+pub use kneesim_report as report;
 pub use kneesim_slideroll as slideroll;
 pub use kneesim_squat as squat;
 pub use kneesim_trajectory as trajectory;

@@ -159,6 +159,16 @@ impl LineChart {
         write_atomically(path.as_ref(), &self.render_png()?)
     }
 
+    /// Writes `<dir>/<stem>.svg` and `<dir>/<stem>.png`, atomically.
+    ///
+    /// # Errors
+    /// As [`LineChart::write_svg`] and [`LineChart::write_png`].
+    pub fn write_both(&self, dir: impl AsRef<Path>, stem: &str) -> Result<(), PlotError> {
+        let dir = dir.as_ref();
+        self.write_svg(dir.join(format!("{stem}.svg")))?;
+        self.write_png(dir.join(format!("{stem}.png")))
+    }
+
     /// Validates the chart, registers the font and returns the axis ranges.
     fn prepare(&self) -> Result<Ranges, PlotError> {
         if !((100..=10_000).contains(&self.width) && (100..=10_000).contains(&self.height)) {

@@ -1,0 +1,46 @@
+//! [`ReportSummary`]: the `summary.json` of a squat report.
+
+use serde::{Deserialize, Serialize};
+
+/// χ of both compartments and both definitions at one flexion.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ChiAt {
+    /// Flexion (°).
+    pub flexion_deg: f64,
+    /// Thesis χ (Eq. 3.56), medial.
+    pub chi_medial: Option<f64>,
+    /// Thesis χ, lateral.
+    pub chi_lateral: Option<f64>,
+    /// Contact-path χ, medial.
+    pub chi_path_medial: Option<f64>,
+    /// Contact-path χ, lateral.
+    pub chi_path_lateral: Option<f64>,
+}
+
+/// What a user reads first about a run: the prosthesis, flexion range, χ at 20°, 40°, … 120°,
+/// peak tibiofemoral force and penetration, and the simulation's own summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ReportSummary {
+    /// Prosthesis name.
+    pub prosthesis: String,
+    /// Tool version that simulated it.
+    pub tool_version: String,
+    /// Why the run stopped early, if it did.
+    pub aborted: Option<String>,
+    /// Flexion at the first and last sample (°).
+    pub flexion_range_deg: [f64; 2],
+    /// χ at 20, 40, … 120° (bins without data are omitted).
+    pub chi: Vec<ChiAt>,
+    /// Peak total tibiofemoral force over body weight during the descent.
+    pub peak_ftf_bw: f64,
+    /// Flexion of that peak (°).
+    pub peak_ftf_flexion_deg: f64,
+    /// Largest penetration (mm).
+    pub max_penetration_mm: f64,
+    /// Recorded samples.
+    pub samples: usize,
+    /// Width of the χ bins (°).
+    pub bin_width_deg: f64,
+    /// The simulation's own summary (steps, wall time, triangles, …) when the caller has one.
+    pub simulation: Option<serde_json::Value>,
+}

@@ -1,0 +1,150 @@
+//! [`SquatReport`]: the tables, figures and summary of a recorded squat.
+
+use std::path::Path;
+
+use kneesim_analytic::{Fekete2013Forces, Fekete2013Squat};
+use kneesim_plot::{LineChart, Rgb, Series, SeriesStyle, write_atomically};
+use kneesim_slideroll::{ChiBin, Settings, SlideRollAnalysis};
+use kneesim_trajectory::{ForceRow, Sample, Trajectory};
+
+use crate::{ChiAt, ReportError, ReportSummary};
+
+/// Writes, into a directory: `forces.csv` (every sample: forces per body weight against
+/// flexion), `forces.svg`/`.png` (the descent's multibody forces over the analytical
+/// non-standard squat of Fekete 2013), `chi.csv` and `chi.svg`/`.png` (χ per flexion bin, both
+/// definitions, both compartments) and `summary.json` ([`ReportSummary`]). Every file is written
+/// to a temporary name and renamed.
+pub struct SquatReport<'a> {
+    /// The recorded squat.
+    pub trajectory: &'a Trajectory,
+    /// Post-processing settings.
+    pub settings: Settings,
+    /// Samples before this time (the load ramp and hold) are left out of the figures (s).
+    pub descent_from_s: f64,
+}
+
+fn style(color: usize, dashed: bool) -> SeriesStyle {
+    let s = if dashed {
+        SeriesStyle::dashed()
+    } else {
+        SeriesStyle::solid()
+    };
+    s.with_color(Rgb::palette(color))
+}
+
+impl SquatReport<'_> {
+    /// Writes every output into `dir` (which must exist) and returns the summary.
+    pub fn write(
+        &self,
+        dir: &Path,
+        simulation: Option<serde_json::Value>,
+    ) -> Result<ReportSummary, ReportError> {
+        let tr = self.trajectory;
+        let rows = ForceRow::table(tr);
+        let mut csv = String::from(ForceRow::CSV_HEADER);
+        csv.push('\n');
+        for r in &rows {
+            csv.push_str(&r.csv_line());
+            csv.push('\n');
+        }
+        write_atomically(&dir.join("forces.csv"), csv.as_bytes())?;
+        let descent: Vec<&ForceRow> = rows
+            .iter()
+            .filter(|r| r.time_s >= self.descent_from_s)
+            .collect();
+        let pick = |f: fn(&ForceRow) -> f64| {
+            descent
+                .iter()
+                .step_by(10)
+                .map(|r| (r.flexion_deg, f(r)))
+                .collect::<Vec<_>>()
+        };
+        let analytic = Fekete2013Squat::default();
+        let model = |f: fn(&Fekete2013Forces) -> f64| {
+            (20..=120)
+                .filter_map(|a| analytic.forces(a as f64).ok().map(|x| (a as f64, f(&x))))
+                .collect::<Vec<_>>()
+        };
+        LineChart::new(
+            format!("{}: forces in the squat", tr.prosthesis),
+            "flexion (°)",
+            "force / body weight",
+        )
+        .with_series(Series::new("Ftf multibody", pick(|r| r.ftf_bw)).with_style(style(0, false)))
+        .with_series(Series::new("Fq multibody", pick(|r| r.fq_bw)).with_style(style(1, false)))
+        .with_series(Series::new("Fpt multibody", pick(|r| r.fpt_bw)).with_style(style(2, false)))
+        .with_series(Series::new("Ftf analytical", model(|x| x.ftf_bw)).with_style(style(0, true)))
+        .with_series(Series::new("Fq analytical", model(|x| x.fq_bw)).with_style(style(1, true)))
+        .with_series(Series::new("Fpt analytical", model(|x| x.fpt_bw)).with_style(style(2, true)))
+        .with_ranges(Some((20.0, 120.0)), None)
+        .write_both(dir, "forces")?;
+
+        let analysis = SlideRollAnalysis::run(tr, &self.settings)?;
+        let table = &analysis.table;
+        table.write_csv(&dir.join("chi.csv"))?;
+        let chi = |name: &str, f: fn(&ChiBin) -> Option<f64>, color: usize, dashed: bool| {
+            let pts = table
+                .bins
+                .iter()
+                .filter_map(|b| f(b).map(|v| (b.flexion_deg, v)))
+                .collect();
+            Series::new(name, pts).with_style(style(color, dashed))
+        };
+        LineChart::new(
+            format!("{}: sliding-rolling ratio", tr.prosthesis),
+            "flexion (°)",
+            "χ (0 rolling, 1 sliding)",
+        )
+        .with_series(chi("χ_path medial", |b| b.medial.chi_path, 0, false))
+        .with_series(chi("χ_path lateral", |b| b.lateral.chi_path, 1, false))
+        .with_series(chi("χ thesis Eq. 3.56 medial", |b| b.medial.chi, 0, true))
+        .with_series(chi("χ thesis Eq. 3.56 lateral", |b| b.lateral.chi, 1, true))
+        .with_ranges(Some((20.0, 120.0)), None)
+        .write_both(dir, "chi")?;
+
+        let peak = descent.iter().fold((0.0f64, 0.0f64), |acc, r| {
+            if r.ftf_bw > acc.0 {
+                (r.ftf_bw, r.flexion_deg)
+            } else {
+                acc
+            }
+        });
+        let summary = ReportSummary {
+            prosthesis: tr.prosthesis.clone(),
+            tool_version: tr.tool_version.clone(),
+            aborted: tr.aborted.clone(),
+            flexion_range_deg: [
+                rows.first().map_or(0.0, |r| r.flexion_deg),
+                rows.last().map_or(0.0, |r| r.flexion_deg),
+            ],
+            chi: [20.0, 40.0, 60.0, 80.0, 100.0, 120.0]
+                .into_iter()
+                .filter_map(|a| {
+                    table.at(a).map(|b| ChiAt {
+                        flexion_deg: a,
+                        chi_medial: b.medial.chi,
+                        chi_lateral: b.lateral.chi,
+                        chi_path_medial: b.medial.chi_path,
+                        chi_path_lateral: b.lateral.chi_path,
+                    })
+                })
+                .collect(),
+            peak_ftf_bw: peak.0,
+            peak_ftf_flexion_deg: peak.1,
+            max_penetration_mm: tr
+                .samples
+                .iter()
+                .map(Sample::max_penetration)
+                .fold(0.0, f64::max)
+                * 1e3,
+            samples: tr.samples.len(),
+            bin_width_deg: table.bin_width_deg,
+            simulation,
+        };
+        write_atomically(
+            &dir.join("summary.json"),
+            serde_json::to_string_pretty(&summary)?.as_bytes(),
+        )?;
+        Ok(summary)
+    }
+}
