@@ -27,7 +27,7 @@ struct Args {
     /// Print a CSV (header `flexion_deg,fq_bw,fpt_bw,fpf_bw,ftf_bw,...`) instead of the table.
     #[arg(long)]
     csv: bool,
-    /// Angle step [°]; default 10 for the table, 1 for the CSV and the plots.
+    /// Angle step (°); default 10 for the table, 1 for the CSV and the plots.
     #[arg(long)]
     step: Option<f64>,
     /// Also write SVG and PNG plots (thesis Figs. 4.1–4.5) into this directory.
@@ -43,7 +43,7 @@ struct Args {
     /// error of the 16-subject mean curves.
     #[arg(long, default_value_t = 1.0)]
     sd_scale: f64,
-    /// Body weight [N] for the net knee moment plot (Fig. 4.1).
+    /// Body weight (N) for the net knee moment plot (Fig. 4.1).
     #[arg(long, default_value_t = 800.0)]
     body_weight_n: f64,
 }

@@ -1,6 +1,6 @@
 //! Regenerates the shipped parametric prostheses in `assets/` (binary STL + sidecar TOML).
 //!
-//! `cargo run --release --example generate_assets [-- --resolution coarse|shipped|scan] [--out DIR]`
+//! `cargo run --release --example generate_assets [-- --resolution coarse|shipped|scan] (--out DIR)`
 
 use std::path::PathBuf;
 

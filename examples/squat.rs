@@ -1,7 +1,7 @@
 //! Runs the squat on a prosthesis and writes the results.
 //!
-//! `cargo run --release --example squat -- [prosthesis.stl | prosthesis.toml] [--out DIR]
-//! [--reanalyse DIR] [--bin-width-deg W] [--smoothing N]`
+//! `cargo run --release --example squat -- [prosthesis.stl | prosthesis.toml] (--out DIR)
+//! [--reanalyse DIR] [--bin-width-deg W] (--smoothing N)`
 //!
 //! Writes to `--out` (default `results/<prosthesis>/`) `trajectory.json` (or
 //! `trajectory-partial.json` when a health check stops the run) and the report of

@@ -1,7 +1,7 @@
 //! End-to-end checks of the analytical-kinetical model through the `kneesim` facade, and of the
 //! `analytic` example binary when `cargo test` has built it.
 //!
-//! Cargo sets `CARGO_BIN_EXE_<name>` only for `[[bin]]` targets, not for examples, so the
+//! Cargo sets `CARGO_BIN_EXE_<name>` only for `[(bin)]` targets, not for examples, so the
 //! example is located next to the test executable (`target/<profile>/examples/analytic`);
 //! `cargo test` builds examples before running tests. If it is absent (e.g. `cargo test --test
 //! analytic_cli` alone builds no examples) the CLI checks are skipped with a message and the

@@ -16,11 +16,11 @@ pub enum AnalyticError {
          (Fekete 2013 applicability limit); the model does not extrapolate"
     )]
     FlexionOutOfRange {
-        /// The angle that was asked for [°].
+        /// The angle that was asked for (°).
         flexion_deg: f64,
-        /// Lower end of the valid range [°].
+        /// Lower end of the valid range (°).
         min_deg: f64,
-        /// Upper end of the valid range [°].
+        /// Upper end of the valid range (°).
         max_deg: f64,
     },
 
@@ -52,7 +52,7 @@ pub enum AnalyticError {
     Singular {
         /// Which quantity could not be evaluated.
         quantity: &'static str,
-        /// The flexion angle [°].
+        /// The flexion angle (°).
         flexion_deg: f64,
         /// Why.
         reason: &'static str,

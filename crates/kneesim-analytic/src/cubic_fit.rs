@@ -11,7 +11,7 @@ use crate::FlexionAngle;
 /// `sd` is the standard deviation the table lists (0.1 for g and k, "N/A" for `L_eff`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CubicFit {
-    /// `C1` [unit of f].
+    /// `C1` (unit of f).
     pub c1: f64,
     /// `C2` [unit of f per degree].
     pub c2: f64,
@@ -19,7 +19,7 @@ pub struct CubicFit {
     pub c3: f64,
     /// `C4` [unit of f per degree³].
     pub c4: f64,
-    /// Standard deviation of the fitted data [unit of f], if the table gives one.
+    /// Standard deviation of the fitted data (unit of f), if the table gives one.
     #[serde(default)]
     pub sd: Option<f64>,
 }
@@ -31,7 +31,7 @@ impl CubicFit {
         Self { c1, c2, c3, c4, sd }
     }
 
-    /// `C1 + C2·α + C3·α² + C4·α³`, α in degrees as the fit is defined [unit of f].
+    /// `C1 + C2·α + C3·α² + C4·α³`, α in degrees as the fit is defined (unit of f).
     #[must_use]
     pub fn value_at(&self, flexion: FlexionAngle) -> f64 {
         let a = flexion.degrees();

@@ -10,13 +10,13 @@ use crate::{AnalyticError, LinearFit};
 ///
 /// | field | quantity | C1 | C2 [1/°] | SD |
 /// |---|---|---|---|---|
-/// | `lambda1` | λ1(α) = l1/l10, intersected tibia length / tibia length [-] | 0.492 | 0.0024 | 0.15 |
-/// | `lambda3` | λ3(α) = l3/l30, intersected femur length / femur length [-] | 0.86 | −0.0022 | 0.22 |
-/// | `beta_deg` | β(α), patellar tendon to tibial axis [°] | 26.56 | −0.3861 | 14 |
-/// | `phi` | φ(α) = γ/α [-] | 0.567 | −0.0026 | 0.081 |
-/// | `lambda_t` | λt = lt/l10, shin thickness [-] | 0.11 | 0 | 0.018 |
-/// | `lambda_p` | λp = lp/l10, patellar tendon length [-] | 0.1475 | 0 | 0.043 |
-/// | `lambda_f` | λf = lf/l30, thigh thickness [-] | 0.164 | 0 | 0.028 |
+/// | `lambda1` | λ1(α) = l1/l10, intersected tibia length / tibia length (-) | 0.492 | 0.0024 | 0.15 |
+/// | `lambda3` | λ3(α) = l3/l30, intersected femur length / femur length (-) | 0.86 | −0.0022 | 0.22 |
+/// | `beta_deg` | β(α), patellar tendon to tibial axis (°) | 26.56 | −0.3861 | 14 |
+/// | `phi` | φ(α) = γ/α (-) | 0.567 | −0.0026 | 0.081 |
+/// | `lambda_t` | λt = lt/l10, shin thickness (-) | 0.11 | 0 | 0.018 |
+/// | `lambda_p` | λp = lp/l10, patellar tendon length (-) | 0.1475 | 0 | 0.043 |
+/// | `lambda_f` | λf = lf/l30, thigh thickness (-) | 0.164 | 0 | 0.028 |
 ///
 /// Eq. 3.28 prints the λ1 intercept as 0.4925; Table 3.6 (used here) rounds it to 0.492.
 ///
@@ -30,21 +30,21 @@ use crate::{AnalyticError, LinearFit};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Fekete2013Parameters {
-    /// λ1(α) [-].
+    /// λ1(α) (-).
     pub lambda1: LinearFit,
-    /// λ3(α) [-].
+    /// λ3(α) (-).
     pub lambda3: LinearFit,
-    /// β(α) [°].
+    /// β(α) (°).
     pub beta_deg: LinearFit,
-    /// φ(α) = γ/α [-].
+    /// φ(α) = γ/α (-).
     pub phi: LinearFit,
-    /// λt [-].
+    /// λt (-).
     pub lambda_t: LinearFit,
-    /// λp [-].
+    /// λp (-).
     pub lambda_p: LinearFit,
-    /// λf [-].
+    /// λf (-).
     pub lambda_f: LinearFit,
-    /// Femur length l30 [m] (only for Ys and the net knee moment).
+    /// Femur length l30 (m) (only for Ys and the net knee moment).
     pub femur_length_m: f64,
 }
 

@@ -18,9 +18,9 @@ use crate::{AnalyticError, Fekete2013Forces, Fekete2013Parameters, FlexionAngle,
 ///
 /// and the dimensional quantities
 ///
-/// * Eq. 3.37 — `Ys = l30·λ3·sin(α − γ)` [m], the horizontal distance of the line of action of
+/// * Eq. 3.37 — `Ys = l30·λ3·sin(α − γ)` (m), the horizontal distance of the line of action of
 ///   BW from the knee (the moment arm of the net knee moment),
-/// * Eq. 4.1 — `M_k = 0.5·BW·Ys` [N·m], the net knee moment of the standard-squat model of
+/// * Eq. 4.1 — `M_k = 0.5·BW·Ys` (N·m), the net knee moment of the standard-squat model of
 ///   Mason et al. 2008 (Eq. 2.5) with the moment arm replaced by Ys.
 ///
 /// Eqs. 3.6 and 3.7 were checked against the equilibrium equations 3.4–3.5 they come from
@@ -70,7 +70,7 @@ impl Fekete2013Squat {
         &self.parameters
     }
 
-    /// The Table 3.6 quantities at `flexion_deg` [°].
+    /// The Table 3.6 quantities at `flexion_deg` (°).
     ///
     /// # Errors
     /// Range errors of [`FlexionAngle::from_degrees`].
@@ -79,7 +79,7 @@ impl Fekete2013Squat {
         Ok(SquatGeometry::nominal(&self.parameters, flexion))
     }
 
-    /// All four forces per BW (Eqs. 3.3, 3.6, 3.7, 3.9, 3.12) at `flexion_deg` [°].
+    /// All four forces per BW (Eqs. 3.3, 3.6, 3.7, 3.9, 3.12) at `flexion_deg` (°).
     ///
     /// # Errors
     /// Range errors of [`FlexionAngle::from_degrees`]; [`AnalyticError::Singular`] /
@@ -174,7 +174,7 @@ impl Fekete2013Squat {
     /// Quadriceps tendon force per BW for a quadriceps line of action at angle ψ to the femoral
     /// axis, from the femoral moment equation Eq. 3.8,
     /// `0 = lf·Fq·cosψ + l30·Fq·sinψ − l3·BW·sinδ`, i.e.
-    /// `Fq/BW = λ3·sinδ / (λf·cosψ + sinψ)` [BW]. With `psi_deg = 0` this is Eq. 3.9, the case
+    /// `Fq/BW = λ3·sinδ / (λf·cosψ + sinψ)` (BW). With `psi_deg = 0` this is Eq. 3.9, the case
     /// the thesis (and [`Fekete2013Squat::forces`]) uses. Only Fq is given for ψ ≠ 0: the
     /// patella equilibrium Eqs. 3.10–3.12 are printed for ψ = 0 only.
     ///
@@ -217,7 +217,7 @@ impl Fekete2013Squat {
     }
 
     /// Horizontal distance between the knee and the line of action of BW, Eq. 3.37:
-    /// `Ys(α) = l30·λ3(α)·sin(α − γ)` [m], with l30 = `femur_length_m`.
+    /// `Ys(α) = l30·λ3(α)·sin(α − γ)` (m), with l30 = `femur_length_m`.
     ///
     /// # Errors
     /// Range errors of [`FlexionAngle::from_degrees`].
@@ -229,7 +229,7 @@ impl Fekete2013Squat {
     }
 
     /// Net knee moment per body weight with the moving centre of gravity, Eq. 4.1 divided by
-    /// BW: `M_k/BW = 0.5·Ys(α) = 0.5·l30·λ3·sin(α − γ)` [m] (i.e. N·m per N of BW).
+    /// BW: `M_k/BW = 0.5·Ys(α) = 0.5·l30·λ3·sin(α − γ)` (m) (i.e. N·m per N of BW).
     ///
     /// # Errors
     /// Range errors of [`FlexionAngle::from_degrees`].
@@ -238,7 +238,7 @@ impl Fekete2013Squat {
     }
 
     /// Net knee moment with the moving centre of gravity, Eq. 4.1:
-    /// `M_k = 0.5·BW·l30·λ3·sin(α − γ)` [N·m], for a body weight `body_weight_n` [N].
+    /// `M_k = 0.5·BW·l30·λ3·sin(α − γ)` (N·m), for a body weight `body_weight_n` (N).
     ///
     /// # Errors
     /// Range errors; [`AnalyticError::InvalidParameter`] if the body weight is negative or not

@@ -16,9 +16,9 @@ pub struct FlexionAngle {
 }
 
 impl FlexionAngle {
-    /// Lower end of the valid range [°].
+    /// Lower end of the valid range (°).
     pub const MIN_DEG: f64 = 0.0;
-    /// Upper end of the valid range [°] (thesis: "Applicability limit of the model:
+    /// Upper end of the valid range (°) (thesis: "Applicability limit of the model:
     /// 0° ≤ α ≤ 120°").
     pub const MAX_DEG: f64 = 120.0;
 

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 /// One of the four forces of the analytical-kinetical model (Fekete 2013 thesis §3.3.4), each
-/// reported per body weight [BW].
+/// reported per body weight (BW).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Force {
     /// Quadriceps tendon force `Fq` (Eq. 3.9).

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Summary of the Monte Carlo distribution of one force at one angle [BW]: the nominal value
+/// Summary of the Monte Carlo distribution of one force at one angle (BW): the nominal value
 /// (Table 3.6 fits), the sample mean, SD and median, and the band between the lower and upper
 /// quantiles of [`crate::MonteCarloSettings`] (5 %–95 % by default).
 ///
@@ -11,17 +11,17 @@ use serde::{Deserialize, Serialize};
 /// is the robust summary.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ForceBand {
-    /// Value with the nominal parameters [BW].
+    /// Value with the nominal parameters (BW).
     pub nominal: f64,
-    /// Sample mean over accepted samples [BW].
+    /// Sample mean over accepted samples (BW).
     pub mean: f64,
-    /// Sample standard deviation over accepted samples [BW].
+    /// Sample standard deviation over accepted samples (BW).
     pub sd: f64,
-    /// Sample median [BW].
+    /// Sample median (BW).
     pub median: f64,
-    /// Lower quantile [BW].
+    /// Lower quantile (BW).
     pub lower: f64,
-    /// Upper quantile [BW].
+    /// Upper quantile (BW).
     pub upper: f64,
 }
 

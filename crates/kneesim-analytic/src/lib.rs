@@ -12,7 +12,7 @@
 //! * [`MonteCarlo`] and [`SensitivityAnalysis`] — propagation of the Table 3.6 SDs (5–95 %
 //!   bands, linearised ±1 SD) and sensitivities of each force to each parameter.
 //!
-//! All forces are per body weight [BW]; angles are degrees at the API boundary (names end in
+//! All forces are per body weight (BW); angles are degrees at the API boundary (names end in
 //! `_deg`) and radians inside (`_rad`). Angles outside 0°–120° are an error, never
 //! extrapolated. Where the thesis's printed tables and figures disagree with its printed
 //! equations is documented, with numbers, in `DISCREPANCIES.md` beside this crate's manifest.

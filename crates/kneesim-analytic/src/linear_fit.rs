@@ -12,11 +12,11 @@ use crate::FlexionAngle;
 /// λ1, λ3, φ, λt, λp, λf; degrees for β. Constants have `c2 = 0`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LinearFit {
-    /// Intercept `C1` [unit of f].
+    /// Intercept `C1` (unit of f).
     pub c1: f64,
     /// Slope `C2` [unit of f per degree of flexion].
     pub c2: f64,
-    /// Standard deviation `SD` of the quantity [unit of f] (Table 3.6, column SD).
+    /// Standard deviation `SD` of the quantity (unit of f) (Table 3.6, column SD).
     pub sd: f64,
 }
 
@@ -33,7 +33,7 @@ impl LinearFit {
         Self { c1, c2: 0.0, sd }
     }
 
-    /// `C1 + C2·α`, α in degrees as the fit is defined [unit of f].
+    /// `C1 + C2·α`, α in degrees as the fit is defined (unit of f).
     #[must_use]
     pub fn value_at(&self, flexion: FlexionAngle) -> f64 {
         self.c1 + self.c2 * flexion.degrees()

@@ -11,13 +11,13 @@ pub struct LiteratureEntry {
     pub author: &'static str,
     /// Model type as printed.
     pub model_type: &'static str,
-    /// `Fpf/BW` [BW].
+    /// `Fpf/BW` (BW).
     pub fpf_bw: Option<f64>,
-    /// `Fpt/BW` [BW].
+    /// `Fpt/BW` (BW).
     pub fpt_bw: Option<f64>,
-    /// `Ftf/BW` [BW].
+    /// `Ftf/BW` (BW).
     pub ftf_bw: Option<f64>,
-    /// `Fq/BW` [BW].
+    /// `Fq/BW` (BW).
     pub fq_bw: Option<f64>,
 }
 

@@ -10,24 +10,24 @@ use crate::{AnalyticError, CubicFit};
 ///
 /// | field | quantity | C1 | C2 | C3 | C4 | SD |
 /// |---|---|---|---|---|---|---|
-/// | `g` | g(α) = Fpt/Fq [-] (Van Eijden et al. 1986, Eq. 2.7) | 1.102 | −2.21e−3 | −1.49e−4 | 1.14e−6 | 0.1 |
-/// | `k` | k(α) = Fpf/Fq [-] (Van Eijden et al. 1986, Eq. 2.8) | 0.486 | 1.32e−2 | −1.15e−4 | 3.35e−7 | 0.1 |
-/// | `l_eff_m` | L_eff(α), effective quadriceps moment arm [m] | 0.046 | 2.8e−4 | −1.3e−5 | 8e−8 | N/A |
+/// | `g` | g(α) = Fpt/Fq (-) (Van Eijden et al. 1986, Eq. 2.7) | 1.102 | −2.21e−3 | −1.49e−4 | 1.14e−6 | 0.1 |
+/// | `k` | k(α) = Fpf/Fq (-) (Van Eijden et al. 1986, Eq. 2.8) | 0.486 | 1.32e−2 | −1.15e−4 | 3.35e−7 | 0.1 |
+/// | `l_eff_m` | L_eff(α), effective quadriceps moment arm (m) | 0.046 | 2.8e−4 | −1.3e−5 | 8e−8 | N/A |
 ///
-/// Table 2.2 heads the L_eff row "[mm]", but its coefficients (C1 = 0.046) are metres: 46 mm
+/// Table 2.2 heads the L_eff row "(mm)", but its coefficients (C1 = 0.046) are metres: 46 mm
 /// is a realistic quadriceps moment arm, 0.046 mm is not. They are used as metres.
 ///
 /// `femur_length_m` is l30 of Eq. 2.4–2.5, 0.45 m in Mason et al.'s calculations.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct Mason2008Parameters {
-    /// g(α) = Fpt/Fq [-].
+    /// g(α) = Fpt/Fq (-).
     pub g: CubicFit,
-    /// k(α) = Fpf/Fq [-].
+    /// k(α) = Fpf/Fq (-).
     pub k: CubicFit,
-    /// L_eff(α) [m].
+    /// L_eff(α) (m).
     pub l_eff_m: CubicFit,
-    /// Femur length l30 [m].
+    /// Femur length l30 (m).
     pub femur_length_m: f64,
 }
 

@@ -6,8 +6,8 @@ use crate::{AnalyticError, FlexionAngle, Mason2008Forces, Mason2008Parameters};
 /// The **standard squat** of Mason et al. 2008 (trunk upright, centre of gravity moves only
 /// vertically, femur and tibia rotate symmetrically), as given in Fekete 2013 thesis §2.2.4:
 ///
-/// * Eq. 2.4 — moment arm `d(α) = l30·sin(α/2)` [m]
-/// * Eq. 2.5 — net knee moment `M_N(α) = 0.5·BW·l30·sin(α/2)` [N·m]
+/// * Eq. 2.4 — moment arm `d(α) = l30·sin(α/2)` (m)
+/// * Eq. 2.5 — net knee moment `M_N(α) = 0.5·BW·l30·sin(α/2)` (N·m)
 /// * Eq. 2.6 — `Fq = M_N / L_eff(α)`
 /// * Eq. 2.10 — `Fpt = Fq·g(α)`; Eq. 2.9 — `Fpf = Fq·k(α)`
 ///
@@ -34,7 +34,7 @@ impl Mason2008StandardSquat {
         &self.parameters
     }
 
-    /// Moment arm of BW about the knee, Eq. 2.4: `d = l30·sin(α/2)` [m].
+    /// Moment arm of BW about the knee, Eq. 2.4: `d = l30·sin(α/2)` (m).
     ///
     /// # Errors
     /// Range errors of [`FlexionAngle::from_degrees`].
@@ -43,7 +43,7 @@ impl Mason2008StandardSquat {
         Ok(self.parameters.femur_length_m * (0.5 * flexion.radians()).sin())
     }
 
-    /// Net knee moment per BW, Eq. 2.5 / BW: `M_N/BW = 0.5·l30·sin(α/2)` [m].
+    /// Net knee moment per BW, Eq. 2.5 / BW: `M_N/BW = 0.5·l30·sin(α/2)` (m).
     ///
     /// # Errors
     /// Range errors of [`FlexionAngle::from_degrees`].
@@ -51,7 +51,7 @@ impl Mason2008StandardSquat {
         Ok(0.5 * self.moment_arm_m(flexion_deg)?)
     }
 
-    /// Net knee moment, Eq. 2.5: `M_N = 0.5·BW·l30·sin(α/2)` [N·m] for `body_weight_n` [N].
+    /// Net knee moment, Eq. 2.5: `M_N = 0.5·BW·l30·sin(α/2)` (N·m) for `body_weight_n` (N).
     ///
     /// # Errors
     /// Range errors; [`AnalyticError::InvalidParameter`] for a negative or non-finite BW.
@@ -64,7 +64,7 @@ impl Mason2008StandardSquat {
         Ok(body_weight_n * self.net_knee_moment_per_bw_m(flexion_deg)?)
     }
 
-    /// The standard-squat forces per BW at `flexion_deg` [°] (Eqs. 2.5, 2.6, 2.9, 2.10).
+    /// The standard-squat forces per BW at `flexion_deg` (°) (Eqs. 2.5, 2.6, 2.9, 2.10).
     ///
     /// # Errors
     /// Range errors; [`AnalyticError::Singular`] if `L_eff(α) ≤ 0` for user parameters.
@@ -74,7 +74,7 @@ impl Mason2008StandardSquat {
     }
 
     /// Mason et al.'s force chain (Eqs. 2.6, 2.9, 2.10) driven by an arbitrary net knee moment
-    /// per BW `net_moment_per_bw_m` [m]. Thesis §4.1.1 feeds it the moving-centre-of-gravity
+    /// per BW `net_moment_per_bw_m` (m). Thesis §4.1.1 feeds it the moving-centre-of-gravity
     /// moment of Eq. 4.1 to build Table 4.1; see [`crate::SquatComparison`].
     ///
     /// # Errors

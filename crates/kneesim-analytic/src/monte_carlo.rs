@@ -72,7 +72,7 @@ impl MonteCarlo {
         }))
     }
 
-    /// The bands of the four forces at `flexion_deg` [°].
+    /// The bands of the four forces at `flexion_deg` (°).
     ///
     /// # Errors
     /// Range errors; model errors of the nominal geometry; [`AnalyticError::Singular`] if every

@@ -12,7 +12,7 @@ use crate::{Fekete2013Forces, Force, ForceBand};
 /// on a physically possible geometry.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MonteCarloResult {
-    /// Knee flexion angle [°].
+    /// Knee flexion angle (°).
     pub flexion_deg: f64,
     /// Samples drawn.
     pub samples: usize,
@@ -24,13 +24,13 @@ pub struct MonteCarloResult {
     pub upper_quantile: f64,
     /// The nominal forces.
     pub nominal: Fekete2013Forces,
-    /// Quadriceps tendon force band [BW].
+    /// Quadriceps tendon force band (BW).
     pub fq: ForceBand,
-    /// Patellar tendon force band [BW].
+    /// Patellar tendon force band (BW).
     pub fpt: ForceBand,
-    /// Patellofemoral compression force band [BW].
+    /// Patellofemoral compression force band (BW).
     pub fpf: ForceBand,
-    /// Tibiofemoral compression force band [BW].
+    /// Tibiofemoral compression force band (BW).
     pub ftf: ForceBand,
 }
 

@@ -9,19 +9,19 @@ use crate::{Fekete2013Parameters, LinearFit, SquatGeometry};
 /// the table: dimensionless for the λ's and φ, **degrees** for β.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Parameter {
-    /// λ1(α) [-].
+    /// λ1(α) (-).
     Lambda1,
-    /// λ3(α) [-].
+    /// λ3(α) (-).
     Lambda3,
-    /// β(α) [°].
+    /// β(α) (°).
     Beta,
-    /// φ(α) = γ/α [-].
+    /// φ(α) = γ/α (-).
     Phi,
-    /// λt [-].
+    /// λt (-).
     LambdaT,
-    /// λp [-].
+    /// λp (-).
     LambdaP,
-    /// λf [-].
+    /// λf (-).
     LambdaF,
 }
 

@@ -16,9 +16,9 @@ pub struct ParameterSensitivity {
     pub sd: f64,
     /// Partial derivatives `∂F/∂p` [BW per unit of p; per degree for β].
     pub derivative: ForceValues,
-    /// `∂F/∂p · SD_p`: first-order change of each force for a one-SD change of p [BW].
+    /// `∂F/∂p · SD_p`: first-order change of each force for a one-SD change of p (BW).
     pub per_sd: ForceValues,
-    /// Elasticities `(p/F)·∂F/∂p` [-] (% change of F per % change of p); `None` where a force
+    /// Elasticities `(p/F)·∂F/∂p` (-) (% change of F per % change of p); `None` where a force
     /// is zero (at 0° flexion).
     pub elasticity: Option<ForceValues>,
 }

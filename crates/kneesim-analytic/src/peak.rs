@@ -12,14 +12,14 @@ use crate::{AnalyticError, Fekete2013Squat, FlexionAngle, Force, Mason2008Standa
 pub struct Peak {
     /// Which force.
     pub force: Force,
-    /// Peak value [BW].
+    /// Peak value (BW).
     pub value_bw: f64,
-    /// Flexion angle of the peak [°].
+    /// Flexion angle of the peak (°).
     pub flexion_deg: f64,
 }
 
 impl Peak {
-    /// The peak of a Fekete 2013 force on a grid of `step_deg` [°] over 0°–120°.
+    /// The peak of a Fekete 2013 force on a grid of `step_deg` (°) over 0°–120°.
     ///
     /// # Errors
     /// Invalid step; model errors.
@@ -33,7 +33,7 @@ impl Peak {
         })
     }
 
-    /// The peak of a Mason et al. 2008 force (Fq, Fpt or Fpf) on a grid of `step_deg` [°].
+    /// The peak of a Mason et al. 2008 force (Fq, Fpt or Fpf) on a grid of `step_deg` (°).
     ///
     /// # Errors
     /// [`AnalyticError::InvalidSettings`] for Ftf (Mason et al.'s model has none) or an invalid

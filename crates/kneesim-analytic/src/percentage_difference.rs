@@ -3,7 +3,7 @@
 use crate::AnalyticError;
 
 /// Percentage difference of a quantity between the two squats, Fekete 2013 thesis Eq. 3.38
-/// (= Eq. 4.2): `ΔK = (1 − K_non-standard / K_standard)·100` [%].
+/// (= Eq. 4.2): `ΔK = (1 − K_non-standard / K_standard)·100` (%).
 ///
 /// Positive when the non-standard (moving centre of gravity) value is smaller.
 ///

@@ -17,18 +17,18 @@ use crate::{
 /// from the Monte Carlo band of [`crate::MonteCarlo`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SensitivityAnalysis {
-    /// Knee flexion angle [°].
+    /// Knee flexion angle (°).
     pub flexion_deg: f64,
     /// Nominal forces.
     pub nominal: Fekete2013Forces,
     /// One entry per quantity, in Table 3.6 order.
     pub parameters: Vec<ParameterSensitivity>,
-    /// Linearised standard deviation of each force, `√Σ(∂F/∂p·SD_p)²` [BW].
+    /// Linearised standard deviation of each force, `√Σ(∂F/∂p·SD_p)²` (BW).
     pub linearised_sd: ForceValues,
 }
 
 impl SensitivityAnalysis {
-    /// Sensitivities of `model` at `flexion_deg` [°].
+    /// Sensitivities of `model` at `flexion_deg` (°).
     ///
     /// # Errors
     /// Range errors; model errors at the nominal or the perturbed geometries.

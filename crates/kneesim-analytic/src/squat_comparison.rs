@@ -25,7 +25,7 @@ impl SquatComparison {
 
     /// Mason et al.'s force chain (Eqs. 2.6, 2.9, 2.10) driven by the moving-centre-of-gravity
     /// net knee moment of Eq. 4.1 — the "standard squat model with the effect of moving COG"
-    /// of thesis Fig. 4.1 and §4.1.1 [BW].
+    /// of thesis Fig. 4.1 and §4.1.1 (BW).
     ///
     /// # Errors
     /// Range and singularity errors of the two models.
@@ -66,7 +66,7 @@ impl SquatComparison {
         })
     }
 
-    /// ΔYs [%] in the form of thesis Table 3.8: Ys (Eq. 3.37) against Mason et al.'s moment
+    /// ΔYs (%) in the form of thesis Table 3.8: Ys (Eq. 3.37) against Mason et al.'s moment
     /// arm `d = l30·sin(α/2)` (Eq. 2.4).
     ///
     /// # Errors

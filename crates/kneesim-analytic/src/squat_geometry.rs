@@ -9,20 +9,20 @@ use crate::{Fekete2013Parameters, FlexionAngle};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SquatGeometry {
     /// λ1 = l1/l10: length of the tibial axis cut off by the line of action of BW, over the
-    /// tibia length [-].
+    /// tibia length (-).
     pub lambda1: f64,
     /// λ3 = l3/l30: length of the femoral axis cut off by the line of action of BW, over the
-    /// femur length [-].
+    /// femur length (-).
     pub lambda3: f64,
-    /// β: angle between the tibial axis and the patellar tendon [rad].
+    /// β: angle between the tibial axis and the patellar tendon (rad).
     pub beta_rad: f64,
-    /// φ = γ/α: ratio of the tibia-to-BW-line angle γ to the flexion angle α [-].
+    /// φ = γ/α: ratio of the tibia-to-BW-line angle γ to the flexion angle α (-).
     pub phi: f64,
-    /// λt = lt/l10: moment arm of the tibial tuberosity over the tibia length [-].
+    /// λt = lt/l10: moment arm of the tibial tuberosity over the tibia length (-).
     pub lambda_t: f64,
-    /// λp = lp/l10: patellar tendon length over the tibia length [-].
+    /// λp = lp/l10: patellar tendon length over the tibia length (-).
     pub lambda_p: f64,
-    /// λf = lf/l30: moment arm of the quadriceps line of action over the femur length [-].
+    /// λf = lf/l30: moment arm of the quadriceps line of action over the femur length (-).
     pub lambda_f: f64,
 }
 

@@ -15,13 +15,13 @@ use crate::ForceDifferences;
 /// et al.'s. Neither reproduces the printed table; see `DISCREPANCIES.md`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Table41Row {
-    /// Knee flexion angle α [°].
+    /// Knee flexion angle α (°).
     pub flexion_deg: f64,
-    /// ΔM_N [%]: Eq. 4.1 moment (`0.5·BW·l30·λ3·sin(α−γ)`) vs Eq. 2.5 (`0.5·BW·l30·sin(α/2)`);
+    /// ΔM_N (%): Eq. 4.1 moment (`0.5·BW·l30·λ3·sin(α−γ)`) vs Eq. 2.5 (`0.5·BW·l30·sin(α/2)`);
     /// the same as ΔYs of Table 3.8 (Ys vs `d = l30·sin(α/2)`) when both use the same l30.
     pub net_moment_pct: f64,
-    /// Mason et al.'s force chain driven by the Eq. 4.1 moment, vs the standard squat [%].
+    /// Mason et al.'s force chain driven by the Eq. 4.1 moment, vs the standard squat (%).
     pub mason_with_moving_cog: ForceDifferences,
-    /// Fekete 2013 forces (Eqs. 3.3, 3.9, 3.12) vs Mason et al. 2008 standard squat [%].
+    /// Fekete 2013 forces (Eqs. 3.3, 3.9, 3.12) vs Mason et al. 2008 standard squat (%).
     pub fekete_vs_mason: ForceDifferences,
 }

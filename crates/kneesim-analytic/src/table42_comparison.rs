@@ -15,30 +15,30 @@ use crate::{
 /// `(value − mean)/SD`. Note the literature values are at 90° whatever angle is asked for.
 #[derive(Debug, Clone, Serialize)]
 pub struct Table42Comparison {
-    /// Flexion angle of the model values [°].
+    /// Flexion angle of the model values (°).
     pub flexion_deg: f64,
-    /// Fekete 2013 forces from the printed equations [BW].
+    /// Fekete 2013 forces from the printed equations (BW).
     pub fekete: Fekete2013Forces,
-    /// Mason et al. 2008 standard-squat forces from the Table 2.2 fits [BW] (Ftf: none).
+    /// Mason et al. 2008 standard-squat forces from the Table 2.2 fits (BW) (Ftf: none).
     pub mason: Mason2008Forces,
     /// The literature rows (Table 4.2 as printed).
     pub literature: &'static [LiteratureEntry],
-    /// Literature mean recomputed from the rows [BW].
+    /// Literature mean recomputed from the rows (BW).
     pub literature_mean: ForceValues,
-    /// Literature sample SD recomputed from the rows [BW].
+    /// Literature sample SD recomputed from the rows (BW).
     pub literature_sd: ForceValues,
     /// Number of literature values per force.
     pub literature_count: [usize; 4],
-    /// `(Fekete value − literature mean)/literature SD` [-].
+    /// `(Fekete value − literature mean)/literature SD` (-).
     pub fekete_z: ForceValues,
-    /// Table 4.2's printed "present model" row [BW].
+    /// Table 4.2's printed "present model" row (BW).
     pub printed_present_model: ForceValues,
-    /// `(printed present model − printed mean)/printed SD` [-] (the thesis says "0–1.85 SD";
+    /// `(printed present model − printed mean)/printed SD` (-) (the thesis says "0–1.85 SD";
     /// the largest is |Fq| = 0.90; 1.85 is the Fq difference in BW, 5.37 − 3.52).
     pub printed_present_model_z: ForceValues,
-    /// Table 4.2's printed mean row [BW].
+    /// Table 4.2's printed mean row (BW).
     pub printed_mean: ForceValues,
-    /// Table 4.2's printed SD row [BW].
+    /// Table 4.2's printed SD row (BW).
     pub printed_sd: ForceValues,
 }
 

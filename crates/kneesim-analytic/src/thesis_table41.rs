@@ -7,15 +7,15 @@ use serde::{Deserialize, Serialize};
 /// differ from it (see `DISCREPANCIES.md` and [`crate::Table41Row`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ThesisTable41Row {
-    /// Knee flexion angle α [°].
+    /// Knee flexion angle α (°).
     pub flexion_deg: f64,
-    /// ΔM_N as printed [%].
+    /// ΔM_N as printed (%).
     pub net_moment_pct: f64,
-    /// ΔFq as printed [%].
+    /// ΔFq as printed (%).
     pub fq_pct: f64,
-    /// ΔFpf as printed [%].
+    /// ΔFpf as printed (%).
     pub fpf_pct: f64,
-    /// ΔFpt as printed [%].
+    /// ΔFpt as printed (%).
     pub fpt_pct: f64,
 }
 

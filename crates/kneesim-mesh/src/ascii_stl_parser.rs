@@ -5,7 +5,7 @@
 //! ```text
 //! file   := solid+
 //! solid  := "solid" [name to end of line] facet* "endsolid" [name to end of line]
-//! facet  := "facet" ["normal" n n n] ["outer" "loop"] ("vertex" x y z){3,} ["endloop"] "endfacet"
+//! facet  := "facet" ("normal" n n n) ("outer" "loop") ("vertex" x y z){3,} ("endloop") "endfacet"
 //! ```
 //! Missing `outer loop`/`endloop` are accepted; polygons with more than three vertices
 //! (fan-triangulated) and mismatched `endsolid` names are accepted with a warning. A missing

@@ -14,14 +14,14 @@ use crate::{LegendPosition, LinePattern, PlotError, Rgb, Series};
 /// Opacity of band fills.
 const BAND_ALPHA: f64 = 0.18;
 
-// Font sizes [px]. Keep them even: plotters 0.3.7's ab_glyph backend places each glyph at
+// Font sizes (px). Keep them even: plotters 0.3.7's ab_glyph backend places each glyph at
 // `(size/2 + glyph_top) as i32`, which truncates toward zero, so with odd sizes short glyphs
 // (`.`, `,`) land one pixel higher than tall ones.
-/// Title font size [px].
+/// Title font size (px).
 const TITLE_SIZE: u32 = 24;
-/// Tick label and legend font size [px].
+/// Tick label and legend font size (px).
 const LABEL_SIZE: u32 = 16;
-/// Axis description font size [px].
+/// Axis description font size (px).
 const AXIS_DESC_SIZE: u32 = 18;
 
 /// An x–y line chart: title, axis labels, series (solid or dashed lines, optional shaded
@@ -34,7 +34,7 @@ const AXIS_DESC_SIZE: u32 = 18;
 ///
 /// ```
 /// use kneesim_plot::{LineChart, Series, SeriesStyle};
-/// let chart = LineChart::new("Squares", "x [-]", "y [-]")
+/// let chart = LineChart::new("Squares", "x (-)", "y (-)")
 ///     .with_series(Series::new("x²", (0..=10).map(|i| (i as f64, (i * i) as f64)).collect()))
 ///     .with_series(Series::new("2x", vec![(0.0, 0.0), (10.0, 20.0)]).with_style(SeriesStyle::dashed()));
 /// let svg = chart.render_svg().unwrap();
@@ -44,15 +44,15 @@ const AXIS_DESC_SIZE: u32 = 18;
 pub struct LineChart {
     /// Caption above the plot.
     pub title: String,
-    /// Label of the x axis (include the unit, e.g. `"Flexion angle [°]"`).
+    /// Label of the x axis (include the unit, e.g. `"Flexion angle (°)"`).
     pub x_label: String,
     /// Label of the y axis (include the unit).
     pub y_label: String,
     /// The curves, drawn in order (bands first, then lines).
     pub series: Vec<Series>,
-    /// Image width [px] (100–10000; default 960).
+    /// Image width (px) (100–10000; default 960).
     pub width: u32,
-    /// Image height [px] (100–10000; default 640).
+    /// Image height (px) (100–10000; default 640).
     pub height: u32,
     /// Explicit x range `(lo, hi)` in data units; `None` fits the data.
     pub x_range: Option<(f64, f64)>,

@@ -33,9 +33,9 @@ pub enum PlotError {
     /// The image size is outside 100–10000 pixels per side.
     #[error("invalid image size {width}×{height} px (each side must be 100–10000)")]
     InvalidSize {
-        /// Width [px].
+        /// Width (px).
         width: u32,
-        /// Height [px].
+        /// Height (px).
         height: u32,
     },
     /// The embedded font could not be registered with plotters.

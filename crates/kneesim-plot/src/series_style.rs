@@ -10,7 +10,7 @@ pub struct SeriesStyle {
     pub color: Option<Rgb>,
     /// Solid or dashed.
     pub pattern: LinePattern,
-    /// Stroke width [px].
+    /// Stroke width (px).
     pub width: u32,
     /// Optional band drawn behind the line in the same colour, translucent.
     pub band: Option<Band>,

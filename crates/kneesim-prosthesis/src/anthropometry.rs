@@ -85,7 +85,7 @@ fn segment(
 }
 
 impl Anthropometry {
-    /// Defaults with the manifest's `[segments]` values applied; errors on non-positive or
+    /// Defaults with the manifest's `(segments)` values applied; errors on non-positive or
     /// non-finite values.
     pub fn from_overrides(o: &SegmentOverrides) -> Result<Self, ProsthesisError> {
         let check = |name: &'static str,

@@ -99,16 +99,16 @@ pub struct SegmentOverrides {
 /// ```toml
 /// name = "tp-primary"
 /// units = "mm"            # or "m"
-/// frame = "kneesim"       # or "opensim", or { rotation = [[…],[…],[…]] }
+/// frame = "kneesim"       # or "opensim", or { rotation = [(…),(…),(…)] }
 /// side = "right"          # decides which side is medial
 /// stl = "tp-primary.stl"  # one file with all three components …
-/// # [components]          # … or one file each
+/// # (components)          # … or one file each
 /// # femur = "femur.stl"; tibia = "tibia.stl"; patella = "patella.stl"
-/// [segments]
+/// (segments)
 /// body_weight_n = 800.0
 /// [landmarks.tibia]
 /// tuberosity = [0.0, -30.0, 28.0]
-/// [squat]                 # passed unchanged to the squat simulation settings
+/// (squat)                 # passed unchanged to the squat simulation settings
 /// ```
 /// Relative paths are relative to the manifest's directory.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]

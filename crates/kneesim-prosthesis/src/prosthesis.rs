@@ -36,7 +36,7 @@ pub struct Prosthesis {
     pub landmarks: Landmarks,
     /// Segment lengths and mass properties.
     pub anthropometry: Anthropometry,
-    /// Raw `[squat]` table of the manifest, for the simulation settings.
+    /// Raw `(squat)` table of the manifest, for the simulation settings.
     pub squat_settings: Option<toml::Table>,
 }
 

@@ -203,7 +203,7 @@ impl Default for SquatSettings {
 }
 
 impl SquatSettings {
-    /// Parses settings from a TOML table (a manifest's `[squat]`, or a settings file).
+    /// Parses settings from a TOML table (a manifest's `(squat)`, or a settings file).
     pub fn from_toml_table(table: &toml::Table) -> Result<Self, SquatError> {
         let text = toml::to_string(table).map_err(|e| SquatError::Settings(e.to_string()))?;
         toml::from_str(&text).map_err(|e| SquatError::Settings(e.to_string()))
