@@ -15,8 +15,8 @@ pub struct HealthMonitor {
 }
 
 impl HealthMonitor {
-    /// A monitor for a run with these settings and body weight (N).
-    pub fn new(settings: &SquatSettings, _body_weight: f64) -> Self {
+    /// A monitor for a run with these settings.
+    pub fn new(settings: &SquatSettings) -> Self {
         Self {
             settings: *settings,
             loaded_after: settings.load_ramp_s,

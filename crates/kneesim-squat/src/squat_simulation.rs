@@ -166,7 +166,7 @@ impl SquatSimulation {
             samples: Vec::new(),
             aborted: None,
         };
-        let mut health = HealthMonitor::new(settings, w);
+        let mut health = HealthMonitor::new(settings);
         let alpha0 = seated.flexion;
         let (final_flexion, rate, settle, kp, ti, td) = match settings.drive {
             Drive::Controlled {
