@@ -8,6 +8,7 @@
 mod adams_step;
 mod blankevoort1991_ligament;
 mod contact_hook;
+mod contact_reader;
 mod health_monitor;
 mod squat_error;
 mod squat_settings;
@@ -17,6 +18,7 @@ mod squat_world;
 pub use adams_step::AdamsStep;
 pub use blankevoort1991_ligament::Blankevoort1991Ligament;
 pub use contact_hook::ContactHook;
+pub use contact_reader::read_contacts;
 pub use health_monitor::HealthMonitor;
 pub use squat_error::SquatError;
 pub use squat_settings::{Drive, HealthSettings, SolverSettings, SquatSettings};

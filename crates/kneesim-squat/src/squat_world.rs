@@ -4,11 +4,11 @@
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::parry_bridge::{to_glam_point, to_isometry, to_point, to_pose, to_vector};
 use kneesim_prosthesis::{ContactSurfaces, Landmarks, Prosthesis, SeatedPose};
-use kneesim_trajectory::{BodyState, ContactPoint, ContactSet, ForceElementState};
+use kneesim_trajectory::{BodyState, ContactSet, ForceElementState};
 use nalgebra::{Point3, Vector3};
 use rapier3d_f64::prelude::*;
 
-use crate::{Blankevoort1991Ligament, ContactHook, SquatError, SquatSettings};
+use crate::{Blankevoort1991Ligament, ContactHook, SquatError, SquatSettings, read_contacts};
 
 /// Collider handles of one body's articular surfaces.
 struct SurfaceColliders {
@@ -449,54 +449,14 @@ impl SquatWorld {
 
     /// Contact forces and points of the last step, as forces on the femur.
     pub fn contacts(&self) -> ContactReadings {
-        let dt = self.dt();
         let c = &self.colliders;
-        let mut out = ContactReadings::default();
-        let read = |other: ColliderHandle, into: &mut ContactSet| {
-            for pair in self.world.narrow_phase.contact_pairs_with(other) {
-                let femur_is_1 = c.femur.contains(&pair.collider1);
-                if !femur_is_1 && !c.femur.contains(&pair.collider2) {
-                    continue;
-                }
-                let s = if femur_is_1 { 1.0 } else { -1.0 };
-                for m in pair.solver_manifolds() {
-                    let n = to_vector(m.data.normal);
-                    for sc in &m.data.solver_contacts {
-                        let Some(pt) = m.points.get(sc.contact_indices()[0] as usize) else {
-                            continue;
-                        };
-                        if pt.data.impulse <= 0.0 {
-                            continue;
-                        }
-                        let (w1, w2) = m.data.solver_contact_world_points(sc, &self.world.bodies);
-                        let world = nalgebra::center(&to_point(w1), &to_point(w2));
-                        // `impulse` acts on collider 1 along −n (n points out of collider 1).
-                        let normal = -n * s;
-                        let (on_femur, on_other) = if femur_is_1 {
-                            (to_point(pt.local_p1), to_point(pt.local_p2))
-                        } else {
-                            (to_point(pt.local_p2), to_point(pt.local_p1))
-                        };
-                        into.points.push(ContactPoint {
-                            world,
-                            on_femur,
-                            on_other,
-                            normal,
-                            normal_force: pt.data.impulse / dt,
-                            friction_force: to_vector(pt.data.warmstart_tangent_world) * (s / dt),
-                            penetration: -pt.dist,
-                        });
-                    }
-                }
-            }
-        };
-        read(c.tibia_medial, &mut out.medial);
-        read(c.tibia_lateral, &mut out.lateral);
-        if let Some(ic) = c.tibia_intercondylar {
-            read(ic, &mut out.cam_post);
+        let read = |other: ColliderHandle| read_contacts(&self.world, &c.femur, other);
+        ContactReadings {
+            medial: read(c.tibia_medial),
+            lateral: read(c.tibia_lateral),
+            cam_post: c.tibia_intercondylar.map(read).unwrap_or_default(),
+            patellofemoral: read(c.patella),
         }
-        read(c.patella, &mut out.patellofemoral);
-        out
     }
 
     /// Rate of knee flexion (rad/s): the tibia's angular velocity relative to the femur about
