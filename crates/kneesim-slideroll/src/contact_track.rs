@@ -28,7 +28,9 @@ use crate::{JointCoordinateSystem, Settings, TrackPoint};
 /// the tangential part of the relative velocity `v_CF − v_CT` is used, else the previous
 /// sample's tangent, else none.
 ///
-/// **Contact-path arc lengths.** Increments of the contact point in each body's own frame:
+/// **Contact-path arc lengths.** Increments of the contact point in each body's own frame,
+/// sagittal part only (the component along that body's medio-lateral axis removed, so the
+/// centroid jumping between the ends of a line contact is not counted as travel):
 /// `|Δp_femur|` signed by the flexion-wise direction `e1 × (p − o)` on the femur,
 /// `|Δp_tibia|` signed by the tibia's posterior direction — signed so that a path that goes back
 /// and forth nets out. The lengths are those of the polygon through the sampled points
@@ -249,6 +251,11 @@ impl ContactTrack {
         let mut path_tibia = vec![None; n];
         let mut path_segment = vec![usize::MAX; n];
         let posterior = jcs.tibia_posterior();
+        // Sagittal components only: medio-lateral jumps of the contact centroid (e.g. between
+        // the two ends of a line contact) are not travel along the path.
+        let e1_femur = jcs.femur_flexion_axis();
+        let e1_tibia = jcs.tibia_axes.column(0).into_owned();
+        let sagittal = |d: Vector3<f64>, e: &Vector3<f64>| d - e * e.dot(&d);
         for (run, (a, b)) in runs(&points).into_iter().enumerate() {
             let (mut pf, mut pt) = (0.0, 0.0);
             for i in a..b {
@@ -258,8 +265,11 @@ impl ContactTrack {
                     points.get(i.wrapping_sub(1)).copied().flatten(),
                 ) {
                     let mid = nalgebra::center(&p.on_femur, &q.on_femur);
-                    pf += signed_len(p.on_femur - q.on_femur, jcs.femur_flexion_direction(&mid));
-                    pt += signed_len(p.on_tibia - q.on_tibia, posterior);
+                    pf += signed_len(
+                        sagittal(p.on_femur - q.on_femur, &e1_femur),
+                        jcs.femur_flexion_direction(&mid),
+                    );
+                    pt += signed_len(sagittal(p.on_tibia - q.on_tibia, &e1_tibia), posterior);
                 }
                 path_femur[i] = Some(pf);
                 path_tibia[i] = Some(pt);
