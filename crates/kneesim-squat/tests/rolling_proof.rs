@@ -217,19 +217,9 @@ fn a_cylinder_rolling_without_slip_has_zero_chi_path() {
         .collect();
     assert!(bins.len() >= 8, "only {} bins with χ_path", bins.len());
     for b in &bins {
-        println!(
-            "bin {:.0}: ds_path_femur {:.3} mm, ds_path_tibia {:.3} mm, ds_femur {:.3}, ds_tibia {:.3}",
-            b.flexion_deg,
-            b.medial.ds_path_femur * 1e3,
-            b.medial.ds_path_tibia * 1e3,
-            b.medial.ds_femur * 1e3,
-            b.medial.ds_tibia * 1e3
-        );
-    }
-    for b in &bins {
         let chi = b.medial.chi_path.unwrap();
         assert!(
-            chi.abs() < 0.05,
+            chi.abs() < 0.01,
             "χ_path = {chi:.4} at {:.0}°: rolling without slip is 0",
             b.flexion_deg
         );
