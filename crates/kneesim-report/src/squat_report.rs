@@ -99,7 +99,8 @@ impl SquatReport<'_> {
         .with_series(chi("χ_path lateral", |b| b.lateral.chi_path, 1, false))
         .with_series(chi("χ thesis Eq. 3.56 medial", |b| b.medial.chi, 0, true))
         .with_series(chi("χ thesis Eq. 3.56 lateral", |b| b.lateral.chi, 1, true))
-        .with_ranges(Some((20.0, 120.0)), None)
+        // χ beyond [−1, 2] (a bin with almost no femoral travel) is clipped, not plotted to scale.
+        .with_ranges(Some((20.0, 120.0)), Some((-1.0, 2.0)))
         .write_both(dir, "chi")?;
 
         let peak = descent.iter().fold((0.0f64, 0.0f64), |acc, r| {
