@@ -4,7 +4,7 @@
 use std::time::Instant;
 
 use kneesim_prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
-use kneesim_trajectory::{BodyMasses, Sample, TRAJECTORY_FORMAT, Trajectory};
+use kneesim_trajectory::{BodyMasses, ForceRow, Sample, TRAJECTORY_FORMAT, Trajectory};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -348,10 +348,7 @@ fn summarise(
     triangles: usize,
     reached: bool,
 ) -> RunSummary {
-    let flex = |s: &Sample| {
-        let y = s.tibia.pose.rotation.inverse() * (s.femur.pose.rotation * Vector3::y());
-        (-y.z).atan2(y.y).to_degrees()
-    };
+    let flex = |s: &Sample| ForceRow::flexion(s).to_degrees();
     let w = tr.body_weight;
     let descent: Vec<&Sample> = tr.samples.iter().filter(|s| s.time > t_start).collect();
     let increasing = descent

@@ -470,9 +470,7 @@ impl SquatWorld {
     /// Knee flexion (rad): the angle of the femoral long axis to the tibial one in the tibia's
     /// sagittal plane, zero at the model's extension.
     pub fn flexion(&self) -> f64 {
-        let f = self.body_state(self.femur).pose.rotation;
-        let t = self.body_state(self.tibia).pose.rotation;
-        let y = t.inverse() * (f * Vector3::y());
-        (-y.z).atan2(y.y)
+        self.body_state(self.femur)
+            .flexion_relative_to(&self.body_state(self.tibia))
     }
 }

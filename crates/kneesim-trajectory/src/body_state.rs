@@ -26,6 +26,15 @@ impl BodyState {
         self.linvel + self.angvel.cross(&(p - self.com))
     }
 
+    /// Knee flexion (rad) of a femur in this state relative to the `tibia`: the angle of the
+    /// femoral long axis (model y) to the tibial one in the tibia's sagittal plane, zero at the
+    /// model's extension, positive in flexion. The simulation's controller, its summary and
+    /// [`crate::ForceRow`] all use this one measure.
+    pub fn flexion_relative_to(&self, tibia: &BodyState) -> f64 {
+        let y = tibia.pose.rotation.inverse() * (self.pose.rotation * Vector3::y());
+        (-y.z).atan2(y.y)
+    }
+
     /// World point of a body-local (model-frame) point.
     pub fn to_world(&self, local: &Point3<f64>) -> Point3<f64> {
         self.pose * local

@@ -33,8 +33,7 @@ impl ForceRow {
 
     /// Flexion of a sample (rad).
     pub fn flexion(s: &Sample) -> f64 {
-        let y = s.tibia.pose.rotation.inverse() * (s.femur.pose.rotation * nalgebra::Vector3::y());
-        (-y.z).atan2(y.y)
+        s.femur.flexion_relative_to(&s.tibia)
     }
 
     /// The row of one sample for body weight `bw` (N).
