@@ -14,7 +14,7 @@ use clap::Parser;
 use kneesim::prosthesis::Prosthesis;
 use kneesim::report::{ReportSummary, SquatReport};
 use kneesim::slideroll::Settings as SlideRollSettings;
-use kneesim::squat::{Drive, SquatError, SquatSettings, SquatSimulation};
+use kneesim::squat::{SquatError, SquatSettings, SquatSimulation};
 use kneesim::trajectory::Trajectory;
 
 #[derive(Parser)]
@@ -79,14 +79,6 @@ fn report(
     Ok(summary)
 }
 
-/// Start of the descent: after the load ramp and the hold of the controlled drive (s).
-fn descent_start(s: &SquatSettings) -> f64 {
-    match s.drive {
-        Drive::Controlled { settle_s, .. } => s.load_ramp_s + settle_s,
-        Drive::LoadDriven { .. } => 0.0,
-    }
-}
-
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
@@ -104,7 +96,9 @@ fn main() -> anyhow::Result<()> {
             &args,
             &tr,
             dir,
-            recorded.as_ref().map_or(0.0, descent_start),
+            recorded
+                .as_ref()
+                .map_or(0.0, SquatSettings::descent_start_s),
             None,
         )?;
         println!("re-analysed {} into {}", path.display(), dir.display());
@@ -124,7 +118,7 @@ fn main() -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| root.join("results").join(&p.name));
-    let descent_from_s = descent_start(&settings);
+    let descent_from_s = settings.descent_start_s();
     eprintln!("{}: {} triangles, simulating…", p.name, p.triangle_count());
     let result = SquatSimulation::run(&p, &settings, &mut |pr| {
         eprint!(

@@ -209,6 +209,15 @@ impl SquatSettings {
         toml::from_str(&text).map_err(|e| SquatError::Settings(e.to_string()))
     }
 
+    /// When the descent starts (s): after the load ramp and, for the controlled drive, the hold
+    /// at the initial flexion; 0 for the load-driven drive.
+    pub fn descent_start_s(&self) -> f64 {
+        match self.drive {
+            Drive::Controlled { settle_s, .. } => self.load_ramp_s + settle_s,
+            Drive::LoadDriven { .. } => 0.0,
+        }
+    }
+
     /// Checks every value is in its valid range.
     pub fn validate(&self) -> Result<(), SquatError> {
         let range = |name: &str, v: f64, lo: f64, hi: f64| -> Result<(), SquatError> {
