@@ -4,6 +4,7 @@
 //! This facade re-exports the pipeline-stage crates; see `ARCHITECTURE.md`.
 
 pub use kneesim_analytic as analytic;
+pub use kneesim_batch as batch;
 pub use kneesim_design as design;
 pub use kneesim_mesh as mesh;
 pub use kneesim_plot as plot;
