@@ -57,6 +57,13 @@ pub(crate) fn parse_binary(bytes: &[u8], origin: &str) -> Result<StlDocument, Me
         complete
     } else if (declared as usize) <= complete {
         declared as usize
+    } else if body.len() % RECORD_LEN == 0 && complete > 0 {
+        return Err(MeshError::BinaryCountTooLarge {
+            origin: origin.to_owned(),
+            declared_triangles: declared,
+            complete_triangles: complete as u64,
+            actual_bytes,
+        });
     } else {
         return Err(MeshError::BinaryTruncated {
             origin: origin.to_owned(),

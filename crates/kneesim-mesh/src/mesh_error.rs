@@ -68,6 +68,25 @@ pub enum MeshError {
         complete_triangles: u64,
     },
 
+    /// Binary STL that holds only whole triangle records, but fewer than its header count: the
+    /// count field is corrupt (or the file was cut exactly at a record boundary).
+    #[error(
+        "{origin}: binary STL header declares {declared_triangles} triangles, but the file holds \
+         exactly {complete_triangles} whole triangle records ({actual_bytes} bytes); the header \
+         count is corrupt or the file was cut (re-export the mesh; a tool that rewrites the \
+         count, e.g. re-saving in a mesh editor, also fixes it)"
+    )]
+    BinaryCountTooLarge {
+        /// File name.
+        origin: String,
+        /// Triangle count in the header.
+        declared_triangles: u32,
+        /// Whole 50-byte records after the header.
+        complete_triangles: u64,
+        /// Actual file length in bytes.
+        actual_bytes: u64,
+    },
+
     /// ASCII STL with a token that does not fit the grammar.
     #[error(
         "{origin}: line {line}: expected {expected}, found {found} (fix or delete that line, or \

@@ -117,9 +117,25 @@ fn truncated_binary_names_expected_and_actual_size() {
 
 #[test]
 fn huge_count_is_an_error_not_an_allocation() {
+    // Whole records but a corrupt count: its own variant.
     let mut bytes = binary(&cube(), "");
     bytes[80..84].copy_from_slice(&u32::MAX.to_le_bytes());
     let err = parse_stl(&bytes, "huge.stl").unwrap_err();
+    assert!(
+        matches!(
+            err,
+            MeshError::BinaryCountTooLarge {
+                declared_triangles: u32::MAX,
+                complete_triangles: 12,
+                ..
+            }
+        ),
+        "{err:?}"
+    );
+    assert!(err.to_string().contains("header count is corrupt"), "{err}");
+    // Cut mid-record: truncated, with the size the count needs.
+    let cut = &bytes[..bytes.len() - 7];
+    let err = parse_stl(cut, "huge.stl").unwrap_err();
     assert!(
         matches!(
             err,

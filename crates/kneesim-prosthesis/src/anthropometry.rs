@@ -1,5 +1,7 @@
 //! [`Anthropometry`]: segment lengths, masses and inertias of the three bodies.
 
+use std::path::Path;
+
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -62,7 +64,8 @@ pub struct Anthropometry {
 
 impl Default for Anthropometry {
     fn default() -> Self {
-        Self::from_overrides(&SegmentOverrides::default()).expect("defaults are valid") // ok: constant input
+        Self::from_overrides(&SegmentOverrides::default(), Path::new("(defaults)"))
+            .expect("defaults are valid") // ok: constant input
     }
 }
 
@@ -87,7 +90,8 @@ fn segment(
 impl Anthropometry {
     /// Defaults with the manifest's `(segments)` values applied; errors on non-positive or
     /// non-finite values.
-    pub fn from_overrides(o: &SegmentOverrides) -> Result<Self, ProsthesisError> {
+    /// `origin` (the manifest) is named in errors.
+    pub fn from_overrides(o: &SegmentOverrides, origin: &Path) -> Result<Self, ProsthesisError> {
         let check = |name: &'static str,
                      v: Option<f64>,
                      default: f64,
@@ -96,6 +100,7 @@ impl Anthropometry {
             let v = v.unwrap_or(default);
             if !(v.is_finite() && v > 0.0 && v <= max) {
                 return Err(ProsthesisError::Parameter {
+                    path: origin.to_path_buf(),
                     name,
                     value: v,
                     reason: format!("must be in (0, {max}]"),
@@ -171,13 +176,13 @@ mod tests {
             ..Default::default()
         };
         assert!(matches!(
-            Anthropometry::from_overrides(&o),
+            Anthropometry::from_overrides(&o, Path::new("k.toml")),
             Err(ProsthesisError::Parameter { .. })
         ));
         let o = SegmentOverrides {
             femur_length_m: Some(f64::NAN),
             ..Default::default()
         };
-        assert!(Anthropometry::from_overrides(&o).is_err());
+        assert!(Anthropometry::from_overrides(&o, Path::new("k.toml")).is_err());
     }
 }

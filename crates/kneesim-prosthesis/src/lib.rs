@@ -16,6 +16,7 @@ mod frame;
 mod landmark_detection;
 mod landmarks;
 mod manifest;
+mod manifest_problem;
 mod model_check;
 mod multibody_layout;
 pub mod parry_bridge;
@@ -40,11 +41,12 @@ pub use manifest::{
     ComponentFiles, FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides,
     SegmentOverrides, TibiaLandmarkOverrides,
 };
+pub use manifest_problem::ManifestProblem;
 pub use model_check::ModelCheck;
 pub use multibody_layout::{ContactSpec, ForceElementSpec, JointSpec, MultibodyLayout};
 pub use prosthesis::Prosthesis;
 pub use prosthesis_error::ProsthesisError;
 pub use seating::{SeatedPose, SeatingSettings};
-pub use shell_classifier::{ClassifiedShells, classify_shells};
+pub use shell_classifier::{ClassifiedShells, STRAY_SHELL_GAP, classify_shells};
 pub use side::{Compartment, Side};
 pub use units::Units;

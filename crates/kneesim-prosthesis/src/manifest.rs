@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::{Frame, ProsthesisError, Side, Units};
+use crate::{Frame, ManifestProblem, ProsthesisError, Side, Units};
 
 /// One STL per component, as an alternative to a single combined STL.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -138,18 +138,62 @@ pub struct Manifest {
 
 impl Manifest {
     /// Parses a manifest from TOML text; `origin` names the file in errors.
+    ///
+    /// # Errors
+    /// [`ProsthesisError::Manifest`] (with its [`ManifestProblem`]) if the text is not a valid
+    /// manifest; [`ProsthesisError::NonFiniteValue`] if a landmark coordinate is NaN or
+    /// infinite (TOML allows `nan` and `inf`).
     pub fn from_toml(text: &str, origin: &Path) -> Result<Self, ProsthesisError> {
-        toml::from_str(text).map_err(|e| ProsthesisError::Manifest {
-            path: origin.to_path_buf(),
-            message: e.to_string(),
-        })
+        let m: Self = toml::from_str(text).map_err(|e| {
+            let message = e.to_string();
+            ProsthesisError::Manifest {
+                path: origin.to_path_buf(),
+                problem: ManifestProblem::classify(&message),
+                message: message.trim_end().to_string(),
+            }
+        })?;
+        m.check_finite(origin)?;
+        Ok(m)
+    }
+
+    /// Errors on the first NaN or infinite number among the landmarks.
+    fn check_finite(&self, origin: &Path) -> Result<(), ProsthesisError> {
+        fn walk(v: &toml::Value, key: &str) -> Option<(String, f64)> {
+            match v {
+                toml::Value::Float(f) if !f.is_finite() => Some((key.to_string(), *f)),
+                toml::Value::Array(a) => a.iter().find_map(|x| walk(x, key)),
+                toml::Value::Table(t) => t.iter().find_map(|(k, x)| walk(x, &format!("{key}.{k}"))),
+                _ => None,
+            }
+        }
+        // Plain data with string keys: serialising to a TOML value cannot fail.
+        let Ok(v) = toml::Value::try_from(&self.landmarks) else {
+            return Ok(());
+        };
+        match walk(&v, "landmarks") {
+            Some((key, value)) => Err(ProsthesisError::NonFiniteValue {
+                path: origin.to_path_buf(),
+                key,
+                value,
+            }),
+            None => Ok(()),
+        }
     }
 
     /// Reads a manifest file.
     pub fn read(path: &Path) -> Result<Self, ProsthesisError> {
-        let text = std::fs::read_to_string(path).map_err(|e| ProsthesisError::Io {
+        let bytes = std::fs::read(path).map_err(|e| ProsthesisError::Io {
             path: path.to_path_buf(),
             source: e,
+        })?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            let at = e.utf8_error().valid_up_to();
+            let line = 1 + e.as_bytes()[..at].iter().filter(|&&b| b == b'\n').count();
+            ProsthesisError::Manifest {
+                path: path.to_path_buf(),
+                problem: ManifestProblem::NotUtf8,
+                message: format!("byte {at} (line {line}) is not valid UTF-8"),
+            }
         })?;
         Self::from_toml(&text, path)
     }

@@ -134,7 +134,11 @@ impl Prosthesis {
                     message: "names no mesh: add `stl = \"file.stl\"` or a [components] table with femur, tibia and patella".into(),
                 });
             }
-            (Some(stl), None) => Self::read_combined(&base.join(stl), manifest.units, &rotation)?,
+            (Some(stl), None) => {
+                let path = base.join(stl);
+                check_named_file(manifest_path, "stl", &path)?;
+                Self::read_combined(&path, manifest.units, &rotation)?
+            }
             (None, Some(c)) => {
                 let mut meshes: [Vec<SurfaceMesh>; 3] = Default::default();
                 let sources = [
@@ -142,7 +146,9 @@ impl Prosthesis {
                     base.join(&c.tibia),
                     base.join(&c.patella),
                 ];
+                let keys = ["components.femur", "components.tibia", "components.patella"];
                 for (k, p) in sources.iter().enumerate() {
+                    check_named_file(manifest_path, keys[k], p)?;
                     let doc = Self::read_doc(p)?;
                     meshes[k] = vec![doc.merged_mesh()];
                 }
@@ -157,6 +163,13 @@ impl Prosthesis {
                 merged.append(m);
             }
             let (mut mesh, report) = repair(&merged, &RepairSettings::default());
+            if mesh.triangle_count() == 0 {
+                return Err(ProsthesisError::DegenerateMesh {
+                    path: raw.sources[k].clone(),
+                    what: kind.name(),
+                    triangles: merged.triangle_count(),
+                });
+            }
             check_units(&mesh, kind, manifest.units, &raw.sources[k])?;
             mesh.scale(scale);
             mesh.rotate(&rotation);
@@ -173,7 +186,7 @@ impl Prosthesis {
         let tibia = comps.pop().ok_or_else(|| unreachable_err(source))?;
         let femur = comps.pop().ok_or_else(|| unreachable_err(source))?;
         check_plausible(&femur, &tibia, &patella, source, &manifest)?;
-        let anthropometry = Anthropometry::from_overrides(&manifest.segments)?;
+        let anthropometry = Anthropometry::from_overrides(&manifest.segments, manifest_path)?;
         let to_model = |p: [f64; 3]| Point3::from(rotation * (Vector3::from(p) * scale));
         let landmarks = resolve_landmarks(
             &femur.mesh,
@@ -248,7 +261,15 @@ impl Prosthesis {
             return Ok(RawComponents { meshes, sources });
         }
         // Classify in the project frame and metres, then hand back file-unit meshes.
-        let (welded, _) = repair(&doc.merged_mesh(), &RepairSettings::default());
+        let merged = doc.merged_mesh();
+        let (welded, _) = repair(&merged, &RepairSettings::default());
+        if welded.triangle_count() == 0 {
+            return Err(ProsthesisError::DegenerateMesh {
+                path: path.to_path_buf(),
+                what: "file",
+                triangles: merged.triangle_count(),
+            });
+        }
         let scale = units.to_metres();
         let mut shells = split_shells(&welded);
         for s in &mut shells {
@@ -279,6 +300,27 @@ impl Prosthesis {
         }
     }
 
+    /// Every file this prosthesis was read from, in a fixed order without repeats: the file
+    /// the user gave, its sidecar manifest (if one was read), then the component STLs. These
+    /// are the inputs whose hashes a run's provenance records.
+    pub fn input_files(&self) -> Vec<PathBuf> {
+        let mut out = vec![self.source.clone()];
+        let is_stl = self
+            .source
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("stl"));
+        let sidecar = self.source.with_extension("toml");
+        if is_stl && sidecar.is_file() {
+            out.push(sidecar);
+        }
+        for c in [&self.femur, &self.tibia, &self.patella] {
+            if !out.contains(&c.source) {
+                out.push(c.source.clone());
+            }
+        }
+        out
+    }
+
     /// Total triangle count of the three components.
     pub fn triangle_count(&self) -> usize {
         self.femur.mesh.triangle_count()
@@ -294,6 +336,29 @@ impl Prosthesis {
             (ComponentKind::Patella, &self.patella.repair),
         ]
     }
+}
+
+/// A path named by the manifest must be an existing file.
+fn check_named_file(
+    manifest: &Path,
+    key: &'static str,
+    path: &Path,
+) -> Result<(), ProsthesisError> {
+    if path.is_dir() {
+        return Err(ProsthesisError::ManifestPathIsDirectory {
+            manifest: manifest.to_path_buf(),
+            key,
+            path: path.to_path_buf(),
+        });
+    }
+    if !path.exists() {
+        return Err(ProsthesisError::MissingFile {
+            manifest: manifest.to_path_buf(),
+            key,
+            path: path.to_path_buf(),
+        });
+    }
+    Ok(())
 }
 
 fn unreachable_err(path: &Path) -> ProsthesisError {
@@ -375,6 +440,25 @@ fn check_plausible(
             axis_name(dir)
         )
     };
+    if up.y < 0.0 && up.y.abs() >= up.x.abs() && up.y.abs() >= up.z.abs() * 0.5 {
+        // The femur below the tibia. If the patella sits at the height of the "tibia" (the
+        // real femur), the two were swapped; if it sits at the "femur", the whole input is
+        // upside down: a frame error, reported below.
+        let fix = if manifest.components.is_some() {
+            "swap the `femur` and `tibia` entries under [components] in the manifest".to_string()
+        } else {
+            "rename the solids so that `femur` is the upper and `tibia` the lower component"
+                .to_string()
+        };
+        if (p.y - t.y).abs() < (p.y - f.y).abs() {
+            return Err(ProsthesisError::ComponentsSwapped {
+                path: path.to_path_buf(),
+                first: "femur",
+                second: "tibia",
+                fix,
+            });
+        }
+    }
     if !(up.y > 0.0 && up.y.abs() >= up.x.abs() && up.y.abs() >= up.z.abs() * 0.5) {
         return Err(ProsthesisError::Implausible {
             path: path.to_path_buf(),

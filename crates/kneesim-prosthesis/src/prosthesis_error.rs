@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use kneesim_mesh::MeshError;
 
-use crate::FrameError;
+use crate::{FrameError, ManifestProblem};
 
 /// A failure while loading, checking or seating a prosthesis. Each message names the file
 /// (where there is one) and says how to fix the input.
@@ -34,12 +34,52 @@ pub enum ProsthesisError {
     #[error(transparent)]
     Mesh(#[from] MeshError),
     /// The manifest is not valid TOML or has a wrong field.
-    #[error("{}: invalid manifest: {message}", path.display())]
+    #[error("{}: invalid manifest ({problem}): {message}\n{}", path.display(), problem.fix())]
     Manifest {
         /// The manifest.
         path: PathBuf,
+        /// What kind of mistake it is.
+        problem: ManifestProblem,
         /// The parser's message (field, line, expected type).
         message: String,
+    },
+    /// A file named in the manifest does not exist.
+    #[error(
+        "{}: `{key}` names {}, which does not exist; correct the path (relative paths are relative to the manifest's directory)",
+        manifest.display(),
+        path.display()
+    )]
+    MissingFile {
+        /// The manifest.
+        manifest: PathBuf,
+        /// The manifest key (`stl`, `components.femur`, …).
+        key: &'static str,
+        /// The missing file, as resolved.
+        path: PathBuf,
+    },
+    /// A path in the manifest names a directory instead of an STL file.
+    #[error(
+        "{}: `{key}` names {}, which is a directory; give the path of the .stl file inside it",
+        manifest.display(),
+        path.display()
+    )]
+    ManifestPathIsDirectory {
+        /// The manifest.
+        manifest: PathBuf,
+        /// The manifest key.
+        key: &'static str,
+        /// The directory, as resolved.
+        path: PathBuf,
+    },
+    /// A number in the manifest (landmark coordinate, …) is NaN or infinite.
+    #[error("{}: `{key}` is not a finite number ({value}); give a finite value or remove the key", path.display())]
+    NonFiniteValue {
+        /// The manifest.
+        path: PathBuf,
+        /// Dotted key, e.g. `landmarks.tibia.tuberosity`.
+        key: String,
+        /// The value as written.
+        value: f64,
     },
     /// The manifest names no meshes, or both forms.
     #[error("{}: {message}", path.display())]
@@ -56,6 +96,52 @@ pub enum ProsthesisError {
         path: PathBuf,
         /// What is wrong with the rotation.
         source: FrameError,
+    },
+    /// A component (or the whole file) has triangles, but every one of them has zero area.
+    #[error(
+        "{}: all {triangles} triangles of the {what} have zero area (all-zero or collapsed vertices), so there is no surface; re-export the mesh from CAD",
+        path.display()
+    )]
+    DegenerateMesh {
+        /// The file.
+        path: PathBuf,
+        /// `"file"` or the component name.
+        what: &'static str,
+        /// Triangles in the file before repair.
+        triangles: usize,
+    },
+    /// A combined STL holds a shell far from every other: a stray part, a duplicate component
+    /// or scanner debris, which would be glued to whichever body it is classified with.
+    #[error(
+        "{}: shell {shell} of {shells} ({triangles} triangles, centre at [{:.1}, {:.1}, {:.1}] mm in the project frame) is {gap_mm:.1} mm from every other shell, so it belongs to no component; delete it in CAD, or name the solids (`solid femur` …) or list one file per component under [components] in a manifest",
+        path.display(), centre_mm[0], centre_mm[1], centre_mm[2]
+    )]
+    StrayShell {
+        /// The file.
+        path: PathBuf,
+        /// 0-based index of the stray shell.
+        shell: usize,
+        /// Shells in the file.
+        shells: usize,
+        /// Its triangle count.
+        triangles: usize,
+        /// Its bounding-box centre (mm, project frame).
+        centre_mm: [f64; 3],
+        /// Gap between its bounding box and the nearest other shell's (mm).
+        gap_mm: f64,
+    },
+    /// Two components sit where each other's should be: the files (or solid names) are
+    /// swapped.
+    #[error("{}: the {first} lies where the {second} should be and vice versa; {fix}", path.display())]
+    ComponentsSwapped {
+        /// The file (manifest or STL).
+        path: PathBuf,
+        /// One component.
+        first: &'static str,
+        /// The other.
+        second: &'static str,
+        /// How to fix it.
+        fix: String,
     },
     /// The file(s) do not hold exactly one femur, one tibia and one patella.
     #[error("{}: {message}", path.display())]
@@ -93,8 +179,10 @@ pub enum ProsthesisError {
         fix: String,
     },
     /// A numeric parameter is out of its valid range.
-    #[error("invalid parameter {name} = {value}: {reason}")]
+    #[error("{}: invalid parameter {name} = {value}: {reason}", path.display())]
     Parameter {
+        /// The manifest (or prosthesis) it came from.
+        path: PathBuf,
         /// Parameter name with unit.
         name: &'static str,
         /// Given value.

@@ -193,6 +193,7 @@ impl SeatedPose {
     ) -> Result<Self, ProsthesisError> {
         if !(s.flexion_deg.is_finite() && (0.0..=160.0).contains(&s.flexion_deg)) {
             return Err(ProsthesisError::Parameter {
+                path: p.source.clone(),
                 name: "seating.flexion_deg",
                 value: s.flexion_deg,
                 reason: "initial flexion must be within 0°–160°".into(),

@@ -21,7 +21,23 @@ fn bbox_centre(m: &SurfaceMesh) -> nalgebra::Point3<f64> {
 /// 2. the other shells split into the femur (upper) and the tibia (lower) at the largest gap
 ///    between their sorted bounding-box centre heights (y).
 ///
-/// Errors when fewer than three shells are given or a body would be empty.
+/// Shells whose bounding box is farther than this from every other shell's belong to no
+/// component (m). In an assembled knee every part touches or nearly touches another: the
+/// femur sits on the tibia, the patella on the trochlea, a tray under its insert.
+pub const STRAY_SHELL_GAP: f64 = 0.015;
+
+/// Gap between two bounding boxes (m; 0 if they overlap).
+fn box_gap(a: &kneesim_mesh::Aabb, b: &kneesim_mesh::Aabb) -> f64 {
+    (0..3)
+        .map(|k| (a.min[k] - b.max[k]).max(b.min[k] - a.max[k]).max(0.0))
+        .map(|d| d * d)
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Errors when fewer than three shells are given, a shell lies farther than
+/// [`STRAY_SHELL_GAP`] from every other (a stray part or duplicate component), or a body
+/// would be empty.
 pub fn classify_shells(
     shells: Vec<SurfaceMesh>,
     path: &Path,
@@ -36,6 +52,27 @@ pub fn classify_shells(
                 shells.len()
             ),
         });
+    }
+    let boxes: Vec<_> = shells.iter().map(SurfaceMesh::aabb).collect();
+    for (i, bi) in boxes.iter().enumerate() {
+        let Some(bi) = bi else { continue };
+        let nearest = boxes
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .filter_map(|(_, b)| b.as_ref().map(|b| box_gap(bi, b)))
+            .fold(f64::INFINITY, f64::min);
+        if nearest > STRAY_SHELL_GAP {
+            let c = bi.center();
+            return Err(ProsthesisError::StrayShell {
+                path: path.to_path_buf(),
+                shell: i,
+                shells: shells.len(),
+                triangles: shells[i].triangle_count(),
+                centre_mm: [c.x * 1e3, c.y * 1e3, c.z * 1e3],
+                gap_mm: nearest * 1e3,
+            });
+        }
     }
     let centres: Vec<_> = shells.iter().map(bbox_centre).collect();
     let patella_idx = (0..shells.len())

@@ -6,9 +6,32 @@ use kneesim_trajectory::Trajectory;
 /// A squat that could not be set up, or whose health check stopped it.
 #[derive(Debug, thiserror::Error)]
 pub enum SquatError {
-    /// A setting is out of range or unreadable.
+    /// The settings could not be read (unknown key, wrong type).
     #[error("invalid squat settings: {0}")]
     Settings(String),
+    /// A numeric setting is NaN, infinite or outside its valid range.
+    #[error(
+        "squat setting {name} = {value} is outside its valid range [{min}, {max}]{}; set it within the range in the [squat] table",
+        if value.is_finite() { "" } else { " (not a finite number)" }
+    )]
+    SettingOutOfRange {
+        /// Setting name as in the `[squat]` table, with its unit (`initial_flexion_deg`).
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// Smallest valid value.
+        min: f64,
+        /// Largest valid value.
+        max: f64,
+    },
+    /// A count setting is zero where at least one is needed.
+    #[error(
+        "squat setting {name} = 0 must be at least 1; set it to a positive integer in the [squat] table"
+    )]
+    SettingZero {
+        /// Setting name.
+        name: &'static str,
+    },
     /// The prosthesis could not be seated or checked.
     #[error(transparent)]
     Prosthesis(#[from] ProsthesisError),

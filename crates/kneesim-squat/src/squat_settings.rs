@@ -218,15 +218,23 @@ impl SquatSettings {
         }
     }
 
-    /// Checks every value is in its valid range.
+    /// Checks every value is finite and in its valid range (flexions within 0°–160°, the
+    /// final one not below the initial one; stiffnesses, frictions and limits non-negative).
+    ///
+    /// # Errors
+    /// [`SquatError::SettingOutOfRange`] naming the first bad setting and its range, or
+    /// [`SquatError::SettingZero`] for a zero count.
     pub fn validate(&self) -> Result<(), SquatError> {
-        let range = |name: &str, v: f64, lo: f64, hi: f64| -> Result<(), SquatError> {
+        let range = |name: &'static str, v: f64, lo: f64, hi: f64| -> Result<(), SquatError> {
             if v.is_finite() && v >= lo && v <= hi {
                 Ok(())
             } else {
-                Err(SquatError::Settings(format!(
-                    "{name} = {v} is outside [{lo}, {hi}]"
-                )))
+                Err(SquatError::SettingOutOfRange {
+                    name,
+                    value: v,
+                    min: lo,
+                    max: hi,
+                })
             }
         };
         if let Some(bw) = self.body_weight_n {
@@ -285,10 +293,63 @@ impl SquatSettings {
             0.0,
             100.0,
         )?;
-        if self.record_every == 0 || self.solver.solver_iterations == 0 {
-            return Err(SquatError::Settings(
-                "record_every and solver.solver_iterations must be at least 1".into(),
-            ));
+        range(
+            "solver.allowed_linear_error_m",
+            self.solver.allowed_linear_error_m,
+            0.0,
+            0.01,
+        )?;
+        range(
+            "solver.max_corrective_velocity_m_s",
+            self.solver.max_corrective_velocity_m_s,
+            0.0,
+            100.0,
+        )?;
+        range(
+            "solver.contact_natural_frequency_hz",
+            self.solver.contact_natural_frequency_hz,
+            1e-3,
+            1e6,
+        )?;
+        range(
+            "solver.patella_angular_damping_per_s",
+            self.solver.patella_angular_damping_per_s,
+            0.0,
+            1e6,
+        )?;
+        range(
+            "health.max_penetration_m",
+            self.health.max_penetration_m,
+            0.0,
+            0.1,
+        )?;
+        range(
+            "health.max_contact_loss_s",
+            self.health.max_contact_loss_s,
+            0.0,
+            1e4,
+        )?;
+        range(
+            "health.max_patella_offset_m",
+            self.health.max_patella_offset_m,
+            0.0,
+            1.0,
+        )?;
+        range(
+            "health.max_kinetic_to_work",
+            self.health.max_kinetic_to_work,
+            0.0,
+            1e6,
+        )?;
+        if self.record_every == 0 {
+            return Err(SquatError::SettingZero {
+                name: "record_every",
+            });
+        }
+        if self.solver.solver_iterations == 0 {
+            return Err(SquatError::SettingZero {
+                name: "solver.solver_iterations",
+            });
         }
         match self.drive {
             Drive::LoadDriven {

@@ -80,7 +80,9 @@ fn out_of_range_settings_are_refused() {
         },
     ] {
         match SquatSimulation::run(&p, &s, &mut |_| {}) {
-            Err(SquatError::Settings(msg)) => assert!(msg.contains('='), "{msg}"),
+            Err(e @ SquatError::SettingOutOfRange { .. }) => {
+                assert!(e.to_string().contains('='), "{e}")
+            }
             other => panic!(
                 "accepted bad settings: {:?}",
                 other.map(|r| r.summary.steps)
