@@ -114,6 +114,10 @@ fn main() -> anyhow::Result<()> {
             .with_context(|| format!("[squat] settings of {}", input.display()))?,
         None => SquatSettings::default(),
     };
+    // Refuse bad settings before anything is simulated or written.
+    settings
+        .validate()
+        .with_context(|| format!("[squat] settings of {}", input.display()))?;
     let out = args
         .out
         .clone()
