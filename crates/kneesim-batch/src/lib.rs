@@ -1,3 +1,55 @@
 //! Batch squats: many prostheses and parameter studies, run in parallel or in shards, merged
 //! into one cross-prosthesis comparison (thesis Figs. 4.16–4.23, Eq. 4.3).
+//!
+//! A [`Study`] (a TOML file, or just a list of prostheses) expands into a [`Plan`] of
+//! [`RunSpec`]s in a canonical order. A [`BatchRunner`] runs one [`Shard`] of it on a rayon
+//! pool, each run through [`run_one`] (the squat, its `kneesim-report` outputs in `OUT/<id>/`
+//! and a [`RunRecord`] in `OUT/records/`). [`collect_records`] gathers every shard's records
+//! and [`BatchReport`] writes `summary.csv`, `average.json`, `report.md` and the figures.
 #![warn(missing_docs)]
+
+mod average_options;
+mod batch_error;
+pub mod batch_figures;
+mod batch_report;
+mod batch_runner;
+mod chi_definition;
+mod cubic_least_squares;
+mod group_average;
+mod inputs;
+mod ligament_mode;
+mod literature;
+mod markdown_report;
+mod plan;
+mod progress_bars;
+mod prosthesis_source;
+mod run_observer;
+mod run_record;
+mod run_spec;
+mod shard;
+mod single_run;
+mod study;
+mod summary_table;
+mod toml_paths;
+
+pub use average_options::AverageOptions;
+pub use batch_error::BatchError;
+pub use batch_report::{AverageFile, BatchOutcome, BatchReport};
+pub use batch_runner::{BatchRunner, collect_records};
+pub use chi_definition::ChiDefinition;
+pub use cubic_least_squares::{evaluate as evaluate_cubic, fit_cubic};
+pub use group_average::{BandPoint, DefinitionAverage, Exclusion, GroupAverage, exclusion_reason};
+pub use inputs::expand_inputs;
+pub use ligament_mode::LigamentMode;
+pub use literature::{FEKETE2013_EQ_4_3, LITERATURE_RANGES, LiteratureRange};
+pub use markdown_report::markdown_report;
+pub use plan::{PLAN_FILE, Plan};
+pub use progress_bars::ProgressBars;
+pub use prosthesis_source::ProsthesisSource;
+pub use run_observer::{RunObserver, Silent};
+pub use run_record::{CurvePoint, RECORDS_DIR, RunRecord, RunStatus, SideResult};
+pub use run_spec::{Parameter, RunSpec};
+pub use shard::Shard;
+pub use single_run::{FIT_RANGE_DEG, run_one};
+pub use study::Study;
+pub use summary_table::{CHI_ANGLES_DEG, summary_csv, summary_header};

@@ -1,0 +1,72 @@
+//! [`BatchError`]: why a batch, a study or a merge could not be set up or written.
+//!
+//! A single run that fails is *not* a `BatchError`: it becomes a
+//! [`RunStatus::Failed`](crate::RunStatus) record and the others go on.
+
+use std::path::PathBuf;
+
+/// A batch that could not be planned, run, merged or reported.
+#[derive(Debug, thiserror::Error)]
+pub enum BatchError {
+    /// The study file is unreadable or invalid.
+    #[error("study {path}: {message}")]
+    Study {
+        /// The study file (or `<command line>`).
+        path: PathBuf,
+        /// What is wrong and how to fix it.
+        message: String,
+    },
+    /// An input path is missing, or a directory holds no prosthesis.
+    #[error("input {path}: {message}")]
+    Input {
+        /// The path given.
+        path: PathBuf,
+        /// What is wrong and how to fix it.
+        message: String,
+    },
+    /// `--shard i/n` is malformed.
+    #[error("invalid shard `{0}`: write i/n with 1 ≤ i ≤ n (e.g. 2/4)")]
+    Shard(String),
+    /// Merging found missing, stale or inconsistent records.
+    #[error("merge of {dir}: {message}")]
+    Merge {
+        /// The batch output directory.
+        dir: PathBuf,
+        /// What is missing or inconsistent.
+        message: String,
+    },
+    /// A file could not be read or written.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// A JSON file could not be parsed or written.
+    #[error("{path}: {source}")]
+    Json {
+        /// The file.
+        path: PathBuf,
+        /// The parse error.
+        source: serde_json::Error,
+    },
+    /// A figure or table could not be written.
+    #[error(transparent)]
+    Plot(#[from] kneesim_plot::PlotError),
+    /// The thread pool could not be built.
+    #[error("cannot start {threads} worker threads: {message}")]
+    Threads {
+        /// Requested thread count.
+        threads: usize,
+        /// The error.
+        message: String,
+    },
+}
+
+impl BatchError {
+    pub(crate) fn io(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> Self {
+        let path = path.into();
+        move |source| BatchError::Io { path, source }
+    }
+}

@@ -1,0 +1,188 @@
+//! [`RunRecord`]: what one run contributes to the batch summary (`OUT/records/<id>.json`).
+
+use std::path::{Path, PathBuf};
+
+use kneesim_analytic::CubicFit;
+use kneesim_plot::write_atomically;
+use kneesim_report::ChiAt;
+use serde::{Deserialize, Serialize};
+
+use crate::{BatchError, Parameter};
+
+/// Directory of the run records in a batch output directory.
+pub const RECORDS_DIR: &str = "records";
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case", tag = "status")]
+pub enum RunStatus {
+    /// The squat reached its final flexion (or its set duration).
+    Complete,
+    /// A health check stopped the squat; the outputs cover the descent up to there.
+    Partial {
+        /// The health check's message.
+        reason: String,
+        /// Flexion where it stopped (°).
+        stopped_at_deg: f64,
+    },
+    /// The run produced no usable results (unreadable prosthesis, bad settings, seating
+    /// failure, or a report that could not be written).
+    Failed {
+        /// The error with its causes.
+        error: String,
+    },
+}
+
+impl RunStatus {
+    /// `complete`, `partial` or `failed`.
+    pub fn label(&self) -> &'static str {
+        match self {
+            RunStatus::Complete => "complete",
+            RunStatus::Partial { .. } => "partial",
+            RunStatus::Failed { .. } => "failed",
+        }
+    }
+
+    /// The reason or error, empty for a complete run.
+    pub fn message(&self) -> &str {
+        match self {
+            RunStatus::Complete => "",
+            RunStatus::Partial { reason, .. } => reason,
+            RunStatus::Failed { error } => error,
+        }
+    }
+}
+
+/// One compartment's results.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SideResult {
+    /// Cubic fit of the thesis χ (Eq. 3.56) over the bins in 20°–120° (α in degrees).
+    pub chi_cubic: Option<CubicFit>,
+    /// Cubic fit of χ_path.
+    pub chi_path_cubic: Option<CubicFit>,
+    /// Flexion range of the bins the thesis-χ fit used (°).
+    pub chi_fit_range_deg: Option<[f64; 2]>,
+    /// Flexion range of the bins the χ_path fit used (°).
+    pub chi_path_fit_range_deg: Option<[f64; 2]>,
+    /// Peak tibiofemoral contact force of this compartment over body weight in the descent.
+    pub peak_ftf_bw: f64,
+    /// Flexion of that peak (°).
+    pub peak_ftf_flexion_deg: f64,
+}
+
+/// χ of one flexion bin (the curve drawn in the figures).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CurvePoint {
+    /// Bin centre (°).
+    pub flexion_deg: f64,
+    /// Thesis χ, medial.
+    pub chi_medial: Option<f64>,
+    /// Thesis χ, lateral.
+    pub chi_lateral: Option<f64>,
+    /// χ_path, medial.
+    pub chi_path_medial: Option<f64>,
+    /// χ_path, lateral.
+    pub chi_path_lateral: Option<f64>,
+}
+
+/// The results of one run that the batch summary needs: no wall-clock times, so records are
+/// identical for identical inputs whatever the machine, thread count or order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// Hash of the plan this run belongs to.
+    pub plan_hash: String,
+    /// Run id (the output directory name).
+    pub id: String,
+    /// Position in the plan.
+    pub index: usize,
+    /// Prosthesis name (manifest `name`, else the file stem).
+    pub prosthesis: String,
+    /// Input file stem.
+    pub stem: String,
+    /// Swept parameters.
+    pub parameters: Vec<Parameter>,
+    /// Whether the run modelled the collateral ligaments.
+    pub ligaments: bool,
+    /// SHA-256 of the input files (see
+    /// [`ProsthesisSource::sha256`](crate::ProsthesisSource::sha256)).
+    pub input_sha256: Option<String>,
+    /// How it ended.
+    pub status: RunStatus,
+    /// Flexion of the first and last sample (°).
+    pub flexion_range_deg: Option<[f64; 2]>,
+    /// χ at 20°, 40°, … 120° (bins without data omitted), as in the run's `summary.json`.
+    pub chi_at: Vec<ChiAt>,
+    /// Medial compartment.
+    pub medial: Option<SideResult>,
+    /// Lateral compartment.
+    pub lateral: Option<SideResult>,
+    /// Peak total tibiofemoral force over body weight in the descent.
+    pub peak_ftf_bw: Option<f64>,
+    /// Flexion of that peak (°).
+    pub peak_ftf_flexion_deg: Option<f64>,
+    /// χ per flexion bin.
+    pub curve: Vec<CurvePoint>,
+}
+
+impl RunRecord {
+    /// A failed run's record.
+    pub fn failed(plan_hash: &str, spec: &crate::RunSpec, error: String) -> Self {
+        Self {
+            plan_hash: plan_hash.to_string(),
+            id: spec.id.clone(),
+            index: spec.index,
+            prosthesis: spec.stem.clone(),
+            stem: spec.stem.clone(),
+            parameters: spec.parameters.clone(),
+            ligaments: spec.ligaments.unwrap_or(false),
+            input_sha256: None,
+            status: RunStatus::Failed { error },
+            flexion_range_deg: None,
+            chi_at: Vec::new(),
+            medial: None,
+            lateral: None,
+            peak_ftf_bw: None,
+            peak_ftf_flexion_deg: None,
+            curve: Vec::new(),
+        }
+    }
+
+    /// `dir/records/<id>.json`.
+    pub fn path(dir: &Path, id: &str) -> PathBuf {
+        dir.join(RECORDS_DIR).join(format!("{id}.json"))
+    }
+
+    /// Writes the record to `dir/records/<id>.json` atomically.
+    pub fn write(&self, dir: &Path) -> Result<(), BatchError> {
+        let path = Self::path(dir, &self.id);
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(BatchError::io(parent))?;
+        }
+        let text = serde_json::to_string_pretty(self).map_err(|source| BatchError::Json {
+            path: path.clone(),
+            source,
+        })?;
+        Ok(write_atomically(&path, text.as_bytes())?)
+    }
+
+    /// Reads `dir/records/<id>.json`.
+    pub fn read(dir: &Path, id: &str) -> Result<Self, BatchError> {
+        let path = Self::path(dir, id);
+        let text = std::fs::read_to_string(&path).map_err(BatchError::io(&path))?;
+        serde_json::from_str(&text).map_err(|source| BatchError::Json { path, source })
+    }
+
+    /// The compartment results, medial or lateral.
+    pub fn side(&self, medial: bool) -> Option<&SideResult> {
+        if medial {
+            self.medial.as_ref()
+        } else {
+            self.lateral.as_ref()
+        }
+    }
+
+    /// Deepest flexion reached (°).
+    pub fn max_flexion_deg(&self) -> Option<f64> {
+        self.flexion_range_deg.map(|r| r[1])
+    }
+}

@@ -1,0 +1,262 @@
+//! [`Study`]: a parameter study file, expanded into the runs of a [`Plan`].
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+
+use kneesim_prosthesis::SegmentOverrides;
+use serde::{Deserialize, Serialize};
+
+use crate::run_spec::short_key;
+use crate::toml_paths::{display_value, set_path, value_order};
+use crate::{
+    AverageOptions, BatchError, LigamentMode, Parameter, Plan, ProsthesisSource, RunSpec,
+    expand_inputs,
+};
+
+/// A study (TOML): which prostheses, the settings they share, and the parameters swept. The
+/// plan runs every prosthesis with every combination of the swept values (their Cartesian
+/// product) and, with `ligaments = "both"`, each without and with collateral ligaments.
+///
+/// ```toml
+/// name = "quadriceps stiffness"
+/// prostheses = ["../assets"]        # files or directories, relative to this file
+/// ligaments = "off"                 # "off", "on", "both"; absent: as the settings say
+/// [squat]                           # any SquatSettings key, over each manifest's [squat]
+/// drive = { final_flexion_deg = 90.0 }
+/// [segments]                        # any manifest [segments] key
+/// body_weight_n = 800.0
+/// [sweep]                           # key = list of values
+/// "squat.quadriceps_stiffness_n_per_mm" = [15.0, 40.0, 83.0]
+/// friction_ratio = [3.0, 10.0]      # µs/µd: dynamic = static / ratio
+/// "segments.femur_length_m" = [0.4012, 0.4515]
+/// [analysis]                        # χ post-processing (kneesim-slideroll Settings)
+/// bin_width_deg = 5.0
+/// [average]                         # AverageOptions
+/// exclude = ["multi-radius-flat"]
+/// ```
+///
+/// Sweep keys: `squat.<dotted path>` (e.g. `squat.drive.flexion_rate_deg_s`,
+/// `squat.body_weight_n` — the load only), `segments.<field>` (e.g.
+/// `segments.body_weight_n` — load and de Leva masses, `segments.tibia_length_m`), and
+/// `friction_ratio`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Study {
+    /// Name shown in the report.
+    pub name: String,
+    /// Prosthesis files or directories (relative to the study file); empty: the caller's
+    /// default (the five shipped stand-ins).
+    pub prostheses: Vec<PathBuf>,
+    /// Ligament runs.
+    pub ligaments: Option<LigamentMode>,
+    /// Squat settings shared by every run (over each manifest's `[squat]`).
+    pub squat: toml::Table,
+    /// Segment overrides shared by every run.
+    pub segments: SegmentOverrides,
+    /// Swept keys and their values.
+    pub sweep: BTreeMap<String, Vec<toml::Value>>,
+    /// χ post-processing settings.
+    pub analysis: kneesim_slideroll::Settings,
+    /// Which runs enter the average.
+    pub average: AverageOptions,
+    /// Write each run's `trajectory.json` (large: ~130 MB for a full squat on a shipped mesh),
+    /// for re-analysis without simulating.
+    pub write_trajectory: bool,
+}
+
+impl Default for Study {
+    fn default() -> Self {
+        Self {
+            name: "batch".into(),
+            prostheses: Vec::new(),
+            ligaments: None,
+            squat: toml::Table::new(),
+            segments: SegmentOverrides::default(),
+            sweep: BTreeMap::new(),
+            analysis: kneesim_slideroll::Settings::default(),
+            average: AverageOptions::default(),
+            write_trajectory: true,
+        }
+    }
+}
+
+impl Study {
+    /// Reads a study file; its relative prosthesis paths are made relative to its directory.
+    pub fn read(path: &Path) -> Result<Self, BatchError> {
+        let text = std::fs::read_to_string(path).map_err(BatchError::io(path))?;
+        let mut s: Study = toml::from_str(&text).map_err(|e| BatchError::Study {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        for p in &mut s.prostheses {
+            if p.is_relative() {
+                *p = base.join(&*p);
+            }
+        }
+        Ok(s)
+    }
+
+    /// Expands the study into its plan; `origin` names the study in errors and
+    /// `default_prostheses` is used when the study lists none. Every run's settings are
+    /// checked against its prosthesis's manifest here, so a typo fails before any simulation.
+    pub fn plan(&self, origin: &Path, default_prostheses: &[PathBuf]) -> Result<Plan, BatchError> {
+        let err = |message: String| BatchError::Study {
+            path: origin.to_path_buf(),
+            message,
+        };
+        let inputs = if self.prostheses.is_empty() {
+            expand_inputs(default_prostheses)?
+        } else {
+            expand_inputs(&self.prostheses)?
+        };
+        if inputs.is_empty() {
+            return Err(err(
+                "no prosthesis to run: list some under `prostheses`".into()
+            ));
+        }
+        self.analysis
+            .validate()
+            .map_err(|e| err(format!("[analysis]: {e}")))?;
+        for (key, values) in &self.sweep {
+            if values.is_empty() {
+                return Err(err(format!("[sweep] `{key}` has no values")));
+            }
+            let known = key == "friction_ratio"
+                || key.strip_prefix("squat.").is_some_and(|k| !k.is_empty())
+                || key.strip_prefix("segments.").is_some_and(|k| !k.is_empty());
+            if !known {
+                return Err(err(format!(
+                    "[sweep] `{key}`: write `squat.<setting>`, `segments.<field>` or `friction_ratio`"
+                )));
+            }
+        }
+        // Cartesian product of the swept values, keys in sorted order.
+        let mut combos: Vec<Vec<Parameter>> = vec![Vec::new()];
+        for (key, values) in &self.sweep {
+            combos = combos
+                .into_iter()
+                .flat_map(|c| {
+                    values.iter().map(move |v| {
+                        let mut c = c.clone();
+                        c.push(Parameter {
+                            key: key.clone(),
+                            value: v.clone(),
+                        });
+                        c
+                    })
+                })
+                .collect();
+        }
+        let ligament_variants: Vec<Option<bool>> = match self.ligaments {
+            Some(m) => m.variants().iter().map(|&l| Some(l)).collect(),
+            None => vec![None],
+        };
+        let base_segments =
+            toml::Table::try_from(&self.segments).map_err(|e| err(format!("[segments]: {e}")))?;
+        let mut manifests: HashMap<PathBuf, Option<toml::Table>> = HashMap::new();
+        let mut runs = Vec::new();
+        for input in &inputs {
+            let source = ProsthesisSource::new(input);
+            let stem = source.stem();
+            for combo in &combos {
+                let mut squat = self.squat.clone();
+                let mut segments = base_segments.clone();
+                let mut friction_ratio = None;
+                for p in combo {
+                    if let Some(k) = p.key.strip_prefix("squat.") {
+                        set_path(&mut squat, k, p.value.clone())
+                            .map_err(|e| err(format!("[sweep] {e}")))?;
+                    } else if let Some(k) = p.key.strip_prefix("segments.") {
+                        segments.insert(k.to_string(), p.value.clone());
+                    } else {
+                        let r = p
+                            .value
+                            .as_float()
+                            .or_else(|| p.value.as_integer().map(|i| i as f64));
+                        friction_ratio = Some(r.ok_or_else(|| {
+                            err(format!(
+                                "[sweep] friction_ratio = {}: give numbers",
+                                p.value
+                            ))
+                        })?);
+                    }
+                }
+                let segments: SegmentOverrides =
+                    segments.try_into().map_err(|e: toml::de::Error| {
+                        err(format!("[segments] / segments.* sweep: {e}"))
+                    })?;
+                for &ligaments in &ligament_variants {
+                    let mut id = stem.clone();
+                    for p in combo {
+                        id.push_str(&format!(
+                            "__{}={}",
+                            short_key(&p.key),
+                            display_value(&p.value)
+                        ));
+                    }
+                    if ligaments == Some(true) {
+                        id.push_str("__ligaments");
+                    }
+                    let id: String = id
+                        .chars()
+                        .map(|c| {
+                            if c.is_ascii_alphanumeric() || "._=-+".contains(c) {
+                                c
+                            } else {
+                                '_'
+                            }
+                        })
+                        .collect();
+                    let spec = RunSpec {
+                        index: 0,
+                        id,
+                        prosthesis: input.clone(),
+                        stem: stem.clone(),
+                        parameters: combo.clone(),
+                        squat: squat.clone(),
+                        segments: segments.clone(),
+                        friction_ratio,
+                        ligaments,
+                    };
+                    // Check the settings now, with the manifest's [squat] when it is readable
+                    // (an unreadable prosthesis fails as its own run later).
+                    let manifest_squat = manifests
+                        .entry(input.clone())
+                        .or_insert_with(|| source.manifest().ok().and_then(|(m, _)| m.squat));
+                    spec.settings(manifest_squat.as_ref())
+                        .map_err(|e| err(format!("run {}: {e}", spec.id)))?;
+                    runs.push(spec);
+                }
+            }
+        }
+        runs.sort_by(|a, b| {
+            a.stem
+                .cmp(&b.stem)
+                .then_with(|| {
+                    a.parameters
+                        .iter()
+                        .zip(&b.parameters)
+                        .map(|(x, y)| value_order(&x.value, &y.value))
+                        .find(|o| o.is_ne())
+                        .unwrap_or(std::cmp::Ordering::Equal)
+                })
+                .then(a.ligaments.cmp(&b.ligaments))
+                .then_with(|| a.prosthesis.cmp(&b.prosthesis))
+        });
+        for w in runs.windows(2) {
+            if w[0].id == w[1].id {
+                return Err(err(format!(
+                    "two runs are both named `{}` ({} and {}): give the prostheses different file names",
+                    w[0].id,
+                    w[0].prosthesis.display(),
+                    w[1].prosthesis.display()
+                )));
+            }
+        }
+        for (i, r) in runs.iter_mut().enumerate() {
+            r.index = i;
+        }
+        Plan::new(self, runs)
+    }
+}
