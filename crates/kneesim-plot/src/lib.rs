@@ -1,4 +1,5 @@
-//! Small reusable line-chart plotting for kneesim reports, on `plotters`.
+//! Small reusable line-chart plotting for kneesim reports, on `plotters`; and [`PlanChart`],
+//! an equal-scale plan view (shaded polygons, lines, colour-coded markers, labels, colour bar).
 //!
 //! A [`LineChart`] holds a title, axis labels and [`Series`] (solid or dashed lines, optional
 //! translucent [`Band`]s for uncertainty) and writes itself as SVG or PNG. Writes are atomic
@@ -8,25 +9,39 @@
 
 #![warn(missing_docs)]
 
+mod annotation;
 mod atomic_write;
 mod band;
+mod color_bar;
+mod color_scale;
 mod embedded_font;
 mod legend_position;
 mod line_chart;
 mod line_pattern;
+mod marker_series;
+mod marker_shape;
+mod plan_chart;
 mod plot_error;
 mod polyline_clip;
 mod rgb;
 mod series;
 mod series_style;
+mod shaded_polygon;
 
+pub use annotation::Annotation;
 pub use atomic_write::write_atomically;
 pub use band::Band;
+pub use color_bar::ColorBar;
+pub use color_scale::ColorScale;
 pub use embedded_font::{FONT_FAMILY, ensure_fonts_registered};
 pub use legend_position::LegendPosition;
 pub use line_chart::LineChart;
 pub use line_pattern::LinePattern;
+pub use marker_series::MarkerSeries;
+pub use marker_shape::MarkerShape;
+pub use plan_chart::PlanChart;
 pub use plot_error::PlotError;
 pub use rgb::Rgb;
 pub use series::Series;
 pub use series_style::SeriesStyle;
+pub use shaded_polygon::ShadedPolygon;

@@ -7,13 +7,17 @@ use kneesim_plot::{LineChart, Rgb, Series, SeriesStyle, write_atomically};
 use kneesim_slideroll::{ChiBin, Settings, SlideRollAnalysis};
 use kneesim_trajectory::{ForceRow, Sample, Trajectory};
 
-use crate::{ChiAt, ReportError, ReportSummary};
+use kneesim_mesh::SurfaceMesh;
+
+use crate::{ChiAt, ContactPathFigure, ReportError, ReportSummary};
 
 /// Writes, into a directory: `forces.csv` (every sample: forces per body weight against
 /// flexion), `forces.svg`/`.png` (the descent's multibody forces over the analytical
 /// non-standard squat of Fekete 2013), `chi.csv` and `chi.svg`/`.png` (χ per flexion bin, both
-/// definitions, both compartments) and `summary.json` ([`ReportSummary`]). Every file is written
-/// to a temporary name and renamed.
+/// definitions, both compartments), `contact_path.svg`/`.png` (the tibial insert from above with
+/// the contact paths, [`ContactPathFigure`]; the insert only with
+/// [`write_with_tibia`](Self::write_with_tibia)) and `summary.json` ([`ReportSummary`]). Every
+/// file is written to a temporary name and renamed.
 pub struct SquatReport<'a> {
     /// The recorded squat.
     pub trajectory: &'a Trajectory,
@@ -33,11 +37,23 @@ fn style(color: usize, dashed: bool) -> SeriesStyle {
 }
 
 impl SquatReport<'_> {
-    /// Writes every output into `dir` (which must exist) and returns the summary.
+    /// Writes every output into `dir` (which must exist) and returns the summary; the
+    /// contact-path figure without the insert beneath.
     pub fn write(
         &self,
         dir: &Path,
         simulation: Option<serde_json::Value>,
+    ) -> Result<ReportSummary, ReportError> {
+        self.write_with_tibia(dir, simulation, None)
+    }
+
+    /// [`write`](Self::write), with the tibial component (tibia model frame, m, e.g.
+    /// `&prosthesis.tibia.mesh`) drawn beneath the contact paths.
+    pub fn write_with_tibia(
+        &self,
+        dir: &Path,
+        simulation: Option<serde_json::Value>,
+        tibia_mesh: Option<&SurfaceMesh>,
     ) -> Result<ReportSummary, ReportError> {
         let tr = self.trajectory;
         let rows = ForceRow::table(tr);
@@ -102,6 +118,12 @@ impl SquatReport<'_> {
         // χ beyond [−1, 2] (a bin with almost no femoral travel) is clipped, not plotted to scale.
         .with_ranges(Some((20.0, 120.0)), Some((-1.0, 2.0)))
         .write_both(dir, "chi")?;
+        ContactPathFigure {
+            analysis: &analysis,
+            tibia_mesh,
+            title: format!("{}: contact paths on the tibia", tr.prosthesis),
+        }
+        .write(dir, "contact_path")?;
 
         let peak = descent.iter().fold((0.0f64, 0.0f64), |acc, r| {
             if r.ftf_bw > acc.0 {
