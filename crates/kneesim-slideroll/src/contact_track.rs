@@ -13,8 +13,10 @@ use crate::{JointCoordinateSystem, Settings, TrackPoint};
 /// **Contact point.** The normal-force-weighted centroid of the compartment's femur–tibia
 /// contact points ([`ContactSet::centroid`] and its femoral/tibial counterparts); with a single
 /// loaded point, that point. A sample whose set is empty, carries no normal force, or yields a
-/// non-finite centroid or no mean normal has no contact (`None`): it breaks the arc-length
-/// integration (no increment spans it).
+/// non-finite centroid or no mean normal has no contact (`None`). Gaps of up to
+/// [`Settings::max_contact_gap`] such samples are bridged (the increment runs from the last
+/// sample before the gap to the first after it: the solver drops a loaded contact for single
+/// steps now and then); a longer gap breaks the arc-length integration (no increment spans it).
 ///
 /// **Thesis arc lengths** (Eqs. 3.52–3.53): `s_femur = ∫v_CF·e_C dt`, `s_tibia = ∫v_CT·e_C dt`,
 /// trapezoid rule between consecutive samples that both have a contact and a tangent.
@@ -78,9 +80,10 @@ fn raw(set: &ContactSet) -> Option<Raw> {
     .then_some(r)
 }
 
-/// Runs of consecutive `Some`: (start, end exclusive).
-fn runs<T>(v: &[Option<T>]) -> Vec<(usize, usize)> {
-    let mut out = Vec::new();
+/// Contact runs: (first, end exclusive) of stretches that start and end with `Some` and in
+/// which no more than `max_gap` consecutive entries are `None`.
+fn runs<T>(v: &[Option<T>], max_gap: usize) -> Vec<(usize, usize)> {
+    let mut out: Vec<(usize, usize)> = Vec::new();
     let mut start = None;
     for (i, x) in v.iter().enumerate() {
         match (x.is_some(), start) {
@@ -95,14 +98,22 @@ fn runs<T>(v: &[Option<T>]) -> Vec<(usize, usize)> {
     if let Some(s) = start {
         out.push((s, v.len()));
     }
-    out
+    // Bridge short gaps.
+    let mut merged: Vec<(usize, usize)> = Vec::with_capacity(out.len());
+    for (a, b) in out {
+        match merged.last_mut() {
+            Some(last) if a - last.1 <= max_gap => last.1 = b,
+            _ => merged.push((a, b)),
+        }
+    }
+    merged
 }
 
-fn smooth(raws: &mut [Option<Raw>], half: usize) {
+fn smooth(raws: &mut [Option<Raw>], half: usize, max_gap: usize) {
     if half == 0 {
         return;
     }
-    for (a, b) in runs(raws) {
+    for (a, b) in runs(raws, max_gap) {
         let pts: Vec<[Vector3<f64>; 3]> = raws[a..b]
             .iter()
             .flatten()
@@ -142,7 +153,8 @@ impl ContactTrack {
         let n = traj.samples.len();
         let mut raws: Vec<Option<Raw>> =
             traj.samples.iter().map(|s| raw(s.compartment(c))).collect();
-        smooth(&mut raws, settings.smoothing_half_window);
+        let gap = settings.max_contact_gap;
+        smooth(&mut raws, settings.smoothing_half_window, gap);
 
         // Material velocities and the validity residual.
         let mut points: Vec<Option<TrackPoint>> = raws
@@ -171,7 +183,8 @@ impl ContactTrack {
         // Tangent of the world contact path.
         let half_chord = 0.5 * settings.tangent_chord;
         let maxw = settings.tangent_max_half_window.max(1);
-        for (a, b) in runs(&points) {
+        let contact_runs = runs(&points, gap);
+        for &(a, b) in &contact_runs {
             let mut previous: Option<Vector3<f64>> = None;
             for i in a..b {
                 let Some(p) = points[i] else { continue };
@@ -219,31 +232,27 @@ impl ContactTrack {
         let mut s_tibia = vec![None; n];
         let mut thesis_segment = vec![usize::MAX; n];
         let mut seg = 0usize;
+        // The last earlier sample with contact and tangent, if within `gap` samples.
+        let mut last: Option<(usize, TrackPoint)> = None;
         for i in 0..n {
             let Some(p) = points[i].filter(|p| p.tangent.is_some()) else {
                 continue;
             };
-            let prev = (i > 0)
-                .then(|| points[i - 1].filter(|q| q.tangent.is_some()))
-                .flatten();
-            match (
-                prev,
-                s_femur.get(i.wrapping_sub(1)).copied().flatten(),
-                s_tibia.get(i.wrapping_sub(1)).copied().flatten(),
-            ) {
-                (Some(q), Some(sf), Some(st)) => {
-                    let dt = traj.samples[i].time - traj.samples[i - 1].time;
-                    s_femur[i] = Some(sf + 0.5 * (q.v_femur_t + p.v_femur_t) * dt);
-                    s_tibia[i] = Some(st + 0.5 * (q.v_tibia_t + p.v_tibia_t) * dt);
+            match last.filter(|&(j, _)| i - j <= gap + 1) {
+                Some((j, q)) => {
+                    let dt = traj.samples[i].time - traj.samples[j].time;
+                    s_femur[i] = s_femur[j].map(|sf| sf + 0.5 * (q.v_femur_t + p.v_femur_t) * dt);
+                    s_tibia[i] = s_tibia[j].map(|st| st + 0.5 * (q.v_tibia_t + p.v_tibia_t) * dt);
                     thesis_segment[i] = seg;
                 }
-                _ => {
+                None => {
                     seg += 1;
                     s_femur[i] = Some(0.0);
                     s_tibia[i] = Some(0.0);
                     thesis_segment[i] = seg;
                 }
             }
+            last = Some((i, p));
         }
 
         // Contact-path arc lengths in each body's frame.
@@ -256,14 +265,12 @@ impl ContactTrack {
         let e1_femur = jcs.femur_flexion_axis();
         let e1_tibia = jcs.tibia_axes.column(0).into_owned();
         let sagittal = |d: Vector3<f64>, e: &Vector3<f64>| d - e * e.dot(&d);
-        for (run, (a, b)) in runs(&points).into_iter().enumerate() {
+        for (run, &(a, b)) in contact_runs.iter().enumerate() {
             let (mut pf, mut pt) = (0.0, 0.0);
+            let mut previous: Option<TrackPoint> = None;
             for i in a..b {
-                if let (true, Some(p), Some(q)) = (
-                    i > a,
-                    points[i],
-                    points.get(i.wrapping_sub(1)).copied().flatten(),
-                ) {
+                let Some(p) = points[i] else { continue };
+                if let Some(q) = previous.replace(p) {
                     let mid = nalgebra::center(&p.on_femur, &q.on_femur);
                     pf += signed_len(
                         sagittal(p.on_femur - q.on_femur, &e1_femur),

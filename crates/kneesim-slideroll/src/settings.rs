@@ -24,6 +24,10 @@ pub struct Settings {
     /// femur-local and tibia-local) within each contact run; 0 (default) = no smoothing, so the
     /// real irregularities stay visible.
     pub smoothing_half_window: usize,
+    /// Longest run of samples without contact (samples) that the contact track bridges: the
+    /// arc lengths then run from the last sample before to the first after the gap, and the
+    /// smoothing and tangent windows span it. Longer gaps break the track.
+    pub max_contact_gap: usize,
     /// The flexion measure the bins are laid on.
     pub flexion_measure: FlexionMeasure,
 }
@@ -36,6 +40,7 @@ impl Default for Settings {
             tangent_chord: 0.5e-3,
             tangent_max_half_window: 200,
             smoothing_half_window: 0,
+            max_contact_gap: 10,
             flexion_measure: FlexionMeasure::Integrated,
         }
     }

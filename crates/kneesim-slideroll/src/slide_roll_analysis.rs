@@ -17,7 +17,8 @@ const MAX_BINS: f64 = 1.0e6;
 /// descent, the force rows and the χ table at the settings' bin width.
 ///
 /// **Binning.** Increments between consecutive records of the monotonic descent
-/// ([`MonotonicDescent`]) of the chosen flexion measure go to the bin that contains the mean
+/// ([`MonotonicDescent`]) of the chosen flexion measure (per compartment, between consecutive
+/// records with contact, within a bridged contact run) go to the bin that contains the mean
 /// flexion of their two ends; bins are `[k·w, (k+1)·w)`. Forces and flexions are means over the
 /// record samples in the bin (for forces, [`ForceRow::of`] with the trajectory's body weight).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -192,23 +193,36 @@ impl SlideRollAnalysis {
             (k >= 0.0 && k < count as f64).then_some(k as usize)
         };
 
-        // Arc-length increments between consecutive records.
-        for (j, i) in self.descent.increments() {
-            let Some(b) = bin_of(0.5 * (alpha_deg[j] + alpha_deg[i])) else {
-                continue;
-            };
-            for c in Compartment::BOTH {
-                let track = self.track(c);
-                let cb = table.bins[b].compartment_mut(c);
-                if let Some((df, dt)) = track.thesis_increment(j, i) {
-                    cb.ds_femur += df;
-                    cb.ds_tibia += dt;
-                    cb.increments += 1;
+        // Arc-length increments between consecutive records, per compartment between
+        // consecutive records that have the quantity (so a bridged contact gap adds its
+        // increment to the bin of its mid-flexion).
+        for c in Compartment::BOTH {
+            let track = self.track(c);
+            let (mut last_thesis, mut last_path): (Option<usize>, Option<usize>) = (None, None);
+            for &i in &self.descent.indices {
+                if track.s_femur[i].is_some() {
+                    if let Some(j) = last_thesis
+                        && let Some((df, dt)) = track.thesis_increment(j, i)
+                        && let Some(b) = bin_of(0.5 * (alpha_deg[j] + alpha_deg[i]))
+                    {
+                        let cb = table.bins[b].compartment_mut(c);
+                        cb.ds_femur += df;
+                        cb.ds_tibia += dt;
+                        cb.increments += 1;
+                    }
+                    last_thesis = Some(i);
                 }
-                if let Some((df, dt)) = track.path_increment(j, i) {
-                    cb.ds_path_femur += df;
-                    cb.ds_path_tibia += dt;
-                    cb.path_increments += 1;
+                if track.path_femur[i].is_some() {
+                    if let Some(j) = last_path
+                        && let Some((df, dt)) = track.path_increment(j, i)
+                        && let Some(b) = bin_of(0.5 * (alpha_deg[j] + alpha_deg[i]))
+                    {
+                        let cb = table.bins[b].compartment_mut(c);
+                        cb.ds_path_femur += df;
+                        cb.ds_path_tibia += dt;
+                        cb.path_increments += 1;
+                    }
+                    last_path = Some(i);
                 }
             }
         }

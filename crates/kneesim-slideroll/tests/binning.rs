@@ -275,3 +275,44 @@ fn csv_columns_and_atomic_write() {
     assert_eq!(s.bin_width_deg, 2.0);
     assert_eq!(s.min_arc_length, Settings::default().min_arc_length);
 }
+
+#[test]
+fn short_contact_gaps_are_bridged() {
+    let scene = circle_on_plane(0.025, 1.0, 0.5);
+    let full = trajectory(&scene, 400, 1e-3);
+    let mut gappy = full.clone();
+    for (i, s) in gappy.samples.iter_mut().enumerate() {
+        if i % 7 == 3 {
+            s.medial.points.clear();
+        }
+    }
+    let total = |a: &SlideRollAnalysis| {
+        a.table.bins.iter().fold((0.0, 0.0), |(f, t), b| {
+            (f + b.medial.ds_path_femur, t + b.medial.ds_femur)
+        })
+    };
+    let run = |t, gap| {
+        SlideRollAnalysis::run(
+            t,
+            &Settings {
+                max_contact_gap: gap,
+                ..Settings::default()
+            },
+        )
+        .unwrap()
+    };
+    let (path, thesis) = total(&run(&full, 10));
+    let (path_bridged, thesis_bridged) = total(&run(&gappy, 10));
+    let (path_broken, _) = total(&run(&gappy, 0));
+    // Bridged: the increment over the one-sample gap is its chord, short of the two chords by
+    // (Δθ)²/24 of one step; the thesis trapezoid over 2 dt is exact for constant velocities.
+    assert!(
+        (path_bridged - path).abs() < 1e-6 * path,
+        "{path_bridged} vs {path}"
+    );
+    assert!((thesis_bridged - thesis).abs() < 1e-6 * thesis.abs());
+    // Not bridged: two of every seven increments are lost.
+    assert!(path_broken < 0.8 * path, "{path_broken} vs {path}");
+    let b = &run(&gappy, 10).table.bins[5];
+    assert!((b.medial.chi_path.unwrap() - 0.5).abs() < 1e-7);
+}
