@@ -207,8 +207,8 @@ mod tests {
             chi_path_cubic: Some(CubicFit::new(c1, 0.001, 0.0, 0.0, None)),
             chi_fit_range_deg: None,
             chi_path_fit_range_deg: Some([20.0, max_deg]),
-            peak_ftf_bw: 0.0,
-            peak_ftf_flexion_deg: 0.0,
+            peak_ftf_bw: None,
+            peak_ftf_flexion_deg: None,
         };
         RunRecord {
             plan_hash: String::new(),

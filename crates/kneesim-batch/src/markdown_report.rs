@@ -124,9 +124,11 @@ pub fn markdown_report(
                 }
                 let sr = r.side(medial);
                 let cubic = sr.and_then(|x| def.cubic(x)).map_or("–".into(), cubic_text);
-                let peak = sr.map_or("–".into(), |x| {
-                    format!("{:.3} ({:.1})", x.peak_ftf_bw, x.peak_ftf_flexion_deg)
-                });
+                let peak = format!(
+                    "{} ({})",
+                    f3(sr.and_then(|x| x.peak_ftf_bw)),
+                    f3(sr.and_then(|x| x.peak_ftf_flexion_deg))
+                );
                 let _ = writeln!(s, " {cubic} | {peak} |");
             }
             let _ = write!(s, "| {} | medial − lateral |", r.id);

@@ -64,10 +64,11 @@ pub struct SideResult {
     pub chi_fit_range_deg: Option<[f64; 2]>,
     /// Flexion range of the bins the χ_path fit used (°).
     pub chi_path_fit_range_deg: Option<[f64; 2]>,
-    /// Peak tibiofemoral contact force of this compartment over body weight in the descent.
-    pub peak_ftf_bw: f64,
+    /// Peak tibiofemoral contact force of this compartment over body weight in the descent
+    /// (`None` if the run stopped before the descent).
+    pub peak_ftf_bw: Option<f64>,
     /// Flexion of that peak (°).
-    pub peak_ftf_flexion_deg: f64,
+    pub peak_ftf_flexion_deg: Option<f64>,
 }
 
 /// χ of one flexion bin (the curve drawn in the figures).

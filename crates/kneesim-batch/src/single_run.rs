@@ -150,13 +150,12 @@ fn simulate(
                 r.ftf_lateral_bw
             }
         };
-        let peak = descent.iter().fold((0.0f64, 0.0f64), |acc, r| {
-            if force(r) > acc.0 {
-                (force(r), r.flexion_deg)
-            } else {
-                acc
-            }
-        });
+        let peak = descent
+            .iter()
+            .fold(None, |acc: Option<(f64, f64)>, r| match acc {
+                Some((f, _)) if f >= force(r) => acc,
+                _ => Some((force(r), r.flexion_deg)),
+            });
         let comp = |b: &kneesim_slideroll::ChiBin| -> CompartmentBin {
             if medial { b.medial } else { b.lateral }
         };
@@ -173,8 +172,8 @@ fn simulate(
             chi_path_cubic,
             chi_fit_range_deg: chi_range,
             chi_path_fit_range_deg: chi_path_range,
-            peak_ftf_bw: peak.0,
-            peak_ftf_flexion_deg: peak.1,
+            peak_ftf_bw: peak.map(|p| p.0),
+            peak_ftf_flexion_deg: peak.map(|p| p.1),
         }
     };
     Ok(RunRecord {
@@ -191,8 +190,8 @@ fn simulate(
         chi_at: summary.chi.clone(),
         medial: Some(side(true)),
         lateral: Some(side(false)),
-        peak_ftf_bw: Some(summary.peak_ftf_bw),
-        peak_ftf_flexion_deg: Some(summary.peak_ftf_flexion_deg),
+        peak_ftf_bw: (!descent.is_empty()).then_some(summary.peak_ftf_bw),
+        peak_ftf_flexion_deg: (!descent.is_empty()).then_some(summary.peak_ftf_flexion_deg),
         curve: table
             .bins
             .iter()

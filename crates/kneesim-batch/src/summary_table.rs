@@ -124,13 +124,12 @@ pub fn summary_csv(plan: &Plan, records: &[RunRecord]) -> String {
             }
             match which {
                 Some(m) => {
-                    f.push(num(side_of(m).map(|s| s.peak_ftf_bw)));
-                    f.push(num(side_of(m).map(|s| s.peak_ftf_flexion_deg)));
+                    f.push(num(side_of(m).and_then(|s| s.peak_ftf_bw)));
+                    f.push(num(side_of(m).and_then(|s| s.peak_ftf_flexion_deg)));
                 }
                 None => {
-                    f.push(num(side_of(true)
-                        .zip(side_of(false))
-                        .map(|(a, b)| a.peak_ftf_bw - b.peak_ftf_bw)));
+                    let peak = |m: bool| side_of(m).and_then(|s| s.peak_ftf_bw);
+                    f.push(num(peak(true).zip(peak(false)).map(|(a, b)| a - b)));
                     f.push(String::new());
                 }
             }

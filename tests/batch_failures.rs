@@ -1,0 +1,115 @@
+//! A failing input and a squat stopped by a health check do not stop the batch: they are
+//! reported (status, error, exclusion reason) and the outcome is not "all complete"; no
+//! half-written files are left.
+
+mod batch_support;
+
+use kneesim::batch::{BatchReport, BatchRunner, RunStatus, Silent, collect_records};
+use kneesim::design::ProsthesisDesign;
+
+#[test]
+fn failures_are_reported_and_the_rest_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut inputs = batch_support::coarse(
+        dir.path(),
+        &[
+            ProsthesisDesign::single_radius_prototype(),
+            ProsthesisDesign::posterior_stabilised(),
+        ],
+    );
+    let broken = dir.path().join("broken.stl");
+    std::fs::write(
+        &broken,
+        b"solid broken\n  facet normal 0 0 1\n  garbage\nendsolid\n",
+    )
+    .unwrap();
+    inputs.push(broken);
+    let study = batch_support::short_study(inputs, 25.0);
+    let plan = study.plan(&dir.path().join("study.toml"), &[]).unwrap();
+    let out = dir.path().join("out");
+    let records = BatchRunner::default().run(&plan, &out, &Silent).unwrap();
+    assert_eq!(records.len(), 3);
+    let (plan, records) = collect_records(&out, &[]).unwrap();
+    let outcome = BatchReport {
+        plan: &plan,
+        records: &records,
+    }
+    .write(&out)
+    .unwrap();
+    assert!(!outcome.all_complete());
+
+    let by_id = |id: &str| records.iter().find(|r| r.id == id).unwrap();
+    let failed = by_id("broken");
+    let RunStatus::Failed { error } = &failed.status else {
+        panic!("broken.stl: {:?}", failed.status)
+    };
+    assert!(
+        error.contains("broken.stl"),
+        "the error names the file: {error}"
+    );
+    let good = by_id("single-radius-prototype");
+    assert_eq!(
+        good.status,
+        RunStatus::Complete,
+        "{}",
+        good.status.message()
+    );
+    // The coarse posterior-stabilised stand-in is stopped by the energy check near 20°
+    // (README); if it ever completes, this test must be revisited, not silently pass.
+    let ps = by_id("posterior-stabilised");
+    assert!(
+        matches!(ps.status, RunStatus::Partial { .. }),
+        "{:?}",
+        ps.status
+    );
+    assert_eq!(
+        (outcome.complete, outcome.partial, outcome.failed),
+        (1, 1, 1)
+    );
+
+    // Only the complete run is averaged; the others are listed with their reasons.
+    let avg = &outcome.averages[0].definitions[0];
+    assert_eq!(avg.included, ["single-radius-prototype"]);
+    let reasons: Vec<_> = avg
+        .excluded
+        .iter()
+        .map(|e| (e.run.as_str(), e.reason.as_str()))
+        .collect();
+    assert!(
+        reasons
+            .iter()
+            .any(|(r, why)| *r == "broken" && why.starts_with("failed")),
+        "{reasons:?}"
+    );
+    assert!(
+        reasons.iter().any(|(r, _)| *r == "posterior-stabilised"),
+        "{reasons:?}"
+    );
+
+    let csv = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 3 * 3, "three rows per run");
+    assert!(
+        csv.lines().any(|l| l.starts_with("broken,")
+            && l.contains(",failed,")
+            && l.contains("broken.stl"))
+    );
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("Runs that did not complete") && md.contains("`broken` (failed)"));
+    assert!(md.contains("Not averaged"));
+
+    // Outputs of the good and the partial run are in place; nothing half-written anywhere.
+    for f in ["chi.csv", "forces.csv", "summary.json", "trajectory.json"] {
+        assert!(out.join("single-radius-prototype").join(f).is_file(), "{f}");
+    }
+    assert!(
+        out.join("posterior-stabilised")
+            .join("trajectory-partial.json")
+            .is_file()
+    );
+    assert!(!out.join("broken").exists() && !out.join(".staging").exists());
+    let leftovers: Vec<_> = batch_support::tree(&out)
+        .into_keys()
+        .filter(|k| k.contains(".tmp") || k.contains("staging"))
+        .collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
