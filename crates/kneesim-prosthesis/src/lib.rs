@@ -47,6 +47,6 @@ pub use multibody_layout::{ContactSpec, ForceElementSpec, JointSpec, MultibodyLa
 pub use prosthesis::Prosthesis;
 pub use prosthesis_error::ProsthesisError;
 pub use seating::{SeatedPose, SeatingSettings};
-pub use shell_classifier::{ClassifiedShells, STRAY_SHELL_GAP, classify_shells};
+pub use shell_classifier::{ClassifiedShells, STRAY_SHELL_GAP_RELATIVE, classify_shells};
 pub use side::{Compartment, Side};
 pub use units::Units;

@@ -170,7 +170,7 @@ impl Prosthesis {
                     triangles: merged.triangle_count(),
                 });
             }
-            check_units(&mesh, kind, manifest.units, &raw.sources[k])?;
+            check_units(&mesh, kind, manifest.units, &raw.sources[k], manifest_path)?;
             mesh.scale(scale);
             mesh.rotate(&rotation);
             let shells = split_shells(&mesh);
@@ -261,8 +261,15 @@ impl Prosthesis {
             return Ok(RawComponents { meshes, sources });
         }
         // Classify in the project frame and metres, then hand back file-unit meshes.
+        // Weld and drop degenerate triangles only: orientation does not matter for splitting
+        // and classifying, and leaving it to each component's repair below keeps the flips
+        // in that component's report.
         let merged = doc.merged_mesh();
-        let (welded, _) = repair(&merged, &RepairSettings::default());
+        let weld_only = RepairSettings {
+            orient: false,
+            ..RepairSettings::default()
+        };
+        let (welded, _) = repair(&merged, &weld_only);
         if welded.triangle_count() == 0 {
             return Err(ProsthesisError::DegenerateMesh {
                 path: path.to_path_buf(),
@@ -375,6 +382,7 @@ fn check_units(
     kind: ComponentKind,
     units: Units,
     path: &Path,
+    manifest: &Path,
 ) -> Result<(), ProsthesisError> {
     let extent = mesh.aabb().map_or(0.0, |b| b.max_extent());
     let (lo, hi) = kind.plausible_extent();
@@ -389,6 +397,7 @@ fn check_units(
     match suggested {
         Some(s) => Err(ProsthesisError::Units {
             path: path.to_path_buf(),
+            manifest: manifest.to_path_buf(),
             component: kind.name(),
             extent,
             declared: units.name(),

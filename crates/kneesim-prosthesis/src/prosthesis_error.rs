@@ -153,12 +153,15 @@ pub enum ProsthesisError {
     },
     /// A component's size does not fit its declared unit.
     #[error(
-        "{}: the {component} is {extent:.4} {declared} across, implausible for a knee component; it looks like {suggested}: set units = \"{suggested}\" in the manifest or sidecar",
-        path.display()
+        "{}: the {component} is {extent:.4} {declared} across, implausible for a knee component; it looks like {suggested}: set units = \"{suggested}\" in {} (the manifest, or the sidecar beside the STL)",
+        path.display(), manifest.display()
     )]
     Units {
-        /// The file.
+        /// The mesh file.
         path: PathBuf,
+        /// The manifest that declares the unit (the sidecar `name.toml` for a bare STL, which
+        /// may not exist yet).
+        manifest: PathBuf,
         /// Component name.
         component: &'static str,
         /// Largest extent in the declared unit.

@@ -21,10 +21,12 @@ fn bbox_centre(m: &SurfaceMesh) -> nalgebra::Point3<f64> {
 /// 2. the other shells split into the femur (upper) and the tibia (lower) at the largest gap
 ///    between their sorted bounding-box centre heights (y).
 ///
-/// Shells whose bounding box is farther than this from every other shell's belong to no
-/// component (m). In an assembled knee every part touches or nearly touches another: the
-/// femur sits on the tibia, the patella on the trochlea, a tray under its insert.
-pub const STRAY_SHELL_GAP: f64 = 0.015;
+/// A shell whose bounding box is farther from every other shell's than this fraction of the
+/// largest shell's extent belongs to no component. In an assembled knee every part touches or
+/// nearly touches another (the femur sits on the tibia, the patella on the trochlea, a tray
+/// under its insert): gaps are a few millimetres against components 40–80 mm across. Relative,
+/// so that a file in the wrong unit is reported as such, not as stray shells.
+pub const STRAY_SHELL_GAP_RELATIVE: f64 = 0.25;
 
 /// Gap between two bounding boxes (m; 0 if they overlap).
 fn box_gap(a: &kneesim_mesh::Aabb, b: &kneesim_mesh::Aabb) -> f64 {
@@ -36,8 +38,8 @@ fn box_gap(a: &kneesim_mesh::Aabb, b: &kneesim_mesh::Aabb) -> f64 {
 }
 
 /// Errors when fewer than three shells are given, a shell lies farther than
-/// [`STRAY_SHELL_GAP`] from every other (a stray part or duplicate component), or a body
-/// would be empty.
+/// [`STRAY_SHELL_GAP_RELATIVE`] × the largest shell extent from every other (a stray part or a
+/// duplicate component), or a body would be empty.
 pub fn classify_shells(
     shells: Vec<SurfaceMesh>,
     path: &Path,
@@ -54,6 +56,12 @@ pub fn classify_shells(
         });
     }
     let boxes: Vec<_> = shells.iter().map(SurfaceMesh::aabb).collect();
+    let largest = boxes
+        .iter()
+        .flatten()
+        .map(|b| b.max_extent())
+        .fold(0.0, f64::max);
+    let stray_gap = STRAY_SHELL_GAP_RELATIVE * largest;
     for (i, bi) in boxes.iter().enumerate() {
         let Some(bi) = bi else { continue };
         let nearest = boxes
@@ -62,7 +70,7 @@ pub fn classify_shells(
             .filter(|(j, _)| *j != i)
             .filter_map(|(_, b)| b.as_ref().map(|b| box_gap(bi, b)))
             .fold(f64::INFINITY, f64::min);
-        if nearest > STRAY_SHELL_GAP {
+        if nearest > stray_gap {
             let c = bi.center();
             return Err(ProsthesisError::StrayShell {
                 path: path.to_path_buf(),
