@@ -31,7 +31,7 @@ pub(crate) fn error_chain(e: &dyn std::error::Error) -> String {
 }
 
 /// Simulates `spec` and writes, into `out/<id>/`, the squat outputs of `kneesim-report`
-/// (`forces.csv/.svg/.png`, `chi.csv/.svg/.png`, `summary.json`) and, if the plan says so,
+/// (`forces.csv/.svg/.png`, `chi.csv/.svg/.png`, `contact_path.svg/.png`, `summary.json`) and, if the plan says so,
 /// `trajectory.json` (`trajectory-partial.json` when a health check stopped the squat), then
 /// `out/records/<id>.json`. The outputs are assembled in `out/.staging/` and moved into place
 /// when complete, so a crash never leaves a half-written run directory under its id.
@@ -110,6 +110,7 @@ fn simulate(
         &staging,
         descent_from_s,
         simulation,
+        &p.tibia.mesh,
     );
     // Publish what was written, complete or not (a partial trajectory helps diagnosis).
     let dir = out.join(&spec.id);
@@ -215,6 +216,7 @@ fn write_outputs(
     dir: &Path,
     descent_from_s: f64,
     simulation: Option<serde_json::Value>,
+    tibia_mesh: &kneesim_mesh::SurfaceMesh,
 ) -> Result<(kneesim_report::ReportSummary, ChiTable), String> {
     if plan.write_trajectory {
         let name = match status {
@@ -230,7 +232,7 @@ fn write_outputs(
         settings: plan.analysis.clone(),
         descent_from_s,
     }
-    .write(dir, simulation)
+    .write_with_tibia(dir, simulation, Some(tibia_mesh))
     .map_err(|e| format!("writing the report: {}", error_chain(&e)))?;
     let analysis = SlideRollAnalysis::run(trajectory, &plan.analysis)
         .map_err(|e| format!("χ analysis: {}", error_chain(&e)))?;
