@@ -1,0 +1,247 @@
+//! Every health check of the squat, provoked on purpose on the coarse default stand-in, stops
+//! the run with `SquatError::Unhealthy` naming the problem, the time and the flexion. Runs are
+//! cut at a fraction of a second of simulated time (a few seconds each). `squat_health.rs`
+//! covers the literal load-driven collapse and refused settings; these are the other checks.
+
+use kneesim_design::{ProsthesisDesign, Resolution};
+use kneesim_prosthesis::Prosthesis;
+use kneesim_squat::{
+    HealthMonitor, HealthSettings, SolverSettings, SquatError, SquatSettings, SquatSimulation,
+};
+use kneesim_trajectory::{ForceRow, Trajectory};
+
+fn coarse() -> Prosthesis {
+    let g = ProsthesisDesign::multi_radius_primary()
+        .generate(Resolution::Coarse)
+        .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    g.write(dir.path()).unwrap();
+    Prosthesis::load(&dir.path().join(format!("{}.stl", g.name))).unwrap()
+}
+
+struct Stop {
+    time: f64,
+    flexion_deg: f64,
+    problem: String,
+    message: String,
+    trajectory: Box<Trajectory>,
+}
+
+/// Runs and insists on a health stop whose message carries time and flexion.
+fn stopped(p: &Prosthesis, s: &SquatSettings) -> Stop {
+    match SquatSimulation::run(p, s, &mut |_| {}) {
+        Err(e @ SquatError::Unhealthy { .. }) => {
+            let message = e.to_string();
+            let SquatError::Unhealthy {
+                time,
+                flexion_deg,
+                problem,
+                trajectory,
+            } = e
+            else {
+                unreachable!()
+            };
+            assert!(message.contains(&format!("t = {time:.4} s")), "{message}");
+            assert!(
+                message.contains(&format!("flexion {flexion_deg:.1}°")),
+                "{message}"
+            );
+            assert_eq!(trajectory.aborted.as_deref(), Some(problem.as_str()));
+            let last = trajectory.samples.last().expect("partial trajectory kept");
+            assert!((last.time - time).abs() < 1e-9, "{} vs {time}", last.time);
+            Stop {
+                time,
+                flexion_deg,
+                problem,
+                message,
+                trajectory,
+            }
+        }
+        Ok(run) => panic!("ran healthily to {:?}", run.summary.flexion_range_deg),
+        Err(e) => panic!("unexpected error: {e}"),
+    }
+}
+
+#[test]
+fn soft_contacts_under_an_absurd_load_stop_on_penetration() {
+    let p = coarse();
+    let d = SquatSettings::default();
+    // 10 kN on contacts softened to 5 Hz sink in during the 30 ms load ramp.
+    let s = SquatSettings {
+        body_weight_n: Some(1e4),
+        solver: SolverSettings {
+            contact_natural_frequency_hz: 5.0,
+            ..d.solver
+        },
+        max_time_s: 0.3,
+        ..d
+    };
+    let stop = stopped(&p, &s);
+    assert!(stop.problem.contains("penetration"), "{}", stop.message);
+    assert!(stop.time < 0.1, "{}", stop.message);
+    let pen = stop.trajectory.samples.last().unwrap().max_penetration();
+    assert!(pen > d.health.max_penetration_m, "{pen}");
+    assert!((stop.flexion_deg - 20.0).abs() < 2.0, "{}", stop.message);
+}
+
+#[test]
+fn an_absurdly_stiff_quadriceps_at_a_coarse_step_stops_on_energy_growth() {
+    let p = coarse();
+    let d = SquatSettings::default();
+    // 10⁴ N/mm against a 3 kg patella at dt = 5 ms (ω·dt ≈ 9): the explicit spring pumps energy.
+    let s = SquatSettings {
+        quadriceps_stiffness_n_per_mm: 1e4,
+        solver: SolverSettings {
+            dt_s: 5e-3,
+            ..d.solver
+        },
+        max_time_s: 0.5,
+        ..d
+    };
+    let stop = stopped(&p, &s);
+    assert!(stop.problem.contains("kinetic energy"), "{}", stop.message);
+    assert!(stop.time < 0.1, "{}", stop.message);
+    let tr = &stop.trajectory;
+    let last = tr.samples.last().unwrap();
+    assert!(last.kinetic_energy(tr.masses.mass, tr.masses.inertia) > 1.0);
+}
+
+#[test]
+fn a_lateral_quadriceps_pull_without_friction_dislocates_the_patella() {
+    let mut p = coarse();
+    // The quadriceps origin 20 mm lateral (−x on a right knee) and frictionless contacts.
+    p.landmarks.femur.quadriceps_origin.x -= 0.02;
+    let d = SquatSettings::default();
+    let s = SquatSettings {
+        static_friction: 0.0,
+        dynamic_friction: 0.0,
+        max_time_s: 0.8,
+        ..d
+    };
+    let stop = stopped(&p, &s);
+    assert!(
+        stop.problem.contains("patella dislocated"),
+        "{}",
+        stop.message
+    );
+    // The offset the monitor reports is lateral and past the limit, measured like the monitor.
+    let tr = &stop.trajectory;
+    let last = tr.samples.last().unwrap();
+    let apex = last.patella.pose * tr.landmarks.patella.dome_apex;
+    let offset =
+        last.femur.pose.inverse_transform_point(&apex).x - tr.landmarks.femur.knee_centre().x;
+    assert!(offset < -d.health.max_patella_offset_m, "{offset}");
+}
+
+#[test]
+fn a_start_in_full_extension_loses_the_patella() {
+    let p = coarse();
+    // Seated at 0°, the patella rides above the trochlea and drops off it once loaded.
+    let s = SquatSettings {
+        initial_flexion_deg: 0.0,
+        max_time_s: 0.3,
+        ..SquatSettings::default()
+    };
+    let stop = stopped(&p, &s);
+    assert!(
+        stop.problem.contains("patella lost the trochlea"),
+        "{}",
+        stop.message
+    );
+    assert!(stop.flexion_deg < 3.0, "{}", stop.message);
+    // Unloaded for longer than the limit before the stop.
+    let limit = s.health.max_contact_loss_s;
+    let unloaded = stop
+        .trajectory
+        .samples
+        .iter()
+        .rev()
+        .take_while(|x| x.patellofemoral.normal_force() <= 0.0)
+        .count() as f64
+        * s.solver.dt_s
+        * s.record_every as f64;
+    assert!(unloaded > limit, "{unloaded} s");
+}
+
+#[test]
+fn an_unloaded_knee_reports_the_condyle_that_lost_contact() {
+    let p = coarse();
+    let d = SquatSettings::default();
+    // 1 N of body weight barely presses the condyles together; with no tolerance for gaps,
+    // the first unloaded sample after the ramp stops the run.
+    let s = SquatSettings {
+        body_weight_n: Some(1.0),
+        health: HealthSettings {
+            max_contact_loss_s: 0.0,
+            ..d.health
+        },
+        max_time_s: 0.3,
+        ..d
+    };
+    let stop = stopped(&p, &s);
+    assert!(
+        stop.problem.contains("condyle lost contact"),
+        "{}",
+        stop.message
+    );
+    assert!(stop.time > s.load_ramp_s, "{}", stop.message);
+    let last = stop.trajectory.samples.last().unwrap();
+    let side = if stop.problem.contains("medial") {
+        &last.medial
+    } else {
+        &last.lateral
+    };
+    assert!(side.normal_force() <= 0.0);
+}
+
+#[test]
+fn a_nan_femur_mass_freezes_the_femur_and_is_reported_as_leaving_the_tibia() {
+    let mut p = coarse();
+    // Bypassing the manifest checks (which refuse NaN): rapier treats the NaN-mass femur as
+    // immovable rather than propagating NaN, so both condyles unload and the monitor stops
+    // the run instead of recording a frozen knee.
+    p.anthropometry.femur.mass = f64::NAN;
+    let s = SquatSettings {
+        max_time_s: 0.3,
+        ..SquatSettings::default()
+    };
+    let stop = stopped(&p, &s);
+    assert!(
+        stop.problem.contains("femur left the tibia"),
+        "{}",
+        stop.message
+    );
+    let last = stop.trajectory.samples.last().unwrap();
+    assert!(last.medial.normal_force() <= 0.0 && last.lateral.normal_force() <= 0.0);
+}
+
+#[test]
+fn a_non_finite_state_is_caught_before_anything_else() {
+    // rapier does not produce NaN from these inputs (see the test above), so a NaN is put into
+    // a recorded sample and handed to the monitor the simulation uses.
+    let p = coarse();
+    let s = SquatSettings {
+        max_time_s: 0.06,
+        ..SquatSettings::default()
+    };
+    let run = SquatSimulation::run(&p, &s, &mut |_| {}).unwrap();
+    let tr = &run.trajectory;
+    let mut sample = tr.samples.last().unwrap().clone();
+    let flexion = ForceRow::flexion(&sample);
+    let mut monitor = HealthMonitor::new(&s);
+    assert_eq!(
+        monitor.check(&sample, flexion, 10.0, &tr.masses, &tr.landmarks),
+        Ok(())
+    );
+    sample.tibia.angvel.y = f64::NAN;
+    let err = monitor
+        .check(&sample, flexion, 10.0, &tr.masses, &tr.landmarks)
+        .unwrap_err();
+    assert!(err.contains("non-finite"), "{err}");
+    sample.tibia.angvel.y = 0.0;
+    sample.patella.pose.translation.vector.z = f64::INFINITY;
+    let err = monitor
+        .check(&sample, flexion, 10.0, &tr.masses, &tr.landmarks)
+        .unwrap_err();
+    assert!(err.contains("non-finite"), "{err}");
+}
