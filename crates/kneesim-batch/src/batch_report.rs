@@ -60,8 +60,10 @@ pub struct BatchReport<'a> {
 
 /// Groups of records with equal swept values and ligament setting, in plan order of their
 /// first run.
-fn groups<'r>(records: &'r [RunRecord]) -> Vec<(String, &'r RunRecord, Vec<&'r RunRecord>)> {
-    let mut out: Vec<(String, &RunRecord, Vec<&RunRecord>)> = Vec::new();
+type Group<'r> = (String, &'r RunRecord, Vec<&'r RunRecord>);
+
+fn groups(records: &[RunRecord]) -> Vec<Group<'_>> {
+    let mut out: Vec<Group<'_>> = Vec::new();
     for r in records {
         let mut label: Vec<String> = r
             .parameters

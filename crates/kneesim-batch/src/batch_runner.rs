@@ -14,21 +14,12 @@ use crate::{BatchError, Plan, RunObserver, RunRecord, Shard, run_one};
 /// [`RunRecord`]s are kept. **Deterministic.** A run's results depend only on its
 /// [`RunSpec`](crate::RunSpec); the records come back in plan order whatever the thread
 /// count or the order runs finish in.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BatchRunner {
     /// Worker threads; 0 = one per core.
     pub threads: usize,
     /// Which runs of the plan.
     pub shard: Shard,
-}
-
-impl Default for BatchRunner {
-    fn default() -> Self {
-        Self {
-            threads: 0,
-            shard: Shard::default(),
-        }
-    }
 }
 
 impl BatchRunner {

@@ -75,14 +75,13 @@ pub fn markdown_report(
     if !plan.sweep_keys.is_empty() {
         let _ = writeln!(s, "- Swept: {}.", plan.sweep_keys.join(", "));
     }
-    if let Some(first) = plan.runs.first() {
-        if !first.squat.is_empty() {
-            let _ = writeln!(
-                s,
-                "- Squat settings over the defaults and each manifest's `[squat]`:\n\n```toml\n{}```",
-                toml::to_string(&first.squat).unwrap_or_default()
-            );
-        }
+    if let Some(first) = plan.runs.first().filter(|r| !r.squat.is_empty()) {
+        let _ = writeln!(
+            s,
+            "- Squat settings of `{}` over the defaults and each manifest's `[squat]` (swept keys vary per run):\n\n```toml\n{}```",
+            first.id,
+            toml::to_string(&first.squat).unwrap_or_default()
+        );
     }
     s.push_str("- Every other setting: the `kneesim-squat` defaults (thesis values; see each run's `trajectory.json`).\n\n");
 

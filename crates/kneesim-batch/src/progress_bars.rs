@@ -70,14 +70,14 @@ impl RunObserver for ProgressBars {
     }
 
     fn progress(&self, spec: &RunSpec, p: &Progress) {
-        if let Ok(bars) = self.bars.lock() {
-            if let Some((bar, start)) = bars.get(&spec.index) {
-                bar.set_position(((p.flexion_deg - start).max(0.0) * 10.0) as u64);
-                bar.set_message(format!(
-                    "{:6.1}° (target {:6.1}°) {:4.0} steps/s",
-                    p.flexion_deg, p.target_flexion_deg, p.steps_per_second
-                ));
-            }
+        if let Ok(bars) = self.bars.lock()
+            && let Some((bar, start)) = bars.get(&spec.index)
+        {
+            bar.set_position(((p.flexion_deg - start).max(0.0) * 10.0) as u64);
+            bar.set_message(format!(
+                "{:6.1}° (target {:6.1}°) {:4.0} steps/s",
+                p.flexion_deg, p.target_flexion_deg, p.steps_per_second
+            ));
         }
     }
 
@@ -90,10 +90,10 @@ impl RunObserver for ProgressBars {
             RunStatus::Partial { reason, .. } => format!("partial, {reached}: {reason}"),
             RunStatus::Failed { error } => format!("FAILED: {error}"),
         };
-        if let Ok(bars) = self.bars.lock() {
-            if let Some((bar, _)) = bars.get(&spec.index) {
-                bar.finish_with_message(line.clone());
-            }
+        if let Ok(bars) = self.bars.lock()
+            && let Some((bar, _)) = bars.get(&spec.index)
+        {
+            bar.finish_with_message(line.clone());
         }
         self.total.inc(1);
         if self.plain {

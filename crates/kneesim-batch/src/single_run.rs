@@ -73,8 +73,17 @@ fn simulate(
         .join(".staging")
         .join(format!("{}-{}", spec.id, std::process::id()));
     let _ = std::fs::remove_dir_all(&staging);
-    std::fs::create_dir_all(&staging)
-        .map_err(|e| format!("creating {}: {e}", staging.display()))?;
+    // Another shard finishing may remove the empty `.staging` parent between the two mkdirs of
+    // create_dir_all; try again.
+    let mut made = std::fs::create_dir_all(&staging);
+    for _ in 0..3 {
+        if made.is_ok() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        made = std::fs::create_dir_all(&staging);
+    }
+    made.map_err(|e| format!("creating {}: {e}", staging.display()))?;
 
     let descent_from_s = settings.descent_start_s();
     observer.started(spec, &settings);

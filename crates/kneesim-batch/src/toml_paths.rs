@@ -92,7 +92,7 @@ mod tests {
 
     #[test]
     fn orders_numbers_by_value() {
-        let mut v = vec![
+        let mut v = [
             toml::Value::Integer(83),
             toml::Value::Float(15.5),
             toml::Value::Integer(40),
