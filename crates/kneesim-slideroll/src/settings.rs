@@ -9,6 +9,9 @@ use crate::{FlexionMeasure, SlideRollError};
 #[serde(default)]
 pub struct Settings {
     /// Width of the flexion bins (°). Bins are `[k·w, (k+1)·w)`, reported at their centre.
+    /// Default 5°: on the shipped stand-ins the contact point wanders by ±1–2 mm over the
+    /// conforming contact patch while the femur travels 0.66 mm per degree, so 1° bins are
+    /// dominated by that noise (docs/notes/sliding-rolling.md).
     pub bin_width_deg: f64,
     /// Smallest |Δs| (m) of a bin's denominator (Δs_tibia for the thesis χ, Δs_femur for
     /// χ_path) for which a ratio is reported; below it the bin's χ is `None`.
@@ -21,8 +24,10 @@ pub struct Settings {
     /// Largest number of samples searched on each side for the tangent chord.
     pub tangent_max_half_window: usize,
     /// Half width (samples) of a centred moving average applied to the contact point (world,
-    /// femur-local and tibia-local) within each contact run; 0 (default) = no smoothing, so the
-    /// real irregularities stay visible.
+    /// femur-local and tibia-local) within each contact run; 0 = none. Default 200: ±2.5° of
+    /// flexion at the squat's 4000 samples/s and 50 °/s, about the time over which the contact
+    /// point's wander over the conforming patch stays correlated and the femur crosses one
+    /// 2 mm facet (docs/notes/sliding-rolling.md). Scale it with the recording rate.
     pub smoothing_half_window: usize,
     /// Longest run of samples without contact (samples) that the contact track bridges: the
     /// arc lengths then run from the last sample before to the first after the gap, and the
@@ -35,11 +40,11 @@ pub struct Settings {
 impl Default for Settings {
     fn default() -> Self {
         Self {
-            bin_width_deg: 1.0,
+            bin_width_deg: 5.0,
             min_arc_length: 1e-6,
             tangent_chord: 0.5e-3,
             tangent_max_half_window: 200,
-            smoothing_half_window: 0,
+            smoothing_half_window: 200,
             max_contact_gap: 10,
             flexion_measure: FlexionMeasure::Integrated,
         }
@@ -47,6 +52,17 @@ impl Default for Settings {
 }
 
 impl Settings {
+    /// The default settings but 1° bins and no smoothing: every recorded contact point as it
+    /// is, for scenes whose contact moves smoothly (synthetic scenes, proofs) or to look at the
+    /// raw irregularities.
+    pub fn unsmoothed() -> Self {
+        Self {
+            bin_width_deg: 1.0,
+            smoothing_half_window: 0,
+            ..Self::default()
+        }
+    }
+
     /// Checks that every value is finite and in range.
     pub fn validate(&self) -> Result<(), SlideRollError> {
         check_bin_width(self.bin_width_deg)?;

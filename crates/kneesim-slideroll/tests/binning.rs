@@ -59,7 +59,7 @@ fn history(k1: usize, back: usize, total: usize) -> impl Fn(f64) -> f64 + Clone 
 
 #[test]
 fn non_monotonic_excursion_and_ascent_are_ignored() {
-    let s = Settings::default();
+    let s = Settings::unsmoothed();
     let mono = SlideRollAnalysis::run(
         &trajectory(&varying_slip(history(300, 0, 700)), 900, 1e-3),
         &s,
@@ -109,7 +109,7 @@ fn non_monotonic_excursion_and_ascent_are_ignored() {
 fn wide_bins_are_weighted_means_of_narrow_ones() {
     let a = SlideRollAnalysis::run(
         &trajectory(&varying_slip(history(700, 0, 700)), 700, 1e-3),
-        &Settings::default(),
+        &Settings::unsmoothed(),
     )
     .unwrap();
     let study = a.bin_width_study(&[0.5, 1.0, 2.0, 5.0]).unwrap();
@@ -144,7 +144,7 @@ fn wide_bins_are_weighted_means_of_narrow_ones() {
 fn too_small_increments_give_none_never_nan() {
     let s = Settings {
         min_arc_length: 1.0, // 1 m: nothing qualifies
-        ..Settings::default()
+        ..Settings::unsmoothed()
     };
     let a = SlideRollAnalysis::run(
         &trajectory(&circle_on_plane(0.025, 1.0, 0.5), 300, 1e-3),
@@ -176,7 +176,7 @@ fn empty_contact_sets_give_no_nan() {
                     .for_each(|p| p.normal_force = 0.0);
             }
         }
-        let a = SlideRollAnalysis::run(&t, &Settings::default()).unwrap();
+        let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
         let csv = a.table.csv_string();
         assert!(!csv.contains("NaN") && !csv.contains("inf"), "{csv}");
         assert!(!a.table.bins.is_empty());
@@ -198,11 +198,11 @@ fn empty_contact_sets_give_no_nan() {
 fn empty_and_one_sample_trajectories() {
     let scene = circle_on_plane(0.025, 1.0, 0.5);
     let mut t = trajectory(&scene, 1, 1e-3);
-    let a = SlideRollAnalysis::run(&t, &Settings::default()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
     assert_eq!(a.table.bins.len(), 1);
     assert!(a.table.bins[0].medial.chi.is_none() && a.table.bins[0].medial.chi_path.is_none());
     t.samples.clear();
-    let a = SlideRollAnalysis::run(&t, &Settings::default()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
     assert!(a.table.bins.is_empty());
     assert_eq!(a.table.csv_string(), format!("{CHI_CSV_HEADER}\n"));
 }
@@ -213,30 +213,30 @@ fn invalid_input_is_a_typed_error() {
     let mut t = trajectory(&scene, 10, 1e-3);
     t.samples[4].femur.angvel.x = f64::NAN;
     assert!(matches!(
-        SlideRollAnalysis::run(&t, &Settings::default()),
+        SlideRollAnalysis::run(&t, &Settings::unsmoothed()),
         Err(SlideRollError::NonFinite { index: 4, .. })
     ));
     let mut t = trajectory(&scene, 10, 1e-3);
     t.samples[3].time = -1.0;
     assert!(matches!(
-        SlideRollAnalysis::run(&t, &Settings::default()),
+        SlideRollAnalysis::run(&t, &Settings::unsmoothed()),
         Err(SlideRollError::TimeNotIncreasing { index: 3, .. })
     ));
     // NaN in a contact point: that sample has no contact, no NaN comes out.
     let mut t = trajectory(&scene, 100, 1e-3);
     t.samples[50].medial.points[0].world.x = f64::NAN;
-    let a = SlideRollAnalysis::run(&t, &Settings::default()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
     assert!(a.medial.points[50].is_none());
     let t = trajectory(&scene, 10, 1e-3);
     let bad = Settings {
         bin_width_deg: 0.0,
-        ..Settings::default()
+        ..Settings::unsmoothed()
     };
     assert!(matches!(
         SlideRollAnalysis::run(&t, &bad),
         Err(SlideRollError::InvalidSettings(_))
     ));
-    let a = SlideRollAnalysis::run(&t, &Settings::default()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
     assert!(matches!(
         a.table_for_width(1e-9),
         Err(SlideRollError::InvalidSettings(_))
@@ -246,7 +246,7 @@ fn invalid_input_is_a_typed_error() {
 #[test]
 fn csv_columns_and_atomic_write() {
     let t = trajectory(&circle_on_plane(0.025, 1.0, 0.5), 300, 1e-3);
-    let a = SlideRollAnalysis::run(&t, &Settings::default()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("chi.csv");
     a.table.write_csv(&path).unwrap();
@@ -274,6 +274,10 @@ fn csv_columns_and_atomic_write() {
     let s: Settings = serde_json::from_str(r#"{"bin_width_deg": 2.0}"#).unwrap();
     assert_eq!(s.bin_width_deg, 2.0);
     assert_eq!(s.min_arc_length, Settings::default().min_arc_length);
+    assert_eq!(
+        s.smoothing_half_window,
+        Settings::default().smoothing_half_window
+    );
 }
 
 #[test]
@@ -296,7 +300,7 @@ fn short_contact_gaps_are_bridged() {
             t,
             &Settings {
                 max_contact_gap: gap,
-                ..Settings::default()
+                ..Settings::unsmoothed()
             },
         )
         .unwrap()

@@ -8,7 +8,7 @@ use kneesim_slideroll::{Settings, SlideRollAnalysis};
 
 fn analyse(scene: &Scene) -> SlideRollAnalysis {
     let t = trajectory(scene, 700, 1e-3); // 20° → 60°
-    SlideRollAnalysis::run(&t, &Settings::default()).expect("analysis")
+    SlideRollAnalysis::run(&t, &Settings::unsmoothed()).expect("analysis")
 }
 
 /// Bins fully inside the run (the first and last bins are partial).
@@ -89,7 +89,7 @@ fn multi_point_sets_use_the_force_weighted_centroid() {
             *set = ContactSet { points: vec![a, b] };
         }
     }
-    let a = SlideRollAnalysis::run(&t, &Settings::default()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
     let b = &a.table.bins[3];
     assert!((b.medial.chi_path.unwrap() - 0.5).abs() < 1e-7, "{b:?}");
 }

@@ -28,7 +28,7 @@ fn analyse(tr: &Trajectory, bin_width_deg: f64) -> SlideRollAnalysis {
         &Settings {
             bin_width_deg,
             tangent_chord: 5e-3,
-            ..Settings::default()
+            ..Settings::unsmoothed()
         },
     )
     .unwrap()

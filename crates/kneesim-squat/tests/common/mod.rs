@@ -342,7 +342,7 @@ pub fn analyse(tr: &Trajectory, bin_width_deg: f64) -> SlideRollAnalysis {
         tr,
         &Settings {
             bin_width_deg,
-            ..Settings::default()
+            ..Settings::unsmoothed()
         },
     )
     .unwrap()
