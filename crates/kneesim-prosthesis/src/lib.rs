@@ -19,6 +19,7 @@ mod manifest;
 mod manifest_problem;
 mod model_check;
 mod multibody_layout;
+mod patella_balance;
 pub mod parry_bridge;
 mod prosthesis;
 mod prosthesis_error;
@@ -43,6 +44,7 @@ pub use manifest::{
 };
 pub use manifest_problem::ManifestProblem;
 pub use model_check::ModelCheck;
+pub use patella_balance::PatellaBalance;
 pub use multibody_layout::{ContactSpec, ForceElementSpec, JointSpec, MultibodyLayout};
 pub use prosthesis::Prosthesis;
 pub use prosthesis_error::ProsthesisError;

@@ -7,8 +7,8 @@ use parry3d_f64::query::{self, ShapeCastOptions};
 use parry3d_f64::shape::TriMesh;
 use serde::{Deserialize, Serialize};
 
-use crate::parry_bridge::{to_glam_vector, to_point, to_pose, to_trimesh};
-use crate::{Compartment, ContactSurfaces, Prosthesis, ProsthesisError};
+use crate::parry_bridge::{to_glam_vector, to_point, to_pose, to_trimesh, to_vector};
+use crate::{Compartment, ContactSurfaces, PatellaBalance, Prosthesis, ProsthesisError};
 
 /// Settings of the seating search.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -24,6 +24,8 @@ pub struct SeatingSettings {
     pub roll_range_deg: f64,
     /// Search range of the patella along the trochlea, ± (degrees about the flexion axis).
     pub patella_range_deg: f64,
+    /// Search range of the patella's equilibrium tilt about its dome apex, ± (degrees).
+    pub patella_tilt_range_deg: f64,
 }
 
 impl Default for SeatingSettings {
@@ -34,6 +36,7 @@ impl Default for SeatingSettings {
             ap_range: 0.02,
             roll_range_deg: 4.0,
             patella_range_deg: 90.0,
+            patella_tilt_range_deg: 45.0,
         }
     }
 }
@@ -59,6 +62,12 @@ pub struct SeatedPose {
     pub patella_gap: f64,
     /// Patellar tendon length at this pose (m).
     pub tendon_length: f64,
+    /// Rotation of the patella about the medio-lateral axis through its dome apex (rad) that
+    /// puts it in equilibrium under the quadriceps, the tendon and the patellofemoral contact;
+    /// 0 if no stable equilibrium was found within [`SeatingSettings::patella_tilt_range_deg`].
+    pub patella_tilt: f64,
+    /// The patella's sagittal statics at this pose (per unit quadriceps force).
+    pub patella_balance: PatellaBalance,
     /// Forward tilt of the tibia from vertical (rad), putting the hip above the ankle.
     pub tibia_tilt: f64,
     /// Antero-posterior shift of the femur on the tibia found by the search (m).
@@ -80,6 +89,15 @@ fn rotation_about(point: Point3<f64>, axis: Vector3<f64>, angle: f64) -> Isometr
     Translation3::from(point.coords) * r * Translation3::from(-point.coords)
 }
 
+/// Where a cast touched: travelled distance, and the touching point and outward normal of the
+/// fixed shape (in its frame).
+#[derive(Debug, Clone, Copy)]
+struct Touch {
+    distance: f64,
+    point: Point3<f64>,
+    normal: Vector3<f64>,
+}
+
 /// Distance travelled by `moving` (at `pose`) along `dir` before touching `fixed` (at
 /// identity), stopping `gap` short; `None` if it never touches within `max`.
 fn cast(
@@ -90,6 +108,18 @@ fn cast(
     gap: f64,
     max: f64,
 ) -> Option<f64> {
+    cast_touch(moving, pose, dir, fixed, gap, max).map(|t| t.distance)
+}
+
+/// [`cast`] with the geometry of the touch.
+fn cast_touch(
+    moving: &TriMesh,
+    pose: &Isometry3<f64>,
+    dir: Vector3<f64>,
+    fixed: &TriMesh,
+    gap: f64,
+    max: f64,
+) -> Option<Touch> {
     let options = ShapeCastOptions {
         max_time_of_impact: max,
         target_distance: gap,
@@ -105,7 +135,11 @@ fn cast(
         fixed,
         options,
     );
-    hit.ok().flatten().map(|h| h.time_of_impact)
+    hit.ok().flatten().map(|h| Touch {
+        distance: h.time_of_impact,
+        point: to_point(h.witness2),
+        normal: to_vector(h.normal2),
+    })
 }
 
 /// Midpoint of the closest points of `a` (at `pose`) and `b` (at identity), if within `max`.
@@ -176,6 +210,47 @@ fn root(a: f64, b: f64, steps: usize, f: &mut dyn FnMut(f64) -> f64) -> Option<f
         f0 = f1;
     }
     None
+}
+
+/// The tilt in `[-range, range]` nearest 0 where the patella's moment vanishes with the
+/// moment restoring (falling through zero as the tilt grows) and both the tendon and the
+/// contact pushing/pulling the right way; `None` if there is none.
+fn stable_balance(range: f64, balance: &dyn Fn(f64) -> Option<PatellaBalance>) -> Option<f64> {
+    const STEPS: usize = 24;
+    let moment = |tilt: f64| {
+        balance(tilt)
+            .filter(PatellaBalance::is_physical)
+            .map_or(f64::NAN, |b| b.moment_arm)
+    };
+    let xs: Vec<f64> = (0..=STEPS)
+        .map(|i| -range + 2.0 * range * i as f64 / STEPS as f64)
+        .collect();
+    let ms: Vec<f64> = xs.iter().map(|&x| moment(x)).collect();
+    let mut best: Option<f64> = None;
+    for i in 0..STEPS {
+        let (m0, m1) = (ms[i], ms[i + 1]);
+        if !(m0.is_finite() && m1.is_finite() && m0 >= 0.0 && m1 < 0.0) {
+            continue;
+        }
+        let (mut lo, mut hi) = (xs[i], xs[i + 1]);
+        for _ in 0..30 {
+            let mid = 0.5 * (lo + hi);
+            let m = moment(mid);
+            if !m.is_finite() {
+                break;
+            }
+            if m >= 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let x = 0.5 * (lo + hi);
+        if best.is_none_or(|b| x.abs() < b.abs()) {
+            best = Some(x);
+        }
+    }
+    best
 }
 
 impl SeatedPose {
@@ -284,41 +359,68 @@ impl SeatedPose {
             )?;
         }
 
-        // Patella: carried with the femur, rotated about the femoral flexion axis, cast onto it.
+        // Patella: carried with the femur, rotated about the femoral flexion axis, tilted about
+        // its dome apex, cast onto the femur; for each tilt the tendon fixes the rotation, and
+        // the tilt is the one where quadriceps, tendon and contact force balance.
         let knee_w = femur * knee;
         let length = p.anthropometry.patellar_tendon_length;
+        let quadriceps_origin = femur * lm.femur.quadriceps_origin;
         // `cast` holds `fixed` at identity, so the patella is cast in the femur's frame.
-        let place_on_femur = |beta: f64| -> Option<Isometry3<f64>> {
-            let in_femur = |q: Isometry3<f64>| femur.inverse() * q;
-            let pose = rotation_about(knee_w, Vector3::x(), beta) * femur;
+        let place = |beta: f64, tilt: f64| -> Option<(Isometry3<f64>, Touch)> {
+            let carried = rotation_about(knee_w, Vector3::x(), beta) * femur;
+            let pose = rotation_about(carried * lm.patella.dome_apex, Vector3::x(), tilt) * carried;
             let apex = pose * lm.patella.dome_apex;
             let dir_w = (knee_w - apex).try_normalize(1e-12)?;
             let back_w = Translation3::from(-dir_w * 0.05) * pose;
             let dir_f = femur.inverse_transform_vector(&dir_w);
-            let t = cast(
+            let touch = cast_touch(
                 &sh.patella,
-                &in_femur(back_w),
+                &(femur.inverse() * back_w),
                 dir_f,
                 &sh.femur,
                 s.contact_gap,
                 0.1,
             )
-            .filter(|&t| t > 0.0)?;
-            Some(Translation3::from(dir_w * t) * back_w)
+            .filter(|t| t.distance > 0.0)?;
+            let touch_w = Touch {
+                point: femur * touch.point,
+                normal: femur * touch.normal,
+                ..touch
+            };
+            Some((Translation3::from(dir_w * touch.distance) * back_w, touch_w))
         };
         let tendon =
             |q: &Isometry3<f64>| (q * lm.patella.tendon_attachment - lm.tibia.tuberosity).norm();
         let range = s.patella_range_deg.to_radians();
-        let mut residual =
-            |beta: f64| place_on_femur(beta).map_or(f64::NAN, |q| tendon(&q) - length);
-        let beta = root(-range, range, 18, &mut residual).ok_or_else(|| {
+        let on_tendon = |tilt: f64| -> Option<(Isometry3<f64>, Touch)> {
+            let mut residual =
+                |beta: f64| place(beta, tilt).map_or(f64::NAN, |(q, _)| tendon(&q) - length);
+            let beta = root(-range, range, 18, &mut residual)?;
+            place(beta, tilt)
+        };
+        let balance = |tilt: f64| {
+            on_tendon(tilt).map(|(q, touch)| {
+                PatellaBalance::of(
+                    q * lm.patella.quadriceps_attachment,
+                    quadriceps_origin,
+                    q * lm.patella.tendon_attachment,
+                    lm.tibia.tuberosity,
+                    touch.point,
+                    touch.normal,
+                )
+            })
+        };
+        let untilted = balance(0.0).ok_or_else(|| {
             err(format!(
                 "the patellar tendon cannot reach its length {:.1} mm with the patella on the trochlea: set [segments] patellar_tendon_length_m or the tibial tuberosity landmark",
                 length * 1e3
             ))
         })?;
-        let patella =
-            place_on_femur(beta).ok_or_else(|| err("patella lost the trochlea".into()))?;
+        let tilt_range = s.patella_tilt_range_deg.to_radians();
+        let patella_tilt = stable_balance(tilt_range, &balance).unwrap_or(0.0);
+        let (patella, _) = on_tendon(patella_tilt)
+            .ok_or_else(|| err("patella lost the trochlea".into()))?;
+        let patella_balance = balance(patella_tilt).unwrap_or(untilted);
         let tendon_length = tendon(&patella);
         let patella_gap = distance(&sh.patella, &(femur.inverse() * patella), &sh.femur);
 
@@ -337,6 +439,8 @@ impl SeatedPose {
             compartment_contacts: contacts.map(|p| g * p),
             patella_gap,
             tendon_length,
+            patella_tilt,
+            patella_balance,
             tibia_tilt: tilt,
             femur_ap_shift: dz,
             femur_roll: roll,

@@ -18,7 +18,7 @@ mod squat_world;
 pub use adams_step::AdamsStep;
 pub use blankevoort1991_ligament::Blankevoort1991Ligament;
 pub use contact_hook::ContactHook;
-pub use contact_reader::read_contacts;
+pub use contact_reader::{ContactReference, read_contacts, read_contacts_against};
 pub use health_monitor::HealthMonitor;
 pub use squat_error::SquatError;
 pub use squat_settings::{Drive, HealthSettings, SolverSettings, SquatSettings};

@@ -8,7 +8,10 @@ use kneesim_trajectory::{BodyState, ContactSet, ForceElementState};
 use nalgebra::{Point3, Vector3};
 use rapier3d_f64::prelude::*;
 
-use crate::{Blankevoort1991Ligament, ContactHook, SquatError, SquatSettings, read_contacts};
+use crate::{
+    Blankevoort1991Ligament, ContactHook, ContactReference, SquatError, SquatSettings, read_contacts,
+    read_contacts_against,
+};
 
 /// Collider handles of one body's articular surfaces.
 struct SurfaceColliders {
@@ -455,7 +458,12 @@ impl SquatWorld {
             medial: read(c.tibia_medial),
             lateral: read(c.tibia_lateral),
             cam_post: c.tibia_intercondylar.map(read).unwrap_or_default(),
-            patellofemoral: read(c.patella),
+            patellofemoral: read_contacts_against(
+                &self.world,
+                &c.femur,
+                c.patella,
+                ContactReference::Femur,
+            ),
         }
     }
 
