@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use clap::Parser;
 use kneesim::prosthesis::Prosthesis;
-use kneesim::report::{ReportSummary, SquatReport};
+use kneesim::report::{Provenance, ReportSummary, SquatReport, split_wall_clock};
 use kneesim::slideroll::Settings as SlideRollSettings;
 use kneesim::squat::{SquatError, SquatSettings, SquatSimulation};
 use kneesim::trajectory::Trajectory;
@@ -43,18 +43,23 @@ fn report(
     dir: &Path,
     descent_from_s: f64,
     simulation: Option<serde_json::Value>,
+    (squat_settings, inputs): (serde_json::Value, Vec<PathBuf>),
 ) -> anyhow::Result<ReportSummary> {
     let settings = SlideRollSettings {
         bin_width_deg: args.bin_width_deg,
         smoothing_half_window: args.smoothing,
         ..SlideRollSettings::default()
     };
+    let provenance = Provenance::new(
+        serde_json::json!({ "squat": squat_settings, "post_processing": settings }),
+        &inputs,
+    )?;
     let summary = SquatReport {
         trajectory: tr,
         settings,
         descent_from_s,
     }
-    .write(dir, simulation)?;
+    .write_with_provenance(dir, simulation, None, Some(provenance))?;
     let show = |v: Option<f64>| v.map_or("     –".to_string(), |v| format!("{v:6.3}"));
     println!("flexion_deg  chi_path_medial  chi_path_lateral  chi_medial  chi_lateral");
     for c in &summary.chi {
@@ -100,6 +105,7 @@ fn main() -> anyhow::Result<()> {
                 .as_ref()
                 .map_or(0.0, SquatSettings::descent_start_s),
             None,
+            (tr.settings.clone(), vec![path.clone()]),
         )?;
         println!("re-analysed {} into {}", path.display(), dir.display());
         return Ok(());
@@ -135,12 +141,19 @@ fn main() -> anyhow::Result<()> {
     match result {
         Ok(run) => {
             run.trajectory.write_json(&out.join("trajectory.json"))?;
+            // Wall-clock times go to timing.json so that summary.json is reproducible.
+            let (simulation, timing) = split_wall_clock(serde_json::to_value(&run.summary)?);
+            kneesim::plot::write_atomically(
+                &out.join("timing.json"),
+                serde_json::to_string_pretty(&timing)?.as_bytes(),
+            )?;
             report(
                 &args,
                 &run.trajectory,
                 &out,
                 descent_from_s,
-                Some(serde_json::to_value(&run.summary)?),
+                Some(simulation),
+                (serde_json::to_value(settings)?, p.input_files()),
             )?;
             println!("{}", serde_json::to_string_pretty(&run.summary)?);
             println!("results in {}", out.display());
@@ -153,7 +166,14 @@ fn main() -> anyhow::Result<()> {
             trajectory,
         }) => {
             trajectory.write_json(&out.join("trajectory-partial.json"))?;
-            report(&args, &trajectory, &out, descent_from_s, None)?;
+            report(
+                &args,
+                &trajectory,
+                &out,
+                descent_from_s,
+                None,
+                (serde_json::to_value(settings)?, p.input_files()),
+            )?;
             anyhow::bail!(
                 "simulation stopped at t = {time:.4} s, flexion {flexion_deg:.1}°: {problem}\n(partial trajectory and report up to there in {})",
                 out.display()

@@ -9,6 +9,14 @@ pub enum ReportError {
     /// A figure or table could not be written.
     #[error(transparent)]
     Plot(#[from] kneesim_plot::PlotError),
+    /// An input file could not be read for its hash.
+    #[error("{}: cannot read input for its SHA-256: {source}", path.display())]
+    Input {
+        /// The file.
+        path: std::path::PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
     /// The summary could not be serialised.
     #[error("cannot serialise the summary: {0}")]
     Json(#[from] serde_json::Error),

@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::Provenance;
+
 /// χ of both compartments and both definitions at one flexion.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ChiAt {
@@ -43,4 +45,8 @@ pub struct ReportSummary {
     pub bin_width_deg: f64,
     /// The simulation's own summary (steps, wall time, triangles, …) when the caller has one.
     pub simulation: Option<serde_json::Value>,
+    /// Tool version, settings and input hashes, when the caller gives them
+    /// ([`crate::SquatReport::write_with_provenance`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub provenance: Option<Provenance>,
 }

@@ -9,7 +9,7 @@ use kneesim_trajectory::{ForceRow, Sample, Trajectory};
 
 use kneesim_mesh::SurfaceMesh;
 
-use crate::{ChiAt, ContactPathFigure, ReportError, ReportSummary};
+use crate::{ChiAt, ContactPathFigure, Provenance, ReportError, ReportSummary};
 
 /// Writes, into a directory: `forces.csv` (every sample: forces per body weight against
 /// flexion), `forces.svg`/`.png` (the descent's multibody forces over the analytical
@@ -54,6 +54,18 @@ impl SquatReport<'_> {
         dir: &Path,
         simulation: Option<serde_json::Value>,
         tibia_mesh: Option<&SurfaceMesh>,
+    ) -> Result<ReportSummary, ReportError> {
+        self.write_with_provenance(dir, simulation, tibia_mesh, None)
+    }
+
+    /// [`write_with_tibia`](Self::write_with_tibia), recording `provenance` (tool version,
+    /// settings, input hashes) in `summary.json`.
+    pub fn write_with_provenance(
+        &self,
+        dir: &Path,
+        simulation: Option<serde_json::Value>,
+        tibia_mesh: Option<&SurfaceMesh>,
+        provenance: Option<Provenance>,
     ) -> Result<ReportSummary, ReportError> {
         let tr = self.trajectory;
         let rows = ForceRow::table(tr);
@@ -163,6 +175,7 @@ impl SquatReport<'_> {
             samples: tr.samples.len(),
             bin_width_deg: table.bin_width_deg,
             simulation,
+            provenance,
         };
         write_atomically(
             &dir.join("summary.json"),
