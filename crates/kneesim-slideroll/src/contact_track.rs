@@ -31,12 +31,16 @@ use crate::{JointCoordinateSystem, Settings, TrackPoint};
 /// sample's tangent, else none.
 ///
 /// **Contact-path arc lengths.** Increments of the contact point in each body's own frame,
-/// sagittal part only (the component along that body's medio-lateral axis removed, so the
-/// centroid jumping between the ends of a line contact is not counted as travel):
-/// `|Δp_femur|` signed by the flexion-wise direction `e1 × (p − o)` on the femur,
-/// `|Δp_tibia|` signed by the tibia's posterior direction — signed so that a path that goes back
-/// and forth nets out. The lengths are those of the polygon through the sampled points
-/// (chords), short of the arc by (Δθ)²/24 per step on a circle (4e-8 for 1 mrad steps).
+/// taken along the tangent of the path on that surface: the unit vector ⟂ the body's
+/// medio-lateral axis and the contact normal (mean of the two samples' tangents), oriented in
+/// the flexion-wise direction `e1 × (p − o)` on the femur and towards the tibia's posterior on
+/// the tibia. So a path that goes back and forth nets out, and neither a medio-lateral jump of
+/// the centroid (between the ends of a line contact) nor a change of its depth (the centroid of
+/// points spread over a curved patch lies inside the surface, more or less as the points
+/// change) counts as travel. Where the normal is parallel to the medio-lateral axis the
+/// sagittal chord, signed by those directions, is used instead. On a circle the tangent
+/// component of a chord at its mid-point tangent is the chord, short of the arc by (Δθ)²/24
+/// per step (4e-8 for 1 mrad steps).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ContactTrack {
     /// The compartment.
@@ -255,28 +259,59 @@ impl ContactTrack {
             last = Some((i, p));
         }
 
-        // Contact-path arc lengths in each body's frame.
+        // Contact-path arc lengths in each body's frame: increments of the contact point along
+        // the path's tangent on each surface.
         let mut path_femur = vec![None; n];
         let mut path_tibia = vec![None; n];
         let mut path_segment = vec![usize::MAX; n];
         let posterior = jcs.tibia_posterior();
-        // Sagittal components only: medio-lateral jumps of the contact centroid (e.g. between
-        // the two ends of a line contact) are not travel along the path.
         let e1_femur = jcs.femur_flexion_axis();
         let e1_tibia = jcs.tibia_axes.column(0).into_owned();
         let sagittal = |d: Vector3<f64>, e: &Vector3<f64>| d - e * e.dot(&d);
+        // Unit tangent of the sagittal path on a surface of (body-frame) normal `nrm`: ⟂ the
+        // medio-lateral axis and the normal, oriented along `forward`.
+        let tangent = |e1: &Vector3<f64>, nrm: Vector3<f64>, forward: Vector3<f64>| {
+            e1.cross(&nrm)
+                .try_normalize(1e-9)
+                .map(|t| if t.dot(&forward) < 0.0 { -t } else { t })
+        };
         for (run, &(a, b)) in contact_runs.iter().enumerate() {
             let (mut pf, mut pt) = (0.0, 0.0);
-            let mut previous: Option<TrackPoint> = None;
+            type Tangents = (Option<Vector3<f64>>, Option<Vector3<f64>>);
+            let mut previous: Option<(TrackPoint, Tangents)> = None;
             for i in a..b {
                 let Some(p) = points[i] else { continue };
-                if let Some(q) = previous.replace(p) {
-                    let mid = nalgebra::center(&p.on_femur, &q.on_femur);
-                    pf += signed_len(
-                        sagittal(p.on_femur - q.on_femur, &e1_femur),
-                        jcs.femur_flexion_direction(&mid),
-                    );
-                    pt += signed_len(sagittal(p.on_tibia - q.on_tibia, &e1_tibia), posterior);
+                let smp = &traj.samples[i];
+                let tf = tangent(
+                    &e1_femur,
+                    smp.femur.pose.rotation.inverse() * p.normal,
+                    jcs.femur_flexion_direction(&p.on_femur),
+                );
+                let tt = tangent(
+                    &e1_tibia,
+                    smp.tibia.pose.rotation.inverse() * p.normal,
+                    posterior,
+                );
+                if let Some((q, (tfq, ttq))) = previous.replace((p, (tf, tt))) {
+                    let df = p.on_femur - q.on_femur;
+                    let dt = p.on_tibia - q.on_tibia;
+                    let mid = |u: Option<Vector3<f64>>, v: Option<Vector3<f64>>| {
+                        u.zip(v).and_then(|(u, v)| (u + v).try_normalize(1e-9))
+                    };
+                    pf += match mid(tf, tfq) {
+                        Some(t) => df.dot(&t),
+                        None => signed_len(
+                            sagittal(df, &e1_femur),
+                            jcs.femur_flexion_direction(&nalgebra::center(
+                                &p.on_femur,
+                                &q.on_femur,
+                            )),
+                        ),
+                    };
+                    pt += match mid(tt, ttq) {
+                        Some(t) => dt.dot(&t),
+                        None => signed_len(sagittal(dt, &e1_tibia), posterior),
+                    };
                 }
                 path_femur[i] = Some(pf);
                 path_tibia[i] = Some(pt);
