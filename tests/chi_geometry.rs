@@ -239,7 +239,17 @@ fn lengths(
             |p: &Point3<f64>| rs * ((tibia.dwell_z - p.z) / rs).clamp(-1.0, 1.0).asin();
         let (mut pf, mut pt, mut jf, mut jt, mut jf_flexion) = (0.0, 0.0, 0.0, 0.0, 0.0);
         let alpha = &a.flexion.integrated;
-        for (j, i) in a.descent.increments() {
+        // Consecutive descent records with contact (bridging records without, as the
+        // post-processor's binning does).
+        let with_contact: Vec<usize> = a
+            .descent
+            .indices
+            .iter()
+            .copied()
+            .filter(|&i| track.points[i].is_some())
+            .collect();
+        for w in with_contact.windows(2) {
+            let (j, i) = (w[0], w[1]);
             let Some((df, dt)) = track.path_increment(j, i) else {
                 continue;
             };
