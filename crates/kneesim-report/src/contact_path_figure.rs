@@ -104,11 +104,11 @@ impl ContactPathFigure<'_> {
             let (Some(first), Some(last)) = (pts.first(), pts.last()) else {
                 continue;
             };
-            chart.series.push(
-                Series::new("", pts.iter().map(|p| (p.1, p.2)).collect())
-                    .with_style(SeriesStyle::solid().with_color(Rgb(40, 40, 40))),
-            );
-            chart.series.last_mut().map(|s| s.style.width = 1);
+            let mut line = SeriesStyle::solid().with_color(Rgb(40, 40, 40));
+            line.width = 1;
+            chart
+                .series
+                .push(Series::new("", pts.iter().map(|p| (p.1, p.2)).collect()).with_style(line));
             let step = pts.len().div_ceil(MAX_MARKERS).max(1);
             let mut marks: Vec<_> = pts
                 .iter()
