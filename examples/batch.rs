@@ -56,10 +56,11 @@ struct Args {
     /// Leave out of the average a run that ended before this flexion (°; default 100).
     #[arg(long)]
     min_flexion_deg: Option<f64>,
-    /// Width of the flexion bins of χ (°; default 1).
+    /// Width of the flexion bins of χ (°; default: kneesim-slideroll's).
     #[arg(long)]
     bin_width_deg: Option<f64>,
-    /// Half-width of the moving average smoothing the contact points (samples; default 0).
+    /// Half-width of the moving average smoothing the contact points (samples; default:
+    /// kneesim-slideroll's).
     #[arg(long)]
     smoothing: Option<usize>,
     /// Do not write the (large) trajectory.json of each run.

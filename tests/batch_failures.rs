@@ -14,9 +14,16 @@ fn failures_are_reported_and_the_rest_runs() {
         dir.path(),
         &[
             ProsthesisDesign::single_radius_prototype(),
-            ProsthesisDesign::posterior_stabilised(),
+            ProsthesisDesign::multi_radius_flat(),
         ],
     );
+    // The flat stand-in's own manifest asks for a 1 nm penetration limit, so its health check
+    // stops it during the load ramp: a partial run whatever the physics does otherwise (and a
+    // check that each manifest's [squat] reaches its run).
+    let sidecar = dir.path().join("multi-radius-flat.toml");
+    let mut text = std::fs::read_to_string(&sidecar).unwrap();
+    text.push_str("\n[squat.health]\nmax_penetration_m = 1e-9\n");
+    std::fs::write(&sidecar, text).unwrap();
     let broken = dir.path().join("broken.stl");
     std::fs::write(
         &broken,
@@ -54,14 +61,11 @@ fn failures_are_reported_and_the_rest_runs() {
         "{}",
         good.status.message()
     );
-    // The coarse posterior-stabilised stand-in is stopped by the energy check near 20°
-    // (README); if it ever completes, this test must be revisited, not silently pass.
-    let ps = by_id("posterior-stabilised");
-    assert!(
-        matches!(ps.status, RunStatus::Partial { .. }),
-        "{:?}",
-        ps.status
-    );
+    let flat = by_id("multi-radius-flat");
+    let RunStatus::Partial { reason, .. } = &flat.status else {
+        panic!("multi-radius-flat: {:?}", flat.status)
+    };
+    assert!(reason.contains("penetration"), "{reason}");
     assert_eq!(
         (outcome.complete, outcome.partial, outcome.failed),
         (1, 1, 1)
@@ -82,7 +86,7 @@ fn failures_are_reported_and_the_rest_runs() {
         "{reasons:?}"
     );
     assert!(
-        reasons.iter().any(|(r, _)| *r == "posterior-stabilised"),
+        reasons.iter().any(|(r, _)| *r == "multi-radius-flat"),
         "{reasons:?}"
     );
 
@@ -102,7 +106,7 @@ fn failures_are_reported_and_the_rest_runs() {
         assert!(out.join("single-radius-prototype").join(f).is_file(), "{f}");
     }
     assert!(
-        out.join("posterior-stabilised")
+        out.join("multi-radius-flat")
             .join("trajectory-partial.json")
             .is_file()
     );

@@ -25,10 +25,13 @@ pub fn coarse(dir: &Path, designs: &[ProsthesisDesign]) -> Vec<PathBuf> {
 pub fn short_study(prostheses: Vec<PathBuf>, final_deg: f64) -> Study {
     let squat: toml::Table =
         toml::from_str(&format!("drive = {{ final_flexion_deg = {final_deg:.1} }}")).unwrap();
+    // 1° unsmoothed bins: a 10° descent then has enough bins for the cubic fits, whatever
+    // the post-processor's defaults.
     let mut study = Study {
         name: "short".into(),
         prostheses,
         squat,
+        analysis: kneesim::slideroll::Settings::unsmoothed(),
         ..Study::default()
     };
     study.average.min_flexion_deg = final_deg - 5.0;
