@@ -124,8 +124,10 @@ fn smooth(raws: &mut [Option<Raw>], half: usize, max_gap: usize) {
             .map(|r| [r.world.coords, r.on_femur.coords, r.on_tibia.coords])
             .collect();
         for (k, r) in raws[a..b].iter_mut().flatten().enumerate() {
-            let lo = k.saturating_sub(half);
-            let hi = (k + half + 1).min(pts.len());
+            // Symmetric about k: near the ends of a run the window shrinks on both sides, so a
+            // steadily moving contact is not pulled towards the inside of the run.
+            let h = half.min(k).min(pts.len() - 1 - k);
+            let (lo, hi) = (k - h, k + h + 1);
             let n = (hi - lo) as f64;
             let mut m = [Vector3::zeros(); 3];
             for p in &pts[lo..hi] {

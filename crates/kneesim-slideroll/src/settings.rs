@@ -24,7 +24,8 @@ pub struct Settings {
     /// Largest number of samples searched on each side for the tangent chord.
     pub tangent_max_half_window: usize,
     /// Half width (samples) of a centred moving average applied to the contact point (world,
-    /// femur-local and tibia-local) within each contact run; 0 = none. Default 200: ±2.5° of
+    /// femur-local and tibia-local) within each contact run, narrowed symmetrically within
+    /// `smoothing_half_window` samples of a run's ends; 0 = none. Default 200: ±2.5° of
     /// flexion at the squat's 4000 samples/s and 50 °/s, about the time over which the contact
     /// point's wander over the conforming patch stays correlated and the femur crosses one
     /// 2 mm facet (docs/notes/sliding-rolling.md). Scale it with the recording rate.

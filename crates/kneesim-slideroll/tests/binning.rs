@@ -320,3 +320,29 @@ fn short_contact_gaps_are_bridged() {
     let b = &run(&gappy, 10).table.bins[5];
     assert!((b.medial.chi_path.unwrap() - 0.5).abs() < 1e-7);
 }
+
+#[test]
+fn smoothing_keeps_a_steady_slip() {
+    // χ_path = 0.5 at a steady rate: a ±50-sample moving average (narrowed symmetrically at the
+    // ends of the run) moves the points on the femoral circle inwards by the same factor on
+    // every sample, 1 − (50 mrad)²/6, and leaves every bin's ratio at 0.5.
+    let t = trajectory(&circle_on_plane(0.025, 1.0, 0.5), 600, 1e-3);
+    let a = SlideRollAnalysis::run(
+        &t,
+        &Settings {
+            smoothing_half_window: 50,
+            ..Settings::unsmoothed()
+        },
+    )
+    .unwrap();
+    let bins: Vec<f64> = a
+        .table
+        .bins
+        .iter()
+        .filter_map(|b| b.medial.chi_path)
+        .collect();
+    assert!(bins.len() >= 30);
+    for c in &bins {
+        assert!((c - 0.5).abs() < 1e-3, "{bins:?}");
+    }
+}
