@@ -50,6 +50,15 @@ fn every_family_seats_at_20_degrees_and_verifies() {
             seated.patella_gap
         );
         assert!((seated.tendon_length - p.anthropometry.patellar_tendon_length).abs() < 1e-6);
+        // The patella starts in equilibrium: quadriceps, tendon and contact force lines meet
+        // (moment per unit quadriceps force below 1 µm), the tendon pulls, the contact pushes.
+        let b = seated.patella_balance;
+        assert!(
+            b.is_physical() && b.moment_arm.abs() < 1e-6,
+            "{}: patella not balanced at tilt {:.2}°: {b:?}",
+            p.name,
+            seated.patella_tilt.to_degrees()
+        );
         // Each compartment touches at the bottom of its dish (within 1 mm of the dwell height and
         // on the condyle's crest band, ≤ 9 mm from the dwell point), not on the eminence or a rim.
         for (c, contact) in seated.compartment_contacts.iter().enumerate() {

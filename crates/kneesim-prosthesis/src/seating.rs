@@ -36,7 +36,7 @@ impl Default for SeatingSettings {
             ap_range: 0.02,
             roll_range_deg: 4.0,
             patella_range_deg: 90.0,
-            patella_tilt_range_deg: 45.0,
+            patella_tilt_range_deg: 80.0,
         }
     }
 }
@@ -185,7 +185,17 @@ fn golden(mut a: f64, mut b: f64, iterations: usize, f: &mut dyn FnMut(f64) -> f
     0.5 * (a + b)
 }
 
-/// Root of `f` on `[a, b]` by scanning for a sign change then bisecting; `None` if none.
+/// Bracket width at which the seating's roots are final (rad of rotation, or m): 1 nm at the
+/// 0.45 m of a segment.
+const ROOT_TOLERANCE: f64 = 2e-9;
+
+/// How far the patella is backed off the femur before it is cast onto it (m).
+const PATELLA_BACK_OFF_M: f64 = 0.03;
+
+/// Bracket width at which the patella's equilibrium tilt is final (rad, 0.0001°).
+const TILT_TOLERANCE: f64 = 2e-6;
+
+/// Root of `f` on `[a, b]` by scanning for a sign change then refining it; `None` if none.
 fn root(a: f64, b: f64, steps: usize, f: &mut dyn FnMut(f64) -> f64) -> Option<f64> {
     let mut x0 = a;
     let mut f0 = f(a);
@@ -193,18 +203,7 @@ fn root(a: f64, b: f64, steps: usize, f: &mut dyn FnMut(f64) -> f64) -> Option<f
         let x1 = a + (b - a) * i as f64 / steps as f64;
         let f1 = f(x1);
         if f0.is_finite() && f1.is_finite() && f0 * f1 <= 0.0 {
-            let (mut lo, mut hi, mut flo) = (x0, x1, f0);
-            for _ in 0..45 {
-                let m = 0.5 * (lo + hi);
-                let fm = f(m);
-                if fm * flo <= 0.0 {
-                    hi = m;
-                } else {
-                    lo = m;
-                    flo = fm;
-                }
-            }
-            return Some(0.5 * (lo + hi));
+            return Some(refine(x0, f0, x1, f1, ROOT_TOLERANCE, f));
         }
         x0 = x1;
         f0 = f1;
@@ -212,12 +211,81 @@ fn root(a: f64, b: f64, steps: usize, f: &mut dyn FnMut(f64) -> f64) -> Option<f
     None
 }
 
+/// Root of `f` near `x0`: steps of `step` outwards on both sides (within `[lo, hi]`) until the
+/// sign changes, then [`refine`]; `None` if none.
+fn root_near(
+    x0: f64,
+    step: f64,
+    lo: f64,
+    hi: f64,
+    f: &mut dyn FnMut(f64) -> f64,
+) -> Option<f64> {
+    let f0 = f(x0);
+    let mut last = [(x0, f0), (x0, f0)];
+    let steps = ((hi - lo) / step).ceil() as usize;
+    for k in 1..=steps {
+        for (side, dir) in [(0, 1.0), (1, -1.0)] {
+            let x = x0 + dir * step * k as f64;
+            if !(lo..=hi).contains(&x) {
+                continue;
+            }
+            let fx = f(x);
+            let (xp, fp) = last[side];
+            if fp.is_finite() && fx.is_finite() && fp * fx <= 0.0 {
+                return Some(refine(xp, fp, x, fx, ROOT_TOLERANCE, f));
+            }
+            last[side] = (x, fx);
+        }
+    }
+    None
+}
+
+/// Refines a bracketed root (`fa·fb ≤ 0`, both finite) by the Illinois variant of regula
+/// falsi until the bracket is shorter than `tol`; where `f` is not finite it halves the
+/// bracket instead.
+fn refine(
+    mut a: f64,
+    mut fa: f64,
+    mut b: f64,
+    mut fb: f64,
+    tol: f64,
+    f: &mut dyn FnMut(f64) -> f64,
+) -> f64 {
+    for _ in 0..100 {
+        if fb == 0.0 || (b - a).abs() < tol {
+            return b;
+        }
+        if fa == 0.0 {
+            return a;
+        }
+        let secant = b - fb * (b - a) / (fb - fa);
+        let c = if secant.is_finite() && secant > a.min(b) && secant < a.max(b) {
+            secant
+        } else {
+            0.5 * (a + b)
+        };
+        let fc = f(c);
+        if !fc.is_finite() {
+            // Undefined there: keep the half with the finite end `b`.
+            (a, fa) = (c, fa);
+            continue;
+        }
+        if fc * fb < 0.0 {
+            (a, fa) = (b, fb);
+        } else {
+            fa *= 0.5;
+        }
+        (b, fb) = (c, fc);
+    }
+    b
+}
+
 /// The tilt in `[-range, range]` nearest 0 where the patella's moment vanishes with the
 /// moment restoring (falling through zero as the tilt grows) and both the tendon and the
 /// contact pushing/pulling the right way; `None` if there is none.
 fn stable_balance(range: f64, balance: &dyn Fn(f64) -> Option<PatellaBalance>) -> Option<f64> {
-    const STEPS: usize = 24;
-    let moment = |tilt: f64| {
+    const STEPS: usize = 12;
+    let mut moment = |tilt: f64| {
         balance(tilt)
             .filter(PatellaBalance::is_physical)
             .map_or(f64::NAN, |b| b.moment_arm)
@@ -229,25 +297,11 @@ fn stable_balance(range: f64, balance: &dyn Fn(f64) -> Option<PatellaBalance>) -
     let mut best: Option<f64> = None;
     for i in 0..STEPS {
         let (m0, m1) = (ms[i], ms[i + 1]);
-        if !(m0.is_finite() && m1.is_finite() && m0 >= 0.0 && m1 < 0.0) {
-            continue;
-        }
-        let (mut lo, mut hi) = (xs[i], xs[i + 1]);
-        for _ in 0..30 {
-            let mid = 0.5 * (lo + hi);
-            let m = moment(mid);
-            if !m.is_finite() {
-                break;
+        if m0.is_finite() && m1.is_finite() && m0 >= 0.0 && m1 < 0.0 {
+            let x = refine(xs[i], m0, xs[i + 1], m1, TILT_TOLERANCE, &mut moment);
+            if best.is_none_or(|b| x.abs() < b.abs()) {
+                best = Some(x);
             }
-            if m >= 0.0 {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        let x = 0.5 * (lo + hi);
-        if best.is_none_or(|b| x.abs() < b.abs()) {
-            best = Some(x);
         }
     }
     best
@@ -371,7 +425,9 @@ impl SeatedPose {
             let pose = rotation_about(carried * lm.patella.dome_apex, Vector3::x(), tilt) * carried;
             let apex = pose * lm.patella.dome_apex;
             let dir_w = (knee_w - apex).try_normalize(1e-12)?;
-            let back_w = Translation3::from(-dir_w * 0.05) * pose;
+            // Backed off far enough to clear the femur whatever the tilt (the dome's rim moves
+            // by at most its radius).
+            let back_w = Translation3::from(-dir_w * PATELLA_BACK_OFF_M) * pose;
             let dir_f = femur.inverse_transform_vector(&dir_w);
             let touch = cast_touch(
                 &sh.patella,
@@ -379,7 +435,7 @@ impl SeatedPose {
                 dir_f,
                 &sh.femur,
                 s.contact_gap,
-                0.1,
+                2.0 * PATELLA_BACK_OFF_M,
             )
             .filter(|t| t.distance > 0.0)?;
             let touch_w = Touch {
@@ -392,10 +448,22 @@ impl SeatedPose {
         let tendon =
             |q: &Isometry3<f64>| (q * lm.patella.tendon_attachment - lm.tibia.tuberosity).norm();
         let range = s.patella_range_deg.to_radians();
+        let residual = |beta: f64, tilt: f64| {
+            place(beta, tilt).map_or(f64::NAN, |(q, _)| tendon(&q) - length)
+        };
+        let untilted_beta = root(-range, range, 18, &mut |beta| residual(beta, 0.0));
+        // A small change of tilt moves the tendon attachment by millimetres: the root is
+        // searched near the last one found.
+        let last_beta = std::cell::Cell::new(untilted_beta);
         let on_tendon = |tilt: f64| -> Option<(Isometry3<f64>, Touch)> {
-            let mut residual =
-                |beta: f64| place(beta, tilt).map_or(f64::NAN, |(q, _)| tendon(&q) - length);
-            let beta = root(-range, range, 18, &mut residual)?;
+            let beta = root_near(
+                last_beta.get()?,
+                2f64.to_radians(),
+                -range,
+                range,
+                &mut |beta| residual(beta, tilt),
+            )?;
+            last_beta.set(Some(beta));
             place(beta, tilt)
         };
         let balance = |tilt: f64| {
