@@ -326,7 +326,7 @@ impl PlanChart {
         let font = (FONT_FAMILY, LABEL_SIZE).into_font().color(&BLACK);
         chart
             .draw_series(self.annotations.iter().map(|a| {
-                EmptyElement::at((a.x, a.y)) + Text::new(a.text.clone(), (6, -20), font.clone())
+                EmptyElement::at((a.x, a.y)) + Text::new(a.text.clone(), a.offset_px, font.clone())
             }))
             .map_err(draw_error)?;
 

@@ -124,11 +124,9 @@ impl ContactPathFigure<'_> {
                 first.2,
                 format!("{name} start {:.0}°", first.0),
             ));
-            chart.annotations.push(Annotation::new(
-                last.1,
-                last.2,
-                format!("{name} end {:.0}°", last.0),
-            ));
+            chart.annotations.push(
+                Annotation::new(last.1, last.2, format!("{name} end {:.0}°", last.0)).below(),
+            );
         }
         if lo.is_finite() && hi.is_finite() {
             chart.color_bar = Some(ColorBar {
