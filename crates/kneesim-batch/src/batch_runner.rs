@@ -86,7 +86,7 @@ pub fn collect_records(out: &Path, more: &[PathBuf]) -> Result<(Plan, Vec<RunRec
         return Err(BatchError::Merge {
             dir: out.to_path_buf(),
             message: format!(
-                "{} of {} runs have no record of this plan ({}{}): run the missing shards (`--shard i/n`) into this directory, then merge again",
+                "{} of {} runs have no record of this plan ({}{}): run the missing shards (`--shard i/n`) into this directory, or give the directories they ran into (`--merge --out OUT DIR…`)",
                 missing.len(),
                 plan.runs.len(),
                 missing
