@@ -136,6 +136,15 @@ fn cases() -> Vec<Case> {
             })),
             "re-export",
         ),
+        c(
+            "boxes-not-a-knee.stl",
+            load!(P::Landmark {
+                component: "femur",
+                landmark: "medial_condyle_centre",
+                ..
+            }),
+            "[landmarks.femur]",
+        ),
         c("one-shell.stl", load!(P::Components { .. }), "[components]"),
         c(
             "four-shells.stl",

@@ -148,6 +148,7 @@ pub fn files() -> Vec<(String, Vec<u8>)> {
     );
 
     // --- Components in one STL ---
+    add("boxes-not-a-knee.stl", knee_bin.clone());
     add("one-shell.stl", binary(&boxes[0], "only the femur"));
     let mut four = knee.clone();
     four.append(&cuboid([100.0, 10.0, 30.0], [130.0, 40.0, 40.0]));
