@@ -475,7 +475,7 @@ fn the_cli_refuses_every_corpus_case_without_panic_or_output() {
 }
 
 #[test]
-fn a_million_triangles_in_one_shell_is_refused_quickly() {
+fn a_million_triangles_in_one_shell_is_refused() {
     // A finely tessellated torus: one closed shell of exactly 1 000 000 triangles (50 MB),
     // made here rather than committed.
     let (nu, nv) = (1000usize, 500usize);
