@@ -5,12 +5,15 @@
 //!
 //! Writes to `--out` (default `results/<prosthesis>/`) `trajectory.json` (or
 //! `trajectory-partial.json` when a health check stops the run) and the report of
-//! `kneesim-report`: `forces.csv/.svg/.png`, `chi.csv/.svg/.png`, `summary.json`.
+//! `kneesim-report`: `forces.csv/.svg/.png`, `chi.csv/.svg/.png`, `contact_path.svg/.png`,
+//! `summary.json`, plus `timing.json`. With `--reanalyse DIR`, naming the prosthesis as well
+//! draws its insert under the contact paths.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use clap::Parser;
+use kneesim::mesh::SurfaceMesh;
 use kneesim::prosthesis::Prosthesis;
 use kneesim::report::{Provenance, ReportSummary, SquatReport, split_wall_clock};
 use kneesim::slideroll::Settings as SlideRollSettings;
@@ -29,12 +32,13 @@ struct Args {
     /// `trajectory-partial.json`) instead of simulating; writes into the same directory.
     #[arg(long, value_name = "DIR")]
     reanalyse: Option<PathBuf>,
-    /// Width of the flexion bins of χ (°).
-    #[arg(long, default_value_t = 1.0)]
-    bin_width_deg: f64,
-    /// Half-width of the moving average smoothing the contact points (samples; 0 = none).
-    #[arg(long, default_value_t = 0)]
-    smoothing: usize,
+    /// Width of the flexion bins of χ (°; default: the post-processor's, 5°).
+    #[arg(long)]
+    bin_width_deg: Option<f64>,
+    /// Half-width of the moving average smoothing the contact points (samples; 0 = none;
+    /// default: the post-processor's, 200 samples = 50 ms at the default recording).
+    #[arg(long)]
+    smoothing: Option<usize>,
 }
 
 fn report(
@@ -44,11 +48,13 @@ fn report(
     descent_from_s: f64,
     simulation: Option<serde_json::Value>,
     (squat_settings, inputs): (serde_json::Value, Vec<PathBuf>),
+    tibia: Option<&SurfaceMesh>,
 ) -> anyhow::Result<ReportSummary> {
+    let defaults = SlideRollSettings::default();
     let settings = SlideRollSettings {
-        bin_width_deg: args.bin_width_deg,
-        smoothing_half_window: args.smoothing,
-        ..SlideRollSettings::default()
+        bin_width_deg: args.bin_width_deg.unwrap_or(defaults.bin_width_deg),
+        smoothing_half_window: args.smoothing.unwrap_or(defaults.smoothing_half_window),
+        ..defaults
     };
     let provenance = Provenance::new(
         serde_json::json!({ "squat": squat_settings, "post_processing": settings }),
@@ -59,7 +65,7 @@ fn report(
         settings,
         descent_from_s,
     }
-    .write_with_provenance(dir, simulation, None, Some(provenance))?;
+    .write_with_provenance(dir, simulation, tibia, Some(provenance))?;
     let show = |v: Option<f64>| v.map_or("     –".to_string(), |v| format!("{v:6.3}"));
     println!("flexion_deg  chi_path_medial  chi_path_lateral  chi_medial  chi_lateral");
     for c in &summary.chi {
@@ -97,6 +103,13 @@ fn main() -> anyhow::Result<()> {
         let tr = Trajectory::read_json(&path)
             .with_context(|| format!("re-analysing {}", dir.display()))?;
         let recorded: Option<SquatSettings> = serde_json::from_value(tr.settings.clone()).ok();
+        // The insert under the contact paths, if the user names the prosthesis again.
+        let prosthesis = match &args.input {
+            Some(input) => Some(
+                Prosthesis::load(input).with_context(|| format!("loading {}", input.display()))?,
+            ),
+            None => None,
+        };
         report(
             &args,
             &tr,
@@ -106,6 +119,7 @@ fn main() -> anyhow::Result<()> {
                 .map_or(0.0, SquatSettings::descent_start_s),
             None,
             (tr.settings.clone(), vec![path.clone()]),
+            prosthesis.as_ref().map(|p| &p.tibia.mesh),
         )?;
         println!("re-analysed {} into {}", path.display(), dir.display());
         return Ok(());
@@ -154,6 +168,7 @@ fn main() -> anyhow::Result<()> {
                 descent_from_s,
                 Some(simulation),
                 (serde_json::to_value(settings)?, p.input_files()),
+                Some(&p.tibia.mesh),
             )?;
             println!("{}", serde_json::to_string_pretty(&run.summary)?);
             println!("results in {}", out.display());
@@ -173,6 +188,7 @@ fn main() -> anyhow::Result<()> {
                 descent_from_s,
                 None,
                 (serde_json::to_value(settings)?, p.input_files()),
+                Some(&p.tibia.mesh),
             )?;
             anyhow::bail!(
                 "simulation stopped at t = {time:.4} s, flexion {flexion_deg:.1}°: {problem}\n(partial trajectory and report up to there in {})",
