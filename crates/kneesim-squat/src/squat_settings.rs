@@ -50,7 +50,7 @@ impl Default for Drive {
     fn default() -> Self {
         Drive::Controlled {
             flexion_rate_deg_s: 50.0,
-            final_flexion_deg: 121.0,
+            final_flexion_deg: 120.0,
             settle_s: 0.15,
             gain_mm_per_deg: 10.0,
             integral_time_s: 0.2,
