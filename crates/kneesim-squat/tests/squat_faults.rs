@@ -32,6 +32,7 @@ fn stopped(p: &Prosthesis, s: &SquatSettings) -> Stop {
     match SquatSimulation::run(p, s, &mut |_| {}) {
         Err(e @ SquatError::Unhealthy { .. }) => {
             let message = e.to_string();
+            eprintln!("{message}");
             let SquatError::Unhealthy {
                 time,
                 flexion_deg,
@@ -136,11 +137,18 @@ fn a_lateral_quadriceps_pull_without_friction_dislocates_the_patella() {
 #[test]
 fn a_start_in_full_extension_loses_the_patella() {
     let p = coarse();
-    // Seated at 0°, the patella rides above the trochlea and drops off it once loaded.
+    let d = SquatSettings::default();
+    // Seated at 0°, the patella rides at the top of the trochlea and, once loaded, carries
+    // nothing for longer than a 20 ms tolerance (with the default 50 ms the energy check stops
+    // this run later, at 0.18 s).
     let s = SquatSettings {
         initial_flexion_deg: 0.0,
+        health: HealthSettings {
+            max_contact_loss_s: 0.02,
+            ..d.health
+        },
         max_time_s: 0.3,
-        ..SquatSettings::default()
+        ..d
     };
     let stop = stopped(&p, &s);
     assert!(
@@ -167,10 +175,10 @@ fn a_start_in_full_extension_loses_the_patella() {
 fn an_unloaded_knee_reports_the_condyle_that_lost_contact() {
     let p = coarse();
     let d = SquatSettings::default();
-    // 1 N of body weight barely presses the condyles together; with no tolerance for gaps,
-    // the first unloaded sample after the ramp stops the run.
+    // 20 N of body weight barely presses the condyles together; with no tolerance for gaps,
+    // the first unloaded sample of one condyle after the ramp stops the run.
     let s = SquatSettings {
-        body_weight_n: Some(1.0),
+        body_weight_n: Some(20.0),
         health: HealthSettings {
             max_contact_loss_s: 0.0,
             ..d.health
