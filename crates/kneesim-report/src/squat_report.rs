@@ -155,7 +155,7 @@ impl SquatReport<'_> {
             chi: [20.0, 40.0, 60.0, 80.0, 100.0, 120.0]
                 .into_iter()
                 .filter_map(|a| {
-                    table.at(a).map(|b| ChiAt {
+                    table.reported_at(a).map(|b| ChiAt {
                         flexion_deg: a,
                         chi_medial: b.medial.chi,
                         chi_lateral: b.lateral.chi,

@@ -44,6 +44,17 @@ impl ChiTable {
             .find(|b| b.flexion_lo_deg <= flexion_deg && flexion_deg < b.flexion_hi_deg)
     }
 
+    /// The value reported "at" `flexion_deg` (°): the bin containing it, or else the bin that
+    /// ends at it — so a descent that stops at 120° reports its last bin (115–120° for 5° bins)
+    /// at 120°.
+    pub fn reported_at(&self, flexion_deg: f64) -> Option<&ChiBin> {
+        self.at(flexion_deg).or_else(|| {
+            self.bins
+                .iter()
+                .find(|b| (b.flexion_hi_deg - flexion_deg).abs() < 1e-9)
+        })
+    }
+
     /// The table as CSV text ([`CHI_CSV_HEADER`], one line per bin, empty fields for `None`).
     pub fn csv_string(&self) -> String {
         let mut out = String::from(CHI_CSV_HEADER);
@@ -94,5 +105,38 @@ impl ChiTable {
             let _ = std::fs::remove_file(&tmp);
         }
         result.map_err(io)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn table(edges: &[f64]) -> ChiTable {
+        ChiTable {
+            bin_width_deg: 5.0,
+            bins: edges
+                .windows(2)
+                .map(|w| ChiBin {
+                    flexion_deg: 0.5 * (w[0] + w[1]),
+                    flexion_lo_deg: w[0],
+                    flexion_hi_deg: w[1],
+                    ..ChiBin::default()
+                })
+                .collect(),
+            ..ChiTable::default()
+        }
+    }
+
+    #[test]
+    fn reported_at_takes_the_containing_bin_then_the_one_ending_there() {
+        let t = table(&[20.0, 25.0, 30.0]);
+        assert_eq!(t.reported_at(20.0).map(|b| b.flexion_deg), Some(22.5));
+        assert_eq!(t.reported_at(25.0).map(|b| b.flexion_deg), Some(27.5));
+        // The descent ends at 30°: its last bin is reported there, and nothing beyond.
+        assert!(t.at(30.0).is_none());
+        assert_eq!(t.reported_at(30.0).map(|b| b.flexion_deg), Some(27.5));
+        assert!(t.reported_at(31.0).is_none());
+        assert!(t.reported_at(19.0).is_none());
     }
 }
