@@ -98,20 +98,8 @@ struct Touch {
     normal: Vector3<f64>,
 }
 
-/// Distance travelled by `moving` (at `pose`) along `dir` before touching `fixed` (at
-/// identity), stopping `gap` short; `None` if it never touches within `max`.
-fn cast(
-    moving: &TriMesh,
-    pose: &Isometry3<f64>,
-    dir: Vector3<f64>,
-    fixed: &TriMesh,
-    gap: f64,
-    max: f64,
-) -> Option<f64> {
-    cast_touch(moving, pose, dir, fixed, gap, max).map(|t| t.distance)
-}
-
-/// [`cast`] with the geometry of the touch.
+/// Where `moving` (at `pose`), travelling along `dir`, first touches `fixed` (at identity),
+/// stopping `gap` short; `None` if it never touches within `max`.
 fn cast_touch(
     moving: &TriMesh,
     pose: &Isometry3<f64>,
@@ -213,13 +201,7 @@ fn root(a: f64, b: f64, steps: usize, f: &mut dyn FnMut(f64) -> f64) -> Option<f
 
 /// Root of `f` near `x0`: steps of `step` outwards on both sides (within `[lo, hi]`) until the
 /// sign changes, then [`refine`]; `None` if none.
-fn root_near(
-    x0: f64,
-    step: f64,
-    lo: f64,
-    hi: f64,
-    f: &mut dyn FnMut(f64) -> f64,
-) -> Option<f64> {
+fn root_near(x0: f64, step: f64, lo: f64, hi: f64, f: &mut dyn FnMut(f64) -> f64) -> Option<f64> {
     let f0 = f(x0);
     let mut last = [(x0, f0), (x0, f0)];
     let steps = ((hi - lo) / step).ceil() as usize;
@@ -367,8 +349,9 @@ impl SeatedPose {
             Translation3::new(0.0, lift, dz) * rotation_about(contact, Vector3::z(), roll) * flex
         };
         let drop = |pose: Isometry3<f64>| -> Option<Isometry3<f64>> {
-            let t =
-                cast(&sh.femur, &pose, down, &sh.tibia, s.contact_gap, 0.2).filter(|&t| t > 0.0)?;
+            let t = cast_touch(&sh.femur, &pose, down, &sh.tibia, s.contact_gap, 0.2)
+                .map(|t| t.distance)
+                .filter(|&t| t > 0.0)?;
             Some(Translation3::from(down * t) * pose)
         };
         let height = |pose: &Isometry3<f64>| (pose * knee).y;
@@ -419,7 +402,7 @@ impl SeatedPose {
         let knee_w = femur * knee;
         let length = p.anthropometry.patellar_tendon_length;
         let quadriceps_origin = femur * lm.femur.quadriceps_origin;
-        // `cast` holds `fixed` at identity, so the patella is cast in the femur's frame.
+        // `cast_touch` holds `fixed` at identity, so the patella is cast in the femur's frame.
         let place = |beta: f64, tilt: f64| -> Option<(Isometry3<f64>, Touch)> {
             let carried = rotation_about(knee_w, Vector3::x(), beta) * femur;
             let pose = rotation_about(carried * lm.patella.dome_apex, Vector3::x(), tilt) * carried;
@@ -448,9 +431,8 @@ impl SeatedPose {
         let tendon =
             |q: &Isometry3<f64>| (q * lm.patella.tendon_attachment - lm.tibia.tuberosity).norm();
         let range = s.patella_range_deg.to_radians();
-        let residual = |beta: f64, tilt: f64| {
-            place(beta, tilt).map_or(f64::NAN, |(q, _)| tendon(&q) - length)
-        };
+        let residual =
+            |beta: f64, tilt: f64| place(beta, tilt).map_or(f64::NAN, |(q, _)| tendon(&q) - length);
         let untilted_beta = root(-range, range, 18, &mut |beta| residual(beta, 0.0));
         // A small change of tilt moves the tendon attachment by millimetres: the root is
         // searched near the last one found.
@@ -486,8 +468,8 @@ impl SeatedPose {
         })?;
         let tilt_range = s.patella_tilt_range_deg.to_radians();
         let patella_tilt = stable_balance(tilt_range, &balance).unwrap_or(0.0);
-        let (patella, _) = on_tendon(patella_tilt)
-            .ok_or_else(|| err("patella lost the trochlea".into()))?;
+        let (patella, _) =
+            on_tendon(patella_tilt).ok_or_else(|| err("patella lost the trochlea".into()))?;
         let patella_balance = balance(patella_tilt).unwrap_or(untilted);
         let tendon_length = tendon(&patella);
         let patella_gap = distance(&sh.patella, &(femur.inverse() * patella), &sh.femur);

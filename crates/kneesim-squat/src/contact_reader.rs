@@ -94,7 +94,11 @@ pub fn read_contacts_against(
                     (to_point(pt.local_p2), to_point(pt.local_p1))
                 };
                 // The point of the non-reference body, in the world.
-                let probe = if reference_c == pair.collider1 { w2 } else { w1 };
+                let probe = if reference_c == pair.collider1 {
+                    w2
+                } else {
+                    w1
+                };
                 let penetration = reference_collider
                     .and_then(|c| depth_below(c, probe))
                     .unwrap_or(-pt.dist);

@@ -9,8 +9,8 @@ use nalgebra::{Point3, Vector3};
 use rapier3d_f64::prelude::*;
 
 use crate::{
-    Blankevoort1991Ligament, ContactHook, ContactReference, SquatError, SquatSettings, read_contacts,
-    read_contacts_against,
+    Blankevoort1991Ligament, ContactHook, ContactReference, SquatError, SquatSettings,
+    read_contacts, read_contacts_against,
 };
 
 /// Collider handles of one body's articular surfaces.
