@@ -151,9 +151,12 @@ fn main() -> anyhow::Result<()> {
         )
     });
     eprintln!();
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    // The output directory is made only when there is something to put in it.
+    let make_out =
+        || std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()));
     match result {
         Ok(run) => {
+            make_out()?;
             run.trajectory.write_json(&out.join("trajectory.json"))?;
             // Wall-clock times go to timing.json so that summary.json is reproducible.
             let (simulation, timing) = split_wall_clock(serde_json::to_value(&run.summary)?);
@@ -180,6 +183,7 @@ fn main() -> anyhow::Result<()> {
             problem,
             trajectory,
         }) => {
+            make_out()?;
             trajectory.write_json(&out.join("trajectory-partial.json"))?;
             report(
                 &args,
