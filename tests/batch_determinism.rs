@@ -16,7 +16,7 @@ fn threads_order_and_shards_give_identical_outputs() {
             ProsthesisDesign::multi_radius_flat(),
         ],
     );
-    let mut study = batch_support::short_study(inputs.clone(), 30.0);
+    let mut study = batch_support::short_study(inputs.clone(), 27.0);
     study.sweep.insert(
         "squat.quadriceps_stiffness_n_per_mm".into(),
         vec![toml::Value::Float(40.0), toml::Value::Float(60.0)],
@@ -53,7 +53,7 @@ fn threads_order_and_shards_give_identical_outputs() {
             "{}: no cubic, the comparison would be empty",
             r.id
         );
-        assert!(r.max_flexion_deg().unwrap() > 29.0);
+        assert!(r.max_flexion_deg().unwrap() > 26.0);
     }
     // The two stiffnesses must actually differ, or the sweep did nothing.
     assert_ne!(records_a[0].curve, records_a[1].curve);
@@ -71,12 +71,18 @@ fn threads_order_and_shards_give_identical_outputs() {
     .unwrap();
     let missing = collect_records(&out_b, &[]).unwrap_err().to_string();
     assert!(missing.contains("2 of 4 runs have no record"), "{missing}");
+    // The other shard ran elsewhere (another machine's output directory): merged from there,
+    // then its files copied in, as a user would after the fact.
+    let out_c = dir.path().join("c");
     BatchRunner {
         threads: 2,
         shard: Shard::new(1, 2).unwrap(),
     }
-    .run(&plan_b, &out_b, &Silent)
+    .run(&plan_b, &out_c, &Silent)
     .unwrap();
+    let (_, records_bc) = collect_records(&out_b, std::slice::from_ref(&out_c)).unwrap();
+    assert_eq!(records_bc, records_a);
+    batch_support::copy_tree(&out_c, &out_b);
     let (plan, records_b) = collect_records(&out_b, &[]).unwrap();
     assert_eq!(records_b, records_a);
     BatchReport {

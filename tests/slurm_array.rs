@@ -227,14 +227,13 @@ fn sharded_study_as_slurm_array_equals_single_machine_run() {
         },
     );
 
-    // The study: two coarse stand-ins × two quadriceps stiffnesses, short descents.
-    batch_support::coarse(&d.join("knees"), &{
-        std::fs::create_dir_all(d.join("knees")).unwrap();
-        [
-            ProsthesisDesign::single_radius_prototype(),
-            ProsthesisDesign::multi_radius_flat(),
-        ]
-    });
+    // The study: a coarse stand-in × two quadriceps stiffnesses, short descents (a run costs
+    // mostly its seating, so two runs are enough: one per array task).
+    std::fs::create_dir_all(d.join("knees")).unwrap();
+    batch_support::coarse(
+        &d.join("knees"),
+        &[ProsthesisDesign::single_radius_prototype()],
+    );
     let study = d.join("study.toml");
     std::fs::write(
         &study,
@@ -318,7 +317,7 @@ fn sharded_study_as_slurm_array_equals_single_machine_run() {
         .unwrap();
     assert!(st.success(), "merge failed");
     let csv = std::fs::read_to_string(sharded.join("summary.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 4 * 3, "four runs, three rows each");
+    assert_eq!(csv.lines().count(), 1 + 2 * 3, "two runs, three rows each");
     batch_support::assert_same_tree(&single, &sharded);
     drop(daemons);
 }

@@ -73,3 +73,29 @@ pub fn assert_same_tree(a: &Path, b: &Path) {
         assert!(v == &tb[k], "{k} differs");
     }
 }
+
+/// Copies every file under `from` into `to` (same relative paths), creating directories.
+pub fn copy_tree(from: &Path, to: &Path) {
+    for (rel, bytes) in raw_tree(from) {
+        let dst = to.join(rel);
+        std::fs::create_dir_all(dst.parent().unwrap()).unwrap();
+        std::fs::write(dst, bytes).unwrap();
+    }
+}
+
+fn raw_tree(dir: &Path) -> Vec<(PathBuf, Vec<u8>)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).unwrap().to_path_buf();
+                out.push((rel, std::fs::read(&p).unwrap()));
+            }
+        }
+    }
+    out
+}
