@@ -71,20 +71,11 @@ pub struct SideResult {
     pub peak_ftf_flexion_deg: Option<f64>,
 }
 
-/// χ of one flexion bin (the curve drawn in the figures).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct CurvePoint {
-    /// Bin centre (°).
-    pub flexion_deg: f64,
-    /// Thesis χ, medial.
-    pub chi_medial: Option<f64>,
-    /// Thesis χ, lateral.
-    pub chi_lateral: Option<f64>,
-    /// χ_path, medial.
-    pub chi_path_medial: Option<f64>,
-    /// χ_path, lateral.
-    pub chi_path_lateral: Option<f64>,
-}
+/// χ of one flexion bin (the curve drawn in the figures): the report's [`ChiAt`] with
+/// `flexion_deg` the bin centre (°).
+///
+/// [`ChiAt`]: kneesim_report::ChiAt
+pub type CurvePoint = kneesim_report::ChiAt;
 
 /// The results of one run that the batch summary needs: no wall-clock times, so records are
 /// identical for identical inputs whatever the machine, thread count or order.
