@@ -1,6 +1,5 @@
 //! [`ChiTable`]: χ(α) and the forces on flexion bins, and its CSV file.
 
-use std::io::Write;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
@@ -92,19 +91,10 @@ impl ChiTable {
             path: path.to_path_buf(),
             source: e,
         };
-        let mut tmp_name = path.file_name().unwrap_or_default().to_os_string();
-        tmp_name.push(".tmp");
-        let tmp = path.with_file_name(tmp_name);
-        let result = (|| {
-            let mut f = std::fs::File::create(&tmp)?;
-            f.write_all(self.csv_string().as_bytes())?;
-            f.sync_all()?;
-            std::fs::rename(&tmp, path)
-        })();
-        if result.is_err() {
-            let _ = std::fs::remove_file(&tmp);
-        }
-        result.map_err(io)
+        kneesim_trajectory::write_file_atomically(path, |w| {
+            w.write_all(self.csv_string().as_bytes())
+        })
+        .map_err(io)
     }
 }
 

@@ -3,6 +3,7 @@
 //! medio-lateral, y up, z anterior; SI units.
 #![warn(missing_docs)]
 
+mod atomic_file;
 mod body_state;
 mod contact_point;
 mod force_element_state;
@@ -11,6 +12,7 @@ mod sample;
 mod trajectory;
 mod trajectory_error;
 
+pub use atomic_file::write_file_atomically;
 pub use body_state::BodyState;
 pub use contact_point::{ContactPoint, ContactSet};
 pub use force_element_state::ForceElementState;

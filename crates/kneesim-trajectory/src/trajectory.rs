@@ -51,22 +51,16 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    /// Writes the trajectory as JSON, to a temporary file renamed into place.
+    /// Writes the trajectory as JSON, atomically ([`write_file_atomically`](crate::write_file_atomically)).
     pub fn write_json(&self, path: &Path) -> Result<(), TrajectoryError> {
         let io = |e: std::io::Error| TrajectoryError::Io {
             path: path.to_path_buf(),
             source: e,
         };
-        let tmp = path.with_extension("json.tmp");
-        let file = std::fs::File::create(&tmp).map_err(io)?;
-        let mut w = std::io::BufWriter::new(file);
-        serde_json::to_writer(&mut w, self).map_err(|e| TrajectoryError::Format {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        })?;
-        std::io::Write::flush(&mut w).map_err(io)?;
-        drop(w);
-        std::fs::rename(&tmp, path).map_err(io)
+        crate::write_file_atomically(path, |w| {
+            serde_json::to_writer(w, self).map_err(std::io::Error::other)
+        })
+        .map_err(io)
     }
 
     /// Reads a trajectory written by [`write_json`](Self::write_json).
