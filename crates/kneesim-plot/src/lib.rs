@@ -12,6 +12,7 @@
 mod annotation;
 mod atomic_write;
 mod band;
+mod chart_style;
 mod color_bar;
 mod color_scale;
 mod embedded_font;

@@ -14,15 +14,9 @@ use crate::{LegendPosition, LinePattern, PlotError, Rgb, Series};
 /// Opacity of band fills.
 const BAND_ALPHA: f64 = 0.18;
 
-// Font sizes (px). Keep them even: plotters 0.3.7's ab_glyph backend places each glyph at
-// `(size/2 + glyph_top) as i32`, which truncates toward zero, so with odd sizes short glyphs
-// (`.`, `,`) land one pixel higher than tall ones.
-/// Title font size (px).
-const TITLE_SIZE: u32 = 24;
-/// Tick label and legend font size (px).
-const LABEL_SIZE: u32 = 16;
-/// Axis description font size (px).
-const AXIS_DESC_SIZE: u32 = 18;
+use crate::chart_style::{
+    AXIS_DESC_SIZE, LABEL_SIZE, MARGIN, TITLE_SIZE, X_LABEL_AREA, Y_LABEL_AREA,
+};
 
 /// An x–y line chart: title, axis labels, series (solid or dashed lines, optional shaded
 /// bands), written as SVG or PNG with [`LineChart::write_svg`] / [`LineChart::write_png`]
@@ -219,9 +213,9 @@ impl LineChart {
         root.fill(&WHITE).map_err(draw_error)?;
         let mut chart = ChartBuilder::on(root)
             .caption(&self.title, (FONT_FAMILY, TITLE_SIZE))
-            .margin(16)
-            .x_label_area_size(52)
-            .y_label_area_size(68)
+            .margin(MARGIN)
+            .x_label_area_size(X_LABEL_AREA)
+            .y_label_area_size(Y_LABEL_AREA)
             .build_cartesian_2d(ranges.x.0..ranges.x.1, ranges.y.0..ranges.y.1)
             .map_err(draw_error)?;
         chart

@@ -13,12 +13,9 @@ use crate::{
     Series, ShadedPolygon,
 };
 
-const TITLE_SIZE: u32 = 24;
-const LABEL_SIZE: u32 = 16;
-const AXIS_DESC_SIZE: u32 = 18;
-const MARGIN: u32 = 16;
-const X_LABEL_AREA: u32 = 52;
-const Y_LABEL_AREA: u32 = 68;
+use crate::chart_style::{
+    AXIS_DESC_SIZE, LABEL_SIZE, MARGIN, TITLE_SIZE, X_LABEL_AREA, Y_LABEL_AREA,
+};
 /// Width of the strip right of the plot that holds the colour bar (px).
 const COLOR_BAR_STRIP: u32 = 130;
 
