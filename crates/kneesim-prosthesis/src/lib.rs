@@ -11,6 +11,7 @@
 mod anthropometry;
 mod circle_fit;
 mod component;
+mod contact_material;
 mod contact_surfaces;
 mod frame;
 mod landmark_detection;
@@ -31,6 +32,7 @@ mod units;
 pub use anthropometry::{Anthropometry, STANDARD_GRAVITY, SegmentMass};
 pub use circle_fit::CircleFit;
 pub use component::{Component, ComponentKind};
+pub use contact_material::ContactMaterial;
 pub use contact_surfaces::{ContactSurfaces, CropSettings};
 pub use frame::{Frame, FrameError, NamedFrame};
 pub use landmark_detection::{

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::{Frame, ManifestProblem, ProsthesisError, Side, Units};
+use crate::{ContactMaterial, Frame, ManifestProblem, ProsthesisError, Side, Units};
 
 /// One STL per component, as an alternative to a single combined STL.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -102,13 +102,15 @@ pub struct SegmentOverrides {
 /// frame = "kneesim"       # or "opensim", or { rotation = [(…),(…),(…)] }
 /// side = "right"          # decides which side is medial
 /// stl = "tp-primary.stl"  # one file with all three components …
-/// # (components)          # … or one file each
+/// # [components]          # … or one file each
 /// # femur = "femur.stl"; tibia = "tibia.stl"; patella = "patella.stl"
-/// (segments)
+/// [segments]
 /// body_weight_n = 800.0
 /// [landmarks.tibia]
 /// tuberosity = [0.0, -30.0, 28.0]
-/// (squat)                 # passed unchanged to the squat simulation settings
+/// [contact]               # the elastic layer (UHMWPE by default): see ContactMaterial
+/// thickness_m = 0.005
+/// [squat]                 # passed unchanged to the squat simulation settings
 /// ```
 /// Relative paths are relative to the manifest's directory.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -132,6 +134,8 @@ pub struct Manifest {
     pub segments: SegmentOverrides,
     /// Landmark overrides.
     pub landmarks: LandmarkOverrides,
+    /// The elastic layer of the articular contact (`[contact]`; UHMWPE by default).
+    pub contact: ContactMaterial,
     /// Settings for the squat simulation, kept as raw TOML for that stage to parse.
     pub squat: Option<toml::Table>,
 }

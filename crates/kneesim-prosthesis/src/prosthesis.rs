@@ -9,8 +9,8 @@ use nalgebra::{Point3, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    Anthropometry, Component, ComponentKind, Landmarks, Manifest, ProsthesisError, Side, Units,
-    classify_shells, resolve_landmarks,
+    Anthropometry, Component, ComponentKind, ContactMaterial, Landmarks, Manifest, ProsthesisError,
+    Side, Units, classify_shells, resolve_landmarks,
 };
 
 /// A prosthesis ready to simulate: three components in metres in the project frame (x
@@ -36,7 +36,9 @@ pub struct Prosthesis {
     pub landmarks: Landmarks,
     /// Segment lengths and mass properties.
     pub anthropometry: Anthropometry,
-    /// Raw `(squat)` table of the manifest, for the simulation settings.
+    /// The elastic layer of the articular contact (manifest `[contact]`, UHMWPE by default).
+    pub contact_material: ContactMaterial,
+    /// Raw `[squat]` table of the manifest, for the simulation settings.
     pub squat_settings: Option<toml::Table>,
 }
 
@@ -187,6 +189,12 @@ impl Prosthesis {
         let femur = comps.pop().ok_or_else(|| unreachable_err(source))?;
         check_plausible(&femur, &tibia, &patella, source, &manifest)?;
         let anthropometry = Anthropometry::from_overrides(&manifest.segments, manifest_path)?;
+        if let Some(problem) = manifest.contact.problem() {
+            return Err(ProsthesisError::ContactMaterial {
+                path: manifest_path.to_path_buf(),
+                problem,
+            });
+        }
         let to_model = |p: [f64; 3]| Point3::from(rotation * (Vector3::from(p) * scale));
         let landmarks = resolve_landmarks(
             &femur.mesh,
@@ -211,6 +219,7 @@ impl Prosthesis {
             patella,
             landmarks,
             anthropometry,
+            contact_material: manifest.contact,
             squat_settings: manifest.squat.clone(),
         })
     }

@@ -193,6 +193,14 @@ pub enum ProsthesisError {
         /// Valid range or reason.
         reason: String,
     },
+    /// The manifest's `[contact]` material is not physical.
+    #[error("{}: {problem}", path.display())]
+    ContactMaterial {
+        /// The manifest.
+        path: PathBuf,
+        /// What is wrong and the valid range.
+        problem: String,
+    },
     /// A landmark could not be detected on the mesh.
     #[error("{}: cannot detect landmark {landmark}: {reason}; give it in the manifest under [landmarks.{component}]", path.display())]
     Landmark {
