@@ -86,7 +86,10 @@ fn multi_point_sets_use_the_force_weighted_centroid() {
             b.on_femur = s.femur.to_local(&b.world);
             b.on_other = s.tibia.to_local(&b.world);
             b.normal_force = 75.0;
-            *set = ContactSet { points: vec![a, b] };
+            *set = ContactSet {
+                points: vec![a, b],
+                ..ContactSet::default()
+            };
         }
     }
     let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();

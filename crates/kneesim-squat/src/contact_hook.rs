@@ -40,14 +40,14 @@ impl ContactHook {
     }
 
     /// Makes the tibial colliders `tibia` the reference in their pairs, and the femur the
-    /// reference in pairs with the `patella` collider.
+    /// reference in pairs with the `patella` collider (if the patella has one).
     pub fn with_reference_surfaces(
         mut self,
         tibia: Vec<ColliderHandle>,
-        patella: ColliderHandle,
+        patella: Option<ColliderHandle>,
     ) -> Self {
         self.reference = tibia;
-        self.patella = Some(patella);
+        self.patella = patella;
         self
     }
 

@@ -43,12 +43,27 @@ impl HealthMonitor {
         if !finite || !flexion.is_finite() {
             return Err("non-finite body state (the solver diverged): reduce solver.dt_s".into());
         }
-        let pen = s.max_penetration();
+        let sets = [&s.medial, &s.lateral, &s.cam_post, &s.patellofemoral];
+        let deepest = |compliant: bool| {
+            sets.iter()
+                .filter(|c| c.patch.is_some() == compliant)
+                .map(|c| c.max_penetration())
+                .fold(0.0, f64::max)
+        };
+        let pen = deepest(false);
         if pen > h.max_penetration_m {
             return Err(format!(
                 "penetration {:.3} mm exceeds {:.3} mm: reduce solver.dt_s or raise solver.contact_natural_frequency_hz",
                 pen * 1e3,
                 h.max_penetration_m * 1e3
+            ));
+        }
+        let depth = deepest(true);
+        if depth > h.max_compliant_depth_m {
+            return Err(format!(
+                "the elastic layer is pressed {:.3} mm deep, beyond {:.3} mm: the contact is overloaded, or the layer is too thin (check [contact] thickness_m)",
+                depth * 1e3,
+                h.max_compliant_depth_m * 1e3
             ));
         }
         if s.time > self.loaded_after {

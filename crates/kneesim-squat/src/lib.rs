@@ -5,22 +5,31 @@
 //! This is the only crate that touches rapier; [`SquatWorld`] is the seam.
 #![warn(missing_docs)]
 
-mod adams_step;
 mod blankevoort1991_ligament;
+mod compliant_contacts;
 mod contact_hook;
+mod contact_joint;
+mod contact_model;
 mod contact_reader;
+mod descent_controller;
 mod health_monitor;
 mod squat_error;
 mod squat_settings;
 mod squat_simulation;
 mod squat_world;
 
-pub use adams_step::AdamsStep;
 pub use blankevoort1991_ligament::Blankevoort1991Ligament;
+pub use compliant_contacts::{CompliantContacts, CompliantLoads};
 pub use contact_hook::ContactHook;
+pub use contact_joint::ContactJoint;
+pub use contact_model::ContactModel;
 pub use contact_reader::{ContactReference, read_contacts, read_contacts_against};
+pub use descent_controller::DescentController;
 pub use health_monitor::HealthMonitor;
+pub use kneesim_contact::AdamsStep;
 pub use squat_error::SquatError;
 pub use squat_settings::{Drive, HealthSettings, SolverSettings, SquatSettings};
-pub use squat_simulation::{Progress, RunSummary, SquatRun, SquatSimulation};
+pub use squat_simulation::{
+    PRESSURE_MAP_FLEXIONS_DEG, Progress, RunSummary, SquatRun, SquatSimulation,
+};
 pub use squat_world::{ContactReadings, SquatWorld};

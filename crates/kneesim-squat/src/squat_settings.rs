@@ -5,7 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::SquatError;
+use kneesim_contact::ElasticFoundationSettings;
+
+use crate::{ContactModel, SquatError};
 
 /// How the knee is driven through the squat.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -52,7 +54,7 @@ impl Default for Drive {
             flexion_rate_deg_s: 50.0,
             final_flexion_deg: 120.0,
             settle_s: 0.15,
-            gain_mm_per_deg: 10.0,
+            gain_mm_per_deg: 4.0,
             integral_time_s: 0.2,
             derivative_time_s: 0.05,
         }
@@ -115,8 +117,13 @@ impl Default for SolverSettings {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct HealthSettings {
-    /// Largest tolerated femur–tibia or femur–patella penetration (m).
+    /// Largest tolerated femur–tibia or femur–patella penetration of rapier's rigid contact
+    /// (m).
     pub max_penetration_m: f64,
+    /// Largest compression of the elastic layer of the compliant contact at any surface
+    /// element (m): beyond half the default 5 mm layer the foundation law no longer describes
+    /// the material (its pressure there is hundreds of MPa, far beyond UHMWPE's yield).
+    pub max_compliant_depth_m: f64,
     /// A condyle (or the patella) may carry no load for at most this long (s) once the load
     /// is on.
     pub max_contact_loss_s: f64,
@@ -130,6 +137,7 @@ impl Default for HealthSettings {
     fn default() -> Self {
         Self {
             max_penetration_m: 5e-4,
+            max_compliant_depth_m: 2.5e-3,
             max_contact_loss_s: 0.05,
             max_patella_offset_m: 0.015,
             max_kinetic_to_work: 0.5,
@@ -143,6 +151,11 @@ impl Default for HealthSettings {
 pub struct SquatSettings {
     /// How the knee is driven.
     pub drive: Drive,
+    /// Articular contact model (elastic foundation by default; `"rapier"` for rapier's rigid
+    /// contact).
+    pub contact: ContactModel,
+    /// Discretisation and damping of the elastic-foundation contact.
+    pub elastic_foundation: ElasticFoundationSettings,
     /// Body weight (N); `None` uses the prosthesis's anthropometry (800 N by default).
     pub body_weight_n: Option<f64>,
     /// Duration of the STEP ramp of the load (s); thesis 0.03.
@@ -182,6 +195,8 @@ impl Default for SquatSettings {
     fn default() -> Self {
         Self {
             drive: Drive::default(),
+            contact: ContactModel::default(),
+            elastic_foundation: ElasticFoundationSettings::default(),
             body_weight_n: None,
             load_ramp_s: 0.03,
             quadriceps_stiffness_n_per_mm: 40.0,
@@ -324,6 +339,12 @@ impl SquatSettings {
             0.1,
         )?;
         range(
+            "health.max_compliant_depth_m",
+            self.health.max_compliant_depth_m,
+            0.0,
+            0.1,
+        )?;
+        range(
             "health.max_contact_loss_s",
             self.health.max_contact_loss_s,
             0.0,
@@ -341,6 +362,9 @@ impl SquatSettings {
             0.0,
             1e6,
         )?;
+        if let Some(problem) = self.elastic_foundation.problem() {
+            return Err(SquatError::Settings(problem));
+        }
         if self.record_every == 0 {
             return Err(SquatError::SettingZero {
                 name: "record_every",

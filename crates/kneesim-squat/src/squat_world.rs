@@ -4,22 +4,24 @@
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::parry_bridge::{to_glam_point, to_isometry, to_point, to_pose, to_vector};
 use kneesim_prosthesis::{ContactSurfaces, Landmarks, Prosthesis, SeatedPose};
-use kneesim_trajectory::{BodyState, ContactSet, ForceElementState};
+use kneesim_trajectory::{BodyState, ContactSet, ForceElementState, PressureMap};
 use nalgebra::{Point3, Vector3};
 use rapier3d_f64::prelude::*;
 
+use crate::compliant_contacts::{CompliantContacts, CompliantLoads};
 use crate::{
-    Blankevoort1991Ligament, ContactHook, ContactReference, SquatError, SquatSettings,
-    read_contacts, read_contacts_against,
+    Blankevoort1991Ligament, ContactHook, ContactJoint, ContactModel, ContactReference,
+    SolverSettings, SquatError, SquatSettings, read_contacts, read_contacts_against,
 };
 
 /// Collider handles of one body's articular surfaces.
+/// Compartments without a collider are in compliant contact.
 struct SurfaceColliders {
     femur: Vec<ColliderHandle>,
-    tibia_medial: ColliderHandle,
-    tibia_lateral: ColliderHandle,
+    tibia_medial: Option<ColliderHandle>,
+    tibia_lateral: Option<ColliderHandle>,
     tibia_intercondylar: Option<ColliderHandle>,
-    patella: ColliderHandle,
+    patella: Option<ColliderHandle>,
 }
 
 /// A collateral ligament: femoral and tibial attachments (model frame) and its law.
@@ -56,6 +58,12 @@ pub struct SquatWorld {
     /// Patella body.
     pub patella: RigidBodyHandle,
     colliders: SurfaceColliders,
+    compliant: Option<CompliantContacts>,
+    contact_joints: Option<[ContactJoint; 3]>,
+    damping_s_per_m: f64,
+    compliant_readings: Option<CompliantLoads>,
+    capture_pressure: bool,
+    pressure_map: Option<PressureMap>,
     quadriceps: ImpulseJointHandle,
     tendon: ImpulseJointHandle,
     ligaments: Vec<Ligament>,
@@ -96,41 +104,57 @@ fn vec(v: &Vector3<f64>) -> Vector {
     Vector::new(v.x, v.y, v.z)
 }
 
-impl SquatWorld {
-    /// Builds the scene at the seated pose. The quadriceps rest length starts at
-    /// `quadriceps_rest` (m).
-    pub fn new(
-        p: &Prosthesis,
-        surfaces: &ContactSurfaces,
-        seated: &SeatedPose,
-        settings: &SquatSettings,
-        quadriceps_rest: f64,
-    ) -> Result<Self, SquatError> {
-        let s = &settings.solver;
-        let mut world = PhysicsWorld::new();
-        world.gravity = if settings.gravity {
-            Vector::new(0.0, -kneesim_prosthesis::STANDARD_GRAVITY, 0.0)
-        } else {
-            Vector::ZERO
-        };
-        let ip = &mut world.integration_parameters;
-        ip.dt = s.dt_s;
-        ip.normalized_prediction_distance = s.prediction_distance_m;
-        ip.normalized_allowed_linear_error = s.allowed_linear_error_m;
-        ip.normalized_max_corrective_velocity = s.max_corrective_velocity_m_s;
-        ip.contact_softness.natural_frequency = s.contact_natural_frequency_hz;
-        ip.static_contact_softness.natural_frequency = 2.0 * s.contact_natural_frequency_hz;
-        ip.num_solver_iterations = s.solver_iterations;
-        ip.contact_recycling = false;
-        ip.contact_clustering = s.contact_clustering;
-        ip.friction_model = FrictionModel::Coulomb;
+/// The rapier bodies of the squat, before colliders and joints.
+struct Bodies {
+    ground: RigidBodyHandle,
+    femur: RigidBodyHandle,
+    tibia: RigidBodyHandle,
+    patella: RigidBodyHandle,
+}
 
-        let lm = p.landmarks;
-        let a = &p.anthropometry;
-        let ground = world.bodies.insert(RigidBodyBuilder::fixed());
-        let body = |pose: &nalgebra::Isometry3<f64>,
-                    com: Point3<f64>,
-                    m: &kneesim_prosthesis::SegmentMass| {
+/// The spring and rope joints of the extensor mechanism and the collateral ligaments.
+struct ForceElements {
+    quadriceps: ImpulseJointHandle,
+    tendon: ImpulseJointHandle,
+    tendon_length: f64,
+    ligaments: Vec<Ligament>,
+}
+
+/// A physics world with the solver settings of the squat.
+fn physics_world(settings: &SquatSettings) -> PhysicsWorld {
+    let s = &settings.solver;
+    let mut world = PhysicsWorld::new();
+    world.gravity = if settings.gravity {
+        Vector::new(0.0, -kneesim_prosthesis::STANDARD_GRAVITY, 0.0)
+    } else {
+        Vector::ZERO
+    };
+    let ip = &mut world.integration_parameters;
+    ip.dt = s.dt_s;
+    ip.normalized_prediction_distance = s.prediction_distance_m;
+    ip.normalized_allowed_linear_error = s.allowed_linear_error_m;
+    ip.normalized_max_corrective_velocity = s.max_corrective_velocity_m_s;
+    ip.contact_softness.natural_frequency = s.contact_natural_frequency_hz;
+    ip.static_contact_softness.natural_frequency = 2.0 * s.contact_natural_frequency_hz;
+    ip.num_solver_iterations = s.solver_iterations;
+    ip.contact_recycling = false;
+    ip.contact_clustering = s.contact_clustering;
+    ip.friction_model = FrictionModel::Coulomb;
+    world
+}
+
+/// Ground, femur, tibia and patella at the seated pose, with their segment masses (the
+/// patella scaled up to the solver's minimum mass, inertia with it).
+fn insert_bodies(
+    world: &mut PhysicsWorld,
+    p: &Prosthesis,
+    seated: &SeatedPose,
+    s: &SolverSettings,
+) -> Bodies {
+    let lm = p.landmarks;
+    let a = &p.anthropometry;
+    let body =
+        |pose: &nalgebra::Isometry3<f64>, com: Point3<f64>, m: &kneesim_prosthesis::SegmentMass| {
             RigidBodyBuilder::dynamic()
                 .pose(to_pose(pose))
                 .additional_mass_properties(MassProperties::new(
@@ -141,164 +165,264 @@ impl SquatWorld {
                 .can_sleep(false)
                 .build()
         };
-        let femur_com =
-            lm.femur.hip + (lm.femur.knee_centre() - lm.femur.hip) * a.femur.com_fraction;
-        let tibia_com = lm.tibia.plateau_centre()
-            + (lm.tibia.ankle - lm.tibia.plateau_centre()) * a.tibia.com_fraction;
-        let patella_com = p
-            .patella
-            .mesh
-            .aabb()
-            .map_or(lm.patella.dome_apex, |b| b.center());
-        let femur = world
+    let femur_com = lm.femur.hip + (lm.femur.knee_centre() - lm.femur.hip) * a.femur.com_fraction;
+    let tibia_com = lm.tibia.plateau_centre()
+        + (lm.tibia.ankle - lm.tibia.plateau_centre()) * a.tibia.com_fraction;
+    let patella_com = p
+        .patella
+        .mesh
+        .aabb()
+        .map_or(lm.patella.dome_apex, |b| b.center());
+    let mut patella_mass = a.patella;
+    if patella_mass.mass < s.patella_min_mass_kg {
+        let f = s.patella_min_mass_kg / patella_mass.mass.max(f64::MIN_POSITIVE);
+        patella_mass.mass *= f;
+        patella_mass.inertia *= f;
+    }
+    let mut patella_body = body(&seated.patella, patella_com, &patella_mass);
+    patella_body.set_angular_damping(s.patella_angular_damping_per_s);
+    Bodies {
+        ground: world.bodies.insert(RigidBodyBuilder::fixed()),
+        femur: world
             .bodies
-            .insert(body(&seated.femur, femur_com, &a.femur));
-        let tibia = world
+            .insert(body(&seated.femur, femur_com, &a.femur)),
+        tibia: world
             .bodies
-            .insert(body(&seated.tibia, tibia_com, &a.tibia));
-        let mut patella_mass = a.patella;
-        if patella_mass.mass < s.patella_min_mass_kg {
-            let f = s.patella_min_mass_kg / patella_mass.mass.max(1e-12);
-            patella_mass.mass *= f;
-            patella_mass.inertia *= f;
-        }
-        let mut patella_body = body(&seated.patella, patella_com, &patella_mass);
-        patella_body.set_angular_damping(s.patella_angular_damping_per_s);
-        let patella = world.bodies.insert(patella_body);
+            .insert(body(&seated.tibia, tibia_com, &a.tibia)),
+        patella: world.bodies.insert(patella_body),
+    }
+}
 
-        // Groups: femur 1 meets tibia 2 and patella 3; tibia and patella never meet.
-        let g = |m: Group, f: Group| InteractionGroups::new(m, f, InteractionTestMode::And);
-        let fg = g(Group::GROUP_1, Group::GROUP_2 | Group::GROUP_3);
-        let tg = g(Group::GROUP_2, Group::GROUP_1);
-        let pg = g(Group::GROUP_3, Group::GROUP_1);
-        let insert = |c: Collider, h: RigidBodyHandle, w: &mut PhysicsWorld| {
-            w.colliders.insert_with_parent(c, h, &mut w.bodies)
-        };
-        let mut femur_colliders = Vec::new();
-        for (m, name) in [
-            (&surfaces.femur_medial, "medial femoral"),
-            (&surfaces.femur_lateral, "lateral femoral"),
-            (&surfaces.femur_intercondylar, "femoral cam"),
-        ] {
-            if !m.is_empty() {
-                femur_colliders.push(insert(collider(m, fg, name)?, femur, &mut world));
-            }
+/// Rapier's trimesh colliders: one per femoral and tibial compartment and the patellar dome
+/// for the rigid contact model; only the cam and post (if any) for the compliant one. Groups:
+/// femur 1 meets tibia 2 and patella 3; tibia and patella never meet.
+fn insert_colliders(
+    world: &mut PhysicsWorld,
+    bodies: &Bodies,
+    surfaces: &ContactSurfaces,
+    model: ContactModel,
+) -> Result<SurfaceColliders, SquatError> {
+    let g = |m: Group, f: Group| InteractionGroups::new(m, f, InteractionTestMode::And);
+    let fg = g(Group::GROUP_1, Group::GROUP_2 | Group::GROUP_3);
+    let tg = g(Group::GROUP_2, Group::GROUP_1);
+    let pg = g(Group::GROUP_3, Group::GROUP_1);
+    let rigid = model == ContactModel::Rapier;
+    let mut insert = |mesh: &SurfaceMesh, groups, name: &str, body| -> Result<_, SquatError> {
+        if mesh.is_empty() {
+            return Ok(None);
         }
-        let tibia_medial = insert(
-            collider(&surfaces.tibia_medial, tg, "medial tibial")?,
-            tibia,
-            &mut world,
-        );
-        let tibia_lateral = insert(
-            collider(&surfaces.tibia_lateral, tg, "lateral tibial")?,
-            tibia,
-            &mut world,
-        );
-        let tibia_intercondylar = if surfaces.tibia_intercondylar.is_empty() {
-            None
-        } else {
-            Some(insert(
-                collider(&surfaces.tibia_intercondylar, tg, "tibial post")?,
-                tibia,
-                &mut world,
-            ))
-        };
-        let patella_c = insert(
-            collider(&surfaces.patella, pg, "patellar")?,
-            patella,
-            &mut world,
-        );
+        let c = collider(mesh, groups, name)?;
+        Ok(Some(world.colliders.insert_with_parent(
+            c,
+            body,
+            &mut world.bodies,
+        )))
+    };
+    let mut femur = Vec::new();
+    if rigid {
+        femur.extend(insert(
+            &surfaces.femur_medial,
+            fg,
+            "medial femoral",
+            bodies.femur,
+        )?);
+        femur.extend(insert(
+            &surfaces.femur_lateral,
+            fg,
+            "lateral femoral",
+            bodies.femur,
+        )?);
+    }
+    femur.extend(insert(
+        &surfaces.femur_intercondylar,
+        fg,
+        "femoral cam",
+        bodies.femur,
+    )?);
+    let required = |name: &str, c: Option<ColliderHandle>| {
+        c.ok_or_else(|| SquatError::Build(format!("the {name} articular surface is empty")))
+    };
+    let (tibia_medial, tibia_lateral, patella) = if rigid {
+        (
+            Some(required(
+                "medial tibial",
+                insert(&surfaces.tibia_medial, tg, "medial tibial", bodies.tibia)?,
+            )?),
+            Some(required(
+                "lateral tibial",
+                insert(&surfaces.tibia_lateral, tg, "lateral tibial", bodies.tibia)?,
+            )?),
+            Some(required(
+                "patellar",
+                insert(&surfaces.patella, pg, "patellar", bodies.patella)?,
+            )?),
+        )
+    } else {
+        (None, None, None)
+    };
+    let tibia_intercondylar = insert(
+        &surfaces.tibia_intercondylar,
+        tg,
+        "tibial post",
+        bodies.tibia,
+    )?;
+    Ok(SurfaceColliders {
+        femur,
+        tibia_medial,
+        tibia_lateral,
+        tibia_intercondylar,
+        patella,
+    })
+}
 
-        // Ankle: spherical joint to ground; hip point: x and z held, rotations free.
-        let ankle_w = seated.tibia * lm.tibia.ankle;
-        let hip_w = seated.femur * lm.femur.hip;
-        world.impulse_joints.insert(
-            ground,
-            tibia,
-            SphericalJointBuilder::new()
-                .local_anchor1(to_glam_point(&ankle_w))
-                .local_anchor2(to_glam_point(&lm.tibia.ankle)),
-            true,
-        );
-        world.impulse_joints.insert(
-            ground,
-            femur,
-            GenericJointBuilder::new(JointAxesMask::LIN_X | JointAxesMask::LIN_Z)
-                .local_anchor1(to_glam_point(&hip_w))
-                .local_anchor2(to_glam_point(&lm.femur.hip)),
-            true,
-        );
-        let k = settings.quadriceps_stiffness_n_per_mm * 1e3;
-        let c = settings.tendon_damping_ns_per_mm * 1e3;
-        let quadriceps = world.impulse_joints.insert(
-            femur,
-            patella,
-            SpringJointBuilder::new(quadriceps_rest, k, c)
-                .local_anchor1(to_glam_point(&lm.femur.quadriceps_origin))
-                .local_anchor2(to_glam_point(&lm.patella.quadriceps_attachment)),
-            true,
-        );
-        let tendon_length = a.patellar_tendon_length;
-        let tendon = world.impulse_joints.insert(
-            tibia,
-            patella,
-            RopeJointBuilder::new(tendon_length)
-                .local_anchor1(to_glam_point(&lm.tibia.tuberosity))
-                .local_anchor2(to_glam_point(&lm.patella.tendon_attachment)),
-            true,
-        );
-        let ligaments = if settings.ligaments {
-            let length =
-                |f: Point3<f64>, t: Point3<f64>| ((seated.femur * f) - (seated.tibia * t)).norm();
-            let lig = |f: Point3<f64>, t: Point3<f64>, k_mm: f64| Ligament {
-                femur: f,
-                tibia: t,
-                law: Blankevoort1991Ligament::from_stiffness(k_mm * 1e3, length(f, t), c),
-            };
-            vec![
-                lig(
-                    lm.femur.medial_epicondyle,
-                    lm.tibia.mcl_insertion,
-                    settings.mcl_stiffness_n_per_mm,
-                ),
-                lig(
-                    lm.femur.lateral_epicondyle,
-                    lm.tibia.lcl_insertion,
-                    settings.lcl_stiffness_n_per_mm,
-                ),
+/// Ankle (spherical joint to ground) and hip point (x and z held, rotations free).
+fn insert_constraints(
+    world: &mut PhysicsWorld,
+    bodies: &Bodies,
+    lm: &Landmarks,
+    seated: &SeatedPose,
+) {
+    let ankle_w = seated.tibia * lm.tibia.ankle;
+    let hip_w = seated.femur * lm.femur.hip;
+    world.impulse_joints.insert(
+        bodies.ground,
+        bodies.tibia,
+        SphericalJointBuilder::new()
+            .local_anchor1(to_glam_point(&ankle_w))
+            .local_anchor2(to_glam_point(&lm.tibia.ankle)),
+        true,
+    );
+    world.impulse_joints.insert(
+        bodies.ground,
+        bodies.femur,
+        GenericJointBuilder::new(JointAxesMask::LIN_X | JointAxesMask::LIN_Z)
+            .local_anchor1(to_glam_point(&hip_w))
+            .local_anchor2(to_glam_point(&lm.femur.hip)),
+        true,
+    );
+}
+
+/// Quadriceps spring (rest length `quadriceps_rest`, m), inextensible patellar tendon, and
+/// the collateral ligaments if modelled (slack at the seated length).
+fn insert_force_elements(
+    world: &mut PhysicsWorld,
+    bodies: &Bodies,
+    p: &Prosthesis,
+    seated: &SeatedPose,
+    settings: &SquatSettings,
+    quadriceps_rest: f64,
+) -> ForceElements {
+    let lm = &p.landmarks;
+    let k = settings.quadriceps_stiffness_n_per_mm * 1e3;
+    let c = settings.tendon_damping_ns_per_mm * 1e3;
+    let quadriceps = world.impulse_joints.insert(
+        bodies.femur,
+        bodies.patella,
+        SpringJointBuilder::new(quadriceps_rest, k, c)
+            .local_anchor1(to_glam_point(&lm.femur.quadriceps_origin))
+            .local_anchor2(to_glam_point(&lm.patella.quadriceps_attachment)),
+        true,
+    );
+    let tendon_length = p.anthropometry.patellar_tendon_length;
+    let tendon = world.impulse_joints.insert(
+        bodies.tibia,
+        bodies.patella,
+        RopeJointBuilder::new(tendon_length)
+            .local_anchor1(to_glam_point(&lm.tibia.tuberosity))
+            .local_anchor2(to_glam_point(&lm.patella.tendon_attachment)),
+        true,
+    );
+    let length = |f: Point3<f64>, t: Point3<f64>| ((seated.femur * f) - (seated.tibia * t)).norm();
+    let ligament = |f: Point3<f64>, t: Point3<f64>, k_n_per_mm: f64| Ligament {
+        femur: f,
+        tibia: t,
+        law: Blankevoort1991Ligament::from_stiffness(k_n_per_mm * 1e3, length(f, t), c),
+    };
+    let ligaments = if settings.ligaments {
+        vec![
+            ligament(
+                lm.femur.medial_epicondyle,
+                lm.tibia.mcl_insertion,
+                settings.mcl_stiffness_n_per_mm,
+            ),
+            ligament(
+                lm.femur.lateral_epicondyle,
+                lm.tibia.lcl_insertion,
+                settings.lcl_stiffness_n_per_mm,
+            ),
+        ]
+    } else {
+        Vec::new()
+    };
+    ForceElements {
+        quadriceps,
+        tendon,
+        tendon_length,
+        ligaments,
+    }
+}
+
+impl SquatWorld {
+    /// Builds the scene at the seated pose with the contact model of `settings`. The
+    /// quadriceps rest length starts at `quadriceps_rest` (m).
+    pub fn new(
+        p: &Prosthesis,
+        surfaces: &ContactSurfaces,
+        seated: &SeatedPose,
+        settings: &SquatSettings,
+        quadriceps_rest: f64,
+    ) -> Result<Self, SquatError> {
+        let mut world = physics_world(settings);
+        let bodies = insert_bodies(&mut world, p, seated, &settings.solver);
+        let colliders = insert_colliders(&mut world, &bodies, surfaces, settings.contact)?;
+        insert_constraints(&mut world, &bodies, &p.landmarks, seated);
+        let elements =
+            insert_force_elements(&mut world, &bodies, p, seated, settings, quadriceps_rest);
+        let compliant = match settings.contact {
+            ContactModel::ElasticFoundation => Some(CompliantContacts::new(
+                surfaces,
+                &p.contact_material,
+                settings,
+            )?),
+            ContactModel::Rapier => None,
+        };
+        let contact_joints = compliant.is_some().then(|| {
+            [
+                ContactJoint::insert(&mut world, bodies.tibia, bodies.femur),
+                ContactJoint::insert(&mut world, bodies.tibia, bodies.femur),
+                ContactJoint::insert(&mut world, bodies.patella, bodies.femur),
             ]
-        } else {
-            Vec::new()
-        };
-        let mut reference = vec![tibia_medial, tibia_lateral];
-        reference.extend(tibia_intercondylar);
+        });
+        let mut reference: Vec<ColliderHandle> = colliders.tibia_medial.into_iter().collect();
+        reference.extend(colliders.tibia_lateral);
+        reference.extend(colliders.tibia_intercondylar);
         let hook = ContactHook::new(
             settings.static_friction,
             settings.dynamic_friction,
             settings.stiction_velocity_m_s,
         )
-        .with_reference_surfaces(reference, patella_c);
+        .with_reference_surfaces(reference, colliders.patella);
         Ok(Self {
             world,
             hook,
-            femur,
-            tibia,
-            patella,
-            colliders: SurfaceColliders {
-                femur: femur_colliders,
-                tibia_medial,
-                tibia_lateral,
-                tibia_intercondylar,
-                patella: patella_c,
-            },
-            quadriceps,
-            tendon,
-            ligaments,
-            landmarks: lm,
-            quadriceps_stiffness: k,
-            quadriceps_damping: c,
+            femur: bodies.femur,
+            tibia: bodies.tibia,
+            patella: bodies.patella,
+            colliders,
+            compliant,
+            contact_joints,
+            damping_s_per_m: settings.elastic_foundation.damping_s_per_m,
+            compliant_readings: None,
+            capture_pressure: false,
+            pressure_map: None,
+            quadriceps: elements.quadriceps,
+            tendon: elements.tendon,
+            ligaments: elements.ligaments,
+            landmarks: p.landmarks,
+            quadriceps_stiffness: settings.quadriceps_stiffness_n_per_mm * 1e3,
+            quadriceps_damping: settings.tendon_damping_ns_per_mm * 1e3,
             quadriceps_rest,
-            tendon_length,
+            tendon_length: elements.tendon_length,
             ligament_forces: Vec::new(),
         })
     }
@@ -327,29 +451,42 @@ impl SquatWorld {
     }
 
     /// Advances one step with a downward hip load of `load` (N): forces are cleared, the load
-    /// (space-fixed, −y) and the ligament forces applied, then rapier steps.
+    /// (space-fixed, −y), the ligament forces and the compliant contact loads applied, then
+    /// rapier steps.
     pub fn step(&mut self, load: f64) {
+        self.apply_load(load);
+        self.apply_ligaments();
+        self.apply_compliant_contact();
+        self.world.step_with_events(&self.hook, &());
+    }
+
+    /// Clears the forces of the last step and applies the hip load.
+    fn apply_load(&mut self, load: f64) {
         let hip = self.landmarks.femur.hip;
+        for h in [self.femur, self.tibia, self.patella] {
+            if let Some(b) = self.world.bodies.get_mut(h) {
+                b.reset_forces(true);
+                b.reset_torques(true);
+            }
+        }
+        if let Some(f) = self.world.bodies.get_mut(self.femur) {
+            let at = *f.position() * to_glam_point(&hip);
+            f.add_force_at_point(Vector::new(0.0, -load, 0.0), at, true);
+        }
+    }
+
+    /// Applies the collateral ligaments' tensions (Blankevoort 1991) to femur and tibia.
+    fn apply_ligaments(&mut self) {
         let states: Vec<_> = self
             .ligaments
             .iter()
             .map(|l| self.force_element(self.femur, l.femur, self.tibia, l.tibia))
             .collect();
-        if let Some(f) = self.world.bodies.get_mut(self.femur) {
-            f.reset_forces(true);
-            f.reset_torques(true);
-            let at = *f.position() * to_glam_point(&hip);
-            f.add_force_at_point(Vector::new(0.0, -load, 0.0), at, true);
-        }
-        if let Some(t) = self.world.bodies.get_mut(self.tibia) {
-            t.reset_forces(true);
-            t.reset_torques(true);
-        }
         self.ligament_forces.clear();
         for (lig, mut st) in self.ligaments.iter().zip(states) {
             st.force = lig.law.tension(st.length, st.rate);
             st.rest_length = lig.law.slack_length;
-            let dir = (st.to - st.from) / st.length.max(1e-12); // femur → tibia
+            let dir = (st.to - st.from) / st.length.max(f64::MIN_POSITIVE); // femur → tibia
             if let Some(f) = self.world.bodies.get_mut(self.femur) {
                 f.add_force_at_point(vec(&(dir * st.force)), to_glam_point(&st.from), true);
             }
@@ -358,7 +495,65 @@ impl SquatWorld {
             }
             self.ligament_forces.push(st);
         }
-        self.world.step_with_events(&self.hook, &());
+    }
+
+    /// Evaluates the elastic-foundation contacts at the current state (if that is the contact
+    /// model) and hands their linearised loads to the contact joints, which rapier integrates
+    /// implicitly during the step (see [`ContactJoint`]); friction is applied explicitly at
+    /// each centre of pressure (on the femur, its opposite on the tibia or patella).
+    fn apply_compliant_contact(&mut self) {
+        let (femur, tibia, patella) = (
+            self.body_state(self.femur),
+            self.body_state(self.tibia),
+            self.body_state(self.patella),
+        );
+        let (Some(contacts), Some(joints)) = (self.compliant.as_mut(), self.contact_joints) else {
+            return;
+        };
+        let mut map = self.capture_pressure.then(PressureMap::default);
+        let loads = contacts.evaluate(&femur, &tibia, &patella, map.as_mut());
+        self.capture_pressure = false;
+        if map.is_some() {
+            self.pressure_map = map;
+        }
+        let beta = self.damping_s_per_m;
+        let pairs = [
+            (&loads.medial, self.tibia),
+            (&loads.lateral, self.tibia),
+            (&loads.patellofemoral, self.patella),
+        ];
+        for ((load, other), joint) in pairs.into_iter().zip(joints) {
+            joint.carry(&mut self.world, load, beta);
+            let at = to_glam_point(&load.centre_of_pressure);
+            let friction = vec(&load.friction_n);
+            if let Some(f) = self.world.bodies.get_mut(self.femur) {
+                f.add_force_at_point(friction, at, true);
+            }
+            if let Some(o) = self.world.bodies.get_mut(other) {
+                o.add_force_at_point(-friction, at, true);
+            }
+        }
+        self.compliant_readings = Some(loads);
+    }
+
+    /// Records the pressure field of the compliant contacts during the next step (see
+    /// [`take_pressure_map`](Self::take_pressure_map)).
+    pub fn capture_pressure_next_step(&mut self) {
+        self.capture_pressure = true;
+    }
+
+    /// The pressure field captured during the last step asked for, once; `None` for rigid
+    /// contact. Its time and flexion are left for the caller to fill in.
+    pub fn take_pressure_map(&mut self) -> Option<PressureMap> {
+        self.pressure_map.take()
+    }
+
+    /// Query elements and current candidates of the compliant contacts (medial, lateral,
+    /// patellofemoral); `None` for rigid contact.
+    pub fn compliant_element_counts(&self) -> Option<([usize; 3], [usize; 3])> {
+        self.compliant
+            .as_ref()
+            .map(|c| (c.element_counts(), c.candidate_counts()))
     }
 
     /// State of a body.
@@ -450,20 +645,37 @@ impl SquatWorld {
         &self.ligament_forces
     }
 
-    /// Contact forces and points of the last step, as forces on the femur.
+    /// Contact forces and points of the last step, as forces on the femur: the compliant
+    /// contacts' centres of pressure and patches, or rapier's solver contacts.
     pub fn contacts(&self) -> ContactReadings {
         let c = &self.colliders;
         let read = |other: ColliderHandle| read_contacts(&self.world, &c.femur, other);
+        let cam_post = c.tibia_intercondylar.map(read).unwrap_or_default();
+        if let (Some(loads), Some(joints)) = (&self.compliant_readings, &self.contact_joints) {
+            // The normal force is what the contact joint applied during the step.
+            let carried = |load: &kneesim_contact::ContactLoad, joint: &ContactJoint| {
+                let mut set = load.contact.clone();
+                for p in &mut set.points {
+                    p.normal_force = joint.normal_force(&self.world);
+                }
+                set
+            };
+            let [medial, lateral, patellofemoral] = joints;
+            return ContactReadings {
+                medial: carried(&loads.medial, medial),
+                lateral: carried(&loads.lateral, lateral),
+                cam_post,
+                patellofemoral: carried(&loads.patellofemoral, patellofemoral),
+            };
+        }
         ContactReadings {
-            medial: read(c.tibia_medial),
-            lateral: read(c.tibia_lateral),
-            cam_post: c.tibia_intercondylar.map(read).unwrap_or_default(),
-            patellofemoral: read_contacts_against(
-                &self.world,
-                &c.femur,
-                c.patella,
-                ContactReference::Femur,
-            ),
+            medial: c.tibia_medial.map(read).unwrap_or_default(),
+            lateral: c.tibia_lateral.map(read).unwrap_or_default(),
+            cam_post,
+            patellofemoral: c
+                .patella
+                .map(|pc| read_contacts_against(&self.world, &c.femur, pc, ContactReference::Femur))
+                .unwrap_or_default(),
         }
     }
 

@@ -23,11 +23,28 @@ pub struct ContactPoint {
     pub penetration: f64,
 }
 
+/// The loaded patch of a compliant (elastic-foundation) contact at one instant.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct ContactPatch {
+    /// Area of the surface elements under pressure (m²).
+    pub area_m2: f64,
+    /// Largest element pressure (Pa).
+    pub peak_pressure_pa: f64,
+    /// Normal force over the loaded area (Pa).
+    pub mean_pressure_pa: f64,
+    /// Surface elements under pressure.
+    pub loaded_elements: usize,
+}
+
 /// All contact points of one collider pair (e.g. the medial compartment) at one instant.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct ContactSet {
-    /// Individual solver contacts.
+    /// Individual solver contacts (rigid contact), or the one centre-of-pressure point carrying
+    /// the whole load (compliant contact).
     pub points: Vec<ContactPoint>,
+    /// The pressure patch, for compliant contact (absent for rigid contact).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub patch: Option<ContactPatch>,
 }
 
 impl ContactSet {

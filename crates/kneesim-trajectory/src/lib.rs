@@ -8,15 +8,17 @@ mod body_state;
 mod contact_point;
 mod force_element_state;
 mod force_table;
+mod pressure_map;
 mod sample;
 mod trajectory;
 mod trajectory_error;
 
 pub use atomic_file::write_file_atomically;
 pub use body_state::BodyState;
-pub use contact_point::{ContactPoint, ContactSet};
+pub use contact_point::{ContactPatch, ContactPoint, ContactSet};
 pub use force_element_state::ForceElementState;
 pub use force_table::ForceRow;
+pub use pressure_map::{PressureElement, PressureMap};
 pub use sample::Sample;
 pub use trajectory::{BodyMasses, TRAJECTORY_FORMAT, Trajectory};
 pub use trajectory_error::TrajectoryError;

@@ -5,7 +5,7 @@ use std::path::Path;
 use kneesim_prosthesis::{Landmarks, Side};
 use serde::{Deserialize, Serialize};
 
-use crate::{Sample, TrajectoryError};
+use crate::{PressureMap, Sample, TrajectoryError};
 
 /// Version of the on-disk trajectory format.
 pub const TRAJECTORY_FORMAT: u32 = 1;
@@ -48,6 +48,9 @@ pub struct Trajectory {
     pub samples: Vec<Sample>,
     /// Why the run stopped early, if it did (the health check's message).
     pub aborted: Option<String>,
+    /// Contact pressure fields at chosen flexions (compliant contact only).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pressure_maps: Vec<PressureMap>,
 }
 
 impl Trajectory {

@@ -133,6 +133,7 @@ pub fn trajectory_at(scene: &Scene, times: &[f64]) -> Trajectory {
                         penetration: 0.0,
                     })
                     .collect(),
+                ..ContactSet::default()
             };
             Sample {
                 time: t,
@@ -169,6 +170,7 @@ pub fn trajectory_at(scene: &Scene, times: &[f64]) -> Trajectory {
         settings: serde_json::Value::Null,
         samples,
         aborted: None,
+        pressure_maps: Vec::new(),
     }
 }
 

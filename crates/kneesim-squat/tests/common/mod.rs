@@ -195,6 +195,7 @@ pub fn trajectory(name: &str, r: f64, samples: Vec<Sample>) -> Trajectory {
         settings: serde_json::Value::Null,
         samples,
         aborted: None,
+        pressure_maps: Vec::new(),
     }
 }
 

@@ -1,0 +1,303 @@
+//! [`ArticularContact`]: elastic-foundation contact between a rigid surface (the femoral
+//! component) and a compliant one (an insert compartment, a patellar button).
+
+use kneesim_mesh::SurfaceMesh;
+use kneesim_trajectory::{BodyState, ContactPatch, ContactPoint, ContactSet, PressureElement};
+use nalgebra::{Isometry3, Point3, Vector3};
+
+use crate::{
+    ContactError, CoulombFriction, ElasticFoundation, ElasticFoundationSettings, HeightField,
+    SurfaceElements,
+};
+
+/// The candidate set is rebuilt once the relative motion since the last rebuild could have
+/// closed this fraction of the search margin.
+const RECULL_FRACTION: f64 = 1.0 / 3.0;
+
+/// The contact's load on the rigid body, its linearisation, and its record.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ContactLoad {
+    /// Force on the rigid body, elastic pressure plus friction (N, world); the compliant body
+    /// carries its opposite.
+    pub force_n: Vector3<f64>,
+    /// Moment of that force about the world origin (N·m).
+    pub moment_nm: Vector3<f64>,
+    /// The resultant of the elastic pressure alone (N, world).
+    pub pressure_force_n: Vector3<f64>,
+    /// The friction force at the centre of pressure (N, world).
+    pub friction_n: Vector3<f64>,
+    /// Centre of pressure (m, world).
+    pub centre_of_pressure: Point3<f64>,
+    /// Normal stiffness `Σ (dp/dδ)·A` of the loaded elements (N/m): the force's growth per
+    /// metre of approach along the normal.
+    pub normal_stiffness_n_per_m: f64,
+    /// Rotational stiffness tensor about the centre of pressure `Σ (dp/dδ)·A·d·dᵀ` (N·m, world;
+    /// `d` from the centre of pressure to each element): tilting by θ about a tangent axis
+    /// `a` resists with `(n × a)ᵀ·S·(n × a)·θ`.
+    pub tilt_stiffness: nalgebra::Matrix3<f64>,
+    /// The record: one point at the centre of pressure carrying the whole load, and the patch.
+    pub contact: ContactSet,
+}
+
+/// Sums of one evaluation.
+#[derive(Default)]
+struct Accumulator {
+    stiffness: f64,
+    stiffness_first: Vector3<f64>,
+    stiffness_second: nalgebra::Matrix3<f64>,
+    force: Vector3<f64>,
+    moment: Vector3<f64>,
+    weight: f64,
+    world: Vector3<f64>,
+    on_rigid: Vector3<f64>,
+    on_surface: Vector3<f64>,
+    area: f64,
+    peak: f64,
+    loaded: usize,
+    depth: f64,
+}
+
+/// Elastic-foundation contact of a rigid surface on a compliant layer (Bei & Fregly 2004;
+/// OpenSim-JAM's `Smith2018ArticularContactForce`): every element of the rigid surface
+/// ([`SurfaceElements`]) that lies below the compliant surface ([`HeightField`]) is pressed in
+/// by `δ` along the surface normal and carries `p(δ)·A` on its footprint `A` on that surface
+/// (its area times the cosine between the normals; [`ElasticFoundation`]); friction
+/// ([`CoulombFriction`]) acts at the centre of pressure against the slip velocity there. The
+/// load comes with its linearisation (normal and tilt stiffness about the centre of
+/// pressure), so that a caller can integrate it implicitly. Only elements within the search
+/// margin are evaluated each step.
+#[derive(Debug, Clone)]
+pub struct ArticularContact {
+    elements: SurfaceElements,
+    surface: HeightField,
+    foundation: ElasticFoundation,
+    friction: CoulombFriction,
+    settings: ElasticFoundationSettings,
+    candidates: Vec<u32>,
+    culled_at: Option<Isometry3<f64>>,
+    rebuilds: usize,
+}
+
+impl ArticularContact {
+    /// The contact of `rigid` (rigid body frame) on `compliant` (compliant body frame), the
+    /// compliant surface seen along `up` (its body frame: +y for an insert, the dome axis for a
+    /// patellar button). `name` names the surface in errors.
+    ///
+    /// # Errors
+    /// [`ContactError`] if the compliant surface has no triangle facing `up` or is too large.
+    pub fn new(
+        name: &str,
+        rigid: &SurfaceMesh,
+        compliant: &SurfaceMesh,
+        up: Vector3<f64>,
+        foundation: ElasticFoundation,
+        friction: CoulombFriction,
+        settings: &ElasticFoundationSettings,
+    ) -> Result<Self, ContactError> {
+        let surface = HeightField::new(
+            name,
+            compliant,
+            up,
+            settings.min_facing_cos,
+            settings.grid_cell_m,
+        )?;
+        let elements = SurfaceElements::new(rigid, settings.max_element_area_m2);
+        if elements.is_empty() {
+            return Err(ContactError::EmptySurface(format!(
+                "femoral side of the {name}"
+            )));
+        }
+        Ok(Self {
+            elements,
+            surface,
+            foundation,
+            friction,
+            settings: *settings,
+            candidates: Vec::new(),
+            culled_at: None,
+            rebuilds: 0,
+        })
+    }
+
+    /// Query elements of the rigid surface.
+    pub fn element_count(&self) -> usize {
+        self.elements.len()
+    }
+
+    /// Elements currently evaluated every step.
+    pub fn candidate_count(&self) -> usize {
+        self.candidates.len()
+    }
+
+    /// Times the candidate set was rebuilt from all elements.
+    pub fn rebuilds(&self) -> usize {
+        self.rebuilds
+    }
+
+    /// The compliant surface's height field.
+    pub fn surface(&self) -> &HeightField {
+        &self.surface
+    }
+
+    /// Penetration `δ` (m, > 0 inside) of a point given in the compliant body's frame, with
+    /// the surface sample above it; `None` beyond the rim.
+    #[inline]
+    fn depth(&self, p: &Point3<f64>) -> Option<(f64, Vector3<f64>, crate::SurfaceSample)> {
+        let c = self.surface.coordinates(p);
+        let s = self.surface.sample(c.x, c.y)?;
+        let depth = (s.height_m - c.z) * s.normal.dot(&self.surface.up());
+        Some((depth, c, s))
+    }
+
+    /// Rebuilds the candidate set if the bodies have moved enough since the last rebuild.
+    fn refresh_candidates(&mut self, relative: &Isometry3<f64>) {
+        if let Some(at) = &self.culled_at {
+            let centre = self.elements.centre;
+            let shift = (relative * centre - at * centre).norm();
+            let turn = (relative.rotation * at.rotation.inverse()).angle();
+            let moved = shift + turn * self.elements.radius_m;
+            if moved < RECULL_FRACTION * self.settings.search_margin_m {
+                return;
+            }
+        }
+        let margin = self.settings.search_margin_m;
+        let facing = self.settings.min_facing_cos;
+        self.candidates.clear();
+        let (to_grid, offset) = self.surface.coordinates_map(relative);
+        let rotation = relative.rotation.to_rotation_matrix();
+        for (i, e) in self.elements.elements.iter().enumerate() {
+            let g = to_grid * e.position.coords + offset;
+            // The perpendicular depth is at most the vertical one.
+            if !self
+                .surface
+                .height_m(g.x, g.y)
+                .is_some_and(|h| h - g.z > -margin)
+            {
+                continue;
+            }
+            let p = relative * e.position;
+            if let Some((depth, _, s)) = self.depth(&p)
+                && depth > -margin
+                && (rotation * e.normal).dot(&s.normal) <= -facing
+            {
+                self.candidates.push(i as u32);
+            }
+        }
+        self.culled_at = Some(*relative);
+        self.rebuilds += 1;
+    }
+
+    /// The load of the contact at the bodies' current states; with `field`, every loaded
+    /// element is also pushed there (for pressure maps).
+    pub fn evaluate(
+        &mut self,
+        rigid: &BodyState,
+        compliant: &BodyState,
+        mut field: Option<&mut Vec<PressureElement>>,
+    ) -> ContactLoad {
+        let relative = compliant.pose.inverse() * rigid.pose;
+        self.refresh_candidates(&relative);
+        let facing = self.settings.min_facing_cos;
+        let mut acc = Accumulator::default();
+        let (to_grid, offset) = self.surface.coordinates_map(&relative);
+        for &i in &self.candidates {
+            let e = &self.elements.elements[i as usize];
+            // Cheap rejection of the many candidates above the surface: the height alone.
+            let g = to_grid * e.position.coords + offset;
+            if !self.surface.height_m(g.x, g.y).is_some_and(|h| h > g.z) {
+                continue;
+            }
+            let p = relative * e.position;
+            let Some((depth, c, s)) = self.depth(&p) else {
+                continue;
+            };
+            // The element's footprint on the compliant surface carries the pressure.
+            let cos = -(relative.rotation * e.normal).dot(&s.normal);
+            if !(depth > 0.0) || cos < facing {
+                continue;
+            }
+            let area = e.area_m2 * cos;
+            let normal = compliant.pose.rotation * s.normal;
+            let world = rigid.pose * e.position;
+            let elastic = self.foundation.pressure_pa(depth);
+            let k = self.foundation.pressure_slope_pa_per_m(depth) * area;
+            acc.stiffness += k;
+            acc.stiffness_first += world.coords * k;
+            acc.stiffness_second += world.coords * world.coords.transpose() * k;
+            let f = normal * (elastic * area);
+            let w = elastic * area;
+            acc.force += f;
+            acc.moment += world.coords.cross(&f);
+            acc.weight += w;
+            acc.world += world.coords * w;
+            acc.on_rigid += e.position.coords * w;
+            let on_surface = self.surface.point(&Vector3::new(c.x, c.y, s.height_m));
+            acc.on_surface += on_surface.coords * w;
+            acc.area += area;
+            acc.peak = acc.peak.max(elastic);
+            acc.loaded += 1;
+            acc.depth = acc.depth.max(depth);
+            if let Some(field) = field.as_deref_mut() {
+                field.push(PressureElement {
+                    on_surface,
+                    pressure_pa: elastic,
+                    area_m2: area,
+                    triangle: s.triangle,
+                });
+            }
+        }
+        self.finish(acc, rigid, compliant)
+    }
+
+    /// Adds friction at the centre of pressure and turns the sums into the load and record.
+    fn finish(&self, acc: Accumulator, rigid: &BodyState, compliant: &BodyState) -> ContactLoad {
+        if !(acc.weight > 0.0) {
+            return ContactLoad::default();
+        }
+        let cop_on_rigid = Point3::from(acc.on_rigid / acc.weight);
+        let cop_on_surface = Point3::from(acc.on_surface / acc.weight);
+        let cop = Point3::from(acc.world / acc.weight);
+        let normal_force = acc.force.norm();
+        let normal = acc.force / normal_force;
+        let slip = rigid.velocity_at(&cop) - compliant.velocity_at(&cop);
+        let tangential = slip - normal * slip.dot(&normal);
+        let speed = tangential.norm();
+        let friction = if speed > 0.0 {
+            -tangential / speed * (self.friction.coefficient(speed) * normal_force)
+        } else {
+            Vector3::zeros()
+        };
+        let world_on_surface = compliant.pose * cop_on_surface;
+        let c = cop.coords;
+        let tilt_stiffness = acc.stiffness_second
+            - c * acc.stiffness_first.transpose()
+            - acc.stiffness_first * c.transpose()
+            + c * c.transpose() * acc.stiffness;
+        ContactLoad {
+            force_n: acc.force + friction,
+            moment_nm: acc.moment + cop.coords.cross(&friction),
+            pressure_force_n: acc.force,
+            friction_n: friction,
+            centre_of_pressure: cop,
+            normal_stiffness_n_per_m: acc.stiffness,
+            tilt_stiffness,
+            contact: ContactSet {
+                points: vec![ContactPoint {
+                    world: nalgebra::center(&(rigid.pose * cop_on_rigid), &world_on_surface),
+                    on_femur: cop_on_rigid,
+                    on_other: cop_on_surface,
+                    normal,
+                    normal_force,
+                    friction_force: friction,
+                    penetration: acc.depth,
+                }],
+                patch: Some(ContactPatch {
+                    area_m2: acc.area,
+                    peak_pressure_pa: acc.peak,
+                    mean_pressure_pa: normal_force / acc.area,
+                    loaded_elements: acc.loaded,
+                }),
+            },
+        }
+    }
+}

@@ -1,0 +1,79 @@
+//! [`ElasticFoundationSettings`]: the numerical choices of the compliant contact.
+
+use serde::{Deserialize, Serialize};
+
+use crate::FoundationLaw;
+
+/// How the elastic-foundation contact is discretised and damped (`[squat.elastic_foundation]`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ElasticFoundationSettings {
+    /// Pressure law of the layer.
+    pub law: FoundationLaw,
+    /// Spacing of the height-field grid of the compliant surface (m).
+    pub grid_cell_m: f64,
+    /// Femoral triangles larger than this are split into smaller query elements (m²), up to
+    /// 8 × 8 per triangle: the contact patch of a conforming knee at 800 N is a few tens of
+    /// square millimetres, so elements of 0.25 mm² resolve its pressure.
+    pub max_element_area_m2: f64,
+    /// Elements within this gap of the compliant surface are kept as candidates; the set is
+    /// rebuilt when the bodies have moved a third of it relative to each other (m).
+    pub search_margin_m: f64,
+    /// Hunt–Crossley damping `β` (s/m): the contact's normal force is `F(δ)·(1 + β·δ̇)`
+    /// (linearised: a damper `c = β·F` along the normal, and the same ratio `c/k` about the
+    /// tilt axes), so the damping vanishes with the load.
+    pub damping_s_per_m: f64,
+    /// An element loads the surface only if its normal opposes the surface's by at least this
+    /// cosine, and the surface's triangles count only if they face its axis by this cosine.
+    pub min_facing_cos: f64,
+}
+
+impl Default for ElasticFoundationSettings {
+    fn default() -> Self {
+        Self {
+            law: FoundationLaw::Nonlinear,
+            grid_cell_m: 2.5e-4,
+            max_element_area_m2: 0.25e-6,
+            search_margin_m: 0.5e-3,
+            damping_s_per_m: 300.0,
+            min_facing_cos: 0.2,
+        }
+    }
+}
+
+impl ElasticFoundationSettings {
+    /// Why the settings are invalid, if they are.
+    pub fn problem(&self) -> Option<String> {
+        let positive = [
+            ("grid_cell_m", self.grid_cell_m),
+            ("max_element_area_m2", self.max_element_area_m2),
+            ("search_margin_m", self.search_margin_m),
+        ];
+        for (name, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Some(format!(
+                    "elastic_foundation.{name} must be positive, got {value}"
+                ));
+            }
+        }
+        if !(self.grid_cell_m <= 2e-3) {
+            return Some(format!(
+                "elastic_foundation.grid_cell_m must be at most 0.002 m to resolve a contact patch, got {}",
+                self.grid_cell_m
+            ));
+        }
+        if !(self.damping_s_per_m.is_finite() && self.damping_s_per_m >= 0.0) {
+            return Some(format!(
+                "elastic_foundation.damping_s_per_m must be ≥ 0, got {}",
+                self.damping_s_per_m
+            ));
+        }
+        if !(0.0..1.0).contains(&self.min_facing_cos) {
+            return Some(format!(
+                "elastic_foundation.min_facing_cos must be in [0, 1), got {}",
+                self.min_facing_cos
+            ));
+        }
+        None
+    }
+}

@@ -1,0 +1,349 @@
+//! [`HeightField`]: a single-valued articular surface (an insert's dish, a patellar dome)
+//! sampled on a regular grid in its own body frame, for O(1) depth look-ups.
+
+use kneesim_mesh::SurfaceMesh;
+use nalgebra::{Point3, Vector3};
+
+use crate::ContactError;
+
+/// Largest number of grid nodes of one height field (about 128 MB).
+const MAX_NODES: usize = 16_000_000;
+
+/// Barycentric slack when deciding whether a grid node lies in a triangle, so that nodes on a
+/// shared edge are not lost to rounding.
+const INSIDE_TOLERANCE: f64 = 1e-9;
+
+/// The surface's height above a point of the grid plane, with its normal.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceSample {
+    /// Height along [`HeightField::up`] (m, body frame).
+    pub height_m: f64,
+    /// Outward unit normal of the interpolated surface (body frame).
+    pub normal: Vector3<f64>,
+    /// Index of a source-mesh triangle under the point.
+    pub triangle: u32,
+}
+
+/// Heights of the surface triangles that face `up` (normal·up ≥ `min_cos`), rasterised at the
+/// nodes of a square grid of spacing `cell_m` in the plane normal to `up`, highest triangle
+/// per node; between nodes bilinear, with the normal of the bilinear patch. Body frame, metres.
+/// Points whose four surrounding nodes are not all on the surface have no sample (beyond the
+/// rim of a dish).
+#[derive(Debug, Clone)]
+pub struct HeightField {
+    origin: Point3<f64>,
+    u: Vector3<f64>,
+    v: Vector3<f64>,
+    up: Vector3<f64>,
+    cell_m: f64,
+    nu: usize,
+    nv: usize,
+    heights: Vec<f64>,
+    triangles: Vec<u32>,
+}
+
+/// Two unit vectors completing `up` to a right-handed frame `(u, v, up)`.
+fn plane_axes(up: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    let seed = if up.x.abs() < 0.9 {
+        Vector3::x()
+    } else {
+        Vector3::z()
+    };
+    let u = (seed - up * seed.dot(up)).normalize();
+    (u, up.cross(&u))
+}
+
+impl HeightField {
+    /// Rasterises `mesh` (body frame, m) seen along `up` (unit vector, body frame).
+    ///
+    /// # Errors
+    /// [`ContactError::EmptySurface`] if no triangle faces `up`; [`ContactError::GridTooLarge`]
+    /// if the grid would exceed 16 million nodes at this spacing.
+    pub fn new(
+        name: &str,
+        mesh: &SurfaceMesh,
+        up: Vector3<f64>,
+        min_cos: f64,
+        cell_m: f64,
+    ) -> Result<Self, ContactError> {
+        let up = up
+            .try_normalize(0.0)
+            .ok_or_else(|| ContactError::EmptySurface(name.to_string()))?;
+        let (u, v) = plane_axes(&up);
+        let facing: Vec<usize> = (0..mesh.triangle_count())
+            .filter(|&i| {
+                mesh.triangle_area_normal(i)
+                    .try_normalize(0.0)
+                    .is_some_and(|n| n.dot(&up) >= min_cos)
+            })
+            .collect();
+        let project =
+            |p: &Point3<f64>| Vector3::new(p.coords.dot(&u), p.coords.dot(&v), p.coords.dot(&up));
+        let (mut lo, mut hi) = (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        );
+        for &i in &facing {
+            for p in mesh.triangle(i) {
+                let q = project(&p);
+                lo = lo.inf(&q);
+                hi = hi.sup(&q);
+            }
+        }
+        if facing.is_empty()
+            || !(cell_m > 0.0)
+            || !lo.iter().chain(hi.iter()).all(|x| x.is_finite())
+        {
+            return Err(ContactError::EmptySurface(name.to_string()));
+        }
+        let nu = ((hi.x - lo.x) / cell_m).floor() as usize + 2;
+        let nv = ((hi.y - lo.y) / cell_m).floor() as usize + 2;
+        if nu.saturating_mul(nv) > MAX_NODES {
+            return Err(ContactError::GridTooLarge {
+                surface: name.to_string(),
+                nodes: nu.saturating_mul(nv),
+                cell_m,
+            });
+        }
+        let origin = Point3::from(u * lo.x + v * lo.y);
+        let mut field = Self {
+            origin,
+            u,
+            v,
+            up,
+            cell_m,
+            nu,
+            nv,
+            heights: vec![f64::NAN; nu * nv],
+            triangles: vec![0; nu * nv],
+        };
+        for &i in &facing {
+            let [a, b, c] = mesh.triangle(i).map(|p| project(&p));
+            field.rasterise(
+                i as u32,
+                [
+                    a - lo.xy().push(0.0),
+                    b - lo.xy().push(0.0),
+                    c - lo.xy().push(0.0),
+                ],
+            );
+        }
+        Ok(field)
+    }
+
+    /// Writes a triangle given in grid-plane coordinates (u, v relative to the origin; height)
+    /// into the nodes it covers, keeping the highest.
+    fn rasterise(&mut self, index: u32, [a, b, c]: [Vector3<f64>; 3]) {
+        let h = self.cell_m;
+        let (e1, e2) = (b - a, c - a);
+        let det = e1.x * e2.y - e1.y * e2.x;
+        if det.abs() < f64::EPSILON * h * h {
+            return;
+        }
+        let min_u = a.x.min(b.x).min(c.x);
+        let max_u = a.x.max(b.x).max(c.x);
+        let min_v = a.y.min(b.y).min(c.y);
+        let max_v = a.y.max(b.y).max(c.y);
+        let i0 = (min_u / h).ceil().max(0.0) as usize;
+        let i1 = ((max_u / h).floor() as usize).min(self.nu - 1);
+        let j0 = (min_v / h).ceil().max(0.0) as usize;
+        let j1 = ((max_v / h).floor() as usize).min(self.nv - 1);
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                let (pu, pv) = (i as f64 * h - a.x, j as f64 * h - a.y);
+                let s = (pu * e2.y - pv * e2.x) / det;
+                let t = (e1.x * pv - e1.y * pu) / det;
+                if s < -INSIDE_TOLERANCE || t < -INSIDE_TOLERANCE || s + t > 1.0 + INSIDE_TOLERANCE
+                {
+                    continue;
+                }
+                let z = a.z + s * e1.z + t * e2.z;
+                let k = j * self.nu + i;
+                if !(self.heights[k] >= z) {
+                    self.heights[k] = z;
+                    self.triangles[k] = index;
+                }
+            }
+        }
+    }
+
+    /// The unit direction the surface faces (body frame).
+    pub fn up(&self) -> Vector3<f64> {
+        self.up
+    }
+
+    /// Grid spacing (m).
+    pub fn cell_m(&self) -> f64 {
+        self.cell_m
+    }
+
+    /// Nodes on the surface, and all nodes.
+    pub fn node_counts(&self) -> (usize, usize) {
+        (
+            self.heights.iter().filter(|h| h.is_finite()).count(),
+            self.heights.len(),
+        )
+    }
+
+    /// Coordinates of a body-frame point: (u, v) in the grid plane relative to the grid's
+    /// origin, and its height along `up`.
+    #[inline]
+    pub fn coordinates(&self, p: &Point3<f64>) -> Vector3<f64> {
+        let d = p - self.origin;
+        Vector3::new(d.dot(&self.u), d.dot(&self.v), p.coords.dot(&self.up))
+    }
+
+    /// The affine map from another frame to grid coordinates, given the pose of that frame in
+    /// the body frame: `coordinates(pose · p) = A·p + b`, as `(A, b)`.
+    pub fn coordinates_map(
+        &self,
+        pose: &nalgebra::Isometry3<f64>,
+    ) -> (nalgebra::Matrix3<f64>, Vector3<f64>) {
+        let axes = nalgebra::Matrix3::from_rows(&[
+            self.u.transpose(),
+            self.v.transpose(),
+            self.up.transpose(),
+        ]);
+        let a = axes * pose.rotation.to_rotation_matrix().matrix();
+        let origin = Vector3::new(
+            self.origin.coords.dot(&self.u),
+            self.origin.coords.dot(&self.v),
+            0.0,
+        );
+        (a, axes * pose.translation.vector - origin)
+    }
+
+    /// The body-frame point at grid coordinates (u, v) and height.
+    pub fn point(&self, c: &Vector3<f64>) -> Point3<f64> {
+        self.origin + self.u * c.x + self.v * c.y + self.up * c.z
+    }
+
+    /// The surface's height above grid coordinates (u, v) (m), if all four surrounding nodes
+    /// are on it: [`sample`](Self::sample) without the normal.
+    #[inline]
+    pub fn height_m(&self, u: f64, v: f64) -> Option<f64> {
+        let (fu, fv) = (u / self.cell_m, v / self.cell_m);
+        if !(fu >= 0.0 && fv >= 0.0) {
+            return None;
+        }
+        let (i, j) = (fu as usize, fv as usize);
+        if i + 1 >= self.nu || j + 1 >= self.nv {
+            return None;
+        }
+        let (s, t) = (fu - i as f64, fv - j as f64);
+        let k = j * self.nu + i;
+        let h = (self.heights[k] * (1.0 - s) + self.heights[k + 1] * s) * (1.0 - t)
+            + (self.heights[k + self.nu] * (1.0 - s) + self.heights[k + self.nu + 1] * s) * t;
+        h.is_finite().then_some(h)
+    }
+
+    /// The surface above grid coordinates (u, v) (m), if all four surrounding nodes are on it.
+    #[inline]
+    pub fn sample(&self, u: f64, v: f64) -> Option<SurfaceSample> {
+        let (fu, fv) = (u / self.cell_m, v / self.cell_m);
+        if !(fu >= 0.0 && fv >= 0.0) {
+            return None;
+        }
+        let (i, j) = (fu as usize, fv as usize);
+        if i + 1 >= self.nu || j + 1 >= self.nv {
+            return None;
+        }
+        let (s, t) = (fu - i as f64, fv - j as f64);
+        let k = j * self.nu + i;
+        let (h00, h10) = (self.heights[k], self.heights[k + 1]);
+        let (h01, h11) = (self.heights[k + self.nu], self.heights[k + self.nu + 1]);
+        if !(h00.is_finite() && h10.is_finite() && h01.is_finite() && h11.is_finite()) {
+            return None;
+        }
+        let height_m =
+            h00 * (1.0 - s) * (1.0 - t) + h10 * s * (1.0 - t) + h01 * (1.0 - s) * t + h11 * s * t;
+        let du = ((h10 - h00) * (1.0 - t) + (h11 - h01) * t) / self.cell_m;
+        let dv = ((h01 - h00) * (1.0 - s) + (h11 - h10) * s) / self.cell_m;
+        let normal = (self.up - self.u * du - self.v * dv).normalize();
+        let nearest = (j + usize::from(t > 0.5)) * self.nu + i + usize::from(s > 0.5);
+        Some(SurfaceSample {
+            height_m,
+            normal,
+            triangle: self.triangles[nearest],
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A square plate of `n × n` quads at height `z(x, z)` in the xz plane, facing +y.
+    pub(crate) fn plate(half: f64, n: usize, height: impl Fn(f64, f64) -> f64) -> SurfaceMesh {
+        let mut vertices = Vec::new();
+        for j in 0..=n {
+            for i in 0..=n {
+                let x = -half + 2.0 * half * i as f64 / n as f64;
+                let z = -half + 2.0 * half * j as f64 / n as f64;
+                vertices.push(Point3::new(x, height(x, z), z));
+            }
+        }
+        let mut triangles = Vec::new();
+        let id = |i: usize, j: usize| (j * (n + 1) + i) as u32;
+        for j in 0..n {
+            for i in 0..n {
+                // Wound so the normal is +y.
+                triangles.push([id(i, j), id(i, j + 1), id(i + 1, j)]);
+                triangles.push([id(i + 1, j), id(i, j + 1), id(i + 1, j + 1)]);
+            }
+        }
+        SurfaceMesh::new(vertices, triangles)
+    }
+
+    #[test]
+    fn a_tilted_plane_is_reproduced_with_its_normal() {
+        let slope = 0.2;
+        let mesh = plate(0.02, 20, |x, _| 0.001 + slope * x);
+        let f = HeightField::new("plate", &mesh, Vector3::y(), 0.2, 2.5e-4).unwrap();
+        let p = Point3::new(0.0031, 0.0, -0.0047);
+        let c = f.coordinates(&p);
+        let s = f.sample(c.x, c.y).unwrap();
+        assert!((s.height_m - (0.001 + slope * 0.0031)).abs() < 1e-12);
+        assert!((f.height_m(c.x, c.y).unwrap() - s.height_m).abs() < 1e-15);
+        let n = Vector3::new(-slope, 1.0, 0.0).normalize();
+        assert!((s.normal - n).norm() < 1e-9, "{:?}", s.normal);
+        // The point reconstructed from its coordinates at the surface height lies on the plane.
+        let on = f.point(&Vector3::new(c.x, c.y, s.height_m));
+        assert!((on.y - (0.001 + slope * on.x)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn beyond_the_rim_there_is_no_surface_and_downward_faces_are_ignored() {
+        let mesh = plate(0.01, 4, |_, _| 0.0);
+        let f = HeightField::new("plate", &mesh, Vector3::y(), 0.2, 5e-4).unwrap();
+        let c = f.coordinates(&Point3::new(0.02, 0.0, 0.0));
+        assert!(f.sample(c.x, c.y).is_none());
+        let mut flipped = mesh.clone();
+        flipped.flip();
+        assert!(matches!(
+            HeightField::new("flipped", &flipped, Vector3::y(), 0.2, 5e-4),
+            Err(ContactError::EmptySurface(_))
+        ));
+    }
+
+    #[test]
+    fn a_spherical_dish_is_within_its_faceting_error() {
+        // Dish of radius 40 mm, 1 mm facets: the sagitta error of a chord of 1.4 mm is
+        // (0.7 mm)²/(2·40 mm) ≈ 6 µm.
+        let r = 0.04;
+        let mesh = plate(0.015, 30, |x, z| r - (r * r - x * x - z * z).sqrt());
+        let f = HeightField::new("dish", &mesh, Vector3::y(), 0.2, 2.5e-4).unwrap();
+        for (x, z) in [(0.0, 0.0), (0.007, -0.004), (-0.012, 0.01)] {
+            let c = f.coordinates(&Point3::new(x, 0.0, z));
+            let s = f.sample(c.x, c.y).unwrap();
+            let exact = r - (r * r - x * x - z * z).sqrt();
+            assert!(
+                (s.height_m - exact).abs() < 7e-6,
+                "{x} {z}: {} vs {exact}",
+                s.height_m
+            );
+            let n_exact = Vector3::new(-x, (r * r - x * x - z * z).sqrt(), -z).normalize();
+            assert!(s.normal.dot(&n_exact) > 0.9995);
+        }
+    }
+}

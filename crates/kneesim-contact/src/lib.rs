@@ -1,0 +1,25 @@
+//! Compliant articular contact for the squat, without a physics engine: an elastic foundation
+//! between a rigid surface (the CoCr femoral component) and a compliant layer (the UHMWPE
+//! insert, the patellar button), with Coulomb friction and stiction. The simulation crate
+//! evaluates an [`ArticularContact`] per compartment from the bodies' states each step and
+//! applies the [`ContactLoad`] to its bodies.
+#![warn(missing_docs)]
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+mod adams_step;
+mod articular_contact;
+mod contact_error;
+mod coulomb_friction;
+mod elastic_foundation;
+mod elastic_foundation_settings;
+mod height_field;
+mod surface_elements;
+
+pub use adams_step::AdamsStep;
+pub use articular_contact::{ArticularContact, ContactLoad};
+pub use contact_error::ContactError;
+pub use coulomb_friction::CoulombFriction;
+pub use elastic_foundation::{ElasticFoundation, FoundationLaw};
+pub use elastic_foundation_settings::ElasticFoundationSettings;
+pub use height_field::{HeightField, SurfaceSample};
+pub use surface_elements::{SurfaceElement, SurfaceElements};

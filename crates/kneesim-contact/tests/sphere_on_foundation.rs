@@ -1,0 +1,159 @@
+//! Proof of the elastic foundation against the closed form: a rigid sphere of radius R pressed
+//! by δ into a linear foundation of stiffness K carries F = π·K·R·δ² (paraboloid limit; the
+//! exact sphere integral is used for the tight check), centred under the sphere.
+
+use kneesim_contact::{
+    ArticularContact, CoulombFriction, ElasticFoundation, ElasticFoundationSettings, FoundationLaw,
+};
+use kneesim_mesh::SurfaceMesh;
+use kneesim_trajectory::BodyState;
+use nalgebra::{Isometry3, Point3, Vector3};
+
+const R: f64 = 0.02;
+
+/// The lower cap (polar angle ≤ 12°) of a sphere of radius `R` about the origin, `rings`
+/// latitude rings of `4·rings` segments, outward normals.
+fn sphere_cap(rings: usize) -> SurfaceMesh {
+    let theta_max = 12f64.to_radians();
+    let segments = 4 * rings;
+    let mut vertices = vec![Point3::new(0.0, -R, 0.0)];
+    for k in 1..=rings {
+        let theta = theta_max * k as f64 / rings as f64;
+        for j in 0..segments {
+            let phi = std::f64::consts::TAU * j as f64 / segments as f64;
+            vertices.push(Point3::new(
+                R * theta.sin() * phi.cos(),
+                -R * theta.cos(),
+                R * theta.sin() * phi.sin(),
+            ));
+        }
+    }
+    let ring = |k: usize, j: usize| (1 + (k - 1) * segments + j % segments) as u32;
+    let mut triangles = Vec::new();
+    for j in 0..segments {
+        triangles.push([0, ring(1, j), ring(1, j + 1)]);
+    }
+    for k in 1..rings {
+        for j in 0..segments {
+            triangles.push([ring(k, j), ring(k + 1, j), ring(k + 1, j + 1)]);
+            triangles.push([ring(k, j), ring(k + 1, j + 1), ring(k, j + 1)]);
+        }
+    }
+    let mut mesh = SurfaceMesh::new(vertices, triangles);
+    // Orient outward.
+    for t in &mut mesh.triangles {
+        let [a, b, c] = t.map(|i| mesh.vertices[i as usize]);
+        if (b - a)
+            .cross(&(c - a))
+            .dot(&(a.coords + b.coords + c.coords))
+            < 0.0
+        {
+            t.swap(1, 2);
+        }
+    }
+    mesh
+}
+
+/// A flat square plate at y = 0 facing +y.
+fn plate() -> SurfaceMesh {
+    let h = 0.015;
+    SurfaceMesh::new(
+        vec![
+            Point3::new(-h, 0.0, -h),
+            Point3::new(h, 0.0, -h),
+            Point3::new(h, 0.0, h),
+            Point3::new(-h, 0.0, h),
+        ],
+        vec![[0, 2, 1], [0, 3, 2]],
+    )
+}
+
+fn at_rest(pose: Isometry3<f64>) -> BodyState {
+    BodyState {
+        pose,
+        linvel: Vector3::zeros(),
+        angvel: Vector3::zeros(),
+        com: Point3::from(pose.translation.vector),
+    }
+}
+
+/// ∫ K·(δ − R + √(R² − r²))·2πr dr over the contact circle.
+fn exact_force(k: f64, delta: f64) -> f64 {
+    let a2 = 2.0 * R * delta - delta * delta;
+    2.0 * std::f64::consts::PI
+        * k
+        * ((delta - R) * a2 / 2.0 - ((R * R - a2).powf(1.5) - R.powi(3)) / 3.0)
+}
+
+fn pressed(rings: usize, max_element_area_m2: f64, delta: f64) -> (f64, Point3<f64>, usize) {
+    let foundation = ElasticFoundation::new(463e6, 0.46, 5e-3, FoundationLaw::Linear);
+    let settings = ElasticFoundationSettings {
+        law: FoundationLaw::Linear,
+        max_element_area_m2,
+        ..ElasticFoundationSettings::default()
+    };
+    let frictionless = CoulombFriction {
+        static_coefficient: 0.0,
+        dynamic_coefficient: 0.0,
+        stiction_velocity_m_s: 1e-3,
+        transition_velocity_m_s: 2e-3,
+    };
+    let mut contact = ArticularContact::new(
+        "plate",
+        &sphere_cap(rings),
+        &plate(),
+        Vector3::y(),
+        foundation,
+        frictionless,
+        &settings,
+    )
+    .unwrap();
+    let sphere = at_rest(Isometry3::translation(0.0, R - delta, 0.0));
+    let ground = at_rest(Isometry3::identity());
+    let load = contact.evaluate(&sphere, &ground, None);
+    assert!(
+        load.force_n.x.abs() < 1e-9 * load.force_n.y
+            && load.force_n.z.abs() < 1e-9 * load.force_n.y
+    );
+    let cop = load.contact.points[0].world;
+    (
+        load.force_n.y,
+        cop,
+        load.contact.patch.unwrap().loaded_elements,
+    )
+}
+
+#[test]
+fn sphere_force_matches_the_closed_form_within_one_percent() {
+    let k = ElasticFoundation::new(463e6, 0.46, 5e-3, FoundationLaw::Linear)
+        .linear_stiffness_pa_per_m();
+    for delta in [2e-5, 5e-5, 1e-4] {
+        let (f, cop, loaded) = pressed(60, 0.01e-6, delta);
+        let hertz_like = std::f64::consts::PI * k * R * delta * delta;
+        let exact = exact_force(k, delta);
+        assert!(
+            (f / exact - 1.0).abs() < 0.01,
+            "δ = {delta}: F = {f} N, exact {exact} N ({loaded} elements)"
+        );
+        assert!(
+            (f / hertz_like - 1.0).abs() < 0.01,
+            "δ = {delta}: F = {f} N, πKRδ² = {hertz_like} N"
+        );
+        // Centre of pressure under the sphere's centre.
+        assert!(cop.x.abs() < 1e-6 && cop.z.abs() < 1e-6, "{cop:?}");
+    }
+}
+
+#[test]
+fn force_converges_with_mesh_refinement() {
+    let k = ElasticFoundation::new(463e6, 0.46, 5e-3, FoundationLaw::Linear)
+        .linear_stiffness_pa_per_m();
+    let delta = 5e-5;
+    let exact = exact_force(k, delta);
+    let errors: Vec<f64> = [(8, 1.0), (16, 1.0), (32, 0.04e-6), (64, 0.01e-6)]
+        .iter()
+        .map(|&(rings, area)| (pressed(rings, area, delta).0 / exact - 1.0).abs())
+        .collect();
+    assert!(errors.windows(2).all(|w| w[1] < w[0]), "errors {errors:?}");
+    assert!(errors[3] < 0.005, "errors {errors:?}");
+}

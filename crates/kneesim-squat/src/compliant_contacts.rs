@@ -1,0 +1,128 @@
+//! [`CompliantContacts`]: the squat's three elastic-foundation contacts (medial, lateral,
+//! patellofemoral) and how their loads enter the rapier bodies.
+
+use kneesim_contact::{
+    ArticularContact, ContactLoad, CoulombFriction, ElasticFoundation, ElasticFoundationSettings,
+};
+use kneesim_mesh::SurfaceMesh;
+use kneesim_prosthesis::{ContactMaterial, ContactSurfaces};
+use kneesim_trajectory::{BodyState, PressureMap};
+use nalgebra::Vector3;
+
+use crate::{SquatError, SquatSettings};
+
+/// The loads of one evaluation, on the femur.
+#[derive(Debug, Clone, Default)]
+pub struct CompliantLoads {
+    /// Medial femur–tibia contact.
+    pub medial: ContactLoad,
+    /// Lateral femur–tibia contact.
+    pub lateral: ContactLoad,
+    /// Femur–patella contact.
+    pub patellofemoral: ContactLoad,
+}
+
+/// Elastic-foundation contact of the femoral component on the medial and lateral insert
+/// compartments and on the patellar button (see [`ArticularContact`]). The insert and button
+/// are the compliant layers (the prosthesis's [`ContactMaterial`]); the femoral surface is
+/// rigid. Each compliant surface is seen along its area-weighted mean normal in its own body
+/// frame (≈ +y for the insert, the dome axis for the button).
+#[derive(Debug, Clone)]
+pub struct CompliantContacts {
+    medial: ArticularContact,
+    lateral: ArticularContact,
+    patellofemoral: ArticularContact,
+}
+
+/// The area-weighted mean outward normal of a surface (unit), if it has area.
+fn mean_normal(mesh: &SurfaceMesh) -> Option<Vector3<f64>> {
+    (0..mesh.triangle_count())
+        .map(|i| mesh.triangle_area_normal(i))
+        .sum::<Vector3<f64>>()
+        .try_normalize(0.0)
+}
+
+impl CompliantContacts {
+    /// The contacts of a prosthesis's articular surfaces.
+    ///
+    /// # Errors
+    /// [`SquatError::Build`] if a compliant surface is empty, faces nowhere, or is too large
+    /// for its height field.
+    pub fn new(
+        surfaces: &ContactSurfaces,
+        material: &ContactMaterial,
+        settings: &SquatSettings,
+    ) -> Result<Self, SquatError> {
+        let ef: &ElasticFoundationSettings = &settings.elastic_foundation;
+        let foundation = ElasticFoundation::new(
+            material.elastic_modulus_pa,
+            material.poissons_ratio,
+            material.thickness_m,
+            ef.law,
+        );
+        let friction = CoulombFriction {
+            static_coefficient: settings.static_friction,
+            dynamic_coefficient: settings.dynamic_friction,
+            stiction_velocity_m_s: settings.stiction_velocity_m_s,
+            transition_velocity_m_s: 2.0 * settings.stiction_velocity_m_s,
+        };
+        let contact = |name: &str, rigid: &SurfaceMesh, compliant: &SurfaceMesh| {
+            let up = mean_normal(compliant).ok_or_else(|| {
+                SquatError::Build(format!("the {name} articular surface is empty"))
+            })?;
+            ArticularContact::new(name, rigid, compliant, up, foundation, friction, ef)
+                .map_err(|e| SquatError::Build(e.to_string()))
+        };
+        let mut femur = surfaces.femur_medial.clone();
+        femur.append(&surfaces.femur_lateral);
+        Ok(Self {
+            medial: contact(
+                "medial tibial",
+                &surfaces.femur_medial,
+                &surfaces.tibia_medial,
+            )?,
+            lateral: contact(
+                "lateral tibial",
+                &surfaces.femur_lateral,
+                &surfaces.tibia_lateral,
+            )?,
+            patellofemoral: contact("patellar", &femur, &surfaces.patella)?,
+        })
+    }
+
+    /// Query elements of the three contacts (medial, lateral, patellofemoral).
+    pub fn element_counts(&self) -> [usize; 3] {
+        [&self.medial, &self.lateral, &self.patellofemoral].map(|c| c.element_count())
+    }
+
+    /// Elements evaluated in the last step (the candidates), per contact.
+    pub fn candidate_counts(&self) -> [usize; 3] {
+        [&self.medial, &self.lateral, &self.patellofemoral].map(|c| c.candidate_count())
+    }
+
+    /// The three loads on the femur at the bodies' states; with `map`, the loaded elements are
+    /// recorded into it.
+    pub fn evaluate(
+        &mut self,
+        femur: &BodyState,
+        tibia: &BodyState,
+        patella: &BodyState,
+        mut map: Option<&mut PressureMap>,
+    ) -> CompliantLoads {
+        CompliantLoads {
+            medial: self
+                .medial
+                .evaluate(femur, tibia, map.as_deref_mut().map(|m| &mut m.medial)),
+            lateral: self.lateral.evaluate(
+                femur,
+                tibia,
+                map.as_deref_mut().map(|m| &mut m.lateral),
+            ),
+            patellofemoral: self.patellofemoral.evaluate(
+                femur,
+                patella,
+                map.as_deref_mut().map(|m| &mut m.patellofemoral),
+            ),
+        }
+    }
+}
