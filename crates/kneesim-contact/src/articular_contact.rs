@@ -242,6 +242,7 @@ impl ArticularContact {
                     on_surface,
                     pressure_pa: elastic,
                     area_m2: area,
+                    normal: s.normal,
                     triangle: s.triangle,
                 });
             }

@@ -35,7 +35,7 @@ impl Default for ElasticFoundationSettings {
             grid_cell_m: 2.5e-4,
             max_element_area_m2: 0.25e-6,
             search_margin_m: 0.5e-3,
-            damping_s_per_m: 300.0,
+            damping_s_per_m: 30.0,
             min_facing_cos: 0.2,
         }
     }

@@ -154,6 +154,7 @@ fn force_converges_with_mesh_refinement() {
         .iter()
         .map(|&(rings, area)| (pressed(rings, area, delta).0 / exact - 1.0).abs())
         .collect();
+    println!("relative force errors at 8/16/32/64 rings: {errors:?}");
     assert!(errors.windows(2).all(|w| w[1] < w[0]), "errors {errors:?}");
     assert!(errors[3] < 0.005, "errors {errors:?}");
 }

@@ -33,8 +33,35 @@ pub struct ContactPathFigure<'a> {
     pub title: String,
 }
 
+/// The tibial component's upward-facing triangles seen from above (x, z in mm), shaded by
+/// height (darker = higher) and painted lowest first.
+pub(crate) fn insert_top(mesh: &SurfaceMesh) -> Vec<ShadedPolygon> {
+    let mut top: Vec<(f64, [(f64, f64); 3])> = (0..mesh.triangle_count())
+        .filter(|&i| mesh.triangle_unit_normal(i).y > MIN_UP)
+        .map(|i| {
+            let t = mesh.triangle(i);
+            let h = (t[0].y + t[1].y + t[2].y) / 3.0;
+            (h, t.map(|p| (p.x * 1e3, p.z * 1e3)))
+        })
+        .filter(|(h, t)| h.is_finite() && t.iter().all(|p| p.0.is_finite() && p.1.is_finite()))
+        .collect();
+    // Painter's order: higher triangles are nearer the viewer above.
+    top.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let (lo, hi) = top
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), t| {
+            (l.min(t.0), h.max(t.0))
+        });
+    top.into_iter()
+        .map(|(h, t)| ShadedPolygon {
+            points: t.to_vec(),
+            color: ColorScale::Greys.at_value(h, lo, hi),
+        })
+        .collect()
+}
+
 /// Flexion (°) and tibia-frame (x, z) in mm of each descent sample with contact.
-fn path(a: &SlideRollAnalysis, t: &ContactTrack) -> Vec<(f64, f64, f64)> {
+pub(crate) fn path(a: &SlideRollAnalysis, t: &ContactTrack) -> Vec<(f64, f64, f64)> {
     let alpha = a.flexion.measure(a.settings.flexion_measure);
     a.descent
         .indices
@@ -66,31 +93,7 @@ impl ContactPathFigure<'_> {
             "z (mm), anterior ↑",
         );
         if let Some(mesh) = self.tibia_mesh {
-            let mut top: Vec<(f64, [(f64, f64); 3])> = (0..mesh.triangle_count())
-                .filter(|&i| mesh.triangle_unit_normal(i).y > MIN_UP)
-                .map(|i| {
-                    let t = mesh.triangle(i);
-                    let h = (t[0].y + t[1].y + t[2].y) / 3.0;
-                    (h, t.map(|p| (p.x * 1e3, p.z * 1e3)))
-                })
-                .filter(|(h, t)| {
-                    h.is_finite() && t.iter().all(|p| p.0.is_finite() && p.1.is_finite())
-                })
-                .collect();
-            // Painter's order: higher triangles are nearer the viewer above.
-            top.sort_by(|x, y| x.0.total_cmp(&y.0));
-            let (lo, hi) = top
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), t| {
-                    (l.min(t.0), h.max(t.0))
-                });
-            chart.polygons = top
-                .into_iter()
-                .map(|(h, t)| ShadedPolygon {
-                    points: t.to_vec(),
-                    color: ColorScale::Greys.at_value(h, lo, hi),
-                })
-                .collect();
+            chart.polygons = insert_top(mesh);
         }
         let paths = [
             ("medial", path(a, &a.medial), MarkerShape::Circle),

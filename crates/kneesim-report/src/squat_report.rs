@@ -9,7 +9,7 @@ use kneesim_trajectory::{ForceRow, Sample, Trajectory};
 
 use kneesim_mesh::SurfaceMesh;
 
-use crate::{ChiAt, ContactPathFigure, Provenance, ReportError, ReportSummary};
+use crate::{ChiAt, ContactPathFigure, PressureMapFigure, Provenance, ReportError, ReportSummary};
 
 /// Writes, into a directory: `forces.csv` (every sample: forces per body weight against
 /// flexion), `forces.svg`/`.png` (the descent's multibody forces over the analytical
@@ -25,6 +25,48 @@ pub struct SquatReport<'a> {
     pub settings: Settings,
     /// Samples before this time (the load ramp and hold) are left out of the figures (s).
     pub descent_from_s: f64,
+}
+
+/// Quantile of all element pressures of a squat's maps taken as the top of their shared colour
+/// scale: a few elements at a component's edge can carry far more than the patch, and would
+/// leave the patch itself one colour.
+const PRESSURE_SCALE_QUANTILE: f64 = 0.99;
+
+/// Writes a [`PressureMapFigure`] for each pressure map of the trajectory (compliant contact).
+fn write_pressure_maps(
+    tr: &Trajectory,
+    analysis: &SlideRollAnalysis,
+    tibia_mesh: Option<&SurfaceMesh>,
+    dir: &Path,
+) -> Result<(), ReportError> {
+    let mut pressures: Vec<f64> = tr
+        .pressure_maps
+        .iter()
+        .flat_map(|m| m.medial.iter().chain(&m.lateral).chain(&m.patellofemoral))
+        .map(|e| e.pressure_pa * 1e-6)
+        .filter(|p| p.is_finite())
+        .collect();
+    pressures.sort_by(f64::total_cmp);
+    let top = pressures
+        .get(
+            ((pressures.len() as f64 - 1.0) * PRESSURE_SCALE_QUANTILE)
+                .round()
+                .max(0.0) as usize,
+        )
+        .copied()
+        .unwrap_or(1.0)
+        .max(1.0);
+    for map in &tr.pressure_maps {
+        PressureMapFigure {
+            map,
+            analysis,
+            tibia_mesh,
+            prosthesis: &tr.prosthesis,
+            max_pressure_mpa: top,
+        }
+        .write(dir)?;
+    }
+    Ok(())
 }
 
 fn style(color: usize, dashed: bool) -> SeriesStyle {
@@ -136,6 +178,7 @@ impl SquatReport<'_> {
             title: format!("{}: contact paths on the tibia", tr.prosthesis),
         }
         .write(dir, "contact_path")?;
+        write_pressure_maps(tr, &analysis, tibia_mesh, dir)?;
 
         let peak = descent.iter().fold((0.0f64, 0.0f64), |acc, r| {
             if r.ftf_bw > acc.0 {

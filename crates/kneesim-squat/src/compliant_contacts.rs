@@ -109,6 +109,9 @@ impl CompliantContacts {
         patella: &BodyState,
         mut map: Option<&mut PressureMap>,
     ) -> CompliantLoads {
+        if let Some(m) = map.as_deref_mut() {
+            m.patella_axis = self.patellofemoral.surface().up();
+        }
         CompliantLoads {
             medial: self
                 .medial

@@ -15,13 +15,15 @@ const CARRYING_AXES: [JointAxis; 3] = [JointAxis::LinX, JointAxis::AngY, JointAx
 /// the normal (`LinX`) and the two tilts about the tangent axes (`AngY`, `AngZ`), its frame at
 /// the centre of pressure with x along the contact normal — then applies
 ///
-/// `F = F₀ + k·Δδ + c·δ̇` along the normal, `M = k_θ·Δθ + c_θ·θ̇` about each tangent axis,
+/// `F = F₀ + k·Δδ + c·δ̇` along the normal, `M = k_θ·Δθ (+ c_θ·θ̇)` about each tangent axis,
 ///
 /// with `F₀` the pressure resultant, `k` and `k_θ` the foundation's normal and tilt
-/// stiffness, `c = β·F₀` (Hunt–Crossley) and `c_θ = k_θ·c/k`, solved by rapier inside its
-/// step. The same loads applied as explicit forces are unstable at the squat's time step on
-/// a 3 kg patella and the femur's varus–valgus rocking (`docs/notes/compliant-contact.md`).
-/// Friction is small (µ ≤ 0.003) and is applied explicitly at the centre of pressure.
+/// stiffness, `c = β·F₀` (Hunt–Crossley) and `c_θ = k_θ·c/k` about the second tangent axis
+/// only — not about the first, the medio-lateral flexion axis, where a damper would brake
+/// the flexion (measured: it halved the extensor forces at 60°) —, solved by rapier inside
+/// its step. The same loads applied as explicit forces are unstable at the squat's time step
+/// (`docs/notes/compliant-contact.md`). Friction is small (µ ≤ 0.003) and is applied
+/// explicitly at the centre of pressure.
 #[derive(Debug, Clone, Copy)]
 pub struct ContactJoint {
     handle: ImpulseJointHandle,
@@ -99,9 +101,11 @@ impl ContactJoint {
         let k_about_t1 = t2.dot(&(s * t2));
         let k_about_t2 = t1.dot(&(s * t1));
         joint.data.set_motor(JointAxis::LinX, force / k, 0.0, k, c);
+        // No damping about t1, the flexion (rolling) axis: the femur turns about it all through
+        // the squat, and a damper there brakes the flexion like a viscous hinge.
         joint
             .data
-            .set_motor(JointAxis::AngY, 0.0, 0.0, k_about_t1, k_about_t1 * c / k);
+            .set_motor(JointAxis::AngY, 0.0, 0.0, k_about_t1, 0.0);
         joint
             .data
             .set_motor(JointAxis::AngZ, 0.0, 0.0, k_about_t2, k_about_t2 * c / k);

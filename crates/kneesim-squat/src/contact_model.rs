@@ -7,20 +7,23 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ContactModel {
-    /// Compliant contact (the default): an elastic foundation per femoral surface element on
+    /// Compliant contact: an elastic foundation per femoral surface element on
     /// the insert and the patellar button ([`kneesim_contact::ArticularContact`]), the
     /// material from the prosthesis's `[contact]` table; its forces enter rapier's bodies each
-    /// step. A femoral cam and tibial post, if any, keep rapier's rigid contact.
-    #[default]
+    /// step. A femoral cam and tibial post, if any, keep rapier's rigid contact. Not yet the
+    /// default: on the default stand-in it carries the knee to about 87° with the right
+    /// forces, then the femur climbs the posterior rim of the dish (see
+    /// `docs/notes/compliant-contact.md`).
     ElasticFoundation,
     /// Rapier's rigid trimesh–trimesh contact with one-sided normals and Coulomb friction
-    /// ([`crate::ContactHook`]): the reference path.
+    /// ([`crate::ContactHook`]): the default and the reference path.
+    #[default]
     Rapier,
 }
 
 impl ContactModel {
     /// Both models, the default first.
-    pub const ALL: [ContactModel; 2] = [ContactModel::ElasticFoundation, ContactModel::Rapier];
+    pub const ALL: [ContactModel; 2] = [ContactModel::Rapier, ContactModel::ElasticFoundation];
 
     /// The name used in settings files.
     pub fn name(self) -> &'static str {

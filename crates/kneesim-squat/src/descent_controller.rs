@@ -139,12 +139,20 @@ mod tests {
     fn proportional_step_by_hand() {
         let s = SquatSettings::default();
         let mut c = DescentController::new(&s, 0.0, 1000.0);
-        // Error of 1° from rest: du = Kp·(e + e·dt/Ti) with Kp = 10 mm/°, no rate error
-        // before the descent and tension below the preload (schedule 1).
+        // Error of 1° from rest: du = Kp·(e + e·dt/Ti), no rate error before the descent and
+        // tension below the preload (schedule 1).
+        let Drive::Controlled {
+            gain_mm_per_deg,
+            integral_time_s,
+            ..
+        } = s.drive
+        else {
+            unreachable!("the default drive is controlled")
+        };
         let t = 0.0;
         let e = -1f64.to_radians();
         let u = c.step(t, 1e-3, -e, 0.0, 500.0);
-        let expected = 10e-3 * (-1.0) * (1.0 + 1e-3 / 0.2);
+        let expected = gain_mm_per_deg * 1e-3 * (-1.0) * (1.0 + 1e-3 / integral_time_s);
         assert!((u - expected).abs() < 1e-12, "{u} vs {expected}");
     }
 

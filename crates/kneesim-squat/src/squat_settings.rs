@@ -31,7 +31,11 @@ pub enum Drive {
     /// `du = Kp·s·(de + e·dt/Ti + Td·dė)`, gain-scheduled by `s = max(1, F_q/F₀)` because the
     /// load's destabilising moment grows with the forces in the knee. The proportional term
     /// makes the quadriceps stiffer than that moment (a 40 N/mm spring alone lets the loaded
-    /// knee collapse), the derivative term damps it.
+    /// knee collapse). Defaults Kp = 4 mm/°, Ti = 0.2 s and no derivative term (Td = 0): the
+    /// derivative of the measured flexion rate fed a 125 Hz rocking of the femur in its dish
+    /// (3 mm of centre-of-pressure travel with Td = 0.05 s, 0.3 mm without), and Kp = 10 mm/°
+    /// made the compliant contact unstable; rapier's rigid contact completes 20°→120° with
+    /// these defaults too (peak Ftf 8.33 BW at 112.4°).
     Controlled {
         /// Flexion rate of the descent (°/s).
         flexion_rate_deg_s: f64,
@@ -56,7 +60,7 @@ impl Default for Drive {
             settle_s: 0.15,
             gain_mm_per_deg: 4.0,
             integral_time_s: 0.2,
-            derivative_time_s: 0.05,
+            derivative_time_s: 0.0,
         }
     }
 }
@@ -151,8 +155,8 @@ impl Default for HealthSettings {
 pub struct SquatSettings {
     /// How the knee is driven.
     pub drive: Drive,
-    /// Articular contact model (elastic foundation by default; `"rapier"` for rapier's rigid
-    /// contact).
+    /// Articular contact model (`"rapier"`, rapier's rigid contact, by default;
+    /// `"elastic-foundation"` for the compliant contact).
     pub contact: ContactModel,
     /// Discretisation and damping of the elastic-foundation contact.
     pub elastic_foundation: ElasticFoundationSettings,

@@ -1,6 +1,6 @@
 //! [`PressureMap`]: the contact pressure fields of a compliant-contact squat at one instant.
 
-use nalgebra::Point3;
+use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 /// One loaded surface element of a compliant contact: where it presses on the compliant
@@ -14,6 +14,8 @@ pub struct PressureElement {
     pub pressure_pa: f64,
     /// The element's footprint on the compliant surface (m²).
     pub area_m2: f64,
+    /// Outward unit normal of the compliant surface there (that body's frame).
+    pub normal: Vector3<f64>,
     /// Index of the compliant surface's triangle under it (in that compartment's cropped
     /// articular mesh).
     pub triangle: u32,
@@ -33,4 +35,7 @@ pub struct PressureMap {
     pub lateral: Vec<PressureElement>,
     /// Patellar button (patella frame).
     pub patellofemoral: Vec<PressureElement>,
+    /// The direction the patellar button's articular surface faces (patella frame, unit): the
+    /// view direction of its map.
+    pub patella_axis: Vector3<f64>,
 }
