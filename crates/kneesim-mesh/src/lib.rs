@@ -45,5 +45,8 @@ pub use repair_report::RepairReport;
 pub use repair_settings::RepairSettings;
 pub use split_shells::split_shells;
 pub use stl_document::{NamedSolid, StlDocument, StlFormat};
-pub use stl_reader::{detect_stl_format, parse_stl, read_stl_file};
+pub use stl_reader::{
+    MAX_STL_BYTES, ReadRefusal, detect_stl_format, parse_stl, read_regular_file, read_stl_file,
+    read_stl_file_with_limit,
+};
 pub use surface_mesh::{Aabb, SurfaceMesh};

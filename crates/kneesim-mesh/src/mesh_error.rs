@@ -17,6 +17,29 @@ pub enum MeshError {
         source: std::io::Error,
     },
 
+    /// The path is not a regular file (a FIFO, a device, a socket, a directory): reading it
+    /// could block forever or never end.
+    #[error("{origin}: not a regular file but a {kind}: give the path of an STL file")]
+    NotARegularFile {
+        /// File name.
+        origin: String,
+        /// What it is instead.
+        kind: &'static str,
+    },
+
+    /// The file is larger than any implant mesh needs.
+    #[error(
+        "{origin}: {bytes} bytes is larger than the {limit}-byte limit for an STL file (a 60k-triangle scan is 3 MB binary, 15 MB ASCII): decimate the mesh, or raise the limit with read_stl_file_with_limit"
+    )]
+    FileTooLarge {
+        /// File name.
+        origin: String,
+        /// Its size.
+        bytes: u64,
+        /// The limit.
+        limit: u64,
+    },
+
     /// The file has no content (zero bytes, or only whitespace).
     #[error("{origin}: file is empty (re-export the mesh from CAD; the export may have failed)")]
     EmptyFile {

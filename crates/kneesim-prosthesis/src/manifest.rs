@@ -94,6 +94,9 @@ pub struct SegmentOverrides {
     pub patellar_tendon_length_m: Option<f64>,
 }
 
+/// Largest manifest file read (bytes): a manifest with every landmark is a few kilobytes.
+pub const MAX_MANIFEST_BYTES: u64 = 1024 * 1024;
+
 /// A prosthesis manifest (`prosthesis.toml`, or a sidecar `name.toml` beside `name.stl`).
 ///
 /// ```toml
@@ -186,10 +189,26 @@ impl Manifest {
 
     /// Reads a manifest file.
     pub fn read(path: &Path) -> Result<Self, ProsthesisError> {
-        let bytes = std::fs::read(path).map_err(|e| ProsthesisError::Io {
-            path: path.to_path_buf(),
-            source: e,
-        })?;
+        let bytes =
+            kneesim_mesh::read_regular_file(path, MAX_MANIFEST_BYTES).map_err(|refusal| {
+                let source = match refusal {
+                    kneesim_mesh::ReadRefusal::Io(e) => e,
+                    kneesim_mesh::ReadRefusal::NotARegularFile(kind) => std::io::Error::new(
+                        std::io::ErrorKind::InvalidInput,
+                        format!(
+                            "not a regular file but a {kind}: give the path of a .toml manifest"
+                        ),
+                    ),
+                    kneesim_mesh::ReadRefusal::TooLarge(bytes, limit) => std::io::Error::new(
+                        std::io::ErrorKind::InvalidInput,
+                        format!("{bytes} bytes is more than a manifest can need ({limit} bytes)"),
+                    ),
+                };
+                ProsthesisError::Io {
+                    path: path.to_path_buf(),
+                    source,
+                }
+            })?;
         let text = String::from_utf8(bytes).map_err(|e| {
             let at = e.utf8_error().valid_up_to();
             let line = 1 + e.as_bytes()[..at].iter().filter(|&&b| b == b'\n').count();

@@ -124,7 +124,7 @@ impl CompliantContacts {
             patellofemoral: self.patellofemoral.evaluate(
                 femur,
                 patella,
-                map.as_deref_mut().map(|m| &mut m.patellofemoral),
+                map.map(|m| &mut m.patellofemoral),
             ),
         }
     }

@@ -152,7 +152,7 @@ mod tests {
         let t = 0.0;
         let e = -1f64.to_radians();
         let u = c.step(t, 1e-3, -e, 0.0, 500.0);
-        let expected = gain_mm_per_deg * 1e-3 * (-1.0) * (1.0 + 1e-3 / integral_time_s);
+        let expected = -(gain_mm_per_deg * 1e-3) * (1.0 + 1e-3 / integral_time_s);
         assert!((u - expected).abs() < 1e-12, "{u} vs {expected}");
     }
 

@@ -11,7 +11,7 @@ use crate::{ContactModel, SquatError};
 
 /// How the knee is driven through the squat.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case", tag = "mode")]
+#[serde(rename_all = "kebab-case", tag = "mode", deny_unknown_fields)]
 pub enum Drive {
     /// The thesis's literal setting: the ramped body weight flexes the knee against a
     /// quadriceps spring of fixed rest length (the length at the seated pose less
@@ -67,9 +67,9 @@ impl Default for Drive {
 
 /// Numerical settings of rapier for millimetre-scale contact between meshes. Rapier's defaults
 /// are unusable here (a 2 cm prediction distance makes millions of contact manifolds); these
-/// were chosen by measurement (see the crate's README).
+/// were chosen by measurement (`docs/notes/squat-simulation.md`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct SolverSettings {
     /// Time step (s).
     pub dt_s: f64,
@@ -119,7 +119,7 @@ impl Default for SolverSettings {
 /// Limits beyond which the run stops with a [`SquatError::Unhealthy`] instead of producing
 /// wrong numbers.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
+#[serde(default, deny_unknown_fields)]
 pub struct HealthSettings {
     /// Largest tolerated femur–tibia or femur–patella penetration of rapier's rigid contact
     /// (m).
@@ -149,7 +149,7 @@ impl Default for HealthSettings {
     }
 }
 
-/// All settings of a squat run (thesis values by default, MODEL.md §1).
+/// All settings of a squat run (thesis values by default, docs/model.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SquatSettings {
@@ -222,18 +222,19 @@ impl Default for SquatSettings {
 }
 
 impl SquatSettings {
-    /// Parses settings from a TOML table (a manifest's `(squat)`, or a settings file).
+    /// Parses settings from a TOML table (a manifest's `[squat]`, or a settings file).
     pub fn from_toml_table(table: &toml::Table) -> Result<Self, SquatError> {
         let text = toml::to_string(table).map_err(|e| SquatError::Settings(e.to_string()))?;
         toml::from_str(&text).map_err(|e| SquatError::Settings(e.to_string()))
     }
 
     /// When the descent starts (s): after the load ramp and, for the controlled drive, the hold
-    /// at the initial flexion; 0 for the load-driven drive.
+    /// at the initial flexion. (The load-driven knee starts flexing as the load comes on; its
+    /// descent is counted from the end of the ramp, when the whole load is on.)
     pub fn descent_start_s(&self) -> f64 {
         match self.drive {
             Drive::Controlled { settle_s, .. } => self.load_ramp_s + settle_s,
-            Drive::LoadDriven { .. } => 0.0,
+            Drive::LoadDriven { .. } => self.load_ramp_s,
         }
     }
 
@@ -409,5 +410,33 @@ impl SquatSettings {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<SquatSettings, SquatError> {
+        SquatSettings::from_toml_table(&toml::from_str(text).unwrap())
+    }
+
+    #[test]
+    fn typos_in_nested_tables_are_errors_naming_the_key() {
+        for (text, key) in [
+            ("[solver]\ndt = 0.01", "dt"),
+            ("[health]\nmax_penetration = 1.0", "max_penetration"),
+            ("[elastic_foundation]\ngrid_cell = 1e-3", "grid_cell"),
+            (
+                "[drive]\nmode = \"controlled\"\nfinal_flexion = 60.0",
+                "final_flexion",
+            ),
+        ] {
+            let err = parse(text).unwrap_err().to_string();
+            assert!(err.contains(key), "{text}: {err}");
+        }
+        let ok = parse("contact = \"elastic-foundation\"\n[solver]\ndt_s = 1e-4").unwrap();
+        assert_eq!(ok.solver.dt_s, 1e-4);
+        assert_eq!(ok.contact, ContactModel::ElasticFoundation);
     }
 }

@@ -72,7 +72,7 @@ pub struct SquatRun {
     pub summary: RunSummary,
 }
 
-/// Runs the squat of MODEL.md §1 on a prosthesis.
+/// Runs the squat of docs/model.md §1 on a prosthesis.
 pub struct SquatSimulation;
 
 impl SquatSimulation {
@@ -311,7 +311,7 @@ impl Descent {
             next_progress_s: 0.0,
             kinetic_to_work: 0.0,
             pending_maps: PRESSURE_MAP_FLEXIONS_DEG.to_vec(),
-            loaded_after_s: settings.descent_start_s().max(settings.load_ramp_s),
+            loaded_after_s: settings.descent_start_s(),
             reached: false,
             trajectory,
         }
