@@ -9,16 +9,16 @@
 //! `summary.json`, plus `timing.json`. With `--reanalyse DIR`, naming the prosthesis as well
 //! draws its insert under the contact paths.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::Parser;
-use kneesim::mesh::SurfaceMesh;
+use kneesim::job::{JobStatus, Reanalysis};
 use kneesim::prosthesis::Prosthesis;
-use kneesim::report::{Provenance, ReportSummary, SquatReport, split_wall_clock};
+use kneesim::report::ReportSummary;
 use kneesim::slideroll::Settings as SlideRollSettings;
-use kneesim::squat::{SquatError, SquatSettings, SquatSimulation};
-use kneesim::trajectory::Trajectory;
+use kneesim::squat::Progress;
+use kneesim::SquatJob;
 
 #[derive(Parser)]
 #[command(about = "Simulate a knee prosthesis through a squat (Fekete 2013 multibody model)")]
@@ -41,31 +41,18 @@ struct Args {
     smoothing: Option<usize>,
 }
 
-fn report(
-    args: &Args,
-    tr: &Trajectory,
-    dir: &Path,
-    descent_from_s: f64,
-    simulation: Option<serde_json::Value>,
-    (squat_settings, inputs): (serde_json::Value, Vec<PathBuf>),
-    tibia: Option<&SurfaceMesh>,
-) -> anyhow::Result<ReportSummary> {
-    let defaults = SlideRollSettings::default();
-    let settings = SlideRollSettings {
-        bin_width_deg: args.bin_width_deg.unwrap_or(defaults.bin_width_deg),
-        smoothing_half_window: args.smoothing.unwrap_or(defaults.smoothing_half_window),
-        ..defaults
-    };
-    let provenance = Provenance::new(
-        serde_json::json!({ "squat": squat_settings, "post_processing": settings }),
-        &inputs,
-    )?;
-    let summary = SquatReport {
-        trajectory: tr,
-        settings,
-        descent_from_s,
+impl Args {
+    fn post_processing(&self) -> SlideRollSettings {
+        let defaults = SlideRollSettings::default();
+        SlideRollSettings {
+            bin_width_deg: self.bin_width_deg.unwrap_or(defaults.bin_width_deg),
+            smoothing_half_window: self.smoothing.unwrap_or(defaults.smoothing_half_window),
+            ..defaults
+        }
     }
-    .write_with_provenance(dir, simulation, tibia, Some(provenance))?;
+}
+
+fn print_summary(summary: &ReportSummary) {
     let show = |v: Option<f64>| v.map_or("     –".to_string(), |v| format!("{v:6.3}"));
     println!("flexion_deg  chi_path_medial  chi_path_lateral  chi_medial  chi_lateral");
     for c in &summary.chi {
@@ -87,118 +74,75 @@ fn report(
         summary.max_penetration_mm,
         summary.samples
     );
-    Ok(summary)
+}
+
+fn print_progress(pr: &Progress) {
+    eprint!(
+        "\r  t {:.3} s  flexion {:6.1}° (target {:6.1}°)  {:.0} steps/s   ",
+        pr.time, pr.flexion_deg, pr.target_flexion_deg, pr.steps_per_second
+    )
+}
+
+fn reanalyse(args: &Args, dir: &std::path::Path) -> anyhow::Result<()> {
+    // The insert under the contact paths, if the user names the prosthesis again.
+    let prosthesis = match &args.input {
+        Some(input) => {
+            Some(Prosthesis::load(input).with_context(|| format!("loading {}", input.display()))?)
+        }
+        None => None,
+    };
+    let job = Reanalysis {
+        dir,
+        post_processing: args.post_processing(),
+        tibia_mesh: prosthesis.as_ref().map(|p| &p.tibia.mesh),
+    };
+    let summary = job
+        .run()
+        .with_context(|| format!("re-analysing {}", dir.display()))?;
+    print_summary(&summary);
+    println!(
+        "re-analysed {} into {}",
+        job.trajectory_path().display(),
+        dir.display()
+    );
+    Ok(())
 }
 
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     if let Some(dir) = &args.reanalyse {
-        let full = dir.join("trajectory.json");
-        let path = if full.is_file() {
-            full
-        } else {
-            dir.join("trajectory-partial.json")
-        };
-        let tr = Trajectory::read_json(&path)
-            .with_context(|| format!("re-analysing {}", dir.display()))?;
-        let recorded: Option<SquatSettings> = serde_json::from_value(tr.settings.clone()).ok();
-        // The insert under the contact paths, if the user names the prosthesis again.
-        let prosthesis = match &args.input {
-            Some(input) => Some(
-                Prosthesis::load(input).with_context(|| format!("loading {}", input.display()))?,
-            ),
-            None => None,
-        };
-        report(
-            &args,
-            &tr,
-            dir,
-            recorded
-                .as_ref()
-                .map_or(0.0, SquatSettings::descent_start_s),
-            None,
-            (tr.settings.clone(), vec![path.clone()]),
-            prosthesis.as_ref().map(|p| &p.tibia.mesh),
-        )?;
-        println!("re-analysed {} into {}", path.display(), dir.display());
-        return Ok(());
+        return reanalyse(&args, dir);
     }
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
     let input = args
         .input
         .clone()
         .unwrap_or_else(|| root.join("assets").join("multi-radius-primary.stl"));
-    let p = Prosthesis::load(&input).with_context(|| format!("loading {}", input.display()))?;
-    let settings = match &p.squat_settings {
-        Some(t) => SquatSettings::from_toml_table(t)
-            .with_context(|| format!("[squat] settings of {}", input.display()))?,
-        None => SquatSettings::default(),
-    };
-    // Refuse bad settings before anything is simulated or written.
-    settings
-        .validate()
-        .with_context(|| format!("[squat] settings of {}", input.display()))?;
+    let job = SquatJob::load(&input)?.with_post_processing(args.post_processing());
     let out = args
         .out
         .clone()
-        .unwrap_or_else(|| root.join("results").join(&p.name));
-    let descent_from_s = settings.descent_start_s();
-    eprintln!("{}: {} triangles, simulating…", p.name, p.triangle_count());
-    let result = SquatSimulation::run(&p, &settings, &mut |pr| {
-        eprint!(
-            "\r  t {:.3} s  flexion {:6.1}° (target {:6.1}°)  {:.0} steps/s   ",
-            pr.time, pr.flexion_deg, pr.target_flexion_deg, pr.steps_per_second
-        )
-    });
+        .unwrap_or_else(|| root.join("results").join(&job.prosthesis.name));
+    eprintln!(
+        "{}: {} triangles, simulating…",
+        job.prosthesis.name,
+        job.prosthesis.triangle_count()
+    );
+    let output = job.run(&out, &mut print_progress);
     eprintln!();
-    // The output directory is made only when there is something to put in it.
-    let make_out =
-        || std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()));
-    match result {
-        Ok(run) => {
-            make_out()?;
-            run.trajectory.write_json(&out.join("trajectory.json"))?;
-            // Wall-clock times go to timing.json so that summary.json is reproducible.
-            let (simulation, timing) = split_wall_clock(serde_json::to_value(&run.summary)?);
-            kneesim::plot::write_atomically(
-                &out.join("timing.json"),
-                serde_json::to_string_pretty(&timing)?.as_bytes(),
-            )?;
-            report(
-                &args,
-                &run.trajectory,
-                &out,
-                descent_from_s,
-                Some(simulation),
-                (serde_json::to_value(settings)?, p.input_files()),
-                Some(&p.tibia.mesh),
-            )?;
-            println!("{}", serde_json::to_string_pretty(&run.summary)?);
-            println!("results in {}", out.display());
+    let output = output?;
+    print_summary(&output.summary);
+    match &output.status {
+        JobStatus::Complete => {
+            if let Some(run) = &output.run {
+                println!("{}", serde_json::to_string_pretty(run)?);
+            }
+            println!("results in {}", output.dir.display());
             Ok(())
         }
-        Err(SquatError::Unhealthy {
-            time,
-            flexion_deg,
-            problem,
-            trajectory,
-        }) => {
-            make_out()?;
-            trajectory.write_json(&out.join("trajectory-partial.json"))?;
-            report(
-                &args,
-                &trajectory,
-                &out,
-                descent_from_s,
-                None,
-                (serde_json::to_value(settings)?, p.input_files()),
-                Some(&p.tibia.mesh),
-            )?;
-            anyhow::bail!(
-                "simulation stopped at t = {time:.4} s, flexion {flexion_deg:.1}°: {problem}\n(partial trajectory and report up to there in {})",
-                out.display()
-            )
-        }
-        Err(e) => Err(e.into()),
+        stopped @ JobStatus::Stopped { .. } => anyhow::bail!(
+            "simulation {stopped}\n(partial trajectory and report up to there in {})",
+            output.dir.display()
+        ),
     }
 }

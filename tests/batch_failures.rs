@@ -6,6 +6,7 @@ mod batch_support;
 
 use kneesim::batch::{BatchReport, BatchRunner, RunStatus, Silent, collect_records};
 use kneesim::design::ProsthesisDesign;
+use kneesim::squat::HealthProblem;
 
 #[test]
 fn failures_are_reported_and_the_rest_runs() {
@@ -62,10 +63,17 @@ fn failures_are_reported_and_the_rest_runs() {
         good.status.message()
     );
     let flat = by_id("multi-radius-flat");
-    let RunStatus::Partial { reason, .. } = &flat.status else {
+    let RunStatus::Partial {
+        reason, problem, ..
+    } = &flat.status
+    else {
         panic!("multi-radius-flat: {:?}", flat.status)
     };
-    assert!(reason.contains("penetration"), "{reason}");
+    assert!(
+        matches!(problem, HealthProblem::Penetration { depth_m, limit_m } if depth_m > limit_m),
+        "{reason}"
+    );
+    assert!(reason.ends_with(&problem.to_string()), "{reason}");
     assert_eq!(
         (outcome.complete, outcome.partial, outcome.failed),
         (1, 1, 1)

@@ -1,6 +1,6 @@
-//! Same inputs, same outputs, bit for bit: two short coarse squats run at the same time on two
-//! threads, and two runs of the `squat` CLI, write byte-identical files. The only exception is
-//! the CLI's `timing.json`, where the wall-clock times are kept apart (`split_wall_clock`) so
+//! Same inputs, same outputs, bit for bit: two short coarse squat jobs run at the same time on
+//! two threads, and two runs of the `squat` CLI, write byte-identical files. The only exception
+//! is `timing.json`, where the wall-clock times are kept apart (`split_wall_clock`) so
 //! that nothing else has to be excluded. `summary.json` records the tool version, the settings
 //! and the SHA-256 of each input file. (Thread counts and batch order: the batch crate's
 //! `tests/batch_determinism.rs`.)
@@ -9,11 +9,8 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use kneesim::design::{ProsthesisDesign, Resolution};
-use kneesim::prosthesis::Prosthesis;
-use kneesim::report::{Provenance, ReportSummary, SquatReport, sha256_file, split_wall_clock};
-use kneesim::slideroll::Settings;
-use kneesim::squat::{SquatSettings, SquatSimulation};
+use kneesim::prelude::*;
+use kneesim::report::{ReportSummary, sha256_file};
 
 /// A coarse default stand-in and a manifest running 0.25 s of it (ramp, hold, first degrees).
 fn inputs(dir: &Path) -> PathBuf {
@@ -59,29 +56,12 @@ fn assert_identical(a: &BTreeMap<String, Vec<u8>>, b: &BTreeMap<String, Vec<u8>>
 fn two_concurrent_runs_write_identical_files() {
     let tmp = tempfile::tempdir().unwrap();
     let manifest = inputs(tmp.path());
-    let p = Prosthesis::load(&manifest).unwrap();
-    let settings = SquatSettings::from_toml_table(p.squat_settings.as_ref().unwrap()).unwrap();
+    // The job applies the manifest's [squat] table itself.
+    let job = SquatJob::load(&manifest).unwrap();
+    assert_eq!(job.settings.max_time_s, 0.25);
     let run_into = |out: PathBuf| {
-        std::fs::create_dir_all(&out).unwrap();
-        let run = SquatSimulation::run(&p, &settings, &mut |_| {}).unwrap();
-        run.trajectory
-            .write_json(&out.join("trajectory.json"))
-            .unwrap();
-        let (simulation, _timing) = split_wall_clock(serde_json::to_value(&run.summary).unwrap());
-        let provenance =
-            Provenance::new(serde_json::to_value(settings).unwrap(), &p.input_files()).unwrap();
-        SquatReport {
-            trajectory: &run.trajectory,
-            settings: Settings::default(),
-            descent_from_s: settings.descent_start_s(),
-        }
-        .write_with_provenance(
-            &out,
-            Some(simulation),
-            Some(&p.tibia.mesh),
-            Some(provenance),
-        )
-        .unwrap();
+        let output = job.run(&out, &mut |_| {}).unwrap();
+        assert_eq!(output.status, JobStatus::Complete);
         files(&out)
     };
     let (a, b) = std::thread::scope(|s| {
@@ -95,18 +75,22 @@ fn two_concurrent_runs_write_identical_files() {
         "chi.csv",
         "summary.json",
         "forces.png",
+        "timing.json",
     ] {
         assert!(a.contains_key(f), "{f} not written");
     }
+    let (mut a, mut b) = (a, b);
+    a.remove("timing.json");
+    b.remove("timing.json");
     assert_identical(&a, &b);
     let summary: ReportSummary = serde_json::from_slice(&a["summary.json"]).unwrap();
     let prov = summary.provenance.unwrap();
     assert_eq!(prov.inputs.len(), 2, "manifest and STL");
-    for (input, path) in prov.inputs.iter().zip(p.input_files()) {
+    for (input, path) in prov.inputs.iter().zip(job.prosthesis.input_files()) {
         assert_eq!(input.sha256, sha256_file(&path).unwrap().1);
         assert_eq!(input.bytes, std::fs::metadata(&path).unwrap().len());
     }
-    assert_eq!(prov.settings["max_time_s"], 0.25);
+    assert_eq!(prov.settings["squat"]["max_time_s"], 0.25);
 }
 
 fn squat_binary() -> Option<PathBuf> {

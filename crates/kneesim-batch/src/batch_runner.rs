@@ -58,7 +58,6 @@ impl BatchRunner {
                 .map(|spec| run_one(plan, spec, out, observer))
                 .collect::<Vec<_>>()
         });
-        let _ = std::fs::remove_dir(out.join(".staging"));
         Ok(records)
     }
 }

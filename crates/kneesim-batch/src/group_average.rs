@@ -243,6 +243,8 @@ mod tests {
             60.0,
             RunStatus::Partial {
                 reason: "stop".into(),
+                problem: kneesim_trajectory::HealthProblem::FemurLeftTibia,
+                stopped_at_s: 1.0,
                 stopped_at_deg: 60.0,
             },
         );

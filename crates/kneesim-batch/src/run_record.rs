@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use kneesim_analytic::CubicFit;
 use kneesim_plot::write_atomically;
 use kneesim_report::ChiAt;
+use kneesim_trajectory::HealthProblem;
 use serde::{Deserialize, Serialize};
 
 use crate::{BatchError, Parameter};
@@ -20,8 +21,12 @@ pub enum RunStatus {
     Complete,
     /// A health check stopped the squat; the outputs cover the descent up to there.
     Partial {
-        /// The health check's message.
+        /// The health check's message, with time and flexion.
         reason: String,
+        /// What the health check found.
+        problem: HealthProblem,
+        /// Simulated time of the stop (s).
+        stopped_at_s: f64,
         /// Flexion where it stopped (°).
         stopped_at_deg: f64,
     },

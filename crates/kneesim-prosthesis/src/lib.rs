@@ -15,7 +15,6 @@ mod contact_material;
 mod contact_surfaces;
 mod frame;
 mod landmark_detection;
-mod landmarks;
 mod manifest;
 mod manifest_problem;
 mod model_check;
@@ -26,7 +25,6 @@ mod prosthesis;
 mod prosthesis_error;
 mod seating;
 mod shell_classifier;
-mod side;
 mod units;
 
 pub use anthropometry::{Anthropometry, STANDARD_GRAVITY, SegmentMass};
@@ -39,7 +37,7 @@ pub use landmark_detection::{
     PATELLA_CENTRE_DEPTH, PATELLA_POLE_DISTANCE, QUADRICEPS_ORIGIN_ANTERIOR,
     QUADRICEPS_ORIGIN_HEIGHT, TUBEROSITY_ANTERIOR, TUBEROSITY_DEPTH, resolve_landmarks,
 };
-pub use landmarks::{FemurLandmarks, Landmarks, PatellaLandmarks, TibiaLandmarks};
+pub use kneesim_anatomy::{FemurLandmarks, Landmarks, PatellaLandmarks, TibiaLandmarks};
 pub use manifest::{
     ComponentFiles, FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides,
     SegmentOverrides, TibiaLandmarkOverrides,
@@ -52,5 +50,5 @@ pub use prosthesis::Prosthesis;
 pub use prosthesis_error::ProsthesisError;
 pub use seating::{SeatedPose, SeatingSettings};
 pub use shell_classifier::{ClassifiedShells, STRAY_SHELL_GAP_RELATIVE, classify_shells};
-pub use side::{Compartment, Side};
+pub use kneesim_anatomy::{Compartment, Side};
 pub use units::Units;

@@ -12,5 +12,5 @@ pub use contact_path_figure::ContactPathFigure;
 pub use provenance::{InputFile, Provenance, sha256_file};
 pub use report_error::ReportError;
 pub use report_summary::{ChiAt, ReportSummary};
-pub use squat_report::SquatReport;
+pub use squat_report::{SquatReport, WrittenReport};
 pub use wall_clock::{WALL_CLOCK_KEYS, split_wall_clock};

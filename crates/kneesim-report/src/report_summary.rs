@@ -1,5 +1,6 @@
 //! [`ReportSummary`]: the `summary.json` of a squat report.
 
+use kneesim_trajectory::HealthProblem;
 use serde::{Deserialize, Serialize};
 
 use crate::Provenance;
@@ -27,8 +28,8 @@ pub struct ReportSummary {
     pub prosthesis: String,
     /// Tool version that simulated it.
     pub tool_version: String,
-    /// Why the run stopped early, if it did.
-    pub aborted: Option<String>,
+    /// Why the health check stopped the run early, if it did.
+    pub aborted: Option<HealthProblem>,
     /// Flexion at the first and last sample (°).
     pub flexion_range_deg: [f64; 2],
     /// χ at 20, 40, … 120° (bins without data are omitted).

@@ -27,6 +27,15 @@ pub struct SquatReport<'a> {
     pub descent_from_s: f64,
 }
 
+/// What [`SquatReport::write_all`] wrote: the summary and the χ analysis behind it.
+#[derive(Debug, Clone)]
+pub struct WrittenReport {
+    /// The contents of `summary.json`.
+    pub summary: ReportSummary,
+    /// The post-processor's result (`chi.csv` is its table).
+    pub analysis: SlideRollAnalysis,
+}
+
 fn style(color: usize, dashed: bool) -> SeriesStyle {
     let s = if dashed {
         SeriesStyle::dashed()
@@ -67,6 +76,21 @@ impl SquatReport<'_> {
         tibia_mesh: Option<&SurfaceMesh>,
         provenance: Option<Provenance>,
     ) -> Result<ReportSummary, ReportError> {
+        Ok(self
+            .write_all(dir, simulation, tibia_mesh, provenance)?
+            .summary)
+    }
+
+    /// [`write_with_provenance`](Self::write_with_provenance), also returning the χ analysis
+    /// the report was drawn from, so a caller that needs it (the batch's cubic fits) does not
+    /// run the post-processor a second time.
+    pub fn write_all(
+        &self,
+        dir: &Path,
+        simulation: Option<serde_json::Value>,
+        tibia_mesh: Option<&SurfaceMesh>,
+        provenance: Option<Provenance>,
+    ) -> Result<WrittenReport, ReportError> {
         let tr = self.trajectory;
         let rows = ForceRow::table(tr);
         let mut csv = String::from(ForceRow::CSV_HEADER);
@@ -181,6 +205,6 @@ impl SquatReport<'_> {
             &dir.join("summary.json"),
             serde_json::to_string_pretty(&summary)?.as_bytes(),
         )?;
-        Ok(summary)
+        Ok(WrittenReport { summary, analysis })
     }
 }

@@ -11,7 +11,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, bail};
-use kneesim_prosthesis::Compartment;
+use kneesim_anatomy::Compartment;
 use kneesim_slideroll::{ChiTable, Settings, SlideRollAnalysis};
 use kneesim_trajectory::Trajectory;
 

@@ -1,6 +1,6 @@
 //! [`ChiBin`]: one row of the χ(α) table.
 
-use kneesim_prosthesis::Compartment;
+use kneesim_anatomy::Compartment;
 use serde::{Deserialize, Serialize};
 
 use crate::CompartmentBin;

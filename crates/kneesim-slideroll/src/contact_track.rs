@@ -1,7 +1,7 @@
 //! [`ContactTrack`]: one compartment's contact point along the whole run, with the thesis arc
 //! lengths (Eqs. 3.52–3.53) and the contact-path arc lengths.
 
-use kneesim_prosthesis::Compartment;
+use kneesim_anatomy::Compartment;
 use kneesim_trajectory::{ContactSet, Trajectory};
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};

@@ -1,7 +1,7 @@
 //! [`JointCoordinateSystem`]: femoral and tibial anatomical frames from the landmarks, and the
 //! Grood & Suntay joint coordinates.
 
-use kneesim_prosthesis::{Landmarks, Side};
+use kneesim_anatomy::{Landmarks, Side};
 use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 use serde::{Deserialize, Serialize};
 

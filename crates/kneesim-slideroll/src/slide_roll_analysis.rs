@@ -1,6 +1,6 @@
 //! [`SlideRollAnalysis`]: the whole post-processing of one trajectory.
 
-use kneesim_prosthesis::{Compartment, Side};
+use kneesim_anatomy::{Compartment, Side};
 use kneesim_trajectory::{ForceRow, Trajectory};
 use serde::{Deserialize, Serialize};
 

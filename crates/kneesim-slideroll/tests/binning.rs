@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use kneesim_prosthesis::Compartment;
+use kneesim_anatomy::Compartment;
 use kneesim_slideroll::{CHI_CSV_HEADER, Settings, SlideRollAnalysis, SlideRollError};
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -33,7 +33,7 @@ fn varying_slip(alpha: impl Fn(f64) -> f64 + Clone + 'static) -> Scene {
         }),
         plateau_y: 0.0,
         lever: 0.4,
-        side: kneesim_prosthesis::Side::Right,
+        side: kneesim_anatomy::Side::Right,
         initial_flexion: ALPHA0,
     }
 }

@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use kneesim_prosthesis::Side;
+use kneesim_anatomy::Side;
 use kneesim_slideroll::{Settings, SlideRollAnalysis};
 
 #[test]

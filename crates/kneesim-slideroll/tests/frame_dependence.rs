@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use kneesim_prosthesis::Compartment;
+use kneesim_anatomy::Compartment;
 use kneesim_slideroll::{FlexionMeasure, Settings, SlideRollAnalysis};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 

@@ -3,7 +3,7 @@
 mod common;
 
 use common::*;
-use kneesim_prosthesis::Compartment;
+use kneesim_anatomy::Compartment;
 use kneesim_slideroll::{Settings, SlideRollAnalysis};
 
 fn analyse(scene: &Scene) -> SlideRollAnalysis {

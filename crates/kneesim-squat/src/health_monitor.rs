@@ -1,16 +1,28 @@
-//! [`HealthMonitor`]: stops a run with a clear message instead of producing wrong numbers.
+//! [`HealthMonitor`]: stops a run with a typed [`HealthProblem`] instead of producing wrong
+//! numbers.
 
-use kneesim_prosthesis::Landmarks;
-use kneesim_trajectory::{BodyMasses, Sample};
+use kneesim_prosthesis::{Compartment, Landmarks};
+use kneesim_trajectory::{BodyMasses, HealthProblem, Sample};
 
 use crate::SquatSettings;
+
+/// Kinetic energy (J) always allowed on top of the fraction of the load's work, so that the
+/// first steps (no work done yet) do not stop the run.
+pub const ENERGY_ALLOWANCE_J: f64 = 1.0;
+
+/// Indices of `HealthMonitor::lost_since`.
+const MEDIAL: usize = 0;
+const LATERAL: usize = 1;
+const PATELLA: usize = 2;
 
 /// Checks every step: finite state, penetration, sustained loss of a condyle's or the patella's
 /// contact once the load is on, femur leaving the tibia, patellar dislocation (medio-lateral
 /// offset from the femoral mid-plane), and kinetic energy growing beyond the work of the load.
 pub struct HealthMonitor {
     settings: SquatSettings,
+    /// Contact checks start after this time (s): the end of the load ramp.
     loaded_after: f64,
+    /// Since when (s) the medial condyle, the lateral condyle and the patella carry no load.
     lost_since: [Option<f64>; 3],
 }
 
@@ -25,6 +37,10 @@ impl HealthMonitor {
     }
 
     /// Checks one sample; `flexion` in rad, `work` = work done by the load so far (J).
+    ///
+    /// # Errors
+    /// The first [`HealthProblem`] found, in this order: non-finite state, penetration, lost
+    /// contact (both condyles, one condyle, the patella), patellar dislocation, energy growth.
     pub fn check(
         &mut self,
         s: &Sample,
@@ -32,72 +48,92 @@ impl HealthMonitor {
         work: f64,
         masses: &BodyMasses,
         lm: &Landmarks,
-    ) -> Result<(), String> {
-        let h = &self.settings.health;
-        let finite = [&s.femur, &s.tibia, &s.patella].iter().all(|b| {
+    ) -> Result<(), HealthProblem> {
+        if !Self::is_finite(s) || !flexion.is_finite() {
+            return Err(HealthProblem::NonFiniteState);
+        }
+        self.check_penetration(s)?;
+        if s.time > self.loaded_after {
+            self.check_contact(s)?;
+        }
+        self.check_patella_tracking(s, lm)?;
+        self.check_energy(s, work, masses)
+    }
+
+    fn is_finite(s: &Sample) -> bool {
+        [&s.femur, &s.tibia, &s.patella].iter().all(|b| {
             b.pose.translation.vector.iter().all(|v| v.is_finite())
                 && b.pose.rotation.coords.iter().all(|v| v.is_finite())
                 && b.linvel.iter().all(|v| v.is_finite())
                 && b.angvel.iter().all(|v| v.is_finite())
-        });
-        if !finite || !flexion.is_finite() {
-            return Err("non-finite body state (the solver diverged): reduce solver.dt_s".into());
+        })
+    }
+
+    fn check_penetration(&self, s: &Sample) -> Result<(), HealthProblem> {
+        let depth_m = s.max_penetration();
+        let limit_m = self.settings.health.max_penetration_m;
+        if depth_m > limit_m {
+            return Err(HealthProblem::Penetration { depth_m, limit_m });
         }
-        let pen = s.max_penetration();
-        if pen > h.max_penetration_m {
-            return Err(format!(
-                "penetration {:.3} mm exceeds {:.3} mm: reduce solver.dt_s or raise solver.contact_natural_frequency_hz",
-                pen * 1e3,
-                h.max_penetration_m * 1e3
-            ));
-        }
-        if s.time > self.loaded_after {
-            let loads = [
-                s.medial.normal_force(),
-                s.lateral.normal_force(),
-                s.patellofemoral.normal_force(),
-            ];
-            for (i, &f) in loads.iter().enumerate() {
-                if f > 0.0 {
-                    self.lost_since[i] = None;
-                } else if self.lost_since[i].is_none() {
-                    self.lost_since[i] = Some(s.time);
-                }
-            }
-            let lost =
-                |i: usize| self.lost_since[i].is_some_and(|t0| s.time - t0 > h.max_contact_loss_s);
-            if lost(0) && lost(1) {
-                return Err("the femur left the tibia (no load on either condyle)".into());
-            }
-            for (i, name) in [(0, "medial condyle"), (1, "lateral condyle")] {
-                if lost(i) {
-                    return Err(format!(
-                        "the {name} lost contact for more than {:.3} s",
-                        h.max_contact_loss_s
-                    ));
-                }
-            }
-            if lost(2) {
-                return Err(format!(
-                    "the patella lost the trochlea for more than {:.3} s",
-                    h.max_contact_loss_s
-                ));
+        Ok(())
+    }
+
+    /// Tracks how long each condyle and the patella have carried no load and fails once one
+    /// has been unloaded for longer than `health.max_contact_loss_s`.
+    fn check_contact(&mut self, s: &Sample) -> Result<(), HealthProblem> {
+        let limit_s = self.settings.health.max_contact_loss_s;
+        let loads = [
+            s.medial.normal_force(),
+            s.lateral.normal_force(),
+            s.patellofemoral.normal_force(),
+        ];
+        for (since, &force_n) in self.lost_since.iter_mut().zip(&loads) {
+            if force_n > 0.0 {
+                *since = None;
+            } else if since.is_none() {
+                *since = Some(s.time);
             }
         }
+        let lost = |i: usize| self.lost_since[i].is_some_and(|t0| s.time - t0 > limit_s);
+        if lost(MEDIAL) && lost(LATERAL) {
+            return Err(HealthProblem::FemurLeftTibia);
+        }
+        for (i, compartment) in [(MEDIAL, Compartment::Medial), (LATERAL, Compartment::Lateral)] {
+            if lost(i) {
+                return Err(HealthProblem::CondyleContactLost {
+                    compartment,
+                    limit_s,
+                });
+            }
+        }
+        if lost(PATELLA) {
+            return Err(HealthProblem::PatellaContactLost { limit_s });
+        }
+        Ok(())
+    }
+
+    /// The patellar dome apex, in the femur's frame, may not leave the knee centre's
+    /// medio-lateral position by more than `health.max_patella_offset_m`.
+    fn check_patella_tracking(&self, s: &Sample, lm: &Landmarks) -> Result<(), HealthProblem> {
         let apex = s.patella.pose * lm.patella.dome_apex;
         let in_femur = s.femur.pose.inverse_transform_point(&apex);
-        let offset = in_femur.x - lm.femur.knee_centre().x;
-        if offset.abs() > h.max_patella_offset_m {
-            return Err(format!(
-                "the patella dislocated ({:.1} mm medio-lateral offset from the trochlea)",
-                offset * 1e3
-            ));
+        let offset_m = in_femur.x - lm.femur.knee_centre().x;
+        let limit_m = self.settings.health.max_patella_offset_m;
+        if offset_m.abs() > limit_m {
+            return Err(HealthProblem::PatellaDislocated { offset_m, limit_m });
         }
-        let ke = s.kinetic_energy(masses.mass, masses.inertia);
-        if ke > h.max_kinetic_to_work * work + 1.0 {
-            return Err(format!(
-                "kinetic energy {ke:.2} J grows beyond the work of the load ({work:.2} J): the run is not quasi-static or the solver injects energy"
-            ));
+        Ok(())
+    }
+
+    /// The kinetic energy may not exceed `health.max_kinetic_to_work` times the load's work
+    /// plus [`ENERGY_ALLOWANCE_J`].
+    fn check_energy(&self, s: &Sample, work_j: f64, masses: &BodyMasses) -> Result<(), HealthProblem> {
+        let kinetic_energy_j = s.kinetic_energy(masses.mass, masses.inertia);
+        if kinetic_energy_j > self.settings.health.max_kinetic_to_work * work_j + ENERGY_ALLOWANCE_J {
+            return Err(HealthProblem::EnergyGrowth {
+                kinetic_energy_j,
+                work_j,
+            });
         }
         Ok(())
     }

@@ -1,7 +1,7 @@
 //! [`SquatError`]: why a squat could not be set up or did not finish.
 
 use kneesim_prosthesis::ProsthesisError;
-use kneesim_trajectory::Trajectory;
+use kneesim_trajectory::{HealthProblem, Trajectory};
 
 /// A squat that could not be set up, or whose health check stopped it.
 #[derive(Debug, thiserror::Error)]
@@ -46,7 +46,7 @@ pub enum SquatError {
         /// Knee flexion at that time (°).
         flexion_deg: f64,
         /// What went wrong.
-        problem: String,
+        problem: HealthProblem,
         /// Everything recorded until then.
         trajectory: Box<Trajectory>,
     },

@@ -5,8 +5,10 @@
 
 use kneesim_design::{ProsthesisDesign, Resolution};
 use kneesim_prosthesis::Prosthesis;
+use kneesim_prosthesis::Compartment;
 use kneesim_squat::{
-    HealthMonitor, HealthSettings, SolverSettings, SquatError, SquatSettings, SquatSimulation,
+    HealthMonitor, HealthProblem, HealthSettings, SolverSettings, SquatError, SquatSettings,
+    SquatSimulation,
 };
 use kneesim_trajectory::{ForceRow, Trajectory};
 
@@ -22,7 +24,7 @@ fn coarse() -> Prosthesis {
 struct Stop {
     time: f64,
     flexion_deg: f64,
-    problem: String,
+    problem: HealthProblem,
     message: String,
     trajectory: Box<Trajectory>,
 }
@@ -47,7 +49,8 @@ fn stopped(p: &Prosthesis, s: &SquatSettings) -> Stop {
                 message.contains(&format!("flexion {flexion_deg:.1}°")),
                 "{message}"
             );
-            assert_eq!(trajectory.aborted.as_deref(), Some(problem.as_str()));
+            assert!(message.ends_with(&problem.to_string()), "{message}");
+            assert_eq!(trajectory.aborted.as_ref(), Some(&problem));
             let last = trajectory.samples.last().expect("partial trajectory kept");
             assert!((last.time - time).abs() < 1e-9, "{} vs {time}", last.time);
             Stop {
@@ -78,10 +81,13 @@ fn soft_contacts_under_an_absurd_load_stop_on_penetration() {
         ..d
     };
     let stop = stopped(&p, &s);
-    assert!(stop.problem.contains("penetration"), "{}", stop.message);
+    let HealthProblem::Penetration { depth_m, limit_m } = stop.problem else {
+        panic!("{}", stop.message)
+    };
     assert!(stop.time < 0.1, "{}", stop.message);
     let pen = stop.trajectory.samples.last().unwrap().max_penetration();
-    assert!(pen > d.health.max_penetration_m, "{pen}");
+    assert_eq!(limit_m, d.health.max_penetration_m);
+    assert!(pen > d.health.max_penetration_m && pen == depth_m, "{pen}");
     assert!((stop.flexion_deg - 20.0).abs() < 2.0, "{}", stop.message);
 }
 
@@ -100,11 +106,22 @@ fn an_absurdly_stiff_quadriceps_at_a_coarse_step_stops_on_energy_growth() {
         ..d
     };
     let stop = stopped(&p, &s);
-    assert!(stop.problem.contains("kinetic energy"), "{}", stop.message);
+    let HealthProblem::EnergyGrowth {
+        kinetic_energy_j,
+        work_j,
+    } = stop.problem
+    else {
+        panic!("{}", stop.message)
+    };
     assert!(stop.time < 0.1, "{}", stop.message);
     let tr = &stop.trajectory;
     let last = tr.samples.last().unwrap();
-    assert!(last.kinetic_energy(tr.masses.mass, tr.masses.inertia) > 1.0);
+    let ke = last.kinetic_energy(tr.masses.mass, tr.masses.inertia);
+    assert_eq!(ke, kinetic_energy_j);
+    assert!(
+        ke > d.health.max_kinetic_to_work * work_j + kneesim_squat::ENERGY_ALLOWANCE_J,
+        "{ke} J, {work_j} J"
+    );
 }
 
 #[test]
@@ -120,11 +137,10 @@ fn a_lateral_quadriceps_pull_without_friction_dislocates_the_patella() {
         ..d
     };
     let stop = stopped(&p, &s);
-    assert!(
-        stop.problem.contains("patella dislocated"),
-        "{}",
-        stop.message
-    );
+    let HealthProblem::PatellaDislocated { offset_m, limit_m } = stop.problem else {
+        panic!("{}", stop.message)
+    };
+    assert_eq!(limit_m, d.health.max_patella_offset_m);
     // The offset the monitor reports is lateral and past the limit, measured like the monitor.
     let tr = &stop.trajectory;
     let last = tr.samples.last().unwrap();
@@ -132,6 +148,7 @@ fn a_lateral_quadriceps_pull_without_friction_dislocates_the_patella() {
     let offset =
         last.femur.pose.inverse_transform_point(&apex).x - tr.landmarks.femur.knee_centre().x;
     assert!(offset < -d.health.max_patella_offset_m, "{offset}");
+    assert_eq!(offset, offset_m);
 }
 
 #[test]
@@ -151,8 +168,9 @@ fn a_start_in_full_extension_loses_the_patella() {
         ..d
     };
     let stop = stopped(&p, &s);
-    assert!(
-        stop.problem.contains("patella lost the trochlea"),
+    assert_eq!(
+        stop.problem,
+        HealthProblem::PatellaContactLost { limit_s: 0.02 },
         "{}",
         stop.message
     );
@@ -187,17 +205,19 @@ fn an_unloaded_knee_reports_the_condyle_that_lost_contact() {
         ..d
     };
     let stop = stopped(&p, &s);
-    assert!(
-        stop.problem.contains("condyle lost contact"),
-        "{}",
-        stop.message
-    );
+    let HealthProblem::CondyleContactLost {
+        compartment,
+        limit_s,
+    } = stop.problem
+    else {
+        panic!("{}", stop.message)
+    };
+    assert_eq!(limit_s, 0.0);
     assert!(stop.time > s.load_ramp_s, "{}", stop.message);
     let last = stop.trajectory.samples.last().unwrap();
-    let side = if stop.problem.contains("medial") {
-        &last.medial
-    } else {
-        &last.lateral
+    let side = match compartment {
+        Compartment::Medial => &last.medial,
+        Compartment::Lateral => &last.lateral,
     };
     assert!(side.normal_force() <= 0.0);
 }
@@ -214,8 +234,9 @@ fn a_nan_femur_mass_freezes_the_femur_and_is_reported_as_leaving_the_tibia() {
         ..SquatSettings::default()
     };
     let stop = stopped(&p, &s);
-    assert!(
-        stop.problem.contains("femur left the tibia"),
+    assert_eq!(
+        stop.problem,
+        HealthProblem::FemurLeftTibia,
         "{}",
         stop.message
     );
@@ -242,14 +263,14 @@ fn a_non_finite_state_is_caught_before_anything_else() {
         Ok(())
     );
     sample.tibia.angvel.y = f64::NAN;
-    let err = monitor
-        .check(&sample, flexion, 10.0, &tr.masses, &tr.landmarks)
-        .unwrap_err();
-    assert!(err.contains("non-finite"), "{err}");
+    assert_eq!(
+        monitor.check(&sample, flexion, 10.0, &tr.masses, &tr.landmarks),
+        Err(HealthProblem::NonFiniteState)
+    );
     sample.tibia.angvel.y = 0.0;
     sample.patella.pose.translation.vector.z = f64::INFINITY;
-    let err = monitor
-        .check(&sample, flexion, 10.0, &tr.masses, &tr.landmarks)
-        .unwrap_err();
-    assert!(err.contains("non-finite"), "{err}");
+    assert_eq!(
+        monitor.check(&sample, flexion, 10.0, &tr.masses, &tr.landmarks),
+        Err(HealthProblem::NonFiniteState)
+    );
 }

@@ -37,9 +37,8 @@ fn the_literal_load_driven_squat_collapses_and_is_stopped() {
         }) => {
             assert!(time > 0.0 && time < 1.0, "{time}");
             assert!(flexion_deg > 25.0, "the knee collapsed: {flexion_deg}°");
-            assert!(!problem.is_empty());
             assert!(!trajectory.samples.is_empty());
-            assert_eq!(trajectory.aborted.as_deref(), Some(problem.as_str()));
+            assert_eq!(trajectory.aborted.as_ref(), Some(&problem));
             let msg = SquatError::Unhealthy {
                 time,
                 flexion_deg,

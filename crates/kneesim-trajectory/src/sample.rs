@@ -1,6 +1,6 @@
 //! [`Sample`]: everything recorded at one instant of the squat.
 
-use kneesim_prosthesis::Compartment;
+use kneesim_anatomy::Compartment;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 

@@ -2,10 +2,10 @@
 
 use std::path::Path;
 
-use kneesim_prosthesis::{Landmarks, Side};
+use kneesim_anatomy::{Landmarks, Side};
 use serde::{Deserialize, Serialize};
 
-use crate::{Sample, TrajectoryError};
+use crate::{HealthProblem, Sample, TrajectoryError};
 
 /// Version of the on-disk trajectory format.
 pub const TRAJECTORY_FORMAT: u32 = 1;
@@ -46,8 +46,8 @@ pub struct Trajectory {
     pub settings: serde_json::Value,
     /// Recorded samples in time order.
     pub samples: Vec<Sample>,
-    /// Why the run stopped early, if it did (the health check's message).
-    pub aborted: Option<String>,
+    /// Why the health check stopped the run early, if it did.
+    pub aborted: Option<HealthProblem>,
 }
 
 impl Trajectory {

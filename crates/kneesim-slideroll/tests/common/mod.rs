@@ -3,7 +3,7 @@
 //! world and mapped into each body's frame. No physics engine.
 #![allow(dead_code)]
 
-use kneesim_prosthesis::{FemurLandmarks, Landmarks, PatellaLandmarks, Side, TibiaLandmarks};
+use kneesim_anatomy::{FemurLandmarks, Landmarks, PatellaLandmarks, Side, TibiaLandmarks};
 use kneesim_trajectory::{
     BodyMasses, BodyState, ContactPoint, ContactSet, ForceElementState, Sample, Trajectory,
 };

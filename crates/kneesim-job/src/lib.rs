@@ -1,0 +1,22 @@
+//! A squat job: from a prosthesis file, or a loaded [`kneesim_prosthesis::Prosthesis`] and
+//! settings, to a complete output directory — the trajectory, the report of
+//! `kneesim-report` (forces, χ, contact paths, `summary.json` with provenance) and
+//! `timing.json` — in one call, [`SquatJob::run`]. The squat example, the batch and the tests
+//! all run squats through it.
+//!
+//! The outputs are assembled in a staging directory beside the output directory and put in
+//! place as a whole ([`OutputDirectory`]), so an output directory always holds the files of one
+//! run: a stopped run never sits beside an older complete `trajectory.json`.
+#![warn(missing_docs)]
+
+mod job_error;
+mod job_output;
+mod output_directory;
+mod reanalysis;
+mod squat_job;
+
+pub use job_error::JobError;
+pub use job_output::{JobOutput, JobStatus};
+pub use output_directory::{OutputDirectory, SUMMARY_FILE};
+pub use reanalysis::Reanalysis;
+pub use squat_job::{SquatJob, TIMING_FILE, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};

@@ -1,0 +1,66 @@
+//! [`Reanalysis`]: the report of a recorded trajectory again, with other post-processing.
+
+use std::path::{Path, PathBuf};
+
+use kneesim_mesh::SurfaceMesh;
+use kneesim_report::{Provenance, ReportSummary, SquatReport};
+use kneesim_slideroll::Settings as PostProcessing;
+use kneesim_squat::SquatSettings;
+use kneesim_trajectory::Trajectory;
+
+use crate::{JobError, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};
+
+/// Re-analyses the trajectory of an earlier job's output directory (`trajectory.json`, else
+/// `trajectory-partial.json`) without simulating, and rewrites the report there (each file
+/// replaced atomically); the simulation summary is left out of the new `summary.json`, whose
+/// provenance records the trajectory file as the input.
+pub struct Reanalysis<'a> {
+    /// The earlier output directory.
+    pub dir: &'a Path,
+    /// The post-processing settings to use.
+    pub post_processing: PostProcessing,
+    /// The tibial component (tibia model frame, m) to draw under the contact paths, if known.
+    pub tibia_mesh: Option<&'a SurfaceMesh>,
+}
+
+impl Reanalysis<'_> {
+    /// The trajectory file of the directory: the complete one if present.
+    pub fn trajectory_path(&self) -> PathBuf {
+        let full = self.dir.join(TRAJECTORY_FILE);
+        if full.is_file() {
+            full
+        } else {
+            self.dir.join(TRAJECTORY_PARTIAL_FILE)
+        }
+    }
+
+    /// Reads the trajectory and writes the report; returns its summary.
+    ///
+    /// # Errors
+    /// [`JobError::Trajectory`] if no trajectory can be read, [`JobError::Report`] if the
+    /// report cannot be written.
+    pub fn run(&self) -> Result<ReportSummary, JobError> {
+        let path = self.trajectory_path();
+        let trajectory = Trajectory::read_json(&path)?;
+        // The descent start from the settings recorded with the trajectory.
+        let recorded: Option<SquatSettings> =
+            serde_json::from_value(trajectory.settings.clone()).ok();
+        let provenance = Provenance::new(
+            serde_json::json!({
+                "squat": trajectory.settings,
+                "post_processing": self.post_processing,
+            }),
+            &[path],
+        )
+        .map_err(JobError::Report)?;
+        SquatReport {
+            trajectory: &trajectory,
+            settings: self.post_processing.clone(),
+            descent_from_s: recorded
+                .as_ref()
+                .map_or(0.0, SquatSettings::descent_start_s),
+        }
+        .write_with_provenance(self.dir, None, self.tibia_mesh, Some(provenance))
+        .map_err(JobError::Report)
+    }
+}

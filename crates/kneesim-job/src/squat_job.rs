@@ -1,0 +1,231 @@
+//! [`SquatJob`]: load → simulate → report, into one output directory.
+
+use std::path::{Path, PathBuf};
+
+use kneesim_plot::write_atomically;
+use kneesim_prosthesis::Prosthesis;
+use kneesim_report::{Provenance, SquatReport, WrittenReport, split_wall_clock};
+use kneesim_slideroll::Settings as PostProcessing;
+use kneesim_squat::{Progress, RunSummary, SquatError, SquatRun, SquatSettings, SquatSimulation};
+use kneesim_trajectory::Trajectory;
+
+use crate::{JobError, JobOutput, JobStatus, OutputDirectory};
+
+/// The trajectory of a complete run.
+pub const TRAJECTORY_FILE: &str = "trajectory.json";
+/// The trajectory of a run a health check stopped.
+pub const TRAJECTORY_PARTIAL_FILE: &str = "trajectory-partial.json";
+/// The wall-clock times of a complete run (`wall_time_s`, `seating_time_s`), kept out of
+/// `summary.json` so that it is byte-identical across runs on the same inputs.
+pub const TIMING_FILE: &str = "timing.json";
+
+/// One squat of one prosthesis into one output directory.
+///
+/// [`run`](Self::run) seats and simulates the prosthesis with `settings`, then writes into the
+/// output directory: `trajectory.json` (`trajectory-partial.json` when a health check stopped
+/// the squat; neither when `write_trajectory` is off), the report of
+/// [`SquatReport`] (`forces.csv/.svg/.png`, `chi.csv/.svg/.png`, `contact_path.svg/.png`,
+/// `summary.json` with the simulation summary minus its wall-clock times and the
+/// [`Provenance`]: tool version, `{"squat": settings, "post_processing": post_processing}` and
+/// the SHA-256 of every input file) and, for a complete run, `timing.json`. Everything is
+/// written into a staging directory and put in place as a whole ([`OutputDirectory`]).
+///
+/// ```no_run
+/// # fn main() -> Result<(), kneesim_job::JobError> {
+/// use kneesim_job::SquatJob;
+/// let output = SquatJob::load("assets/multi-radius-primary.stl".as_ref())?
+///     .run("results/multi-radius-primary".as_ref(), &mut |_| {})?;
+/// println!("{}: {} samples", output.status, output.summary.samples);
+/// # Ok(())
+/// # }
+/// ```
+#[derive(Debug, Clone)]
+pub struct SquatJob {
+    /// The prosthesis (SI, project frame).
+    pub prosthesis: Prosthesis,
+    /// The squat settings.
+    pub settings: SquatSettings,
+    /// The post-processor's settings (χ bins, smoothing).
+    pub post_processing: PostProcessing,
+    /// Whether to write the trajectory (large: ~10 kB per recorded sample).
+    pub write_trajectory: bool,
+    /// The files whose SHA-256 the provenance records (default:
+    /// [`Prosthesis::input_files`]).
+    pub inputs: Vec<PathBuf>,
+}
+
+impl SquatJob {
+    /// A job for `prosthesis` with these settings, the default post-processing, the
+    /// trajectory written and the prosthesis's input files in the provenance.
+    pub fn new(prosthesis: Prosthesis, settings: SquatSettings) -> Self {
+        Self {
+            inputs: prosthesis.input_files(),
+            prosthesis,
+            settings,
+            post_processing: PostProcessing::default(),
+            write_trajectory: true,
+        }
+    }
+
+    /// A job for `prosthesis` with the settings of its manifest's `[squat]` table (the
+    /// defaults when it has none), checked.
+    ///
+    /// # Errors
+    /// [`JobError::Settings`] if the table does not parse or a value is out of range.
+    pub fn from_prosthesis(prosthesis: Prosthesis) -> Result<Self, JobError> {
+        let settings_error = |source| JobError::Settings {
+            path: prosthesis.source.clone(),
+            source,
+        };
+        let settings = match &prosthesis.squat_settings {
+            Some(table) => SquatSettings::from_toml_table(table).map_err(settings_error)?,
+            None => SquatSettings::default(),
+        };
+        settings.validate().map_err(settings_error)?;
+        Ok(Self::new(prosthesis, settings))
+    }
+
+    /// Loads the prosthesis at `path` (STL with optional sidecar, or TOML manifest) and
+    /// applies its `[squat]` table ([`from_prosthesis`](Self::from_prosthesis)).
+    ///
+    /// # Errors
+    /// [`JobError::Load`] naming the file, or [`JobError::Settings`].
+    pub fn load(path: &Path) -> Result<Self, JobError> {
+        let prosthesis = Prosthesis::load(path).map_err(|source| JobError::Load {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::from_prosthesis(prosthesis)
+    }
+
+    /// The same job with these post-processing settings.
+    pub fn with_post_processing(self, post_processing: PostProcessing) -> Self {
+        Self {
+            post_processing,
+            ..self
+        }
+    }
+
+    /// When the descent starts (s): samples before it (load ramp and hold) are left out of
+    /// the force figures and peaks.
+    pub fn descent_start_s(&self) -> f64 {
+        self.settings.descent_start_s()
+    }
+
+    /// Runs the squat and writes its outputs into `out` (see the type's documentation).
+    /// `progress` is called about every 0.05 s of simulated time. `out` is checked before
+    /// anything is simulated ([`OutputDirectory::prepare`]).
+    ///
+    /// A run stopped by a health check is not an error: its partial outputs are published and
+    /// the result's status is [`JobStatus::Stopped`].
+    ///
+    /// # Errors
+    /// Bad settings or output directory, a squat that cannot be set up, or outputs that
+    /// cannot be written; nothing is left in `out` then (an earlier output stays as it was).
+    pub fn run(
+        &self,
+        out: &Path,
+        progress: &mut dyn FnMut(&Progress),
+    ) -> Result<JobOutput, JobError> {
+        self.settings.validate().map_err(|source| JobError::Settings {
+            path: self.prosthesis.source.clone(),
+            source,
+        })?;
+        self.post_processing
+            .validate()
+            .map_err(JobError::PostProcessing)?;
+        let output = OutputDirectory::prepare(out)?;
+        let (trajectory, status, run) = self.simulate(progress)?;
+        let written = self.write(output.staging(), &trajectory, &status, run.as_ref())?;
+        let dir = output.publish()?;
+        Ok(JobOutput {
+            dir,
+            status,
+            settings: self.settings,
+            trajectory,
+            run,
+            summary: written.summary,
+            analysis: written.analysis,
+        })
+    }
+
+    /// Seats and simulates; a health stop becomes a status with the partial trajectory.
+    fn simulate(
+        &self,
+        progress: &mut dyn FnMut(&Progress),
+    ) -> Result<(Trajectory, JobStatus, Option<RunSummary>), JobError> {
+        match SquatSimulation::run(&self.prosthesis, &self.settings, progress) {
+            Ok(SquatRun {
+                trajectory,
+                summary,
+            }) => Ok((
+                trajectory,
+                JobStatus::Complete,
+                Some(summary),
+            )),
+            Err(SquatError::Unhealthy {
+                time,
+                flexion_deg,
+                problem,
+                trajectory,
+            }) => Ok((
+                *trajectory,
+                JobStatus::Stopped {
+                    time_s: time,
+                    flexion_deg,
+                    problem,
+                },
+                None,
+            )),
+            Err(e) => Err(JobError::Squat(e)),
+        }
+    }
+
+    /// Writes the trajectory, `timing.json` and the report into `dir`.
+    fn write(
+        &self,
+        dir: &Path,
+        trajectory: &Trajectory,
+        status: &JobStatus,
+        run: Option<&RunSummary>,
+    ) -> Result<WrittenReport, JobError> {
+        if self.write_trajectory {
+            let name = match status {
+                JobStatus::Complete => TRAJECTORY_FILE,
+                JobStatus::Stopped { .. } => TRAJECTORY_PARTIAL_FILE,
+            };
+            trajectory.write_json(&dir.join(name))?;
+        }
+        let simulation = match run {
+            Some(run) => {
+                let (simulation, timing) = split_wall_clock(serde_json::to_value(run)?);
+                write_atomically(
+                    &dir.join(TIMING_FILE),
+                    serde_json::to_string_pretty(&timing)?.as_bytes(),
+                )?;
+                Some(simulation)
+            }
+            None => None,
+        };
+        let provenance = Provenance::new(
+            serde_json::json!({
+                "squat": self.settings,
+                "post_processing": self.post_processing,
+            }),
+            &self.inputs,
+        )
+        .map_err(JobError::Report)?;
+        SquatReport {
+            trajectory,
+            settings: self.post_processing.clone(),
+            descent_from_s: self.descent_start_s(),
+        }
+        .write_all(
+            dir,
+            simulation,
+            Some(&self.prosthesis.tibia.mesh),
+            Some(provenance),
+        )
+        .map_err(JobError::Report)
+    }
+}

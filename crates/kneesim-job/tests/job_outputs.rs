@@ -1,0 +1,124 @@
+//! A squat job's output directory holds the files of exactly one run: a stopped run replaces
+//! an earlier complete one without leaving its `trajectory.json` or `timing.json` behind, and
+//! an unusable `--out` is refused before anything is simulated. Coarse stand-in, fractions of
+//! a second of simulated time.
+
+use kneesim_design::{ProsthesisDesign, Resolution};
+use kneesim_job::{JobError, JobStatus, SquatJob};
+use kneesim_prosthesis::Prosthesis;
+use kneesim_report::ReportSummary;
+use kneesim_squat::{HealthProblem, HealthSettings, SquatSettings};
+
+fn coarse(dir: &std::path::Path) -> Prosthesis {
+    let g = ProsthesisDesign::multi_radius_primary()
+        .generate(Resolution::Coarse)
+        .unwrap();
+    g.write(dir).unwrap();
+    Prosthesis::load(&dir.join(format!("{}.stl", g.name))).unwrap()
+}
+
+fn names(dir: &std::path::Path) -> Vec<String> {
+    let mut n: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    n.sort();
+    n
+}
+
+#[test]
+fn a_stopped_run_replaces_a_complete_one_as_a_whole() {
+    let tmp = tempfile::tempdir().unwrap();
+    let p = coarse(tmp.path());
+    let out = tmp.path().join("out");
+    let short = SquatSettings {
+        max_time_s: 0.06,
+        ..SquatSettings::default()
+    };
+    let complete = SquatJob::new(p.clone(), short)
+        .run(&out, &mut |_| {})
+        .unwrap();
+    assert_eq!(complete.status, JobStatus::Complete);
+    let first = names(&out);
+    for f in ["trajectory.json", "timing.json", "summary.json", "chi.csv"] {
+        assert!(first.iter().any(|n| n == f), "{f} missing from {first:?}");
+    }
+    let timing: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("timing.json")).unwrap()).unwrap();
+    assert!(timing["wall_time_s"].as_f64().unwrap() > 0.0, "{timing}");
+
+    // 20 N barely presses the condyles together; with no tolerance for an unloaded condyle
+    // the health check stops the run right after the load ramp.
+    let stopping = SquatSettings {
+        body_weight_n: Some(20.0),
+        health: HealthSettings {
+            max_contact_loss_s: 0.0,
+            ..short.health
+        },
+        max_time_s: 0.3,
+        ..short
+    };
+    let stopped = SquatJob::new(p, stopping).run(&out, &mut |_| {}).unwrap();
+    let JobStatus::Stopped { problem, .. } = &stopped.status else {
+        panic!("{:?}", stopped.status)
+    };
+    assert!(
+        matches!(problem, HealthProblem::CondyleContactLost { .. }),
+        "{problem}"
+    );
+    let second = names(&out);
+    assert!(second.iter().any(|n| n == "trajectory-partial.json"));
+    assert!(
+        !second.iter().any(|n| n == "trajectory.json" || n == "timing.json"),
+        "files of the earlier run left: {second:?}"
+    );
+    let summary: ReportSummary =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary.aborted.as_ref(), Some(problem));
+    assert_eq!(stopped.trajectory.aborted.as_ref(), Some(problem));
+    // Nothing but the output directory and the inputs beside it.
+    let beside: Vec<_> = names(tmp.path())
+        .into_iter()
+        .filter(|n| n.starts_with('.'))
+        .collect();
+    assert!(beside.is_empty(), "{beside:?}");
+}
+
+#[test]
+fn an_unusable_output_directory_is_refused_before_simulating() {
+    let tmp = tempfile::tempdir().unwrap();
+    let p = coarse(tmp.path());
+    let job = SquatJob::new(p, SquatSettings::default());
+    let mut steps = 0;
+    // A file, and a directory of someone else's files.
+    let file = tmp.path().join("multi-radius-primary.stl");
+    let e = job.run(&file, &mut |_| steps += 1).unwrap_err();
+    assert!(matches!(e, JobError::OutputDirectory { .. }), "{e}");
+    let e = job.run(tmp.path(), &mut |_| steps += 1).unwrap_err();
+    assert!(matches!(e, JobError::OutputDirectory { .. }), "{e}");
+    assert!(e.to_string().contains("new or empty directory"), "{e}");
+    assert_eq!(steps, 0, "simulated before refusing");
+}
+
+#[test]
+fn the_manifest_squat_table_is_applied_and_checked() {
+    let tmp = tempfile::tempdir().unwrap();
+    coarse(tmp.path());
+    let manifest = tmp.path().join("short.toml");
+    std::fs::write(
+        &manifest,
+        "name = \"short\"\nstl = \"multi-radius-primary.stl\"\n[squat]\nmax_time_s = 0.05\ninitial_flexion_deg = 25.0\n",
+    )
+    .unwrap();
+    let job = SquatJob::load(&manifest).unwrap();
+    assert_eq!(job.settings.max_time_s, 0.05);
+    assert_eq!(job.settings.initial_flexion_deg, 25.0);
+    std::fs::write(
+        &manifest,
+        "name = \"short\"\nstl = \"multi-radius-primary.stl\"\n[squat]\ninitial_flexion_deg = 200.0\n",
+    )
+    .unwrap();
+    let e = SquatJob::load(&manifest).unwrap_err();
+    assert!(matches!(e, JobError::Settings { .. }), "{e}");
+    assert!(e.to_string().contains("short.toml"), "{e}");
+}

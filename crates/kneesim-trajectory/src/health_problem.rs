@@ -1,0 +1,104 @@
+//! [`HealthProblem`]: why the squat's health check stopped a run.
+
+use kneesim_anatomy::Compartment;
+use serde::{Deserialize, Serialize};
+
+/// What the simulation's health check (`kneesim_squat::HealthMonitor`) found wrong, with the
+/// measured value and the limit it broke. Recorded in the trajectory
+/// ([`Trajectory::aborted`](crate::Trajectory::aborted)), carried by
+/// `kneesim_squat::SquatError::Unhealthy` and by a batch run's status, so callers match on the
+/// kind instead of reading the message. `Display` gives the message with its remedy.
+///
+/// In JSON: an object tagged by `problem` (kebab-case), e.g.
+/// `{"problem": "penetration", "depth_m": 6e-4, "limit_m": 5e-4}`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, thiserror::Error)]
+#[serde(rename_all = "kebab-case", tag = "problem")]
+pub enum HealthProblem {
+    /// A body's pose or velocity, or the knee flexion, is NaN or infinite: the solver diverged.
+    #[error("non-finite body state (the solver diverged): reduce solver.dt_s")]
+    NonFiniteState,
+    /// The femur sank into the tibia or the patella deeper than the limit.
+    #[error(
+        "penetration {:.3} mm exceeds {:.3} mm: reduce solver.dt_s or raise solver.contact_natural_frequency_hz",
+        depth_m * 1e3,
+        limit_m * 1e3
+    )]
+    Penetration {
+        /// Deepest penetration of the sample (m).
+        depth_m: f64,
+        /// `health.max_penetration_m` (m).
+        limit_m: f64,
+    },
+    /// Neither condyle carried load for longer than the tolerated contact loss.
+    #[error("the femur left the tibia (no load on either condyle)")]
+    FemurLeftTibia,
+    /// One condyle carried no load for longer than the tolerated contact loss.
+    #[error("the {} condyle lost contact for more than {limit_s:.3} s", compartment.name())]
+    CondyleContactLost {
+        /// The condyle that lost contact.
+        compartment: Compartment,
+        /// `health.max_contact_loss_s` (s).
+        limit_s: f64,
+    },
+    /// The patella carried no load on the trochlea for longer than the tolerated contact loss.
+    #[error("the patella lost the trochlea for more than {limit_s:.3} s")]
+    PatellaContactLost {
+        /// `health.max_contact_loss_s` (s).
+        limit_s: f64,
+    },
+    /// The patellar dome apex moved medio-laterally off the femoral mid-plane beyond the limit.
+    #[error(
+        "the patella dislocated ({:.1} mm medio-lateral offset from the trochlea)",
+        offset_m * 1e3
+    )]
+    PatellaDislocated {
+        /// Signed offset of the dome apex from the knee centre along the femur's x axis (m).
+        offset_m: f64,
+        /// `health.max_patella_offset_m` (m).
+        limit_m: f64,
+    },
+    /// The kinetic energy of the three bodies grew beyond the allowed fraction of the load's
+    /// work (plus 1 J): the run is not quasi-static or the solver injects energy.
+    #[error(
+        "kinetic energy {kinetic_energy_j:.2} J grows beyond the work of the load ({work_j:.2} J): the run is not quasi-static or the solver injects energy"
+    )]
+    EnergyGrowth {
+        /// Kinetic energy of femur, tibia and patella (J).
+        kinetic_energy_j: f64,
+        /// Work done by the load so far (J).
+        work_j: f64,
+    },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_carry_the_values_in_millimetres_and_the_json_is_tagged() {
+        let p = HealthProblem::Penetration {
+            depth_m: 6e-4,
+            limit_m: 5e-4,
+        };
+        assert_eq!(
+            p.to_string(),
+            "penetration 0.600 mm exceeds 0.500 mm: reduce solver.dt_s or raise solver.contact_natural_frequency_hz"
+        );
+        let c = HealthProblem::CondyleContactLost {
+            compartment: Compartment::Lateral,
+            limit_s: 0.05,
+        };
+        assert_eq!(
+            c.to_string(),
+            "the lateral condyle lost contact for more than 0.050 s"
+        );
+        let json = serde_json::to_value(&c).unwrap();
+        assert_eq!(
+            json,
+            serde_json::json!({"problem": "condyle-contact-lost", "compartment": "lateral", "limit_s": 0.05})
+        );
+        assert_eq!(serde_json::from_value::<HealthProblem>(json).unwrap(), c);
+        let n = serde_json::to_string(&HealthProblem::NonFiniteState).unwrap();
+        assert_eq!(n, r#"{"problem":"non-finite-state"}"#);
+    }
+}
