@@ -19,7 +19,7 @@ pub struct LiteratureRange {
     pub chi: [f64; 2],
 }
 
-/// The literature numbers of MODEL.md §1 / thesis 2.3 that come with flexion ranges:
+/// The literature numbers of `docs/model.md` §1 / thesis 2.3 that come with flexion ranges:
 /// Nägerl et al. 2008 Table 2.4 (loaded knee, medial compartment; their rolling ratio ρ drawn
 /// as 1 − ρ, as the thesis's Fig. 2.59 does) and the 0.3–0.46 that wear-test rigs apply over
 /// 0°–30° (Hollman et al. 2002, Van Citters et al. 2007). Wilson et al. 1998 give only a

@@ -190,7 +190,7 @@ pub fn markdown_report(
             s.push('\n');
         }
     }
-    s.push_str("Literature (thesis 2.3, MODEL.md §1), drawn in `fig4-19-*` where numbers with flexion ranges exist: Nägerl et al. 2008 Table 2.4 (loaded, medial; 1 − ρ = 0.04 at 0–20°, 0.90 at 45–90°) and the 0.3–0.46 that wear-test rigs apply at 0–30° (Hollman et al. 2002, Van Citters et al. 2007). Wilson et al. 1998 report a maximum of about 0.40–0.45 and Hollman et al. 2002 only a curve to 90°; no numbers to draw.\n\n");
+    s.push_str("Literature (thesis 2.3, docs/model.md §1), drawn in `fig4-19-*` where numbers with flexion ranges exist: Nägerl et al. 2008 Table 2.4 (loaded, medial; 1 − ρ = 0.04 at 0–20°, 0.90 at 45–90°) and the 0.3–0.46 that wear-test rigs apply at 0–30° (Hollman et al. 2002, Van Citters et al. 2007). Wilson et al. 1998 report a maximum of about 0.40–0.45 and Hollman et al. 2002 only a curve to 90°; no numbers to draw.\n\n");
     let failed: Vec<&RunRecord> = records
         .iter()
         .filter(|r| !matches!(r.status, RunStatus::Complete))

@@ -1,5 +1,5 @@
 //! Parametric knee-prosthesis geometry: the five stand-in families for the scanned prostheses
-//! of Fekete's 2013 thesis (MODEL.md §1, dimensions from MODEL.md §3).
+//! of Fekete's 2013 thesis (`docs/model.md` §1, dimensions from `docs/model.md` §3).
 //!
 //! All lengths are metres, angles radians. A design builds closed, outward-oriented solids:
 //! femoral components are a [`CoronalProfile`] swept along a [`JCurve`] ([`SweptSolid`]), tibial

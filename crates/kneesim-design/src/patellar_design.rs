@@ -11,7 +11,7 @@ use crate::{DesignError, RevolutionSolid};
 /// follow `kneesim_prosthesis::PATELLA_POLE_DISTANCE` and `PATELLA_CENTRE_DEPTH`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PatellarDesign {
-    /// Button radius (m); MODEL.md §3: diameter ≈ 38 mm.
+    /// Button radius (m); `docs/model.md` §3: diameter ≈ 38 mm.
     pub radius: f64,
     /// Total height from base to dome apex (m); ≈ 9.4 mm.
     pub height: f64,

@@ -24,7 +24,7 @@ fn deg(d: f64) -> f64 {
     d * PI / 180.0
 }
 
-/// The five prosthesis families of the thesis (MODEL.md §1), as parametric stand-ins.
+/// The five prosthesis families of the thesis (`docs/model.md` §1), as parametric stand-ins.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Family {

@@ -68,7 +68,43 @@ impl SquatJob {
     }
 
     /// A job for `prosthesis` with the settings of its manifest's `[squat]` table (the
-    /// defaults when it has none), checked.
+    /// defaults when it has none), checked. Keys left out keep their defaults; a
+    /// `[squat.drive]` table gives its `mode` and all of that mode's fields:
+    ///
+    /// ```
+    /// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+    /// # use kneesim_design::{ProsthesisDesign, Resolution};
+    /// # let tmp = tempfile::tempdir()?;
+    /// # ProsthesisDesign::multi_radius_primary().generate(Resolution::Coarse)?.write(tmp.path())?;
+    /// let manifest = r#"
+    /// name = "slow-descent"
+    /// stl = "multi-radius-primary.stl"
+    /// [squat]
+    /// ligaments = true
+    /// quadriceps_stiffness_n_per_mm = 30.0
+    /// [squat.drive]
+    /// mode = "controlled"
+    /// flexion_rate_deg_s = 25.0
+    /// final_flexion_deg = 90.0
+    /// settle_s = 0.15
+    /// gain_mm_per_deg = 10.0
+    /// integral_time_s = 0.2
+    /// derivative_time_s = 0.05
+    /// [squat.solver]
+    /// dt_s = 5e-4
+    /// "#;
+    /// std::fs::write(tmp.path().join("slow-descent.toml"), manifest)?;
+    /// let job = kneesim_job::SquatJob::load(&tmp.path().join("slow-descent.toml"))?;
+    /// assert!(job.settings.ligaments);
+    /// assert_eq!(job.settings.solver.dt_s, 5e-4);
+    /// assert_eq!(job.settings.solver.solver_iterations, 24, "a default kept");
+    /// assert!(matches!(
+    ///     job.settings.drive,
+    ///     kneesim_squat::Drive::Controlled { final_flexion_deg: 90.0, .. }
+    /// ));
+    /// # Ok(())
+    /// # }
+    /// ```
     ///
     /// # Errors
     /// [`JobError::Settings`] if the table does not parse or a value is out of range.

@@ -96,14 +96,17 @@ pub struct SegmentOverrides {
 
 /// A prosthesis manifest (`prosthesis.toml`, or a sidecar `name.toml` beside `name.stl`).
 ///
-/// ```toml
+/// ```
+/// # use kneesim_prosthesis::{Manifest, Side, Units};
+/// let manifest = Manifest::from_toml(
+///     r#"
 /// name = "tp-primary"
 /// units = "mm"            # or "m"
-/// frame = "kneesim"       # or "opensim", or { rotation = [(…),(…),(…)] }
+/// frame = "kneesim"       # or "opensim", or { rotation = [[…], […], […]] }
 /// side = "right"          # decides which side is medial
 /// stl = "tp-primary.stl"  # one file with all three components …
-/// # [components]          # … or one file each
-/// # femur = "femur.stl"; tibia = "tibia.stl"; patella = "patella.stl"
+/// ## [components]         # … or one file each
+/// ## femur = "femur.stl"; tibia = "tibia.stl"; patella = "patella.stl"
 /// [segments]
 /// body_weight_n = 800.0
 /// [landmarks.tibia]
@@ -111,6 +114,15 @@ pub struct SegmentOverrides {
 /// [contact]               # the elastic layer (UHMWPE by default): see ContactMaterial
 /// thickness_m = 0.005
 /// [squat]                 # passed unchanged to the squat simulation settings
+/// initial_flexion_deg = 20.0
+/// "#,
+///     "tp-primary.toml".as_ref(),
+/// )?;
+/// assert_eq!((manifest.units, manifest.side), (Units::Mm, Side::Right));
+/// assert_eq!(manifest.segments.body_weight_n, Some(800.0));
+/// assert_eq!(manifest.contact.thickness_m, 0.005);
+/// assert!(manifest.squat.unwrap().contains_key("initial_flexion_deg"));
+/// # Ok::<(), kneesim_prosthesis::ProsthesisError>(())
 /// ```
 /// Relative paths are relative to the manifest's directory.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]

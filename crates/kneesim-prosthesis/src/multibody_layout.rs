@@ -38,7 +38,7 @@ pub struct ContactSpec {
     pub body2: ComponentKind,
 }
 
-/// The thesis's multibody model (MODEL.md §1): three rigid bodies; an ankle spherical joint
+/// The thesis's multibody model (`docs/model.md` §1): three rigid bodies; an ankle spherical joint
 /// (tibia to ground) and a hip point held on a vertical line (femur to ground); the quadriceps
 /// spring and the patellar tendon; femur–tibia contact per compartment and femur–patella
 /// contact. Gruebler count: 6 × 3 − (3 + 2) = 13 degrees of freedom.

@@ -1,4 +1,4 @@
-//! The three-body squat of MODEL.md §1 in rapier: femur, tibia and patella with the prosthesis
+//! The three-body squat of `docs/model.md` §1 in rapier: femur, tibia and patella with the prosthesis
 //! colliders, quadriceps spring and patellar tendon, Coulomb contact, the ramped body-weight
 //! load, recording into a [`kneesim_trajectory::Trajectory`] and health checks.
 //!
