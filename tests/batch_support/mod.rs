@@ -38,8 +38,8 @@ pub fn short_study(prostheses: Vec<PathBuf>, final_deg: f64) -> Study {
     study
 }
 
-/// Every file under `dir` (relative path → bytes), with the wall-clock `simulation` summary
-/// dropped from the runs' `summary.json` (the only output that holds timings).
+/// Every file under `dir` (relative path → bytes) but the runs' `timing.json`, the only
+/// output that holds wall-clock times (`summary.json` has none).
 pub fn tree(dir: &Path) -> BTreeMap<String, Vec<u8>> {
     let mut out = BTreeMap::new();
     let mut stack = vec![dir.to_path_buf()];
@@ -50,14 +50,11 @@ pub fn tree(dir: &Path) -> BTreeMap<String, Vec<u8>> {
                 stack.push(p);
                 continue;
             }
-            let rel = p.strip_prefix(dir).unwrap().to_string_lossy().into_owned();
-            let mut bytes = std::fs::read(&p).unwrap();
-            if p.file_name().is_some_and(|n| n == "summary.json") {
-                let mut v: serde_json::Value = serde_json::from_slice(&bytes).unwrap();
-                v.as_object_mut().unwrap().remove("simulation");
-                bytes = serde_json::to_vec(&v).unwrap();
+            if p.file_name().is_some_and(|n| n == "timing.json") {
+                continue;
             }
-            out.insert(rel, bytes);
+            let rel = p.strip_prefix(dir).unwrap().to_string_lossy().into_owned();
+            out.insert(rel, std::fs::read(&p).unwrap());
         }
     }
     out

@@ -3,7 +3,9 @@
 use std::fmt::Write;
 
 use crate::summary_table::CHI_ANGLES_DEG;
-use crate::{BatchOutcome, ChiDefinition, FEKETE2013_EQ_4_3, Plan, RunRecord, RunStatus};
+use crate::{
+    BatchOutcome, ChiDefinition, DefinitionAverage, FEKETE2013_EQ_4_3, Plan, RunRecord, RunStatus,
+};
 
 fn f3(v: Option<f64>) -> String {
     v.filter(|x| x.is_finite())
@@ -31,6 +33,24 @@ pub fn markdown_report(
     skipped: &[String],
 ) -> String {
     let mut s = String::new();
+    header(&mut s, plan, records, outcome);
+    settings(&mut s, plan);
+    runs(&mut s, records);
+    for def in ChiDefinition::ALL {
+        chi_table(&mut s, records, def);
+    }
+    averages(&mut s, outcome);
+    s.push_str(LITERATURE);
+    incomplete_runs(&mut s, records);
+    figures(&mut s, outcome, skipped);
+    s
+}
+
+/// The literature paragraph under the averages.
+const LITERATURE: &str = "Literature (thesis 2.3, docs/model.md §1), drawn in `fig4-19-*` where numbers with flexion ranges exist: Nägerl et al. 2008 Table 2.4 (loaded, medial; 1 − ρ = 0.04 at 0–20°, 0.90 at 45–90°) and the 0.3–0.46 that wear-test rigs apply at 0–30° (Hollman et al. 2002, Van Citters et al. 2007). Wilson et al. 1998 report a maximum of about 0.40–0.45 and Hollman et al. 2002 only a curve to 90°; no numbers to draw.\n\n";
+
+/// Title and the one-line count of runs by status.
+fn header(s: &mut String, plan: &Plan, records: &[RunRecord], outcome: &BatchOutcome) {
     let _ = writeln!(s, "# Batch report: {}\n", plan.study);
     let _ = writeln!(
         s,
@@ -42,6 +62,10 @@ pub fn markdown_report(
         outcome.partial,
         outcome.failed
     );
+}
+
+/// Post-processing, averaging, ligament and squat settings of the plan.
+fn settings(s: &mut String, plan: &Plan) {
     s.push_str("## Settings\n\n");
     let _ = writeln!(
         s,
@@ -51,16 +75,17 @@ pub fn markdown_report(
         plan.analysis.flexion_measure,
         plan.analysis.min_arc_length
     );
+    let average = &plan.average;
     let _ = writeln!(
         s,
         "- Average (medial, as the thesis): runs must reach {}°; excluded by name: {}; constant-curve rule: {}.",
-        plan.average.min_flexion_deg,
-        if plan.average.exclude.is_empty() {
+        average.min_flexion_deg,
+        if average.exclude.is_empty() {
             "none".to_string()
         } else {
-            plan.average.exclude.join(", ")
+            average.exclude.join(", ")
         },
-        plan.average
+        average
             .exclude_constant_below
             .map_or("off".to_string(), |v| format!("range below {v}"))
     );
@@ -84,7 +109,10 @@ pub fn markdown_report(
         );
     }
     s.push_str("- Every other setting: the `kneesim-squat` defaults (thesis values; see each run's `trajectory.json`).\n\n");
+}
 
+/// One row per run: status, flexion reached, peak force, note.
+fn runs(s: &mut String, records: &[RunRecord]) {
     s.push_str("## Runs\n\n| run | prosthesis | status | flexion reached (°) | peak Ftf/BW (at °) | note |\n|---|---|---|---|---|---|\n");
     for r in records {
         let _ = writeln!(
@@ -99,46 +127,57 @@ pub fn markdown_report(
             cell(r.status.message())
         );
     }
-    for def in ChiDefinition::ALL {
-        let _ = writeln!(s, "\n## {} at 20°…120°\n", def.label());
-        s.push_str("| run | side |");
-        for a in CHI_ANGLES_DEG {
-            let _ = write!(s, " {a}° |");
-        }
-        s.push_str(" cubic c4·α³ + c3·α² + c2·α + c1 | peak Ftf/BW (at °) |\n|---|---|");
-        for _ in CHI_ANGLES_DEG {
-            s.push_str("---|");
-        }
-        s.push_str("---|---|\n");
-        for r in records {
-            for (medial, side) in [(true, "medial"), (false, "lateral")] {
-                let _ = write!(s, "| {} | {side} |", r.id);
-                for a in CHI_ANGLES_DEG {
-                    let v = r
-                        .chi_at
-                        .iter()
-                        .find(|c| c.flexion_deg == a)
-                        .and_then(|c| def.at(c, medial));
-                    let _ = write!(s, " {} |", f3(v));
-                }
-                let sr = r.side(medial);
-                let cubic = sr.and_then(|x| def.cubic(x)).map_or("–".into(), cubic_text);
-                let peak = format!(
-                    "{} ({})",
-                    f3(sr.and_then(|x| x.peak_ftf_bw)),
-                    f3(sr.and_then(|x| x.peak_ftf_flexion_deg))
-                );
-                let _ = writeln!(s, " {cubic} | {peak} |");
-            }
-            let _ = write!(s, "| {} | medial − lateral |", r.id);
-            for a in CHI_ANGLES_DEG {
-                let c = r.chi_at.iter().find(|c| c.flexion_deg == a);
-                let v = c.and_then(|c| Some(def.at(c, true)? - def.at(c, false)?));
-                let _ = write!(s, " {} |", f3(v));
-            }
-            s.push_str(" | |\n");
-        }
+}
+
+/// χ of one definition at the reported angles: per run a medial, a lateral and a difference
+/// row, with the side's cubic and peak force.
+fn chi_table(s: &mut String, records: &[RunRecord], def: ChiDefinition) {
+    let _ = writeln!(s, "\n## {} at 20°…120°\n", def.label());
+    s.push_str("| run | side |");
+    for a in CHI_ANGLES_DEG {
+        let _ = write!(s, " {a}° |");
     }
+    s.push_str(" cubic c4·α³ + c3·α² + c2·α + c1 | peak Ftf/BW (at °) |\n|---|---|");
+    for _ in CHI_ANGLES_DEG {
+        s.push_str("---|");
+    }
+    s.push_str("---|---|\n");
+    for r in records {
+        for (medial, side) in [(true, "medial"), (false, "lateral")] {
+            chi_side_row(s, r, def, medial, side);
+        }
+        let _ = write!(s, "| {} | medial − lateral |", r.id);
+        for a in CHI_ANGLES_DEG {
+            let c = r.chi_at.iter().find(|c| c.flexion_deg == a);
+            let v = c.and_then(|c| Some(def.at(c, true)? - def.at(c, false)?));
+            let _ = write!(s, " {} |", f3(v));
+        }
+        s.push_str(" | |\n");
+    }
+}
+
+fn chi_side_row(s: &mut String, r: &RunRecord, def: ChiDefinition, medial: bool, side: &str) {
+    let _ = write!(s, "| {} | {side} |", r.id);
+    for a in CHI_ANGLES_DEG {
+        let v = r
+            .chi_at
+            .iter()
+            .find(|c| c.flexion_deg == a)
+            .and_then(|c| def.at(c, medial));
+        let _ = write!(s, " {} |", f3(v));
+    }
+    let sr = r.side(medial);
+    let cubic = sr.and_then(|x| def.cubic(x)).map_or("–".into(), cubic_text);
+    let peak = format!(
+        "{} ({})",
+        f3(sr.and_then(|x| x.peak_ftf_bw)),
+        f3(sr.and_then(|x| x.peak_ftf_flexion_deg))
+    );
+    let _ = writeln!(s, " {cubic} | {peak} |");
+}
+
+/// The group averages beside the thesis's Eq. 4.3, with the runs left out and why.
+fn averages(s: &mut String, outcome: &BatchOutcome) {
     s.push_str("\n## Averages (thesis Fig. 4.18, Eq. 4.3)\n\n");
     let _ = writeln!(
         s,
@@ -150,64 +189,76 @@ pub fn markdown_report(
             let _ = writeln!(s, "### {}\n", g.label);
         }
         for d in &g.definitions {
-            let _ = writeln!(
-                s,
-                "**{}** — averaged: {}.",
-                d.definition.label(),
-                if d.included.is_empty() {
-                    "none".to_string()
-                } else {
-                    d.included.join(", ")
-                }
-            );
-            match (&d.cubic, d.valid_range_deg) {
-                (Some(c), Some(r)) => {
-                    let _ = writeln!(
-                        s,
-                        " Average χ(α) = {} over {:.1}°–{:.1}°, mean SD {}, RMS difference to Eq. 4.3 {}.",
-                        cubic_text(c),
-                        r[0],
-                        r[1],
-                        f3(c.sd),
-                        f3(d.rms_difference_to_eq_4_3)
-                    );
-                }
-                (Some(c), None) => {
-                    let _ = writeln!(
-                        s,
-                        " Average χ(α) = {} (the included fits share no flexion range, so no SD band).",
-                        cubic_text(c)
-                    );
-                }
-                _ => {}
-            }
-            if !d.excluded.is_empty() {
-                s.push_str("\nNot averaged:\n\n");
-                for e in &d.excluded {
-                    let _ = writeln!(s, "- `{}`: {}", e.run, e.reason.replace('\n', " "));
-                }
-            }
-            s.push('\n');
+            definition_average(s, d);
         }
     }
-    s.push_str("Literature (thesis 2.3, docs/model.md §1), drawn in `fig4-19-*` where numbers with flexion ranges exist: Nägerl et al. 2008 Table 2.4 (loaded, medial; 1 − ρ = 0.04 at 0–20°, 0.90 at 45–90°) and the 0.3–0.46 that wear-test rigs apply at 0–30° (Hollman et al. 2002, Van Citters et al. 2007). Wilson et al. 1998 report a maximum of about 0.40–0.45 and Hollman et al. 2002 only a curve to 90°; no numbers to draw.\n\n");
-    let failed: Vec<&RunRecord> = records
+}
+
+fn definition_average(s: &mut String, d: &DefinitionAverage) {
+    let _ = writeln!(
+        s,
+        "**{}** — averaged: {}.",
+        d.definition.label(),
+        if d.included.is_empty() {
+            "none".to_string()
+        } else {
+            d.included.join(", ")
+        }
+    );
+    match (&d.cubic, d.valid_range_deg) {
+        (Some(c), Some(r)) => {
+            let _ = writeln!(
+                s,
+                " Average χ(α) = {} over {:.1}°–{:.1}°, mean SD {}, RMS difference to Eq. 4.3 {}.",
+                cubic_text(c),
+                r[0],
+                r[1],
+                f3(c.sd),
+                f3(d.rms_difference_to_eq_4_3)
+            );
+        }
+        (Some(c), None) => {
+            let _ = writeln!(
+                s,
+                " Average χ(α) = {} (the included fits share no flexion range, so no SD band).",
+                cubic_text(c)
+            );
+        }
+        _ => {}
+    }
+    if !d.excluded.is_empty() {
+        s.push_str("\nNot averaged:\n\n");
+        for e in &d.excluded {
+            let _ = writeln!(s, "- `{}`: {}", e.run, e.reason.replace('\n', " "));
+        }
+    }
+    s.push('\n');
+}
+
+/// Partial and failed runs with their reasons.
+fn incomplete_runs(s: &mut String, records: &[RunRecord]) {
+    let incomplete: Vec<&RunRecord> = records
         .iter()
         .filter(|r| !matches!(r.status, RunStatus::Complete))
         .collect();
-    if !failed.is_empty() {
-        s.push_str("## Runs that did not complete\n\n");
-        for r in failed {
-            let _ = writeln!(
-                s,
-                "- `{}` ({}): {}",
-                r.id,
-                r.status.label(),
-                r.status.message().replace('\n', " ")
-            );
-        }
-        s.push('\n');
+    if incomplete.is_empty() {
+        return;
     }
+    s.push_str("## Runs that did not complete\n\n");
+    for r in incomplete {
+        let _ = writeln!(
+            s,
+            "- `{}` ({}): {}",
+            r.id,
+            r.status.label(),
+            r.status.message().replace('\n', " ")
+        );
+    }
+    s.push('\n');
+}
+
+/// Links to the figures, and those with nothing to draw.
+fn figures(s: &mut String, outcome: &BatchOutcome, skipped: &[String]) {
     s.push_str("## Figures\n\n");
     for f in &outcome.figures {
         let _ = writeln!(s, "- [`{f}`](figures/{f}.svg)");
@@ -215,5 +266,4 @@ pub fn markdown_report(
     if !skipped.is_empty() {
         let _ = writeln!(s, "\nNot drawn (nothing to plot): {}.", skipped.join(", "));
     }
-    s
 }
