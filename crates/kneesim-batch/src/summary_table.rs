@@ -5,8 +5,8 @@ use kneesim_analytic::CubicFit;
 use crate::toml_paths::display_value;
 use crate::{ChiDefinition, Plan, RunRecord, SideResult};
 
-/// The flexion angles (°) of the χ columns.
-pub const CHI_ANGLES_DEG: [f64; 6] = [20.0, 40.0, 60.0, 80.0, 100.0, 120.0];
+/// The flexion angles (°) of the χ columns: those of each run's `summary.json`.
+pub const CHI_ANGLES_DEG: [f64; 6] = kneesim_report::CHI_REPORT_FLEXIONS_DEG;
 
 fn num(v: Option<f64>) -> String {
     match v {

@@ -16,6 +16,11 @@ use crate::{
 use crate::chart_style::{
     AXIS_DESC_SIZE, LABEL_SIZE, MARGIN, TITLE_SIZE, X_LABEL_AREA, Y_LABEL_AREA,
 };
+
+/// Smallest data extent (data units) a plan view is scaled to, so that a single point or an
+/// empty chart still gets a finite scale.
+const MIN_DATA_SPAN: f64 = 1e-12;
+
 /// Width of the strip right of the plot that holds the colour bar (px).
 const COLOR_BAR_STRIP: u32 = 130;
 
@@ -199,7 +204,7 @@ impl PlanChart {
     /// Equal-scale ranges for a plotting area of `pw × ph` px.
     fn ranges(&self, pw: f64, ph: f64) -> ((f64, f64), (f64, f64)) {
         let (x0, x1, y0, y1) = self.bounds().unwrap_or((0.0, 1.0, 0.0, 1.0));
-        let span = (x1 - x0).max(y1 - y0).max(1e-12);
+        let span = (x1 - x0).max(y1 - y0).max(MIN_DATA_SPAN);
         let (w, h) = ((x1 - x0).max(1e-3 * span), (y1 - y0).max(1e-3 * span));
         let (w, h) = (w * 1.1, h * 1.1);
         let scale = (w / pw.max(1.0)).max(h / ph.max(1.0));

@@ -11,6 +11,6 @@ mod wall_clock;
 pub use contact_path_figure::ContactPathFigure;
 pub use provenance::{InputFile, Provenance, sha256_file};
 pub use report_error::ReportError;
-pub use report_summary::{ChiAt, ReportSummary};
+pub use report_summary::{CHI_REPORT_FLEXIONS_DEG, ChiAt, ReportSummary};
 pub use squat_report::{SquatReport, WrittenReport};
 pub use wall_clock::{WALL_CLOCK_KEYS, split_wall_clock};

@@ -5,6 +5,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::Provenance;
 
+/// The flexions (°) at which `summary.json` (and the batch's tables) report χ: 20°, 40°, …
+/// 120°, the thesis's active functional arc in steps of 20°.
+pub const CHI_REPORT_FLEXIONS_DEG: [f64; 6] = [20.0, 40.0, 60.0, 80.0, 100.0, 120.0];
+
 /// χ of both compartments and both definitions at one flexion.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ChiAt {

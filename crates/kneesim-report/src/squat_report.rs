@@ -9,7 +9,9 @@ use kneesim_trajectory::{ForceRow, Sample, Trajectory};
 
 use kneesim_mesh::SurfaceMesh;
 
-use crate::{ChiAt, ContactPathFigure, Provenance, ReportError, ReportSummary};
+use crate::{
+    CHI_REPORT_FLEXIONS_DEG, ChiAt, ContactPathFigure, Provenance, ReportError, ReportSummary,
+};
 
 /// Writes, into a directory: `forces.csv` (every sample: forces per body weight against
 /// flexion), `forces.svg`/`.png` (the descent's multibody forces over the analytical
@@ -176,7 +178,7 @@ impl SquatReport<'_> {
                 rows.first().map_or(0.0, |r| r.flexion_deg),
                 rows.last().map_or(0.0, |r| r.flexion_deg),
             ],
-            chi: [20.0, 40.0, 60.0, 80.0, 100.0, 120.0]
+            chi: CHI_REPORT_FLEXIONS_DEG
                 .into_iter()
                 .filter_map(|a| {
                     table.reported_at(a).map(|b| ChiAt {

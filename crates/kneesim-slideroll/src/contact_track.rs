@@ -7,6 +7,7 @@ use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::{JointCoordinateSystem, Settings, TrackPoint};
+use crate::tolerances::{MIN_PROJECTED_TANGENT_NORM, MIN_TANGENT_NORM};
 
 /// One compartment's contact over the run, one entry per sample.
 ///
@@ -218,9 +219,11 @@ impl ContactTrack {
                 };
                 let posterior = traj.samples[i].tibia.pose.rotation * jcs.tibia_posterior();
                 let e = chord
-                    .try_normalize(1e-12)
-                    .or_else(|| tangential(p.v_femur - p.v_tibia).try_normalize(1e-12))
-                    .or_else(|| previous.and_then(|e| tangential(e).try_normalize(1e-9)))
+                    .try_normalize(MIN_TANGENT_NORM)
+                    .or_else(|| tangential(p.v_femur - p.v_tibia).try_normalize(MIN_TANGENT_NORM))
+                    .or_else(|| {
+                        previous.and_then(|e| tangential(e).try_normalize(MIN_PROJECTED_TANGENT_NORM))
+                    })
                     .map(|e| if e.dot(&posterior) < 0.0 { -e } else { e });
                 previous = e.or(previous);
                 if let Some(q) = points[i].as_mut() {

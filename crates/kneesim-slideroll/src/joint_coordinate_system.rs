@@ -6,6 +6,7 @@ use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::{JointAngles, SlideRollError};
+use crate::tolerances::MIN_FLOATING_AXIS_NORM;
 
 /// Anatomical frames of femur and tibia, each in its body's local (model) frame, and the leg
 /// side. Columns of the axis matrices are (x: medio-lateral towards the subject's left,
@@ -124,7 +125,10 @@ impl JointCoordinateSystem {
         let zf: Vector3<f64> = rf.column(2).into_owned();
         let e3: Vector3<f64> = rt.column(1).into_owned();
         let zt: Vector3<f64> = rt.column(2).into_owned();
-        let e2 = e1.cross(&e3).try_normalize(1e-12).unwrap_or(zf);
+        let e2 = e1
+            .cross(&e3)
+            .try_normalize(MIN_FLOATING_AXIS_NORM)
+            .unwrap_or(zf);
         let h = tibia * self.tibia_origin - femur * self.femur_origin;
         JointAngles {
             flexion: (-e2.dot(&yf)).atan2(e2.dot(&zf)),

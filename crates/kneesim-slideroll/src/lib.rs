@@ -47,6 +47,7 @@ mod monotonic_descent;
 mod settings;
 mod slide_roll_analysis;
 mod slide_roll_error;
+mod tolerances;
 mod track_point;
 
 pub use chi_bin::ChiBin;
@@ -58,7 +59,8 @@ pub use flexion_track::FlexionTrack;
 pub use joint_angles::JointAngles;
 pub use joint_coordinate_system::JointCoordinateSystem;
 pub use monotonic_descent::MonotonicDescent;
-pub use settings::Settings;
+pub use tolerances::{MIN_FLOATING_AXIS_NORM, MIN_PROJECTED_TANGENT_NORM, MIN_TANGENT_NORM};
+pub use settings::{MIN_BIN_WIDTH_DEG, Settings};
 pub use slide_roll_analysis::SlideRollAnalysis;
 pub use slide_roll_error::SlideRollError;
 pub use track_point::TrackPoint;

@@ -65,31 +65,34 @@ impl Settings {
     }
 
     /// Checks that every value is finite and in range.
+    ///
+    /// # Errors
+    /// [`SlideRollError::SettingOutOfRange`] naming the first bad setting and its range.
     pub fn validate(&self) -> Result<(), SlideRollError> {
         check_bin_width(self.bin_width_deg)?;
-        if !(self.min_arc_length.is_finite() && self.min_arc_length >= 0.0) {
-            return Err(SlideRollError::InvalidSettings(format!(
-                "min_arc_length must be finite and ≥ 0 (got {})",
-                self.min_arc_length
-            )));
-        }
-        if !(self.tangent_chord.is_finite() && self.tangent_chord >= 0.0) {
-            return Err(SlideRollError::InvalidSettings(format!(
-                "tangent_chord must be finite and ≥ 0 (got {})",
-                self.tangent_chord
-            )));
-        }
-        Ok(())
+        check_range("min_arc_length", self.min_arc_length, 0.0, f64::INFINITY)?;
+        check_range("tangent_chord", self.tangent_chord, 0.0, f64::INFINITY)
     }
 }
 
-/// Checks a bin width (°): finite, at least 1e-6°.
-pub(crate) fn check_bin_width(w: f64) -> Result<(), SlideRollError> {
-    if w.is_finite() && w >= 1e-6 {
+/// Smallest χ bin width (°).
+pub const MIN_BIN_WIDTH_DEG: f64 = 1e-6;
+
+/// `value` finite and within `[min, max]`, else [`SlideRollError::SettingOutOfRange`].
+fn check_range(name: &'static str, value: f64, min: f64, max: f64) -> Result<(), SlideRollError> {
+    if value.is_finite() && value >= min && value <= max {
         Ok(())
     } else {
-        Err(SlideRollError::InvalidSettings(format!(
-            "bin width must be finite and ≥ 1e-6° (got {w})"
-        )))
+        Err(SlideRollError::SettingOutOfRange {
+            name,
+            value,
+            min,
+            max,
+        })
     }
+}
+
+/// Checks a bin width (°): finite, at least [`MIN_BIN_WIDTH_DEG`].
+pub(crate) fn check_bin_width(w: f64) -> Result<(), SlideRollError> {
+    check_range("bin_width_deg", w, MIN_BIN_WIDTH_DEG, f64::INFINITY)
 }

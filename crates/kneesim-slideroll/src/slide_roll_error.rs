@@ -5,9 +5,22 @@ use std::path::PathBuf;
 /// Why the post-processor could not produce a result.
 #[derive(Debug, thiserror::Error)]
 pub enum SlideRollError {
-    /// A setting is out of range.
-    #[error("invalid slide-roll settings: {0}")]
-    InvalidSettings(String),
+    /// A post-processing setting is NaN, infinite or outside its valid range (the same shape
+    /// as `kneesim_squat::SquatError::SettingOutOfRange`).
+    #[error(
+        "post-processing setting {name} = {value} is outside its valid range [{min}, {max}]{}; set it within the range",
+        if value.is_finite() { "" } else { " (not a finite number)" }
+    )]
+    SettingOutOfRange {
+        /// Setting name as in [`Settings`](crate::Settings), with its unit where it has one.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+        /// Smallest valid value.
+        min: f64,
+        /// Largest valid value.
+        max: f64,
+    },
     /// The landmarks do not define the joint coordinate system (coincident points).
     #[error("degenerate landmarks: {0}")]
     DegenerateLandmarks(String),

@@ -234,12 +234,19 @@ fn invalid_input_is_a_typed_error() {
     };
     assert!(matches!(
         SlideRollAnalysis::run(&t, &bad),
-        Err(SlideRollError::InvalidSettings(_))
+        Err(SlideRollError::SettingOutOfRange {
+            name: "bin_width_deg",
+            value: 0.0,
+            ..
+        })
     ));
     let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
     assert!(matches!(
         a.table_for_width(1e-9),
-        Err(SlideRollError::InvalidSettings(_))
+        Err(SlideRollError::SettingOutOfRange {
+            name: "bin_width_deg",
+            ..
+        })
     ));
 }
 
