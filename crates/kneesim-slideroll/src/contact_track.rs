@@ -6,8 +6,8 @@ use kneesim_trajectory::{ContactSet, Trajectory};
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::tolerances::{MIN_DIRECTION_NORM, MIN_TANGENT_NORM};
 use crate::{JointCoordinateSystem, Settings, TrackPoint};
-use crate::tolerances::{MIN_PROJECTED_TANGENT_NORM, MIN_TANGENT_NORM};
 
 /// One compartment's contact over the run, one entry per sample.
 ///
@@ -148,191 +148,250 @@ fn signed_len(d: Vector3<f64>, reference: Vector3<f64>) -> f64 {
     if d.dot(&reference) < 0.0 { -l } else { l }
 }
 
+/// Arc lengths along a track, one entry per sample (m), and the integration segment each
+/// sample belongs to (`usize::MAX` outside).
+struct ArcLengths {
+    femur: Vec<Option<f64>>,
+    tibia: Vec<Option<f64>>,
+    segment: Vec<usize>,
+}
+
+impl ArcLengths {
+    fn new(n: usize) -> Self {
+        Self {
+            femur: vec![None; n],
+            tibia: vec![None; n],
+            segment: vec![usize::MAX; n],
+        }
+    }
+}
+
+/// The smoothed contact points with the material velocities of femur and tibia there
+/// (Eqs. 3.47, 3.48) and the validity residual (Eq. 3.51); tangents not yet set.
+fn material_points(raws: &[Option<Raw>], traj: &Trajectory) -> Vec<Option<TrackPoint>> {
+    raws.iter()
+        .zip(&traj.samples)
+        .map(|(r, s)| {
+            r.as_ref().map(|r| {
+                let v_femur = s.femur.velocity_at(&r.world);
+                let v_tibia = s.tibia.velocity_at(&r.world);
+                TrackPoint {
+                    world: r.world,
+                    on_femur: r.on_femur,
+                    on_tibia: r.on_tibia,
+                    normal: r.normal,
+                    v_femur,
+                    v_tibia,
+                    tangent: None,
+                    v_femur_t: 0.0,
+                    v_tibia_t: 0.0,
+                    normal_residual: (v_femur - v_tibia).dot(&r.normal),
+                }
+            })
+        })
+        .collect()
+}
+
+/// The ends `(j, k)` of the chord through sample `i` of the run `[a, b)`: the last earlier and
+/// the first later sample at least `half_chord` from it, at most `max_half_window` away.
+fn chord_ends(
+    points: &[Option<TrackPoint>],
+    i: usize,
+    (a, b): (usize, usize),
+    half_chord: f64,
+    max_half_window: usize,
+    ri: Point3<f64>,
+) -> (usize, usize) {
+    let far = |m: usize| points[m].is_some_and(|q| (q.world - ri).norm() >= half_chord);
+    let mut j = i;
+    while j > a && i - j < max_half_window {
+        j -= 1;
+        if far(j) {
+            break;
+        }
+    }
+    let mut k = i;
+    while k + 1 < b && k - i < max_half_window {
+        k += 1;
+        if far(k) {
+            break;
+        }
+    }
+    (j, k)
+}
+
+/// Sets the tangent e_C of the world contact path at every point (the chord, else the slip
+/// direction, else the previous tangent; oriented posteriorly on the tibia) and the tangential
+/// material velocities (Eqs. 3.49, 3.50).
+fn assign_tangents(
+    points: &mut [Option<TrackPoint>],
+    traj: &Trajectory,
+    jcs: &JointCoordinateSystem,
+    settings: &Settings,
+    contact_runs: &[(usize, usize)],
+) {
+    let half_chord = 0.5 * settings.tangent_chord;
+    let maxw = settings.tangent_max_half_window.max(1);
+    for &(a, b) in contact_runs {
+        let mut previous: Option<Vector3<f64>> = None;
+        for i in a..b {
+            let Some(p) = points[i] else { continue };
+            let (j, k) = chord_ends(points, i, (a, b), half_chord, maxw, p.world);
+            let nrm = p.normal;
+            let tangential = |v: Vector3<f64>| v - nrm * nrm.dot(&v);
+            let chord = match (points[k], points[j]) {
+                (Some(pk), Some(pj)) => tangential(pk.world - pj.world),
+                _ => Vector3::zeros(),
+            };
+            let posterior = traj.samples[i].tibia.pose.rotation * jcs.tibia_posterior();
+            let e = chord
+                .try_normalize(MIN_TANGENT_NORM)
+                .or_else(|| tangential(p.v_femur - p.v_tibia).try_normalize(MIN_TANGENT_NORM))
+                .or_else(|| previous.and_then(|e| tangential(e).try_normalize(MIN_DIRECTION_NORM)))
+                .map(|e| if e.dot(&posterior) < 0.0 { -e } else { e });
+            previous = e.or(previous);
+            if let Some(q) = points[i].as_mut() {
+                q.tangent = e;
+                if let Some(e) = e {
+                    q.v_femur_t = q.v_femur.dot(&e);
+                    q.v_tibia_t = q.v_tibia.dot(&e);
+                }
+            }
+        }
+    }
+}
+
+/// Thesis arc lengths (Eqs. 3.52, 3.53): trapezoid integration of the tangential material
+/// velocities within segments where contact and tangent exist, bridging gaps of up to `gap`
+/// samples.
+fn thesis_arc_lengths(points: &[Option<TrackPoint>], traj: &Trajectory, gap: usize) -> ArcLengths {
+    let n = points.len();
+    let mut arcs = ArcLengths::new(n);
+    let mut seg = 0usize;
+    // The last earlier sample with contact and tangent, if within `gap` samples.
+    let mut last: Option<(usize, TrackPoint)> = None;
+    for i in 0..n {
+        let Some(p) = points[i].filter(|p| p.tangent.is_some()) else {
+            continue;
+        };
+        match last.filter(|&(j, _)| i - j <= gap + 1) {
+            Some((j, q)) => {
+                let dt = traj.samples[i].time - traj.samples[j].time;
+                arcs.femur[i] = arcs.femur[j].map(|sf| sf + 0.5 * (q.v_femur_t + p.v_femur_t) * dt);
+                arcs.tibia[i] = arcs.tibia[j].map(|st| st + 0.5 * (q.v_tibia_t + p.v_tibia_t) * dt);
+                arcs.segment[i] = seg;
+            }
+            None => {
+                seg += 1;
+                arcs.femur[i] = Some(0.0);
+                arcs.tibia[i] = Some(0.0);
+                arcs.segment[i] = seg;
+            }
+        }
+        last = Some((i, p));
+    }
+    arcs
+}
+
+/// Unit tangent of the sagittal path on a surface of (body-frame) normal `nrm`: ⟂ the
+/// medio-lateral axis `e1` and the normal, oriented along `forward`.
+fn sagittal_tangent(
+    e1: &Vector3<f64>,
+    nrm: Vector3<f64>,
+    forward: Vector3<f64>,
+) -> Option<Vector3<f64>> {
+    e1.cross(&nrm)
+        .try_normalize(MIN_DIRECTION_NORM)
+        .map(|t| if t.dot(&forward) < 0.0 { -t } else { t })
+}
+
+/// Contact-path arc lengths in each body's frame: increments of the contact point along the
+/// path's tangent on each surface (the mean of the tangents at both ends), else along the
+/// sagittal projection of the increment; one segment per contact run.
+fn path_arc_lengths(
+    points: &[Option<TrackPoint>],
+    traj: &Trajectory,
+    jcs: &JointCoordinateSystem,
+    contact_runs: &[(usize, usize)],
+) -> ArcLengths {
+    let mut arcs = ArcLengths::new(points.len());
+    let posterior = jcs.tibia_posterior();
+    let e1_femur = jcs.femur_flexion_axis();
+    let e1_tibia = jcs.tibia_axes.column(0).into_owned();
+    let sagittal = |d: Vector3<f64>, e: &Vector3<f64>| d - e * e.dot(&d);
+    let mid = |u: Option<Vector3<f64>>, v: Option<Vector3<f64>>| {
+        u.zip(v)
+            .and_then(|(u, v)| (u + v).try_normalize(MIN_DIRECTION_NORM))
+    };
+    for (run, &(a, b)) in contact_runs.iter().enumerate() {
+        let (mut pf, mut pt) = (0.0, 0.0);
+        type Tangents = (Option<Vector3<f64>>, Option<Vector3<f64>>);
+        let mut previous: Option<(TrackPoint, Tangents)> = None;
+        for i in a..b {
+            let Some(p) = points[i] else { continue };
+            let smp = &traj.samples[i];
+            let tf = sagittal_tangent(
+                &e1_femur,
+                smp.femur.pose.rotation.inverse() * p.normal,
+                jcs.femur_flexion_direction(&p.on_femur),
+            );
+            let tt = sagittal_tangent(
+                &e1_tibia,
+                smp.tibia.pose.rotation.inverse() * p.normal,
+                posterior,
+            );
+            if let Some((q, (tfq, ttq))) = previous.replace((p, (tf, tt))) {
+                let df = p.on_femur - q.on_femur;
+                let dt = p.on_tibia - q.on_tibia;
+                pf += match mid(tf, tfq) {
+                    Some(t) => df.dot(&t),
+                    None => signed_len(
+                        sagittal(df, &e1_femur),
+                        jcs.femur_flexion_direction(&nalgebra::center(&p.on_femur, &q.on_femur)),
+                    ),
+                };
+                pt += match mid(tt, ttq) {
+                    Some(t) => dt.dot(&t),
+                    None => signed_len(sagittal(dt, &e1_tibia), posterior),
+                };
+            }
+            arcs.femur[i] = Some(pf);
+            arcs.tibia[i] = Some(pt);
+            arcs.segment[i] = run;
+        }
+    }
+    arcs
+}
+
 impl ContactTrack {
-    /// Builds the track of compartment `c` over the trajectory. The trajectory's femur and
-    /// tibia states must be finite (checked by [`SlideRollAnalysis::run`](crate::SlideRollAnalysis)).
+    /// Builds the track of compartment `c` over the trajectory: smoothed contact points, their
+    /// material velocities and tangents, and both kinds of arc length. The trajectory's femur
+    /// and tibia states must be finite (checked by
+    /// [`SlideRollAnalysis::run`](crate::SlideRollAnalysis)).
     pub fn build(
         traj: &Trajectory,
         c: Compartment,
         jcs: &JointCoordinateSystem,
         settings: &Settings,
     ) -> Self {
-        let n = traj.samples.len();
         let mut raws: Vec<Option<Raw>> =
             traj.samples.iter().map(|s| raw(s.compartment(c))).collect();
         let gap = settings.max_contact_gap;
         smooth(&mut raws, settings.smoothing_half_window, gap);
-
-        // Material velocities and the validity residual.
-        let mut points: Vec<Option<TrackPoint>> = raws
-            .iter()
-            .zip(&traj.samples)
-            .map(|(r, s)| {
-                r.as_ref().map(|r| {
-                    let v_femur = s.femur.velocity_at(&r.world);
-                    let v_tibia = s.tibia.velocity_at(&r.world);
-                    TrackPoint {
-                        world: r.world,
-                        on_femur: r.on_femur,
-                        on_tibia: r.on_tibia,
-                        normal: r.normal,
-                        v_femur,
-                        v_tibia,
-                        tangent: None,
-                        v_femur_t: 0.0,
-                        v_tibia_t: 0.0,
-                        normal_residual: (v_femur - v_tibia).dot(&r.normal),
-                    }
-                })
-            })
-            .collect();
-
-        // Tangent of the world contact path.
-        let half_chord = 0.5 * settings.tangent_chord;
-        let maxw = settings.tangent_max_half_window.max(1);
+        let mut points = material_points(&raws, traj);
         let contact_runs = runs(&points, gap);
-        for &(a, b) in &contact_runs {
-            let mut previous: Option<Vector3<f64>> = None;
-            for i in a..b {
-                let Some(p) = points[i] else { continue };
-                let ri = p.world;
-                let far = |m: usize| points[m].is_some_and(|q| (q.world - ri).norm() >= half_chord);
-                let mut j = i;
-                while j > a && i - j < maxw {
-                    j -= 1;
-                    if far(j) {
-                        break;
-                    }
-                }
-                let mut k = i;
-                while k + 1 < b && k - i < maxw {
-                    k += 1;
-                    if far(k) {
-                        break;
-                    }
-                }
-                let nrm = p.normal;
-                let tangential = |v: Vector3<f64>| v - nrm * nrm.dot(&v);
-                let chord = match (points[k], points[j]) {
-                    (Some(pk), Some(pj)) => tangential(pk.world - pj.world),
-                    _ => Vector3::zeros(),
-                };
-                let posterior = traj.samples[i].tibia.pose.rotation * jcs.tibia_posterior();
-                let e = chord
-                    .try_normalize(MIN_TANGENT_NORM)
-                    .or_else(|| tangential(p.v_femur - p.v_tibia).try_normalize(MIN_TANGENT_NORM))
-                    .or_else(|| {
-                        previous.and_then(|e| tangential(e).try_normalize(MIN_PROJECTED_TANGENT_NORM))
-                    })
-                    .map(|e| if e.dot(&posterior) < 0.0 { -e } else { e });
-                previous = e.or(previous);
-                if let Some(q) = points[i].as_mut() {
-                    q.tangent = e;
-                    if let Some(e) = e {
-                        q.v_femur_t = q.v_femur.dot(&e);
-                        q.v_tibia_t = q.v_tibia.dot(&e);
-                    }
-                }
-            }
-        }
-
-        // Thesis arc lengths: trapezoid within segments where contact and tangent exist.
-        let mut s_femur = vec![None; n];
-        let mut s_tibia = vec![None; n];
-        let mut thesis_segment = vec![usize::MAX; n];
-        let mut seg = 0usize;
-        // The last earlier sample with contact and tangent, if within `gap` samples.
-        let mut last: Option<(usize, TrackPoint)> = None;
-        for i in 0..n {
-            let Some(p) = points[i].filter(|p| p.tangent.is_some()) else {
-                continue;
-            };
-            match last.filter(|&(j, _)| i - j <= gap + 1) {
-                Some((j, q)) => {
-                    let dt = traj.samples[i].time - traj.samples[j].time;
-                    s_femur[i] = s_femur[j].map(|sf| sf + 0.5 * (q.v_femur_t + p.v_femur_t) * dt);
-                    s_tibia[i] = s_tibia[j].map(|st| st + 0.5 * (q.v_tibia_t + p.v_tibia_t) * dt);
-                    thesis_segment[i] = seg;
-                }
-                None => {
-                    seg += 1;
-                    s_femur[i] = Some(0.0);
-                    s_tibia[i] = Some(0.0);
-                    thesis_segment[i] = seg;
-                }
-            }
-            last = Some((i, p));
-        }
-
-        // Contact-path arc lengths in each body's frame: increments of the contact point along
-        // the path's tangent on each surface.
-        let mut path_femur = vec![None; n];
-        let mut path_tibia = vec![None; n];
-        let mut path_segment = vec![usize::MAX; n];
-        let posterior = jcs.tibia_posterior();
-        let e1_femur = jcs.femur_flexion_axis();
-        let e1_tibia = jcs.tibia_axes.column(0).into_owned();
-        let sagittal = |d: Vector3<f64>, e: &Vector3<f64>| d - e * e.dot(&d);
-        // Unit tangent of the sagittal path on a surface of (body-frame) normal `nrm`: ⟂ the
-        // medio-lateral axis and the normal, oriented along `forward`.
-        let tangent = |e1: &Vector3<f64>, nrm: Vector3<f64>, forward: Vector3<f64>| {
-            e1.cross(&nrm)
-                .try_normalize(1e-9)
-                .map(|t| if t.dot(&forward) < 0.0 { -t } else { t })
-        };
-        for (run, &(a, b)) in contact_runs.iter().enumerate() {
-            let (mut pf, mut pt) = (0.0, 0.0);
-            type Tangents = (Option<Vector3<f64>>, Option<Vector3<f64>>);
-            let mut previous: Option<(TrackPoint, Tangents)> = None;
-            for i in a..b {
-                let Some(p) = points[i] else { continue };
-                let smp = &traj.samples[i];
-                let tf = tangent(
-                    &e1_femur,
-                    smp.femur.pose.rotation.inverse() * p.normal,
-                    jcs.femur_flexion_direction(&p.on_femur),
-                );
-                let tt = tangent(
-                    &e1_tibia,
-                    smp.tibia.pose.rotation.inverse() * p.normal,
-                    posterior,
-                );
-                if let Some((q, (tfq, ttq))) = previous.replace((p, (tf, tt))) {
-                    let df = p.on_femur - q.on_femur;
-                    let dt = p.on_tibia - q.on_tibia;
-                    let mid = |u: Option<Vector3<f64>>, v: Option<Vector3<f64>>| {
-                        u.zip(v).and_then(|(u, v)| (u + v).try_normalize(1e-9))
-                    };
-                    pf += match mid(tf, tfq) {
-                        Some(t) => df.dot(&t),
-                        None => signed_len(
-                            sagittal(df, &e1_femur),
-                            jcs.femur_flexion_direction(&nalgebra::center(
-                                &p.on_femur,
-                                &q.on_femur,
-                            )),
-                        ),
-                    };
-                    pt += match mid(tt, ttq) {
-                        Some(t) => dt.dot(&t),
-                        None => signed_len(sagittal(dt, &e1_tibia), posterior),
-                    };
-                }
-                path_femur[i] = Some(pf);
-                path_tibia[i] = Some(pt);
-                path_segment[i] = run;
-            }
-        }
-
+        assign_tangents(&mut points, traj, jcs, settings, &contact_runs);
+        let thesis = thesis_arc_lengths(&points, traj, gap);
+        let path = path_arc_lengths(&points, traj, jcs, &contact_runs);
         Self {
             compartment: c,
             points,
-            s_femur,
-            s_tibia,
-            path_femur,
-            path_tibia,
-            thesis_segment,
-            path_segment,
+            s_femur: thesis.femur,
+            s_tibia: thesis.tibia,
+            path_femur: path.femur,
+            path_tibia: path.tibia,
+            thesis_segment: thesis.segment,
+            path_segment: path.segment,
         }
     }
 

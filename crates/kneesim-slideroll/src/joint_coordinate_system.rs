@@ -5,8 +5,8 @@ use kneesim_anatomy::{Landmarks, Side};
 use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::{JointAngles, SlideRollError};
 use crate::tolerances::MIN_FLOATING_AXIS_NORM;
+use crate::{JointAngles, SlideRollError};
 
 /// Anatomical frames of femur and tibia, each in its body's local (model) frame, and the leg
 /// side. Columns of the axis matrices are (x: medio-lateral towards the subject's left,

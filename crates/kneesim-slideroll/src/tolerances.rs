@@ -4,9 +4,10 @@
 /// contact-path tangent e_C falls back to the next estimate below it.
 pub const MIN_TANGENT_NORM: f64 = 1e-12;
 
-/// Smallest norm of a previous tangent (unit vector, projected on the tangent plane) still
-/// used as the fallback direction: below it the projection has lost its direction.
-pub const MIN_PROJECTED_TANGENT_NORM: f64 = 1e-9;
+/// Smallest norm (dimensionless) of a vector built from unit vectors that is still taken to
+/// have a direction: a previous tangent projected on the tangent plane, the sagittal tangent
+/// e1 × n on a body's surface, and the mean of the tangents at two samples.
+pub const MIN_DIRECTION_NORM: f64 = 1e-9;
 
 /// Smallest norm of the cross product e1 × e3 of the joint coordinate system's body axes (a unit
 /// vector product) that defines the floating axis e2; below it the axes are parallel (gimbal
