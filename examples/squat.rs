@@ -14,12 +14,12 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::Parser;
+use kneesim::SquatJob;
 use kneesim::job::{JobStatus, Reanalysis};
 use kneesim::prosthesis::Prosthesis;
 use kneesim::report::ReportSummary;
 use kneesim::slideroll::Settings as SlideRollSettings;
 use kneesim::squat::Progress;
-use kneesim::SquatJob;
 
 #[derive(Parser)]
 #[command(about = "Simulate a knee prosthesis through a squat (Fekete 2013 multibody model)")]

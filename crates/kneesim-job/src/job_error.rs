@@ -13,7 +13,7 @@ pub enum JobError {
         /// The file given.
         path: PathBuf,
         /// Why.
-        source: kneesim_prosthesis::ProsthesisError,
+        source: Box<kneesim_prosthesis::ProsthesisError>,
     },
     /// The `[squat]` settings could not be read or are out of range.
     #[error("[squat] settings of {}", path.display())]
@@ -21,7 +21,7 @@ pub enum JobError {
         /// The prosthesis file whose manifest holds them.
         path: PathBuf,
         /// Why.
-        source: kneesim_squat::SquatError,
+        source: Box<kneesim_squat::SquatError>,
     },
     /// The post-processing settings are out of range.
     #[error("post-processing settings")]
@@ -36,7 +36,7 @@ pub enum JobError {
     },
     /// The squat could not be set up (seating, scene, settings).
     #[error("setting up the squat")]
-    Squat(#[source] kneesim_squat::SquatError),
+    Squat(#[source] Box<kneesim_squat::SquatError>),
     /// Writing the trajectory failed.
     #[error(transparent)]
     Trajectory(#[from] kneesim_trajectory::TrajectoryError),

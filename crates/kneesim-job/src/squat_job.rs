@@ -111,7 +111,7 @@ impl SquatJob {
     pub fn from_prosthesis(prosthesis: Prosthesis) -> Result<Self, JobError> {
         let settings_error = |source| JobError::Settings {
             path: prosthesis.source.clone(),
-            source,
+            source: Box::new(source),
         };
         let settings = match &prosthesis.squat_settings {
             Some(table) => SquatSettings::from_toml_table(table).map_err(settings_error)?,
@@ -129,7 +129,7 @@ impl SquatJob {
     pub fn load(path: &Path) -> Result<Self, JobError> {
         let prosthesis = Prosthesis::load(path).map_err(|source| JobError::Load {
             path: path.to_path_buf(),
-            source,
+            source: Box::new(source),
         })?;
         Self::from_prosthesis(prosthesis)
     }
@@ -163,10 +163,12 @@ impl SquatJob {
         out: &Path,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<JobOutput, JobError> {
-        self.settings.validate().map_err(|source| JobError::Settings {
-            path: self.prosthesis.source.clone(),
-            source,
-        })?;
+        self.settings
+            .validate()
+            .map_err(|source| JobError::Settings {
+                path: self.prosthesis.source.clone(),
+                source: Box::new(source),
+            })?;
         self.post_processing
             .validate()
             .map_err(JobError::PostProcessing)?;
@@ -194,11 +196,7 @@ impl SquatJob {
             Ok(SquatRun {
                 trajectory,
                 summary,
-            }) => Ok((
-                trajectory,
-                JobStatus::Complete,
-                Some(summary),
-            )),
+            }) => Ok((trajectory, JobStatus::Complete, Some(summary))),
             Err(SquatError::Unhealthy {
                 time,
                 flexion_deg,
@@ -213,7 +211,7 @@ impl SquatJob {
                 },
                 None,
             )),
-            Err(e) => Err(JobError::Squat(e)),
+            Err(e) => Err(JobError::Squat(Box::new(e))),
         }
     }
 

@@ -69,7 +69,9 @@ fn a_stopped_run_replaces_a_complete_one_as_a_whole() {
     let second = names(&out);
     assert!(second.iter().any(|n| n == "trajectory-partial.json"));
     assert!(
-        !second.iter().any(|n| n == "trajectory.json" || n == "timing.json"),
+        !second
+            .iter()
+            .any(|n| n == "trajectory.json" || n == "timing.json"),
         "files of the earlier run left: {second:?}"
     );
     let summary: ReportSummary =

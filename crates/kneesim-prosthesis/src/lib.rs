@@ -33,11 +33,12 @@ pub use component::{Component, ComponentKind};
 pub use contact_material::ContactMaterial;
 pub use contact_surfaces::{ContactSurfaces, CropSettings};
 pub use frame::{Frame, FrameError, NamedFrame};
+pub use kneesim_anatomy::{Compartment, Side};
+pub use kneesim_anatomy::{FemurLandmarks, Landmarks, PatellaLandmarks, TibiaLandmarks};
 pub use landmark_detection::{
     PATELLA_CENTRE_DEPTH, PATELLA_POLE_DISTANCE, QUADRICEPS_ORIGIN_ANTERIOR,
     QUADRICEPS_ORIGIN_HEIGHT, TUBEROSITY_ANTERIOR, TUBEROSITY_DEPTH, resolve_landmarks,
 };
-pub use kneesim_anatomy::{FemurLandmarks, Landmarks, PatellaLandmarks, TibiaLandmarks};
 pub use manifest::{
     ComponentFiles, FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides,
     SegmentOverrides, TibiaLandmarkOverrides,
@@ -50,5 +51,4 @@ pub use prosthesis::Prosthesis;
 pub use prosthesis_error::ProsthesisError;
 pub use seating::{SeatedPose, SeatingSettings};
 pub use shell_classifier::{ClassifiedShells, STRAY_SHELL_GAP_RELATIVE, classify_shells};
-pub use kneesim_anatomy::{Compartment, Side};
 pub use units::Units;

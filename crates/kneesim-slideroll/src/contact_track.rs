@@ -270,8 +270,8 @@ fn thesis_arc_lengths(points: &[Option<TrackPoint>], traj: &Trajectory, gap: usi
     let mut seg = 0usize;
     // The last earlier sample with contact and tangent, if within `gap` samples.
     let mut last: Option<(usize, TrackPoint)> = None;
-    for i in 0..n {
-        let Some(p) = points[i].filter(|p| p.tangent.is_some()) else {
+    for (i, p) in points.iter().enumerate() {
+        let Some(p) = p.filter(|p| p.tangent.is_some()) else {
             continue;
         };
         match last.filter(|&(j, _)| i - j <= gap + 1) {
@@ -327,8 +327,8 @@ fn path_arc_lengths(
         let (mut pf, mut pt) = (0.0, 0.0);
         type Tangents = (Option<Vector3<f64>>, Option<Vector3<f64>>);
         let mut previous: Option<(TrackPoint, Tangents)> = None;
-        for i in a..b {
-            let Some(p) = points[i] else { continue };
+        for (i, p) in points.iter().enumerate().take(b).skip(a) {
+            let Some(p) = *p else { continue };
             let smp = &traj.samples[i];
             let tf = sagittal_tangent(
                 &e1_femur,

@@ -98,7 +98,10 @@ impl HealthMonitor {
         if lost(MEDIAL) && lost(LATERAL) {
             return Err(HealthProblem::FemurLeftTibia);
         }
-        for (i, compartment) in [(MEDIAL, Compartment::Medial), (LATERAL, Compartment::Lateral)] {
+        for (i, compartment) in [
+            (MEDIAL, Compartment::Medial),
+            (LATERAL, Compartment::Lateral),
+        ] {
             if lost(i) {
                 return Err(HealthProblem::CondyleContactLost {
                     compartment,
@@ -127,9 +130,15 @@ impl HealthMonitor {
 
     /// The kinetic energy may not exceed `health.max_kinetic_to_work` times the load's work
     /// plus [`ENERGY_ALLOWANCE_J`].
-    fn check_energy(&self, s: &Sample, work_j: f64, masses: &BodyMasses) -> Result<(), HealthProblem> {
+    fn check_energy(
+        &self,
+        s: &Sample,
+        work_j: f64,
+        masses: &BodyMasses,
+    ) -> Result<(), HealthProblem> {
         let kinetic_energy_j = s.kinetic_energy(masses.mass, masses.inertia);
-        if kinetic_energy_j > self.settings.health.max_kinetic_to_work * work_j + ENERGY_ALLOWANCE_J {
+        if kinetic_energy_j > self.settings.health.max_kinetic_to_work * work_j + ENERGY_ALLOWANCE_J
+        {
             return Err(HealthProblem::EnergyGrowth {
                 kinetic_energy_j,
                 work_j,

@@ -4,8 +4,8 @@
 //! covers the literal load-driven collapse and refused settings; these are the other checks.
 
 use kneesim_design::{ProsthesisDesign, Resolution};
-use kneesim_prosthesis::Prosthesis;
 use kneesim_prosthesis::Compartment;
+use kneesim_prosthesis::Prosthesis;
 use kneesim_squat::{
     HealthMonitor, HealthProblem, HealthSettings, SolverSettings, SquatError, SquatSettings,
     SquatSimulation,
