@@ -166,72 +166,81 @@ impl SlideRollAnalysis {
         else {
             return Ok(table);
         };
-        let w = bin_width_deg;
-        let k0 = (alpha_deg[first] / w).floor();
-        let k1 = (alpha_deg[last] / w).floor();
-        let count = k1 - k0 + 1.0;
-        if !(count.is_finite() && count <= MAX_BINS) {
-            return Err(SlideRollError::TooManyBins {
-                bins: count,
-                width_deg: w,
-            });
-        }
-        let count = count as usize;
-        table.bins = (0..count)
-            .map(|k| {
-                let lo = (k0 + k as f64) * w;
-                ChiBin {
-                    flexion_deg: lo + 0.5 * w,
-                    flexion_lo_deg: lo,
-                    flexion_hi_deg: lo + w,
-                    ..ChiBin::default()
-                }
-            })
-            .collect();
-        let bin_of = |a: f64| -> Option<usize> {
-            let k = (a / w).floor() - k0;
-            (k >= 0.0 && k < count as f64).then_some(k as usize)
-        };
-
-        // Arc-length increments between consecutive records, per compartment between
-        // consecutive records that have the quantity (so a bridged contact gap adds its
-        // increment to the bin of its mid-flexion).
+        let grid = BinGrid::new(bin_width_deg, alpha_deg[first], alpha_deg[last])?;
+        table.bins = grid.empty_bins();
         for c in Compartment::BOTH {
-            let track = self.track(c);
-            let (mut last_thesis, mut last_path): (Option<usize>, Option<usize>) = (None, None);
-            for &i in &self.descent.indices {
-                if track.s_femur[i].is_some() {
-                    if let Some(j) = last_thesis
-                        && let Some((df, dt)) = track.thesis_increment(j, i)
-                        && let Some(b) = bin_of(0.5 * (alpha_deg[j] + alpha_deg[i]))
-                    {
-                        let cb = table.bins[b].compartment_mut(c);
-                        cb.ds_femur += df;
-                        cb.ds_tibia += dt;
-                        cb.increments += 1;
-                    }
-                    last_thesis = Some(i);
+            self.add_increments(&mut table, &grid, &alpha_deg, c);
+        }
+        let means = self.add_samples(&mut table, &grid, &alpha_deg);
+        let min = self.settings.min_arc_length;
+        for (bin, m) in table.bins.iter_mut().zip(means) {
+            bin.ftf_medial_bw = m[0].get();
+            bin.ftf_lateral_bw = m[1].get();
+            bin.ftf_bw = m[2].get();
+            bin.fq_bw = m[3].get();
+            bin.fpt_bw = m[4].get();
+            bin.fpf_bw = m[5].get();
+            bin.flexion_eq357_deg = m[6].get();
+            bin.flexion_gs_deg = m[7].get();
+            bin.flexion_difference_deg = m[8].get();
+            bin.medial.finish(min);
+            bin.lateral.finish(min);
+        }
+        Ok(table)
+    }
+
+    /// Adds compartment `c`'s arc-length increments between consecutive records that have the
+    /// quantity to the bin of their mid-flexion (so a bridged contact gap adds its increment
+    /// there), for both χ definitions.
+    fn add_increments(
+        &self,
+        table: &mut ChiTable,
+        grid: &BinGrid,
+        alpha_deg: &[f64],
+        c: Compartment,
+    ) {
+        let track = self.track(c);
+        let (mut last_thesis, mut last_path): (Option<usize>, Option<usize>) = (None, None);
+        for &i in &self.descent.indices {
+            if track.s_femur[i].is_some() {
+                if let Some(j) = last_thesis
+                    && let Some((df, dt)) = track.thesis_increment(j, i)
+                    && let Some(b) = grid.bin_of(0.5 * (alpha_deg[j] + alpha_deg[i]))
+                {
+                    let cb = table.bins[b].compartment_mut(c);
+                    cb.ds_femur += df;
+                    cb.ds_tibia += dt;
+                    cb.increments += 1;
                 }
-                if track.path_femur[i].is_some() {
-                    if let Some(j) = last_path
-                        && let Some((df, dt)) = track.path_increment(j, i)
-                        && let Some(b) = bin_of(0.5 * (alpha_deg[j] + alpha_deg[i]))
-                    {
-                        let cb = table.bins[b].compartment_mut(c);
-                        cb.ds_path_femur += df;
-                        cb.ds_path_tibia += dt;
-                        cb.path_increments += 1;
-                    }
-                    last_path = Some(i);
+                last_thesis = Some(i);
+            }
+            if track.path_femur[i].is_some() {
+                if let Some(j) = last_path
+                    && let Some((df, dt)) = track.path_increment(j, i)
+                    && let Some(b) = grid.bin_of(0.5 * (alpha_deg[j] + alpha_deg[i]))
+                {
+                    let cb = table.bins[b].compartment_mut(c);
+                    cb.ds_path_femur += df;
+                    cb.ds_path_tibia += dt;
+                    cb.path_increments += 1;
                 }
+                last_path = Some(i);
             }
         }
+    }
 
-        // Means over the record samples.
-        let n = table.bins.len();
-        let mut means = vec![[Mean::default(); 9]; n];
+    /// Counts the record samples of each bin, keeps each compartment's largest validity
+    /// residual, and returns the running means of the forces and flexions per bin (in the order
+    /// the table's fields are filled).
+    fn add_samples(
+        &self,
+        table: &mut ChiTable,
+        grid: &BinGrid,
+        alpha_deg: &[f64],
+    ) -> Vec<[Mean; 9]> {
+        let mut means = vec![[Mean::default(); 9]; table.bins.len()];
         for &i in &self.descent.indices {
-            let Some(b) = bin_of(alpha_deg[i]) else {
+            let Some(b) = grid.bin_of(alpha_deg[i]) else {
                 continue;
             };
             table.bins[b].samples += 1;
@@ -265,21 +274,7 @@ impl SlideRollAnalysis {
                 }
             }
         }
-        let min = self.settings.min_arc_length;
-        for (bin, m) in table.bins.iter_mut().zip(means) {
-            bin.ftf_medial_bw = m[0].get();
-            bin.ftf_lateral_bw = m[1].get();
-            bin.ftf_bw = m[2].get();
-            bin.fq_bw = m[3].get();
-            bin.fpt_bw = m[4].get();
-            bin.fpf_bw = m[5].get();
-            bin.flexion_eq357_deg = m[6].get();
-            bin.flexion_gs_deg = m[7].get();
-            bin.flexion_difference_deg = m[8].get();
-            bin.medial.finish(min);
-            bin.lateral.finish(min);
-        }
-        Ok(table)
+        means
     }
 
     /// The χ table at each of several bin widths (°), to show how χ depends on the width (see
@@ -289,5 +284,57 @@ impl SlideRollAnalysis {
             .iter()
             .map(|&w| self.table_for_width(w))
             .collect()
+    }
+}
+
+/// The flexion bins `[k·w, (k+1)·w)` for k from ⌊first/w⌋ to ⌊last/w⌋ (°).
+struct BinGrid {
+    width_deg: f64,
+    k0: f64,
+    count: usize,
+}
+
+impl BinGrid {
+    /// The bins from the flexion `first_deg` to `last_deg` at `width_deg`.
+    ///
+    /// # Errors
+    /// [`SlideRollError::TooManyBins`] beyond [`MAX_BINS`].
+    fn new(width_deg: f64, first_deg: f64, last_deg: f64) -> Result<Self, SlideRollError> {
+        let k0 = (first_deg / width_deg).floor();
+        let k1 = (last_deg / width_deg).floor();
+        let count = k1 - k0 + 1.0;
+        if !(count.is_finite() && count <= MAX_BINS) {
+            return Err(SlideRollError::TooManyBins {
+                bins: count,
+                width_deg,
+            });
+        }
+        Ok(Self {
+            width_deg,
+            k0,
+            count: count as usize,
+        })
+    }
+
+    /// Empty bins with their flexion ranges and centres.
+    fn empty_bins(&self) -> Vec<ChiBin> {
+        let w = self.width_deg;
+        (0..self.count)
+            .map(|k| {
+                let lo = (self.k0 + k as f64) * w;
+                ChiBin {
+                    flexion_deg: lo + 0.5 * w,
+                    flexion_lo_deg: lo,
+                    flexion_hi_deg: lo + w,
+                    ..ChiBin::default()
+                }
+            })
+            .collect()
+    }
+
+    /// The bin of flexion `a` (°), if within the grid.
+    fn bin_of(&self, a: f64) -> Option<usize> {
+        let k = (a / self.width_deg).floor() - self.k0;
+        (k >= 0.0 && k < self.count as f64).then_some(k as usize)
     }
 }
