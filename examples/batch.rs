@@ -10,13 +10,14 @@
 //! plan or `--merge`, `OUT/summary.csv`, `OUT/average.json`, `OUT/report.md` and
 //! `OUT/figures/`. Exits non-zero when a run failed or was stopped by a health check.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::Context;
 use clap::Parser;
 use kneesim::batch::{
-    BatchReport, BatchRunner, LigamentMode, ProgressBars, RunStatus, Shard, Study, collect_records,
+    BatchOutcome, BatchReport, BatchRunner, LigamentMode, ProgressBars, RunRecord, RunStatus,
+    Shard, Study, collect_records,
 };
 
 #[derive(Parser)]
@@ -75,66 +76,10 @@ fn main() -> anyhow::Result<ExitCode> {
         .out
         .clone()
         .unwrap_or_else(|| root.join("results").join("batch"));
-    if !args.merge {
-        let (mut study, origin) = match &args.study {
-            Some(path) => (Study::read(path)?, path.clone()),
-            None => (Study::default(), PathBuf::from("<command line>")),
-        };
-        if !args.inputs.is_empty() {
-            study.prostheses = args.inputs.clone();
-        }
-        if let Some(l) = args.ligaments {
-            study.ligaments = Some(l);
-        }
-        if let Some(w) = args.bin_width_deg {
-            study.analysis.bin_width_deg = w;
-        }
-        if let Some(n) = args.smoothing {
-            study.analysis.smoothing_half_window = n;
-        }
-        if args.no_trajectory {
-            study.write_trajectory = false;
-        }
-        apply_average_flags(&args, &mut study.average);
-        let plan = study.plan(&origin, &[root.join("assets")])?;
-        let mine = plan
-            .runs
-            .iter()
-            .filter(|r| args.shard.contains(r.index))
-            .count();
-        eprintln!(
-            "{}: {} runs in the plan, {} in shard {}, writing to {}",
-            plan.study,
-            plan.runs.len(),
-            mine,
-            args.shard,
-            out.display()
-        );
-        let bars = ProgressBars::new(mine);
-        let records = BatchRunner {
-            threads: args.threads,
-            shard: args.shard,
-        }
-        .run(&plan, &out, &bars)?;
-        bars.finish();
-        if !args.shard.is_whole() {
-            let bad = records
-                .iter()
-                .filter(|r| !matches!(r.status, RunStatus::Complete))
-                .count();
-            println!(
-                "shard {}: {} runs, {} did not complete; when every shard is done: --merge --out {}",
-                args.shard,
-                records.len(),
-                bad,
-                out.display()
-            );
-            return Ok(if bad == 0 {
-                ExitCode::SUCCESS
-            } else {
-                ExitCode::FAILURE
-            });
-        }
+    if !args.merge
+        && let Some(shard_exit) = run_shard(&args, &root, &out)?
+    {
+        return Ok(shard_exit);
     }
     let (mut plan, records) = collect_records(&out, if args.merge { &args.inputs } else { &[] })
         .with_context(|| format!("collecting the run records in {}", out.display()))?;
@@ -146,10 +91,101 @@ fn main() -> anyhow::Result<ExitCode> {
         records: &records,
     }
     .write(&out)?;
+    print_records(&records);
+    print_averages(&outcome);
+    println!(
+        "{} complete, {} partial, {} failed; summary.csv, average.json, report.md and {} figures in {}",
+        outcome.complete,
+        outcome.partial,
+        outcome.failed,
+        outcome.figures.len(),
+        out.display()
+    );
+    Ok(if outcome.all_complete() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    })
+}
+
+/// The study file (or the default study) with the command line's overrides, and where it came
+/// from.
+fn study(args: &Args) -> anyhow::Result<(Study, PathBuf)> {
+    let (mut study, origin) = match &args.study {
+        Some(path) => (Study::read(path)?, path.clone()),
+        None => (Study::default(), PathBuf::from("<command line>")),
+    };
+    if !args.inputs.is_empty() {
+        study.prostheses = args.inputs.clone();
+    }
+    if let Some(l) = args.ligaments {
+        study.ligaments = Some(l);
+    }
+    if let Some(w) = args.bin_width_deg {
+        study.analysis.bin_width_deg = w;
+    }
+    if let Some(n) = args.smoothing {
+        study.analysis.smoothing_half_window = n;
+    }
+    if args.no_trajectory {
+        study.write_trajectory = false;
+    }
+    apply_average_flags(args, &mut study.average);
+    Ok((study, origin))
+}
+
+/// Runs this shard of the plan into `out`; for a partial shard, the exit code (the report
+/// waits for `--merge`), else `None`.
+fn run_shard(args: &Args, root: &Path, out: &Path) -> anyhow::Result<Option<ExitCode>> {
+    let (study, origin) = study(args)?;
+    let plan = study.plan(&origin, &[root.join("assets")])?;
+    let mine = plan
+        .runs
+        .iter()
+        .filter(|r| args.shard.contains(r.index))
+        .count();
+    eprintln!(
+        "{}: {} runs in the plan, {} in shard {}, writing to {}",
+        plan.study,
+        plan.runs.len(),
+        mine,
+        args.shard,
+        out.display()
+    );
+    let bars = ProgressBars::new(mine);
+    let records = BatchRunner {
+        threads: args.threads,
+        shard: args.shard,
+    }
+    .run(&plan, out, &bars)?;
+    bars.finish();
+    if args.shard.is_whole() {
+        return Ok(None);
+    }
+    let bad = records
+        .iter()
+        .filter(|r| !matches!(r.status, RunStatus::Complete))
+        .count();
+    println!(
+        "shard {}: {} runs, {} did not complete; when every shard is done: --merge --out {}",
+        args.shard,
+        records.len(),
+        bad,
+        out.display()
+    );
+    Ok(Some(if bad == 0 {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }))
+}
+
+/// One line per run: status, flexion reached, χ_path medial at 20°/60°/100°, peak force.
+fn print_records(records: &[RunRecord]) {
     println!(
         "run                                       status    flexion   χ_path medial 20°/60°/100°   peak Ftf/BW"
     );
-    for r in &records {
+    for r in records {
         let at = |a: f64| {
             r.chi_at
                 .iter()
@@ -175,6 +211,10 @@ fn main() -> anyhow::Result<ExitCode> {
             println!("    {}", r.status.message());
         }
     }
+}
+
+/// The medial averages beside Eq. 4.3, with the runs left out.
+fn print_averages(outcome: &BatchOutcome) {
     for g in &outcome.averages {
         for d in &g.definitions {
             let label = if g.label.is_empty() {
@@ -202,19 +242,6 @@ fn main() -> anyhow::Result<ExitCode> {
             }
         }
     }
-    println!(
-        "{} complete, {} partial, {} failed; summary.csv, average.json, report.md and {} figures in {}",
-        outcome.complete,
-        outcome.partial,
-        outcome.failed,
-        outcome.figures.len(),
-        out.display()
-    );
-    Ok(if outcome.all_complete() {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::FAILURE
-    })
 }
 
 fn apply_average_flags(args: &Args, o: &mut kneesim::batch::AverageOptions) {
