@@ -101,10 +101,7 @@ impl Study {
     /// `default_prostheses` is used when the study lists none. Every run's settings are
     /// checked against its prosthesis's manifest here, so a typo fails before any simulation.
     pub fn plan(&self, origin: &Path, default_prostheses: &[PathBuf]) -> Result<Plan, BatchError> {
-        let err = |message: String| BatchError::Study {
-            path: origin.to_path_buf(),
-            message,
-        };
+        let err = |message: String| study_error(origin, message);
         let inputs = if self.prostheses.is_empty() {
             expand_inputs(default_prostheses)?
         } else {
@@ -118,99 +115,23 @@ impl Study {
         self.analysis
             .validate()
             .map_err(|e| err(format!("[analysis]: {e}")))?;
-        for (key, values) in &self.sweep {
-            if values.is_empty() {
-                return Err(err(format!("[sweep] `{key}` has no values")));
-            }
-            let known = key == "friction_ratio"
-                || key.strip_prefix("squat.").is_some_and(|k| !k.is_empty())
-                || key.strip_prefix("segments.").is_some_and(|k| !k.is_empty());
-            if !known {
-                return Err(err(format!(
-                    "[sweep] `{key}`: write `squat.<setting>`, `segments.<field>` or `friction_ratio`"
-                )));
-            }
-        }
-        // Cartesian product of the swept values, keys in sorted order.
-        let mut combos: Vec<Vec<Parameter>> = vec![Vec::new()];
-        for (key, values) in &self.sweep {
-            combos = combos
-                .into_iter()
-                .flat_map(|c| {
-                    values.iter().map(move |v| {
-                        let mut c = c.clone();
-                        c.push(Parameter {
-                            key: key.clone(),
-                            value: v.clone(),
-                        });
-                        c
-                    })
-                })
-                .collect();
-        }
+        self.check_sweep_keys(origin)?;
+        let combos = self.sweep_combinations();
         let ligament_variants: Vec<Option<bool>> = match self.ligaments {
             Some(m) => m.variants().iter().map(|&l| Some(l)).collect(),
             None => vec![None],
         };
-        let base_segments =
-            toml::Table::try_from(&self.segments).map_err(|e| err(format!("[segments]: {e}")))?;
         let mut manifests: HashMap<PathBuf, Option<toml::Table>> = HashMap::new();
         let mut runs = Vec::new();
         for input in &inputs {
             let source = ProsthesisSource::new(input);
             let stem = source.stem();
             for combo in &combos {
-                let mut squat = self.squat.clone();
-                let mut segments = base_segments.clone();
-                let mut friction_ratio = None;
-                for p in combo {
-                    if let Some(k) = p.key.strip_prefix("squat.") {
-                        set_path(&mut squat, k, p.value.clone())
-                            .map_err(|e| err(format!("[sweep] {e}")))?;
-                    } else if let Some(k) = p.key.strip_prefix("segments.") {
-                        segments.insert(k.to_string(), p.value.clone());
-                    } else {
-                        let r = p
-                            .value
-                            .as_float()
-                            .or_else(|| p.value.as_integer().map(|i| i as f64));
-                        friction_ratio = Some(r.ok_or_else(|| {
-                            err(format!(
-                                "[sweep] friction_ratio = {}: give numbers",
-                                p.value
-                            ))
-                        })?);
-                    }
-                }
-                let segments: SegmentOverrides =
-                    segments.try_into().map_err(|e: toml::de::Error| {
-                        err(format!("[segments] / segments.* sweep: {e}"))
-                    })?;
+                let (squat, segments, friction_ratio) = self.apply_combo(combo, origin)?;
                 for &ligaments in &ligament_variants {
-                    let mut id = stem.clone();
-                    for p in combo {
-                        id.push_str(&format!(
-                            "__{}={}",
-                            short_key(&p.key),
-                            display_value(&p.value)
-                        ));
-                    }
-                    if ligaments == Some(true) {
-                        id.push_str("__ligaments");
-                    }
-                    let id: String = id
-                        .chars()
-                        .map(|c| {
-                            if c.is_ascii_alphanumeric() || "._=-+".contains(c) {
-                                c
-                            } else {
-                                '_'
-                            }
-                        })
-                        .collect();
                     let spec = RunSpec {
                         index: 0,
-                        id,
+                        id: run_id(&stem, combo, ligaments),
                         prosthesis: input.clone(),
                         stem: stem.clone(),
                         parameters: combo.clone(),
@@ -230,33 +151,157 @@ impl Study {
                 }
             }
         }
-        runs.sort_by(|a, b| {
-            a.stem
-                .cmp(&b.stem)
-                .then_with(|| {
-                    a.parameters
-                        .iter()
-                        .zip(&b.parameters)
-                        .map(|(x, y)| value_order(&x.value, &y.value))
-                        .find(|o| o.is_ne())
-                        .unwrap_or(std::cmp::Ordering::Equal)
+        sort_and_index(&mut runs, origin)?;
+        Plan::new(self, runs)
+    }
+
+    /// Every `[sweep]` key has values and names a squat setting, a segment field or
+    /// `friction_ratio`.
+    fn check_sweep_keys(&self, origin: &Path) -> Result<(), BatchError> {
+        for (key, values) in &self.sweep {
+            if values.is_empty() {
+                return Err(study_error(
+                    origin,
+                    format!("[sweep] `{key}` has no values"),
+                ));
+            }
+            let known = key == "friction_ratio"
+                || key.strip_prefix("squat.").is_some_and(|k| !k.is_empty())
+                || key.strip_prefix("segments.").is_some_and(|k| !k.is_empty());
+            if !known {
+                return Err(study_error(
+                    origin,
+                    format!(
+                        "[sweep] `{key}`: write `squat.<setting>`, `segments.<field>` or `friction_ratio`"
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The Cartesian product of the swept values, keys in sorted order.
+    fn sweep_combinations(&self) -> Vec<Vec<Parameter>> {
+        let mut combos: Vec<Vec<Parameter>> = vec![Vec::new()];
+        for (key, values) in &self.sweep {
+            combos = combos
+                .into_iter()
+                .flat_map(|c| {
+                    values.iter().map(move |v| {
+                        let mut c = c.clone();
+                        c.push(Parameter {
+                            key: key.clone(),
+                            value: v.clone(),
+                        });
+                        c
+                    })
                 })
-                .then(a.ligaments.cmp(&b.ligaments))
-                .then_with(|| a.prosthesis.cmp(&b.prosthesis))
-        });
-        for w in runs.windows(2) {
-            if w[0].id == w[1].id {
-                return Err(err(format!(
+                .collect();
+        }
+        combos
+    }
+
+    /// The study's `[squat]` and `[segments]` with one combination of swept values applied,
+    /// and its friction ratio if swept.
+    fn apply_combo(
+        &self,
+        combo: &[Parameter],
+        origin: &Path,
+    ) -> Result<(toml::Table, SegmentOverrides, Option<f64>), BatchError> {
+        let err = |message: String| study_error(origin, message);
+        let mut squat = self.squat.clone();
+        let mut segments =
+            toml::Table::try_from(&self.segments).map_err(|e| err(format!("[segments]: {e}")))?;
+        let mut friction_ratio = None;
+        for p in combo {
+            if let Some(k) = p.key.strip_prefix("squat.") {
+                set_path(&mut squat, k, p.value.clone())
+                    .map_err(|e| err(format!("[sweep] {e}")))?;
+            } else if let Some(k) = p.key.strip_prefix("segments.") {
+                segments.insert(k.to_string(), p.value.clone());
+            } else {
+                let r = p
+                    .value
+                    .as_float()
+                    .or_else(|| p.value.as_integer().map(|i| i as f64));
+                friction_ratio = Some(r.ok_or_else(|| {
+                    err(format!(
+                        "[sweep] friction_ratio = {}: give numbers",
+                        p.value
+                    ))
+                })?);
+            }
+        }
+        let segments: SegmentOverrides = segments
+            .try_into()
+            .map_err(|e: toml::de::Error| err(format!("[segments] / segments.* sweep: {e}")))?;
+        Ok((squat, segments, friction_ratio))
+    }
+}
+
+fn study_error(origin: &Path, message: String) -> BatchError {
+    BatchError::Study {
+        path: origin.to_path_buf(),
+        message,
+    }
+}
+
+/// `stem__key=value…[__ligaments]`, with every character but `[A-Za-z0-9._=-+]` made `_`.
+fn run_id(stem: &str, combo: &[Parameter], ligaments: Option<bool>) -> String {
+    let mut id = stem.to_string();
+    for p in combo {
+        id.push_str(&format!(
+            "__{}={}",
+            short_key(&p.key),
+            display_value(&p.value)
+        ));
+    }
+    if ligaments == Some(true) {
+        id.push_str("__ligaments");
+    }
+    id.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || "._=-+".contains(c) {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect()
+}
+
+/// Puts the runs in the canonical order (stem, swept values, ligaments, path), refuses two
+/// runs with one id, and numbers them.
+fn sort_and_index(runs: &mut [RunSpec], origin: &Path) -> Result<(), BatchError> {
+    runs.sort_by(|a, b| {
+        a.stem
+            .cmp(&b.stem)
+            .then_with(|| {
+                a.parameters
+                    .iter()
+                    .zip(&b.parameters)
+                    .map(|(x, y)| value_order(&x.value, &y.value))
+                    .find(|o| o.is_ne())
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            })
+            .then(a.ligaments.cmp(&b.ligaments))
+            .then_with(|| a.prosthesis.cmp(&b.prosthesis))
+    });
+    for w in runs.windows(2) {
+        if w[0].id == w[1].id {
+            return Err(study_error(
+                origin,
+                format!(
                     "two runs are both named `{}` ({} and {}): give the prostheses different file names",
                     w[0].id,
                     w[0].prosthesis.display(),
                     w[1].prosthesis.display()
-                )));
-            }
+                ),
+            ));
         }
-        for (i, r) in runs.iter_mut().enumerate() {
-            r.index = i;
-        }
-        Plan::new(self, runs)
     }
+    for (i, r) in runs.iter_mut().enumerate() {
+        r.index = i;
+    }
+    Ok(())
 }
