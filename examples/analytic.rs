@@ -246,6 +246,20 @@ fn write_table(out: &mut String, rows: &[Row]) -> Result<()> {
 }
 
 fn write_summaries(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Result<()> {
+    write_table_4_1(out, c)?;
+    write_table_4_2(out, c)?;
+    write_peaks(out, c)?;
+    write_sensitivity(out, c, mc)?;
+    writeln!(
+        out,
+        "\nWhere the thesis's printed tables and figures differ from its equations: \
+         crates/kneesim-analytic/DISCREPANCIES.md"
+    )?;
+    Ok(())
+}
+
+/// Table 4.1: the percentage differences between the squats, computed beside the printed ones.
+fn write_table_4_1(out: &mut String, c: &SquatComparison) -> Result<()> {
     writeln!(
         out,
         "\nTable 4.1 form, ΔK = (1 − K_non/K_std)·100 [%] — computed (printed in the thesis):"
@@ -276,7 +290,11 @@ fn write_summaries(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Re
             printed.fpf_pct
         )?;
     }
+    Ok(())
+}
 
+/// Table 4.2 at 90°: the present model, Mason et al. and the literature, printed and computed.
+fn write_table_4_2(out: &mut String, c: &SquatComparison) -> Result<()> {
     let t = c.table_4_2(90.0)?;
     writeln!(
         out,
@@ -349,7 +367,11 @@ fn write_summaries(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Re
         "{}",
         row("literature SD, recomputed", all(t.literature_sd))
     )?;
+    Ok(())
+}
 
+/// Peaks of each force over 0°–120° in both squats.
+fn write_peaks(out: &mut String, c: &SquatComparison) -> Result<()> {
     writeln!(out, "\nPeaks over 0°–120° (0.1° grid):")?;
     for force in Force::ALL {
         let p = Peak::of_fekete(&c.fekete, force, 0.1)?;
@@ -369,7 +391,11 @@ fn write_summaries(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Re
             Err(_) => writeln!(out, "; standard: none (Mason et al. have no Ftf)")?,
         }
     }
+    Ok(())
+}
 
+/// Sensitivities and uncertainty bands at 30°, 60°, 90° and 120°.
+fn write_sensitivity(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Result<()> {
     writeln!(
         out,
         "\nSensitivity ∂F/∂p·SD_p [BW per 1 SD of p] and uncertainty (linearised ±1 SD; Monte Carlo \
@@ -412,11 +438,6 @@ fn write_summaries(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> Re
             )?;
         }
     }
-    writeln!(
-        out,
-        "\nWhere the thesis's printed tables and figures differ from its equations: \
-         crates/kneesim-analytic/DISCREPANCIES.md"
-    )?;
     Ok(())
 }
 
