@@ -69,11 +69,25 @@ impl HealthMonitor {
         })
     }
 
+    /// Rigid contacts (no compliant patch) may not penetrate deeper than
+    /// `health.max_penetration_m`; the elastic layer of compliant contacts may not be pressed
+    /// deeper than `health.max_compliant_depth_m`.
     fn check_penetration(&self, s: &Sample) -> Result<(), HealthProblem> {
-        let depth_m = s.max_penetration();
-        let limit_m = self.settings.health.max_penetration_m;
+        let sets = [&s.medial, &s.lateral, &s.cam_post, &s.patellofemoral];
+        let deepest = |compliant: bool| {
+            sets.iter()
+                .filter(|c| c.patch.is_some() == compliant)
+                .map(|c| c.max_penetration())
+                .fold(0.0, f64::max)
+        };
+        let health = &self.settings.health;
+        let (depth_m, limit_m) = (deepest(false), health.max_penetration_m);
         if depth_m > limit_m {
             return Err(HealthProblem::Penetration { depth_m, limit_m });
+        }
+        let (depth_m, limit_m) = (deepest(true), health.max_compliant_depth_m);
+        if depth_m > limit_m {
+            return Err(HealthProblem::ElasticLayerOverloaded { depth_m, limit_m });
         }
         Ok(())
     }

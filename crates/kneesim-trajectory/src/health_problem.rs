@@ -17,7 +17,7 @@ pub enum HealthProblem {
     /// A body's pose or velocity, or the knee flexion, is NaN or infinite: the solver diverged.
     #[error("non-finite body state (the solver diverged): reduce solver.dt_s")]
     NonFiniteState,
-    /// The femur sank into the tibia or the patella deeper than the limit.
+    /// A rigid contact: the femur sank into the tibia or the patella deeper than the limit.
     #[error(
         "penetration {:.3} mm exceeds {:.3} mm: reduce solver.dt_s or raise solver.contact_natural_frequency_hz",
         depth_m * 1e3,
@@ -27,6 +27,19 @@ pub enum HealthProblem {
         /// Deepest penetration of the sample (m).
         depth_m: f64,
         /// `health.max_penetration_m` (m).
+        limit_m: f64,
+    },
+    /// A compliant contact's elastic layer is pressed deeper than the limit: the contact is
+    /// overloaded or the layer too thin.
+    #[error(
+        "the elastic layer is pressed {:.3} mm deep, beyond {:.3} mm: the contact is overloaded, or the layer is too thin (check [contact] thickness_m)",
+        depth_m * 1e3,
+        limit_m * 1e3
+    )]
+    ElasticLayerOverloaded {
+        /// Deepest compression of the layer in the sample (m).
+        depth_m: f64,
+        /// `health.max_compliant_depth_m` (m).
         limit_m: f64,
     },
     /// Neither condyle carried load for longer than the tolerated contact loss.
