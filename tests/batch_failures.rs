@@ -18,12 +18,13 @@ fn failures_are_reported_and_the_rest_runs() {
             ProsthesisDesign::multi_radius_flat(),
         ],
     );
-    // The flat stand-in's own manifest asks for a 1 nm penetration limit, so its health check
-    // stops it during the load ramp: a partial run whatever the physics does otherwise (and a
-    // check that each manifest's [squat] reaches its run).
+    // The flat stand-in's own manifest asks for 1 nm limits on rigid penetration and on the
+    // elastic layer's depth, so its health check stops it during the load ramp: a partial run
+    // whatever the contact model and the physics do otherwise (and a check that each
+    // manifest's [squat] reaches its run).
     let sidecar = dir.path().join("multi-radius-flat.toml");
     let mut text = std::fs::read_to_string(&sidecar).unwrap();
-    text.push_str("\n[squat.health]\nmax_penetration_m = 1e-9\n");
+    text.push_str("\n[squat.health]\nmax_penetration_m = 1e-9\nmax_compliant_depth_m = 1e-9\n");
     std::fs::write(&sidecar, text).unwrap();
     let broken = dir.path().join("broken.stl");
     std::fs::write(
@@ -70,7 +71,11 @@ fn failures_are_reported_and_the_rest_runs() {
         panic!("multi-radius-flat: {:?}", flat.status)
     };
     assert!(
-        matches!(problem, HealthProblem::Penetration { depth_m, limit_m } if depth_m > limit_m),
+        matches!(
+            problem,
+            HealthProblem::Penetration { depth_m, limit_m }
+            | HealthProblem::ElasticLayerOverloaded { depth_m, limit_m } if depth_m > limit_m
+        ),
         "{reason}"
     );
     assert!(reason.ends_with(&problem.to_string()), "{reason}");

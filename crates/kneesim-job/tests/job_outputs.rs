@@ -48,7 +48,7 @@ fn a_stopped_run_replaces_a_complete_one_as_a_whole() {
     assert!(timing["wall_time_s"].as_f64().unwrap() > 0.0, "{timing}");
 
     // 20 N barely presses the condyles together; with no tolerance for an unloaded condyle
-    // the health check stops the run right after the load ramp.
+    // the health check stops the run soon after the load ramp (one condyle or both).
     let stopping = SquatSettings {
         body_weight_n: Some(20.0),
         health: HealthSettings {
@@ -63,7 +63,10 @@ fn a_stopped_run_replaces_a_complete_one_as_a_whole() {
         panic!("{:?}", stopped.status)
     };
     assert!(
-        matches!(problem, HealthProblem::CondyleContactLost { .. }),
+        matches!(
+            problem,
+            HealthProblem::CondyleContactLost { .. } | HealthProblem::FemurLeftTibia
+        ),
         "{problem}"
     );
     let second = names(&out);

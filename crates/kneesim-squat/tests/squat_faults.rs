@@ -7,8 +7,8 @@ use kneesim_design::{ProsthesisDesign, Resolution};
 use kneesim_prosthesis::Compartment;
 use kneesim_prosthesis::Prosthesis;
 use kneesim_squat::{
-    HealthMonitor, HealthProblem, HealthSettings, SolverSettings, SquatError, SquatSettings,
-    SquatSimulation,
+    ContactModel, HealthMonitor, HealthProblem, HealthSettings, SolverSettings, SquatError,
+    SquatSettings, SquatSimulation,
 };
 use kneesim_trajectory::{ForceRow, Trajectory};
 
@@ -70,8 +70,9 @@ fn stopped(p: &Prosthesis, s: &SquatSettings) -> Stop {
 fn soft_contacts_under_an_absurd_load_stop_on_penetration() {
     let p = coarse();
     let d = SquatSettings::default();
-    // 10 kN on contacts softened to 5 Hz sink in during the 30 ms load ramp.
+    // 10 kN on rigid contacts softened to 5 Hz sink in during the 30 ms load ramp.
     let s = SquatSettings {
+        contact: ContactModel::Rapier,
         body_weight_n: Some(1e4),
         solver: SolverSettings {
             contact_natural_frequency_hz: 5.0,
@@ -89,6 +90,32 @@ fn soft_contacts_under_an_absurd_load_stop_on_penetration() {
     assert_eq!(limit_m, d.health.max_penetration_m);
     assert!(pen > d.health.max_penetration_m && pen == depth_m, "{pen}");
     assert!((stop.flexion_deg - 20.0).abs() < 2.0, "{}", stop.message);
+}
+
+#[test]
+fn an_absurd_load_on_the_elastic_layer_stops_on_its_depth() {
+    let p = coarse();
+    let d = SquatSettings::default();
+    // 10 kN on the default compliant contact presses the elastic layer beyond its limit.
+    let s = SquatSettings {
+        contact: ContactModel::ElasticFoundation,
+        body_weight_n: Some(1e4),
+        max_time_s: 0.3,
+        ..d
+    };
+    let stop = stopped(&p, &s);
+    let HealthProblem::ElasticLayerOverloaded { depth_m, limit_m } = stop.problem else {
+        panic!("{}", stop.message)
+    };
+    assert_eq!(limit_m, d.health.max_compliant_depth_m);
+    assert!(depth_m > limit_m, "{depth_m} m");
+    let last = stop.trajectory.samples.last().unwrap();
+    let compliant_depth = [&last.medial, &last.lateral, &last.patellofemoral]
+        .iter()
+        .filter(|c| c.patch.is_some())
+        .map(|c| c.max_penetration())
+        .fold(0.0, f64::max);
+    assert_eq!(compliant_depth, depth_m);
 }
 
 #[test]
@@ -193,9 +220,10 @@ fn a_start_in_full_extension_loses_the_patella() {
 fn an_unloaded_knee_reports_the_condyle_that_lost_contact() {
     let p = coarse();
     let d = SquatSettings::default();
-    // 20 N of body weight barely presses the condyles together; with no tolerance for gaps,
+    // 20 N of body weight barely presses the rigid condyles together; with no tolerance for gaps,
     // the first unloaded sample of one condyle after the ramp stops the run.
     let s = SquatSettings {
+        contact: ContactModel::Rapier,
         body_weight_n: Some(20.0),
         health: HealthSettings {
             max_contact_loss_s: 0.0,
