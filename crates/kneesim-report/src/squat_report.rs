@@ -10,7 +10,8 @@ use kneesim_trajectory::{ForceRow, Sample, Trajectory};
 use kneesim_mesh::SurfaceMesh;
 
 use crate::{
-    CHI_REPORT_FLEXIONS_DEG, ChiAt, ContactPathFigure, Provenance, ReportError, ReportSummary,
+    CHI_REPORT_FLEXIONS_DEG, ChiAt, ContactPathFigure, PressureMapFigure, Provenance, ReportError,
+    ReportSummary,
 };
 
 /// Writes, into a directory: `forces.csv` (every sample: forces per body weight against
@@ -36,6 +37,48 @@ pub struct WrittenReport {
     pub summary: ReportSummary,
     /// The post-processor's result (`chi.csv` is its table).
     pub analysis: SlideRollAnalysis,
+}
+
+/// Quantile of all element pressures of a squat's maps taken as the top of their shared colour
+/// scale: a few elements at a component's edge can carry far more than the patch, and would
+/// leave the patch itself one colour.
+const PRESSURE_SCALE_QUANTILE: f64 = 0.99;
+
+/// Writes a [`PressureMapFigure`] for each pressure map of the trajectory (compliant contact).
+fn write_pressure_maps(
+    tr: &Trajectory,
+    analysis: &SlideRollAnalysis,
+    tibia_mesh: Option<&SurfaceMesh>,
+    dir: &Path,
+) -> Result<(), ReportError> {
+    let mut pressures: Vec<f64> = tr
+        .pressure_maps
+        .iter()
+        .flat_map(|m| m.medial.iter().chain(&m.lateral).chain(&m.patellofemoral))
+        .map(|e| e.pressure_pa * 1e-6)
+        .filter(|p| p.is_finite())
+        .collect();
+    pressures.sort_by(f64::total_cmp);
+    let top = pressures
+        .get(
+            ((pressures.len() as f64 - 1.0) * PRESSURE_SCALE_QUANTILE)
+                .round()
+                .max(0.0) as usize,
+        )
+        .copied()
+        .unwrap_or(1.0)
+        .max(1.0);
+    for map in &tr.pressure_maps {
+        PressureMapFigure {
+            map,
+            analysis,
+            tibia_mesh,
+            prosthesis: &tr.prosthesis,
+            max_pressure_mpa: top,
+        }
+        .write(dir)?;
+    }
+    Ok(())
 }
 
 fn style(color: usize, dashed: bool) -> SeriesStyle {
@@ -162,6 +205,7 @@ impl SquatReport<'_> {
             title: format!("{}: contact paths on the tibia", tr.prosthesis),
         }
         .write(dir, "contact_path")?;
+        write_pressure_maps(tr, &analysis, tibia_mesh, dir)?;
 
         let peak = descent.iter().fold((0.0f64, 0.0f64), |acc, r| {
             if r.ftf_bw > acc.0 {
