@@ -1,8 +1,13 @@
 //! [`ReportSummary`]: the `summary.json` of a squat report.
 
+use kneesim_trajectory::HealthProblem;
 use serde::{Deserialize, Serialize};
 
 use crate::Provenance;
+
+/// The flexions (°) at which `summary.json` (and the batch's tables) report χ: 20°, 40°, …
+/// 120°, the thesis's active functional arc in steps of 20°.
+pub const CHI_REPORT_FLEXIONS_DEG: [f64; 6] = [20.0, 40.0, 60.0, 80.0, 100.0, 120.0];
 
 /// χ of both compartments and both definitions at one flexion.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -27,8 +32,8 @@ pub struct ReportSummary {
     pub prosthesis: String,
     /// Tool version that simulated it.
     pub tool_version: String,
-    /// Why the run stopped early, if it did.
-    pub aborted: Option<String>,
+    /// Why the health check stopped the run early, if it did.
+    pub aborted: Option<HealthProblem>,
     /// Flexion at the first and last sample (°).
     pub flexion_range_deg: [f64; 2],
     /// χ at 20, 40, … 120° (bins without data are omitted).

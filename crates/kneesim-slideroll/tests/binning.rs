@@ -4,7 +4,7 @@
 mod common;
 
 use common::*;
-use kneesim_prosthesis::Compartment;
+use kneesim_anatomy::Compartment;
 use kneesim_slideroll::{CHI_CSV_HEADER, Settings, SlideRollAnalysis, SlideRollError};
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -33,7 +33,7 @@ fn varying_slip(alpha: impl Fn(f64) -> f64 + Clone + 'static) -> Scene {
         }),
         plateau_y: 0.0,
         lever: 0.4,
-        side: kneesim_prosthesis::Side::Right,
+        side: kneesim_anatomy::Side::Right,
         initial_flexion: ALPHA0,
     }
 }
@@ -234,12 +234,19 @@ fn invalid_input_is_a_typed_error() {
     };
     assert!(matches!(
         SlideRollAnalysis::run(&t, &bad),
-        Err(SlideRollError::InvalidSettings(_))
+        Err(SlideRollError::SettingOutOfRange {
+            name: "bin_width_deg",
+            value: 0.0,
+            ..
+        })
     ));
     let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
     assert!(matches!(
         a.table_for_width(1e-9),
-        Err(SlideRollError::InvalidSettings(_))
+        Err(SlideRollError::SettingOutOfRange {
+            name: "bin_width_deg",
+            ..
+        })
     ));
 }
 

@@ -1,4 +1,4 @@
-//! The three-body squat of MODEL.md §1 in rapier: femur, tibia and patella with the prosthesis
+//! The three-body squat of `docs/model.md` §1 in rapier: femur, tibia and patella with the prosthesis
 //! colliders, quadriceps spring and patellar tendon, Coulomb contact, the ramped body-weight
 //! load, recording into a [`kneesim_trajectory::Trajectory`] and health checks.
 //!
@@ -25,8 +25,9 @@ pub use contact_joint::ContactJoint;
 pub use contact_model::ContactModel;
 pub use contact_reader::{ContactReference, read_contacts, read_contacts_against};
 pub use descent_controller::DescentController;
-pub use health_monitor::HealthMonitor;
+pub use health_monitor::{ENERGY_ALLOWANCE_J, HealthMonitor};
 pub use kneesim_contact::AdamsStep;
+pub use kneesim_trajectory::HealthProblem;
 pub use squat_error::SquatError;
 pub use squat_settings::{Drive, HealthSettings, SolverSettings, SquatSettings};
 pub use squat_simulation::{
