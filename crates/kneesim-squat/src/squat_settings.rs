@@ -221,6 +221,24 @@ impl Default for SquatSettings {
     }
 }
 
+/// A setting's name, value and valid range (min, max).
+type Range = (&'static str, f64, f64, f64);
+
+/// The first setting that is not finite or outside its range.
+fn check_ranges(ranges: &[Range]) -> Result<(), SquatError> {
+    for &(name, value, min, max) in ranges {
+        if !(value.is_finite() && value >= min && value <= max) {
+            return Err(SquatError::SettingOutOfRange {
+                name,
+                value,
+                min,
+                max,
+            });
+        }
+    }
+    Ok(())
+}
+
 impl SquatSettings {
     /// Parses settings from a TOML table (a manifest's `[squat]`, or a settings file).
     pub fn from_toml_table(table: &toml::Table) -> Result<Self, SquatError> {
@@ -242,131 +260,13 @@ impl SquatSettings {
     /// final one not below the initial one; stiffnesses, frictions and limits non-negative).
     ///
     /// # Errors
-    /// [`SquatError::SettingOutOfRange`] naming the first bad setting and its range, or
-    /// [`SquatError::SettingZero`] for a zero count.
+    /// [`SquatError::SettingOutOfRange`] naming the first bad setting and its range,
+    /// [`SquatError::SettingZero`] for a zero count, or [`SquatError::Settings`] for the
+    /// elastic foundation's settings.
     pub fn validate(&self) -> Result<(), SquatError> {
-        let range = |name: &'static str, v: f64, lo: f64, hi: f64| -> Result<(), SquatError> {
-            if v.is_finite() && v >= lo && v <= hi {
-                Ok(())
-            } else {
-                Err(SquatError::SettingOutOfRange {
-                    name,
-                    value: v,
-                    min: lo,
-                    max: hi,
-                })
-            }
-        };
-        if let Some(bw) = self.body_weight_n {
-            range("body_weight_n", bw, 1.0, 1e4)?;
-        }
-        range("load_ramp_s", self.load_ramp_s, 0.0, 10.0)?;
-        range(
-            "quadriceps_stiffness_n_per_mm",
-            self.quadriceps_stiffness_n_per_mm,
-            1e-3,
-            1e4,
-        )?;
-        range(
-            "tendon_damping_ns_per_mm",
-            self.tendon_damping_ns_per_mm,
-            0.0,
-            1e3,
-        )?;
-        range(
-            "mcl_stiffness_n_per_mm",
-            self.mcl_stiffness_n_per_mm,
-            0.0,
-            1e4,
-        )?;
-        range(
-            "lcl_stiffness_n_per_mm",
-            self.lcl_stiffness_n_per_mm,
-            0.0,
-            1e4,
-        )?;
-        range("static_friction", self.static_friction, 0.0, 2.0)?;
-        range(
-            "dynamic_friction",
-            self.dynamic_friction,
-            0.0,
-            self.static_friction.max(0.0),
-        )?;
-        range(
-            "stiction_velocity_m_s",
-            self.stiction_velocity_m_s,
-            1e-9,
-            10.0,
-        )?;
-        range("initial_flexion_deg", self.initial_flexion_deg, 0.0, 160.0)?;
-        range("max_time_s", self.max_time_s, 1e-3, 1e4)?;
-        range("solver.dt_s", self.solver.dt_s, 1e-6, 1e-2)?;
-        range(
-            "solver.prediction_distance_m",
-            self.solver.prediction_distance_m,
-            0.0,
-            0.01,
-        )?;
-        range(
-            "solver.patella_min_mass_kg",
-            self.solver.patella_min_mass_kg,
-            0.0,
-            100.0,
-        )?;
-        range(
-            "solver.allowed_linear_error_m",
-            self.solver.allowed_linear_error_m,
-            0.0,
-            0.01,
-        )?;
-        range(
-            "solver.max_corrective_velocity_m_s",
-            self.solver.max_corrective_velocity_m_s,
-            0.0,
-            100.0,
-        )?;
-        range(
-            "solver.contact_natural_frequency_hz",
-            self.solver.contact_natural_frequency_hz,
-            1e-3,
-            1e6,
-        )?;
-        range(
-            "solver.patella_angular_damping_per_s",
-            self.solver.patella_angular_damping_per_s,
-            0.0,
-            1e6,
-        )?;
-        range(
-            "health.max_penetration_m",
-            self.health.max_penetration_m,
-            0.0,
-            0.1,
-        )?;
-        range(
-            "health.max_compliant_depth_m",
-            self.health.max_compliant_depth_m,
-            0.0,
-            0.1,
-        )?;
-        range(
-            "health.max_contact_loss_s",
-            self.health.max_contact_loss_s,
-            0.0,
-            1e4,
-        )?;
-        range(
-            "health.max_patella_offset_m",
-            self.health.max_patella_offset_m,
-            0.0,
-            1.0,
-        )?;
-        range(
-            "health.max_kinetic_to_work",
-            self.health.max_kinetic_to_work,
-            0.0,
-            1e6,
-        )?;
+        check_ranges(&self.top_level_ranges())?;
+        check_ranges(&self.solver_and_health_ranges())?;
+        check_ranges(&self.drive_ranges())?;
         if let Some(problem) = self.elastic_foundation.problem() {
             return Err(SquatError::Settings(problem));
         }
@@ -380,14 +280,133 @@ impl SquatSettings {
                 name: "solver.solver_iterations",
             });
         }
+        Ok(())
+    }
+
+    /// (name, value, min, max) of the top-level settings.
+    fn top_level_ranges(&self) -> Vec<Range> {
+        let mut r = vec![
+            ("load_ramp_s", self.load_ramp_s, 0.0, 10.0),
+            (
+                "quadriceps_stiffness_n_per_mm",
+                self.quadriceps_stiffness_n_per_mm,
+                1e-3,
+                1e4,
+            ),
+            (
+                "tendon_damping_ns_per_mm",
+                self.tendon_damping_ns_per_mm,
+                0.0,
+                1e3,
+            ),
+            (
+                "mcl_stiffness_n_per_mm",
+                self.mcl_stiffness_n_per_mm,
+                0.0,
+                1e4,
+            ),
+            (
+                "lcl_stiffness_n_per_mm",
+                self.lcl_stiffness_n_per_mm,
+                0.0,
+                1e4,
+            ),
+            ("static_friction", self.static_friction, 0.0, 2.0),
+            (
+                "dynamic_friction",
+                self.dynamic_friction,
+                0.0,
+                self.static_friction.max(0.0),
+            ),
+            (
+                "stiction_velocity_m_s",
+                self.stiction_velocity_m_s,
+                1e-9,
+                10.0,
+            ),
+            ("initial_flexion_deg", self.initial_flexion_deg, 0.0, 160.0),
+            ("max_time_s", self.max_time_s, 1e-3, 1e4),
+        ];
+        if let Some(bw) = self.body_weight_n {
+            r.insert(0, ("body_weight_n", bw, 1.0, 1e4));
+        }
+        r
+    }
+
+    /// (name, value, min, max) of `[solver]` and `[health]`.
+    fn solver_and_health_ranges(&self) -> Vec<Range> {
+        let (s, h) = (&self.solver, &self.health);
+        vec![
+            ("solver.dt_s", s.dt_s, 1e-6, 1e-2),
+            (
+                "solver.prediction_distance_m",
+                s.prediction_distance_m,
+                0.0,
+                0.01,
+            ),
+            (
+                "solver.patella_min_mass_kg",
+                s.patella_min_mass_kg,
+                0.0,
+                100.0,
+            ),
+            (
+                "solver.allowed_linear_error_m",
+                s.allowed_linear_error_m,
+                0.0,
+                0.01,
+            ),
+            (
+                "solver.max_corrective_velocity_m_s",
+                s.max_corrective_velocity_m_s,
+                0.0,
+                100.0,
+            ),
+            (
+                "solver.contact_natural_frequency_hz",
+                s.contact_natural_frequency_hz,
+                1e-3,
+                1e6,
+            ),
+            (
+                "solver.patella_angular_damping_per_s",
+                s.patella_angular_damping_per_s,
+                0.0,
+                1e6,
+            ),
+            ("health.max_penetration_m", h.max_penetration_m, 0.0, 0.1),
+            (
+                "health.max_compliant_depth_m",
+                h.max_compliant_depth_m,
+                0.0,
+                0.1,
+            ),
+            ("health.max_contact_loss_s", h.max_contact_loss_s, 0.0, 1e4),
+            (
+                "health.max_patella_offset_m",
+                h.max_patella_offset_m,
+                0.0,
+                1.0,
+            ),
+            (
+                "health.max_kinetic_to_work",
+                h.max_kinetic_to_work,
+                0.0,
+                1e6,
+            ),
+        ]
+    }
+
+    /// (name, value, min, max) of `[drive]`.
+    fn drive_ranges(&self) -> Vec<Range> {
         match self.drive {
             Drive::LoadDriven {
                 duration_s,
                 preload_n,
-            } => {
-                range("drive.duration_s", duration_s, 1e-3, 1e4)?;
-                range("drive.preload_n", preload_n, 0.0, 1e5)?;
-            }
+            } => vec![
+                ("drive.duration_s", duration_s, 1e-3, 1e4),
+                ("drive.preload_n", preload_n, 0.0, 1e5),
+            ],
             Drive::Controlled {
                 flexion_rate_deg_s,
                 final_flexion_deg,
@@ -395,21 +414,20 @@ impl SquatSettings {
                 gain_mm_per_deg,
                 integral_time_s,
                 derivative_time_s,
-            } => {
-                range("drive.flexion_rate_deg_s", flexion_rate_deg_s, 1e-3, 1e4)?;
-                range(
+            } => vec![
+                ("drive.flexion_rate_deg_s", flexion_rate_deg_s, 1e-3, 1e4),
+                (
                     "drive.final_flexion_deg",
                     final_flexion_deg,
                     self.initial_flexion_deg,
                     160.0,
-                )?;
-                range("drive.settle_s", settle_s, 0.0, 100.0)?;
-                range("drive.gain_mm_per_deg", gain_mm_per_deg, 0.0, 1e3)?;
-                range("drive.integral_time_s", integral_time_s, 1e-3, 1e3)?;
-                range("drive.derivative_time_s", derivative_time_s, 0.0, 10.0)?;
-            }
+                ),
+                ("drive.settle_s", settle_s, 0.0, 100.0),
+                ("drive.gain_mm_per_deg", gain_mm_per_deg, 0.0, 1e3),
+                ("drive.integral_time_s", integral_time_s, 1e-3, 1e3),
+                ("drive.derivative_time_s", derivative_time_s, 0.0, 10.0),
+            ],
         }
-        Ok(())
     }
 }
 
