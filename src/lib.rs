@@ -7,6 +7,7 @@ pub use kneesim_analytic as analytic;
 pub use kneesim_batch as batch;
 pub use kneesim_design as design;
 pub use kneesim_mesh as mesh;
+pub use kneesim_osim as osim;
 pub use kneesim_plot as plot;
 pub use kneesim_prosthesis as prosthesis;
 pub use kneesim_report as report;

@@ -16,7 +16,6 @@ mod j_curve;
 mod patellar_design;
 mod prosthesis_design;
 mod resolution;
-mod revolution_solid;
 mod swept_solid;
 mod tibial_design;
 
@@ -25,9 +24,11 @@ pub use design_error::DesignError;
 pub use femoral_design::{CamDesign, FemoralDesign, FemoralShell};
 pub use heightfield_solid::HeightfieldSolid;
 pub use j_curve::{JArc, JCurve};
+/// Solids of revolution live in `kneesim-mesh` (the prosthesis loader generates patellar domes
+/// with them too); re-exported here for the designs.
+pub use kneesim_mesh::RevolutionSolid;
 pub use patellar_design::PatellarDesign;
 pub use prosthesis_design::{Family, GeneratedProsthesis, ProsthesisDesign};
 pub use resolution::Resolution;
-pub use revolution_solid::RevolutionSolid;
 pub use swept_solid::SweptSolid;
 pub use tibial_design::{DishDesign, FemoralClearance, InsertLayout, PostDesign, TibialDesign};

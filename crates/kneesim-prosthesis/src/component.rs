@@ -5,6 +5,8 @@ use std::path::PathBuf;
 use kneesim_mesh::{RepairReport, SurfaceMesh};
 use serde::{Deserialize, Serialize};
 
+use crate::GeneratedPatella;
+
 /// Which body a component belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -44,7 +46,8 @@ impl ComponentKind {
     }
 }
 
-/// A component's surface: metres, project frame, as assembled in the input (the model frame),
+/// A component's surface: metres, project frame, as assembled in the input or by the manifest's
+/// `[placement]` (the model frame),
 /// repaired (welded, degenerate and duplicate triangles dropped, consistently oriented).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Component {
@@ -54,8 +57,22 @@ pub struct Component {
     pub mesh: SurfaceMesh,
     /// Each connected shell separately.
     pub shells: Vec<SurfaceMesh>,
-    /// The file it came from.
+    /// The file it came from (for a generated component, the manifest that asked for it).
     pub source: PathBuf,
+    /// How the component was generated, if it was not read from a file (a patellar dome for
+    /// a knee without a button); reports say so.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub generated: Option<GeneratedPatella>,
     /// What the repair changed.
     pub repair: RepairReport,
+}
+
+impl Component {
+    /// Where the component came from, for reports: the file, or how it was generated.
+    pub fn origin(&self) -> String {
+        match &self.generated {
+            Some(g) => g.describe(),
+            None => self.source.display().to_string(),
+        }
+    }
 }

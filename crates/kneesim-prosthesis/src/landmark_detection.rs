@@ -6,8 +6,8 @@ use kneesim_mesh::SurfaceMesh;
 use nalgebra::{Point3, Vector2, Vector3};
 
 use crate::{
-    Anthropometry, CircleFit, FemurLandmarks, LandmarkOverrides, Landmarks, PatellaLandmarks,
-    ProsthesisError, Side, TibiaLandmarks,
+    Anthropometry, CircleFit, ComponentKind, FemurLandmarks, LandmarkOverrides, Landmarks,
+    PatellaLandmarks, ProsthesisError, Side, TibiaLandmarks,
 };
 
 /// Height of the tibial tuberosity below the dwell level (m).
@@ -66,11 +66,25 @@ fn extreme_patch(
     (w > 0.0).then(|| Point3::from(acc / w))
 }
 
-struct Detector<'a> {
-    path: &'a Path,
+/// Converts a manifest coordinate of a component (file units and frame, the component STL's
+/// coordinates) to the model frame (m): the component's placement, then units and frame.
+pub type ToModel<'a> = &'a dyn Fn(ComponentKind, [f64; 3]) -> Point3<f64>;
+
+/// What landmark detection needs besides the meshes.
+pub struct LandmarkInputs<'a> {
+    /// Leg side (which side of the tibial mid-plane is medial).
+    pub side: Side,
+    /// Segment lengths (hip and ankle).
+    pub anthropometry: &'a Anthropometry,
+    /// Landmarks given in the manifest (they replace detected ones).
+    pub overrides: &'a LandmarkOverrides,
+    /// Manifest coordinates to the model frame.
+    pub to_model: ToModel<'a>,
+    /// The file named in errors.
+    pub path: &'a Path,
 }
 
-impl Detector<'_> {
+impl LandmarkInputs<'_> {
     fn err(
         &self,
         component: &'static str,
@@ -84,14 +98,233 @@ impl Detector<'_> {
             reason: reason.into(),
         }
     }
+
+    fn pick(&self, kind: ComponentKind, o: Option<[f64; 3]>) -> Option<Point3<f64>> {
+        o.map(|p| (self.to_model)(kind, p))
+    }
+
+    /// The tibial sagittal mid-plane (x of the tibia's bounding-box centre, m) and the
+    /// bounding box.
+    fn tibia_box(&self, tibia: &SurfaceMesh) -> Result<kneesim_mesh::Aabb, ProsthesisError> {
+        tibia
+            .aabb()
+            .ok_or_else(|| self.err("tibia", "medial_dwell", "empty mesh"))
+    }
+
+    /// Femur landmarks (m, model frame); `mid` is the tibial mid-plane's x.
+    pub fn femur(&self, femur: &SurfaceMesh, mid: f64) -> Result<FemurLandmarks, ProsthesisError> {
+        let ff = facets(femur);
+        let fbox = femur
+            .aabb()
+            .ok_or_else(|| self.err("femur", "medial_condyle", "empty mesh"))?;
+        let ms = self.side.medial_sign();
+        let o = &self.overrides.femur;
+        let pick = |v| self.pick(ComponentKind::Femur, v);
+        let condyle = |s: f64, given: Option<[f64; 3]>, name: &'static str| {
+            pick(given)
+                .or_else(|| {
+                    extreme_patch(
+                        &ff,
+                        |c, n| n.y < -0.9 && (c.x - mid) * s > 0.0,
+                        |c| c.y,
+                        3e-4,
+                    )
+                })
+                .ok_or_else(|| {
+                    self.err(
+                        "femur",
+                        name,
+                        "no downward-facing facet on that side of the tibial mid-plane",
+                    )
+                })
+        };
+        let medial_condyle = condyle(ms, o.medial_condyle, "medial_condyle")?;
+        let lateral_condyle = condyle(-ms, o.lateral_condyle, "lateral_condyle")?;
+        let centre = |p: Point3<f64>, given: Option<[f64; 3]>, name: &'static str| match pick(given)
+        {
+            Some(c) => Ok(c),
+            None => condyle_centre(&ff, p).ok_or_else(|| {
+                self.err(
+                    "femur",
+                    name,
+                    "too few distal facets to fit the sagittal condyle circle",
+                )
+            }),
+        };
+        let medial_condyle_centre = centre(
+            medial_condyle,
+            o.medial_condyle_centre,
+            "medial_condyle_centre",
+        )?;
+        let lateral_condyle_centre = centre(
+            lateral_condyle,
+            o.lateral_condyle_centre,
+            "lateral_condyle_centre",
+        )?;
+        let knee = nalgebra::center(&medial_condyle_centre, &lateral_condyle_centre);
+        let trochlear_groove = match pick(o.trochlear_groove) {
+            Some(p) => p,
+            None => ff
+                .iter()
+                .filter(|(c, n, _)| (c.x - mid).abs() < 2e-3 && n.z > 0.9)
+                .max_by(|a, b| a.1.z.total_cmp(&b.1.z))
+                .map(|(c, _, _)| *c)
+                .ok_or_else(|| {
+                    self.err(
+                        "femur",
+                        "trochlear_groove",
+                        "no anterior-facing facet near the mid-plane",
+                    )
+                })?,
+        };
+        let epicondyle = |s: f64, c: Point3<f64>| {
+            Point3::new(if s > 0.0 { fbox.max.x } else { fbox.min.x }, c.y, c.z)
+        };
+        Ok(FemurLandmarks {
+            medial_condyle,
+            lateral_condyle,
+            medial_condyle_centre,
+            lateral_condyle_centre,
+            trochlear_groove,
+            quadriceps_origin: pick(o.quadriceps_origin).unwrap_or(
+                knee + Vector3::new(0.0, QUADRICEPS_ORIGIN_HEIGHT, QUADRICEPS_ORIGIN_ANTERIOR),
+            ),
+            medial_epicondyle: pick(o.medial_epicondyle)
+                .unwrap_or(epicondyle(ms, medial_condyle_centre)),
+            lateral_epicondyle: pick(o.lateral_epicondyle)
+                .unwrap_or(epicondyle(-ms, lateral_condyle_centre)),
+            hip: pick(o.hip).unwrap_or(knee + Vector3::y() * self.anthropometry.femur_length),
+        })
+    }
+
+    /// Tibia landmarks (m, model frame).
+    pub fn tibia(&self, tibia: &SurfaceMesh) -> Result<TibiaLandmarks, ProsthesisError> {
+        let tf = facets(tibia);
+        let tbox = self.tibia_box(tibia)?;
+        let mid = tbox.center().x;
+        let ms = self.side.medial_sign();
+        let o = &self.overrides.tibia;
+        let pick = |v| self.pick(ComponentKind::Tibia, v);
+        let dwell = |s: f64, given: Option<[f64; 3]>, name: &'static str| {
+            pick(given)
+                .or_else(|| {
+                    extreme_patch(
+                        &tf,
+                        |c, n| n.y > 0.9 && (c.x - mid) * s > 0.0,
+                        |c| c.y,
+                        3e-4,
+                    )
+                })
+                .ok_or_else(|| {
+                    self.err(
+                        "tibia",
+                        name,
+                        "no upward-facing facet on that side of the mid-plane",
+                    )
+                })
+        };
+        let medial_dwell = dwell(ms, o.medial_dwell, "medial_dwell")?;
+        let lateral_dwell = dwell(-ms, o.lateral_dwell, "lateral_dwell")?;
+        let plateau = nalgebra::center(&medial_dwell, &lateral_dwell);
+        let half_width = 0.5 * tbox.extent().x;
+        Ok(TibiaLandmarks {
+            medial_dwell,
+            lateral_dwell,
+            tuberosity: pick(o.tuberosity).unwrap_or(Point3::new(
+                mid,
+                plateau.y - TUBEROSITY_DEPTH,
+                tbox.max.z + TUBEROSITY_ANTERIOR,
+            )),
+            mcl_insertion: pick(o.mcl_insertion).unwrap_or(Point3::new(
+                mid + ms * (half_width - 0.004),
+                plateau.y - 0.055,
+                tbox.center().z + 0.005,
+            )),
+            lcl_insertion: pick(o.lcl_insertion).unwrap_or(Point3::new(
+                mid - ms * (half_width + 0.002),
+                plateau.y - 0.025,
+                tbox.center().z - 0.012,
+            )),
+            ankle: pick(o.ankle)
+                .unwrap_or(plateau - Vector3::y() * self.anthropometry.tibia_length),
+        })
+    }
+
+    /// Patella landmarks (m, model frame).
+    pub fn patella(&self, patella: &SurfaceMesh) -> Result<PatellaLandmarks, ProsthesisError> {
+        let o = &self.overrides.patella;
+        let pick = |v| self.pick(ComponentKind::Patella, v);
+        let pf = facets(patella);
+        let base = extreme_patch(&pf, |_, n| n.z > 0.5, |c| -c.z, 1e-3);
+        let base_normal = {
+            let (mut acc, mut w) = (Vector3::zeros(), 0.0);
+            for (_, n, a) in pf.iter().filter(|(_, n, _)| n.z > 0.5) {
+                acc += n * *a;
+                w += a;
+            }
+            (w > 0.0).then(|| acc.normalize())
+        };
+        // The apex is the point farthest along the dome axis (opposite the base normal).
+        let axis = base_normal.map_or(-Vector3::z(), |n| -n);
+        let dome_apex = match pick(o.dome_apex) {
+            Some(p) => p,
+            None => patella
+                .vertices
+                .iter()
+                .copied()
+                .max_by(|a, b| a.coords.dot(&axis).total_cmp(&b.coords.dot(&axis)))
+                .ok_or_else(|| self.err("patella", "dome_apex", "empty mesh"))?,
+        };
+        let axes = base.zip(base_normal).map(|(b, n)| {
+            let sup = (Vector3::y() - n * n.y).normalize();
+            (b + n * PATELLA_CENTRE_DEPTH, sup)
+        });
+        let pole = |given: Option<[f64; 3]>, sign: f64, name: &'static str| {
+            pick(given)
+                .or_else(|| axes.map(|(c, sup)| c + sup * (sign * PATELLA_POLE_DISTANCE)))
+                .ok_or_else(|| {
+                    self.err(
+                        "patella",
+                        name,
+                        "no anterior-facing base found on the patellar button",
+                    )
+                })
+        };
+        let superior_pole = pole(o.superior_pole, 1.0, "superior_pole")?;
+        let inferior_pole = pole(o.inferior_pole, -1.0, "inferior_pole")?;
+        Ok(PatellaLandmarks {
+            superior_pole,
+            inferior_pole,
+            quadriceps_attachment: pick(o.quadriceps_attachment).unwrap_or(superior_pole),
+            tendon_attachment: pick(o.tendon_attachment).unwrap_or(inferior_pole),
+            dome_apex,
+        })
+    }
+
+    /// The tibial mid-plane's x (m): the centre of the tibia's bounding box.
+    pub fn mid_plane(&self, tibia: &SurfaceMesh) -> Result<f64, ProsthesisError> {
+        Ok(self.tibia_box(tibia)?.center().x)
+    }
 }
 
-fn pick(o: Option<[f64; 3]>, to_model: &dyn Fn([f64; 3]) -> Point3<f64>) -> Option<Point3<f64>> {
-    o.map(to_model)
+/// Centre of the least-squares sagittal circle ([`CircleFit`]) through the femoral facets
+/// within 1.5 mm of the condyle's x whose normals are within ±20° of distal.
+fn condyle_centre(ff: &[(Point3<f64>, Vector3<f64>, f64)], p: Point3<f64>) -> Option<Point3<f64>> {
+    let pts: Vec<Vector2<f64>> = ff
+        .iter()
+        .filter(|(c, n, _)| {
+            let theta = (-n.z).atan2(-n.y);
+            (c.x - p.x).abs() < 1.5e-3 && n.x.abs() < 0.3 && theta.abs() < 20f64.to_radians()
+        })
+        .map(|(c, _, _)| Vector2::new(c.y, c.z))
+        .collect();
+    let fit = CircleFit::fit(&pts)?;
+    Some(Point3::new(p.x, fit.centre.x, fit.centre.y))
 }
 
-/// Detects every landmark not given in `overrides` and returns the full set (m, model
-/// frame). `to_model` converts a manifest coordinate (file units and frame) to the model frame.
+/// Detects every landmark not given in `inputs.overrides` and returns the full set (m, model
+/// frame): [`LandmarkInputs::tibia`], then [`LandmarkInputs::femur`] (which needs the tibial
+/// mid-plane), then [`LandmarkInputs::patella`].
 ///
 /// Detection (all on the repaired meshes):
 /// - tibial mid-plane: the centre of the tibia's bounding box in x; medial is the side given
@@ -110,197 +343,15 @@ fn pick(o: Option<[f64; 3]>, to_model: &dyn Fn([f64; 3]) -> Point3<f64>) -> Opti
 /// - tuberosity, ligament insertions, quadriceps origin: fixed offsets documented on the
 ///   constants of this module; hip and ankle: one segment length along ±y from the knee centre
 ///   and the plateau centre.
-#[allow(clippy::too_many_arguments)]
 pub fn resolve_landmarks(
     femur: &SurfaceMesh,
     tibia: &SurfaceMesh,
     patella: &SurfaceMesh,
-    side: Side,
-    anthropometry: &Anthropometry,
-    overrides: &LandmarkOverrides,
-    to_model: &dyn Fn([f64; 3]) -> Point3<f64>,
-    path: &Path,
+    inputs: &LandmarkInputs<'_>,
 ) -> Result<Landmarks, ProsthesisError> {
-    let d = Detector { path };
-    let ff = facets(femur);
-    let tf = facets(tibia);
-    let tbox = tibia
-        .aabb()
-        .ok_or_else(|| d.err("tibia", "medial_dwell", "empty mesh"))?;
-    let fbox = femur
-        .aabb()
-        .ok_or_else(|| d.err("femur", "medial_condyle", "empty mesh"))?;
-    let mid = tbox.center().x;
-    let ms = side.medial_sign();
-    let on_side = |x: f64, s: f64| (x - mid) * s > 0.0;
-
-    let o = &overrides.tibia;
-    let dwell = |s: f64, given: Option<[f64; 3]>, name: &'static str| {
-        pick(given, to_model)
-            .or_else(|| extreme_patch(&tf, |c, n| n.y > 0.9 && on_side(c.x, s), |c| c.y, 3e-4))
-            .ok_or_else(|| {
-                d.err(
-                    "tibia",
-                    name,
-                    "no upward-facing facet on that side of the mid-plane",
-                )
-            })
-    };
-    let medial_dwell = dwell(ms, o.medial_dwell, "medial_dwell")?;
-    let lateral_dwell = dwell(-ms, o.lateral_dwell, "lateral_dwell")?;
-    let plateau = nalgebra::center(&medial_dwell, &lateral_dwell);
-    let half_width = 0.5 * tbox.extent().x;
-    let tibia_lm = TibiaLandmarks {
-        medial_dwell,
-        lateral_dwell,
-        tuberosity: pick(o.tuberosity, to_model).unwrap_or(Point3::new(
-            mid,
-            plateau.y - TUBEROSITY_DEPTH,
-            tbox.max.z + TUBEROSITY_ANTERIOR,
-        )),
-        mcl_insertion: pick(o.mcl_insertion, to_model).unwrap_or(Point3::new(
-            mid + ms * (half_width - 0.004),
-            plateau.y - 0.055,
-            tbox.center().z + 0.005,
-        )),
-        lcl_insertion: pick(o.lcl_insertion, to_model).unwrap_or(Point3::new(
-            mid - ms * (half_width + 0.002),
-            plateau.y - 0.025,
-            tbox.center().z - 0.012,
-        )),
-        ankle: pick(o.ankle, to_model)
-            .unwrap_or(plateau - Vector3::y() * anthropometry.tibia_length),
-    };
-
-    let o = &overrides.femur;
-    let condyle = |s: f64, given: Option<[f64; 3]>, name: &'static str| {
-        pick(given, to_model)
-            .or_else(|| extreme_patch(&ff, |c, n| n.y < -0.9 && on_side(c.x, s), |c| c.y, 3e-4))
-            .ok_or_else(|| {
-                d.err(
-                    "femur",
-                    name,
-                    "no downward-facing facet on that side of the tibial mid-plane",
-                )
-            })
-    };
-    let medial_condyle = condyle(ms, o.medial_condyle, "medial_condyle")?;
-    let lateral_condyle = condyle(-ms, o.lateral_condyle, "lateral_condyle")?;
-    let centre = |p: Point3<f64>,
-                  given: Option<[f64; 3]>,
-                  name: &'static str|
-     -> Result<Point3<f64>, ProsthesisError> {
-        if let Some(c) = pick(given, to_model) {
-            return Ok(c);
-        }
-        let pts: Vec<Vector2<f64>> = ff
-            .iter()
-            .filter(|(c, n, _)| {
-                let theta = (-n.z).atan2(-n.y);
-                (c.x - p.x).abs() < 1.5e-3 && n.x.abs() < 0.3 && theta.abs() < 20f64.to_radians()
-            })
-            .map(|(c, _, _)| Vector2::new(c.y, c.z))
-            .collect();
-        let fit = CircleFit::fit(&pts).ok_or_else(|| {
-            d.err(
-                "femur",
-                name,
-                "too few distal facets to fit the sagittal condyle circle",
-            )
-        })?;
-        Ok(Point3::new(p.x, fit.centre.x, fit.centre.y))
-    };
-    let medial_condyle_centre = centre(
-        medial_condyle,
-        o.medial_condyle_centre,
-        "medial_condyle_centre",
-    )?;
-    let lateral_condyle_centre = centre(
-        lateral_condyle,
-        o.lateral_condyle_centre,
-        "lateral_condyle_centre",
-    )?;
-    let knee = nalgebra::center(&medial_condyle_centre, &lateral_condyle_centre);
-    let trochlear_groove = match pick(o.trochlear_groove, to_model) {
-        Some(p) => p,
-        None => ff
-            .iter()
-            .filter(|(c, n, _)| (c.x - mid).abs() < 2e-3 && n.z > 0.9)
-            .max_by(|a, b| a.1.z.total_cmp(&b.1.z))
-            .map(|(c, _, _)| *c)
-            .ok_or_else(|| {
-                d.err(
-                    "femur",
-                    "trochlear_groove",
-                    "no anterior-facing facet near the mid-plane",
-                )
-            })?,
-    };
-    let epicondyle = |s: f64, c: Point3<f64>| {
-        Point3::new(if s > 0.0 { fbox.max.x } else { fbox.min.x }, c.y, c.z)
-    };
-    let femur_lm = FemurLandmarks {
-        medial_condyle,
-        lateral_condyle,
-        medial_condyle_centre,
-        lateral_condyle_centre,
-        trochlear_groove,
-        quadriceps_origin: pick(o.quadriceps_origin, to_model).unwrap_or(
-            knee + Vector3::new(0.0, QUADRICEPS_ORIGIN_HEIGHT, QUADRICEPS_ORIGIN_ANTERIOR),
-        ),
-        medial_epicondyle: pick(o.medial_epicondyle, to_model)
-            .unwrap_or(epicondyle(ms, medial_condyle_centre)),
-        lateral_epicondyle: pick(o.lateral_epicondyle, to_model)
-            .unwrap_or(epicondyle(-ms, lateral_condyle_centre)),
-        hip: pick(o.hip, to_model).unwrap_or(knee + Vector3::y() * anthropometry.femur_length),
-    };
-
-    let o = &overrides.patella;
-    let pf = facets(patella);
-    let base = extreme_patch(&pf, |_, n| n.z > 0.5, |c| -c.z, 1e-3);
-    let base_normal = {
-        let (mut acc, mut w) = (Vector3::zeros(), 0.0);
-        for (_, n, a) in pf.iter().filter(|(_, n, _)| n.z > 0.5) {
-            acc += n * *a;
-            w += a;
-        }
-        (w > 0.0).then(|| acc.normalize())
-    };
-    // The apex is the point farthest along the dome axis (opposite the base normal).
-    let axis = base_normal.map_or(-Vector3::z(), |n| -n);
-    let dome_apex = match pick(o.dome_apex, to_model) {
-        Some(p) => p,
-        None => patella
-            .vertices
-            .iter()
-            .copied()
-            .max_by(|a, b| a.coords.dot(&axis).total_cmp(&b.coords.dot(&axis)))
-            .ok_or_else(|| d.err("patella", "dome_apex", "empty mesh"))?,
-    };
-    let axes = base.zip(base_normal).map(|(b, n)| {
-        let sup = (Vector3::y() - n * n.y).normalize();
-        (b + n * PATELLA_CENTRE_DEPTH, sup)
-    });
-    let pole = |given: Option<[f64; 3]>, sign: f64, name: &'static str| {
-        pick(given, to_model)
-            .or_else(|| axes.map(|(c, sup)| c + sup * (sign * PATELLA_POLE_DISTANCE)))
-            .ok_or_else(|| {
-                d.err(
-                    "patella",
-                    name,
-                    "no anterior-facing base found on the patellar button",
-                )
-            })
-    };
-    let superior_pole = pole(o.superior_pole, 1.0, "superior_pole")?;
-    let inferior_pole = pole(o.inferior_pole, -1.0, "inferior_pole")?;
-    let patella_lm = PatellaLandmarks {
-        superior_pole,
-        inferior_pole,
-        quadriceps_attachment: pick(o.quadriceps_attachment, to_model).unwrap_or(superior_pole),
-        tendon_attachment: pick(o.tendon_attachment, to_model).unwrap_or(inferior_pole),
-        dome_apex,
-    };
+    let tibia_lm = inputs.tibia(tibia)?;
+    let femur_lm = inputs.femur(femur, inputs.mid_plane(tibia)?)?;
+    let patella_lm = inputs.patella(patella)?;
     Ok(Landmarks {
         femur: femur_lm,
         tibia: tibia_lm,

@@ -14,6 +14,7 @@ mod component;
 mod contact_material;
 mod contact_surfaces;
 mod frame;
+mod generated_patella;
 mod landmark_detection;
 mod landmarks;
 mod manifest;
@@ -22,6 +23,7 @@ mod model_check;
 mod multibody_layout;
 pub mod parry_bridge;
 mod patella_balance;
+mod placement;
 mod prosthesis;
 mod prosthesis_error;
 mod seating;
@@ -35,19 +37,21 @@ pub use component::{Component, ComponentKind};
 pub use contact_material::ContactMaterial;
 pub use contact_surfaces::{ContactSurfaces, CropSettings};
 pub use frame::{Frame, FrameError, NamedFrame};
+pub use generated_patella::{GeneratedButton, GeneratedPatella, PatellaShape};
 pub use landmark_detection::{
-    PATELLA_CENTRE_DEPTH, PATELLA_POLE_DISTANCE, QUADRICEPS_ORIGIN_ANTERIOR,
-    QUADRICEPS_ORIGIN_HEIGHT, TUBEROSITY_ANTERIOR, TUBEROSITY_DEPTH, resolve_landmarks,
+    LandmarkInputs, PATELLA_CENTRE_DEPTH, PATELLA_POLE_DISTANCE, QUADRICEPS_ORIGIN_ANTERIOR,
+    QUADRICEPS_ORIGIN_HEIGHT, TUBEROSITY_ANTERIOR, TUBEROSITY_DEPTH, ToModel, resolve_landmarks,
 };
 pub use landmarks::{FemurLandmarks, Landmarks, PatellaLandmarks, TibiaLandmarks};
 pub use manifest::{
     ComponentFiles, FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides,
-    SegmentOverrides, TibiaLandmarkOverrides,
+    PatellaSource, SegmentOverrides, TibiaLandmarkOverrides,
 };
 pub use manifest_problem::ManifestProblem;
 pub use model_check::ModelCheck;
 pub use multibody_layout::{ContactSpec, ForceElementSpec, JointSpec, MultibodyLayout};
 pub use patella_balance::PatellaBalance;
+pub use placement::{Placement, PlacementError, Placements, xyz_body_fixed};
 pub use prosthesis::Prosthesis;
 pub use prosthesis_error::ProsthesisError;
 pub use seating::{SeatedPose, SeatingSettings};

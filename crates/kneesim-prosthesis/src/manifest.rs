@@ -4,7 +4,21 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::{ContactMaterial, Frame, ManifestProblem, ProsthesisError, Side, Units};
+use crate::{
+    ContactMaterial, Frame, GeneratedPatella, ManifestProblem, Placements, ProsthesisError, Side,
+    Units,
+};
+
+/// Where the patellar component comes from: an STL, or generated.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PatellaSource {
+    /// `patella = "patella.stl"`.
+    File(PathBuf),
+    /// `patella = { generate = "dome", diameter_mm = 35, thickness_mm = 9 }`: see
+    /// [`GeneratedPatella`].
+    Generated(GeneratedPatella),
+}
 
 /// One STL per component, as an alternative to a single combined STL.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -14,11 +28,12 @@ pub struct ComponentFiles {
     pub femur: PathBuf,
     /// Tibial tray + insert STL.
     pub tibia: PathBuf,
-    /// Patellar button STL.
-    pub patella: PathBuf,
+    /// Patellar button STL, or a generated button.
+    pub patella: PatellaSource,
 }
 
-/// Optional femur landmarks, in the file's units and frame.
+/// Optional femur landmarks, in the file's units and frame (the femur STL's coordinates: a
+/// `[placement.femur]` moves them with the mesh).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 #[allow(missing_docs)]
@@ -34,7 +49,7 @@ pub struct FemurLandmarkOverrides {
     pub hip: Option<[f64; 3]>,
 }
 
-/// Optional tibia landmarks, in the file's units and frame.
+/// Optional tibia landmarks, in the file's units and frame (the tibia STL's coordinates).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 #[allow(missing_docs)]
@@ -47,7 +62,7 @@ pub struct TibiaLandmarkOverrides {
     pub ankle: Option<[f64; 3]>,
 }
 
-/// Optional patella landmarks, in the file's units and frame.
+/// Optional patella landmarks, in the file's units and frame (the patella STL's coordinates).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 #[allow(missing_docs)]
@@ -60,7 +75,8 @@ pub struct PatellaLandmarkOverrides {
 }
 
 /// Landmarks given in a manifest; each one replaces the detected one. Coordinates are in the
-/// manifest's `units` and `frame`, like the meshes.
+/// manifest's `units` and `frame`, like the meshes, and in the coordinates of their
+/// component's STL: a component's `[placement.…]` applies to its landmarks too.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LandmarkOverrides {
@@ -104,6 +120,10 @@ pub struct SegmentOverrides {
 /// stl = "tp-primary.stl"  # one file with all three components …
 /// # [components]          # … or one file each
 /// # femur = "femur.stl"; tibia = "tibia.stl"; patella = "patella.stl"
+/// # patella = { generate = "dome", diameter_mm = 35, thickness_mm = 9 }  # no button: generate one
+/// # [placement.tibia]     # each component in its own implant frame: place it (file units)
+/// # translation = [0.0, 8.0, -20.0]
+/// # xyz_body_rotation = [0.0, 0.0, 0.0]   # rad, OpenSim's body-fixed XYZ; or matrix = [[…],[…],[…]]
 /// [segments]
 /// body_weight_n = 800.0
 /// [landmarks.tibia]
@@ -130,6 +150,9 @@ pub struct Manifest {
     pub stl: Option<PathBuf>,
     /// One STL per component.
     pub components: Option<ComponentFiles>,
+    /// Where each component's own frame sits in the assembly (`[placement.femur]` …).
+    #[serde(skip_serializing_if = "Placements::is_empty")]
+    pub placement: Placements,
     /// Segment lengths and masses.
     pub segments: SegmentOverrides,
     /// Landmark overrides.
@@ -160,7 +183,7 @@ impl Manifest {
         Ok(m)
     }
 
-    /// Errors on the first NaN or infinite number among the landmarks.
+    /// Errors on the first NaN or infinite number among the landmarks and placements.
     fn check_finite(&self, origin: &Path) -> Result<(), ProsthesisError> {
         fn walk(v: &toml::Value, key: &str) -> Option<(String, f64)> {
             match v {
@@ -171,10 +194,13 @@ impl Manifest {
             }
         }
         // Plain data with string keys: serialising to a TOML value cannot fail.
-        let Ok(v) = toml::Value::try_from(&self.landmarks) else {
+        let Ok(landmarks) = toml::Value::try_from(&self.landmarks) else {
             return Ok(());
         };
-        match walk(&v, "landmarks") {
+        let placement = toml::Value::try_from(self.placement).ok();
+        let found = walk(&landmarks, "landmarks")
+            .or_else(|| placement.as_ref().and_then(|v| walk(v, "placement")));
+        match found {
             Some((key, value)) => Err(ProsthesisError::NonFiniteValue {
                 path: origin.to_path_buf(),
                 key,

@@ -79,9 +79,14 @@ impl ModelCheck {
         let intersects = |a: ComponentKind, b: ComponentKind| -> Result<bool, ProsthesisError> {
             let ma = to_trimesh(&p.component(a).mesh)?;
             let mb = to_trimesh(&p.component(b).mesh)?;
+            let (pa, pb) = (to_pose(&pose_of(a)), to_pose(&pose_of(b)));
+            // GJK can report nearly parallel triangles a micrometre apart (conforming open
+            // surfaces of real implants) as intersecting: an intersection counts only where
+            // the contact query confirms a penetration.
             Ok(
-                query::intersection_test(&to_pose(&pose_of(a)), &ma, &to_pose(&pose_of(b)), &mb)
-                    .is_ok_and(|r| r.intersecting),
+                query::intersection_test(&pa, &ma, &pb, &mb).is_ok_and(|r| r.intersecting)
+                    && query::contact(&pa, &ma, &pb, &mb, 0.0)
+                        .is_ok_and(|c| c.is_some_and(|c| c.dist <= 0.0)),
             )
         };
         let mut initial_penetrations = Vec::new();

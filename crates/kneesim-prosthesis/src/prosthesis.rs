@@ -5,12 +5,14 @@ use std::path::{Path, PathBuf};
 use kneesim_mesh::{
     RepairReport, RepairSettings, StlDocument, SurfaceMesh, read_stl_file, repair, split_shells,
 };
-use nalgebra::{Point3, Rotation3, Vector3};
+use nalgebra::{Isometry3, Point3, Rotation3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    Anthropometry, Component, ComponentKind, ContactMaterial, Landmarks, Manifest, ProsthesisError,
-    Side, Units, classify_shells, resolve_landmarks,
+    Anthropometry, Component, ComponentFiles, ComponentKind, ContactMaterial, FemurLandmarks,
+    GeneratedPatella, LandmarkInputs, Landmarks, Manifest, PatellaLandmarkOverrides,
+    PatellaLandmarks, PatellaSource, ProsthesisError, STRAY_SHELL_GAP_RELATIVE, Side, Units,
+    classify_shells,
 };
 
 /// A prosthesis ready to simulate: three components in metres in the project frame (x
@@ -109,6 +111,12 @@ impl Prosthesis {
     }
 
     /// Builds a prosthesis from a parsed manifest; relative paths are resolved against `base`.
+    ///
+    /// Stages: the component meshes are read, placed (`[placement.…]`, file units and frame),
+    /// repaired, checked for units, converted to metres in the project frame; the assembly is
+    /// checked (assembled, femur above tibia, patella in front); the tibia's and the femur's
+    /// landmarks are resolved; the patella is read or generated on the trochlea, and its
+    /// landmarks resolved.
     pub fn from_manifest(
         manifest: Manifest,
         manifest_path: &Path,
@@ -123,71 +131,34 @@ impl Prosthesis {
                 path: manifest_path.to_path_buf(),
                 source: e,
             })?;
-        let raw = match (&manifest.stl, &manifest.components) {
-            (Some(_), Some(_)) => {
-                return Err(ProsthesisError::ManifestFiles {
+        let placements =
+            manifest
+                .placement
+                .isometries()
+                .map_err(|(kind, e)| ProsthesisError::Placement {
                     path: manifest_path.to_path_buf(),
-                    message: "gives both `stl` and [components]: keep one".into(),
-                });
-            }
-            (None, None) => {
-                return Err(ProsthesisError::ManifestFiles {
-                    path: manifest_path.to_path_buf(),
-                    message: "names no mesh: add `stl = \"file.stl\"` or a [components] table with femur, tibia and patella".into(),
-                });
-            }
-            (Some(stl), None) => {
-                let path = base.join(stl);
-                check_named_file(manifest_path, "stl", &path)?;
-                Self::read_combined(&path, manifest.units, &rotation)?
-            }
-            (None, Some(c)) => {
-                let mut meshes: [Vec<SurfaceMesh>; 3] = Default::default();
-                let sources = [
-                    base.join(&c.femur),
-                    base.join(&c.tibia),
-                    base.join(&c.patella),
-                ];
-                let keys = ["components.femur", "components.tibia", "components.patella"];
-                for (k, p) in sources.iter().enumerate() {
-                    check_named_file(manifest_path, keys[k], p)?;
-                    let doc = Self::read_doc(p)?;
-                    meshes[k] = vec![doc.merged_mesh()];
-                }
-                RawComponents { meshes, sources }
-            }
-        };
-        let scale = manifest.units.to_metres();
-        let mut comps = Vec::new();
-        for (k, kind) in ComponentKind::ALL.into_iter().enumerate() {
-            let mut merged = SurfaceMesh::default();
-            for m in &raw.meshes[k] {
-                merged.append(m);
-            }
-            let (mut mesh, report) = repair(&merged, &RepairSettings::default());
-            if mesh.triangle_count() == 0 {
-                return Err(ProsthesisError::DegenerateMesh {
-                    path: raw.sources[k].clone(),
-                    what: kind.name(),
-                    triangles: merged.triangle_count(),
-                });
-            }
-            check_units(&mesh, kind, manifest.units, &raw.sources[k], manifest_path)?;
-            mesh.scale(scale);
-            mesh.rotate(&rotation);
-            let shells = split_shells(&mesh);
-            comps.push(Component {
+                    component: kind.name(),
+                    source: e,
+                })?;
+        let generated = generated_patella(&manifest, manifest_path)?;
+        let raw = Self::read_raw(&manifest, manifest_path, base, &rotation)?;
+        let build = |kind: ComponentKind| {
+            build_component(
                 kind,
-                mesh,
-                shells,
-                source: raw.sources[k].clone(),
-                repair: report,
-            });
-        }
-        let patella = comps.pop().ok_or_else(|| unreachable_err(source))?;
-        let tibia = comps.pop().ok_or_else(|| unreachable_err(source))?;
-        let femur = comps.pop().ok_or_else(|| unreachable_err(source))?;
-        check_plausible(&femur, &tibia, &patella, source, &manifest)?;
+                &raw,
+                &placements[kind as usize],
+                (manifest.units, &rotation),
+                manifest_path,
+            )
+        };
+        let femur = build(ComponentKind::Femur)?;
+        let tibia = build(ComponentKind::Tibia)?;
+        let patella_file = match generated {
+            Some(_) => None,
+            None => Some(build(ComponentKind::Patella)?),
+        };
+        check_assembled(&femur, &tibia, patella_file.as_ref(), source)?;
+        check_plausible(&femur, &tibia, patella_file.as_ref(), source, &manifest)?;
         let anthropometry = Anthropometry::from_overrides(&manifest.segments, manifest_path)?;
         if let Some(problem) = manifest.contact.problem() {
             return Err(ProsthesisError::ContactMaterial {
@@ -195,17 +166,28 @@ impl Prosthesis {
                 problem,
             });
         }
-        let to_model = |p: [f64; 3]| Point3::from(rotation * (Vector3::from(p) * scale));
-        let landmarks = resolve_landmarks(
-            &femur.mesh,
-            &tibia.mesh,
-            &patella.mesh,
-            manifest.side,
-            &anthropometry,
-            &manifest.landmarks,
-            &to_model,
-            source,
-        )?;
+        let scale = manifest.units.to_metres();
+        let to_model = |kind: ComponentKind, p: [f64; 3]| {
+            let placed = placements[kind as usize] * Point3::from(p);
+            Point3::from(rotation * (placed.coords * scale))
+        };
+        let inputs = LandmarkInputs {
+            side: manifest.side,
+            anthropometry: &anthropometry,
+            overrides: &manifest.landmarks,
+            to_model: &to_model,
+            path: source,
+        };
+        let tibia_lm = inputs.tibia(&tibia.mesh)?;
+        let femur_lm = inputs.femur(&femur.mesh, inputs.mid_plane(&tibia.mesh)?)?;
+        let (patella, patella_lm) = match (patella_file, generated) {
+            (Some(p), _) => {
+                let lm = inputs.patella(&p.mesh)?;
+                (p, lm)
+            }
+            (None, Some(g)) => generate_patella(&g, &femur_lm, manifest_path)?,
+            (None, None) => return Err(unreachable_err(source)),
+        };
         Ok(Self {
             name: manifest
                 .name
@@ -217,11 +199,62 @@ impl Prosthesis {
             femur,
             tibia,
             patella,
-            landmarks,
+            landmarks: Landmarks {
+                femur: femur_lm,
+                tibia: tibia_lm,
+                patella: patella_lm,
+            },
             anthropometry,
             contact_material: manifest.contact,
             squat_settings: manifest.squat.clone(),
         })
+    }
+
+    /// Reads the meshes the manifest names, in file units and frame (a generated patella has
+    /// none).
+    fn read_raw(
+        manifest: &Manifest,
+        manifest_path: &Path,
+        base: &Path,
+        rotation: &Rotation3<f64>,
+    ) -> Result<RawComponents, ProsthesisError> {
+        match (&manifest.stl, &manifest.components) {
+            (Some(_), Some(_)) => Err(ProsthesisError::ManifestFiles {
+                path: manifest_path.to_path_buf(),
+                message: "gives both `stl` and [components]: keep one".into(),
+            }),
+            (None, None) => Err(ProsthesisError::ManifestFiles {
+                path: manifest_path.to_path_buf(),
+                message: "names no mesh: add `stl = \"file.stl\"` or a [components] table with femur, tibia and patella".into(),
+            }),
+            (Some(stl), None) => {
+                let path = base.join(stl);
+                check_named_file(manifest_path, "stl", &path)?;
+                Self::read_combined(&path, manifest.units, rotation)
+            }
+            (None, Some(c)) => {
+                let mut meshes: [Vec<SurfaceMesh>; 3] = Default::default();
+                let patella = match &c.patella {
+                    PatellaSource::File(p) => Some(base.join(p)),
+                    PatellaSource::Generated(_) => None,
+                };
+                let sources = [
+                    base.join(&c.femur),
+                    base.join(&c.tibia),
+                    patella.clone().unwrap_or_else(|| manifest_path.to_path_buf()),
+                ];
+                let keys = ["components.femur", "components.tibia", "components.patella"];
+                for (k, p) in sources.iter().enumerate() {
+                    if k == 2 && patella.is_none() {
+                        continue;
+                    }
+                    check_named_file(manifest_path, keys[k], p)?;
+                    let doc = Self::read_doc(p)?;
+                    meshes[k] = vec![doc.merged_mesh()];
+                }
+                Ok(RawComponents { meshes, sources })
+            }
+        }
     }
 
     fn read_doc(path: &Path) -> Result<StlDocument, ProsthesisError> {
@@ -354,6 +387,162 @@ impl Prosthesis {
     }
 }
 
+/// The generated patella the manifest asks for, checked; `None` for a patella file.
+fn generated_patella(
+    manifest: &Manifest,
+    manifest_path: &Path,
+) -> Result<Option<GeneratedPatella>, ProsthesisError> {
+    let Some(ComponentFiles {
+        patella: PatellaSource::Generated(g),
+        ..
+    }) = &manifest.components
+    else {
+        return Ok(None);
+    };
+    let err = |problem: String| ProsthesisError::GeneratedPatella {
+        path: manifest_path.to_path_buf(),
+        problem,
+    };
+    if let Some(problem) = g.problem() {
+        return Err(err(problem));
+    }
+    if manifest.placement.patella.is_some() {
+        return Err(err("[placement.patella] places a patella file, but the patella is generated (on the trochlea): remove [placement.patella]".into()));
+    }
+    if manifest.landmarks.patella != PatellaLandmarkOverrides::default() {
+        return Err(err("[landmarks.patella] is for a patella file; a generated patella's landmarks are exact: remove [landmarks.patella]".into()));
+    }
+    Ok(Some(*g))
+}
+
+/// Generates the patellar dome on the femur's trochlea, with its exact landmarks.
+fn generate_patella(
+    g: &GeneratedPatella,
+    femur: &FemurLandmarks,
+    manifest_path: &Path,
+) -> Result<(Component, PatellaLandmarks), ProsthesisError> {
+    let button = g
+        .build(femur)
+        .map_err(|problem| ProsthesisError::GeneratedPatella {
+            path: manifest_path.to_path_buf(),
+            problem,
+        })?;
+    let shells = split_shells(&button.mesh);
+    let component = Component {
+        kind: ComponentKind::Patella,
+        mesh: button.mesh,
+        shells,
+        source: manifest_path.to_path_buf(),
+        generated: Some(*g),
+        repair: RepairReport::default(),
+    };
+    Ok((component, button.landmarks))
+}
+
+/// Places, repairs, checks and converts one component read from a file.
+fn build_component(
+    kind: ComponentKind,
+    raw: &RawComponents,
+    placement: &Isometry3<f64>,
+    (units, rotation): (Units, &Rotation3<f64>),
+    manifest_path: &Path,
+) -> Result<Component, ProsthesisError> {
+    let k = kind as usize;
+    let mut merged = SurfaceMesh::default();
+    for m in &raw.meshes[k] {
+        merged.append(m);
+    }
+    if *placement != Isometry3::identity() {
+        merged.transform(placement);
+    }
+    let (mut mesh, report) = repair(&merged, &RepairSettings::default());
+    if mesh.triangle_count() == 0 {
+        return Err(ProsthesisError::DegenerateMesh {
+            path: raw.sources[k].clone(),
+            what: kind.name(),
+            triangles: merged.triangle_count(),
+        });
+    }
+    check_units(&mesh, kind, units, &raw.sources[k], manifest_path)?;
+    mesh.scale(units.to_metres());
+    mesh.rotate(rotation);
+    let shells = split_shells(&mesh);
+    Ok(Component {
+        kind,
+        mesh,
+        shells,
+        source: raw.sources[k].clone(),
+        generated: None,
+        repair: report,
+    })
+}
+
+/// Errors when the components look as if each were still in its own implant frame: the
+/// femur's bounding-box centre inside the tibia's box and the tibia's inside the femur's (both
+/// around one origin; assembled, the femur's centre is above the whole insert), or a component farther from the others than [`STRAY_SHELL_GAP_RELATIVE`] of the
+/// largest extent. An assembled knee, in whatever axis convention, has the femur resting on
+/// the tibia and the patella on the trochlea.
+fn check_assembled(
+    femur: &Component,
+    tibia: &Component,
+    patella: Option<&Component>,
+    path: &Path,
+) -> Result<(), ProsthesisError> {
+    let (Some(fb), Some(tb)) = (femur.mesh.aabb(), tibia.mesh.aabb()) else {
+        return Ok(());
+    };
+    let inside =
+        |p: Point3<f64>, b: &kneesim_mesh::Aabb| (0..3).all(|k| p[k] > b.min[k] && p[k] < b.max[k]);
+    let err = |problem: String| ProsthesisError::Unassembled {
+        path: path.to_path_buf(),
+        problem,
+    };
+    if inside(fb.center(), &tb) && inside(tb.center(), &fb) {
+        let (f, t) = (fb.center(), tb.center());
+        return Err(err(format!(
+            "the femoral and the tibial component overlap (bounding-box centres [{:.1}, {:.1}, {:.1}] and [{:.1}, {:.1}, {:.1}] mm, each inside the other's extent) instead of the femur resting on the tibia",
+            f.x * 1e3,
+            f.y * 1e3,
+            f.z * 1e3,
+            t.x * 1e3,
+            t.y * 1e3,
+            t.z * 1e3
+        )));
+    }
+    let mut boxes = vec![("femur", fb), ("tibia", tb)];
+    if let Some(pb) = patella.and_then(|p| p.mesh.aabb()) {
+        boxes.push(("patella", pb));
+    }
+    let largest = boxes
+        .iter()
+        .map(|(_, b)| b.max_extent())
+        .fold(0.0, f64::max);
+    for (i, (name, b)) in boxes.iter().enumerate() {
+        let nearest = boxes
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, (_, o))| box_gap(b, o))
+            .fold(f64::INFINITY, f64::min);
+        if nearest > STRAY_SHELL_GAP_RELATIVE * largest {
+            return Err(err(format!(
+                "the {name} is {:.1} mm from the other components (an assembled knee's components touch)",
+                nearest * 1e3
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Gap between two bounding boxes (0 if they overlap).
+fn box_gap(a: &kneesim_mesh::Aabb, b: &kneesim_mesh::Aabb) -> f64 {
+    (0..3)
+        .map(|k| (a.min[k] - b.max[k]).max(b.min[k] - a.max[k]).max(0.0))
+        .map(|d| d * d)
+        .sum::<f64>()
+        .sqrt()
+}
+
 /// A path named by the manifest must be an existing file.
 fn check_named_file(
     manifest: &Path,
@@ -434,7 +623,7 @@ fn check_units(
 fn check_plausible(
     femur: &Component,
     tibia: &Component,
-    patella: &Component,
+    patella: Option<&Component>,
     path: &Path,
     manifest: &Manifest,
 ) -> Result<(), ProsthesisError> {
@@ -444,7 +633,8 @@ fn check_plausible(
             .map(|b| b.center())
             .unwrap_or_else(Point3::origin)
     };
-    let (f, t, p) = (centre(femur), centre(tibia), centre(patella));
+    let (f, t) = (centre(femur), centre(tibia));
+    let p = patella.map(centre);
     let frame = manifest.frame.describe();
     let axis_name = |v: Vector3<f64>| {
         let i = v.iamax();
@@ -468,7 +658,7 @@ fn check_plausible(
             "rename the solids so that `femur` is the upper and `tibia` the lower component"
                 .to_string()
         };
-        if (p.y - t.y).abs() < (p.y - f.y).abs() {
+        if p.is_some_and(|p| (p.y - t.y).abs() < (p.y - f.y).abs()) {
             return Err(ProsthesisError::ComponentsSwapped {
                 path: path.to_path_buf(),
                 first: "femur",
@@ -484,8 +674,9 @@ fn check_plausible(
             fix: fix("direction from tibia to femur", up),
         });
     }
-    let ant = p - f;
-    if !(ant.z > 0.0 && ant.z.abs() >= ant.x.abs()) {
+    if let Some(ant) = p.map(|p| p - f)
+        && !(ant.z > 0.0 && ant.z.abs() >= ant.x.abs())
+    {
         return Err(ProsthesisError::Implausible {
             path: path.to_path_buf(),
             problem: "the patellar component is not in front of the femoral component".into(),

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use kneesim_mesh::MeshError;
 
-use crate::{FrameError, ManifestProblem};
+use crate::{FrameError, ManifestProblem, PlacementError};
 
 /// A failure while loading, checking or seating a prosthesis. Each message names the file
 /// (where there is one) and says how to fix the input.
@@ -96,6 +96,35 @@ pub enum ProsthesisError {
         path: PathBuf,
         /// What is wrong with the rotation.
         source: FrameError,
+    },
+    /// A `[placement.…]` of the manifest is not a rigid motion.
+    #[error("{}: [placement.{component}] {source}", path.display())]
+    Placement {
+        /// The manifest.
+        path: PathBuf,
+        /// Component name.
+        component: &'static str,
+        /// What is wrong.
+        source: PlacementError,
+    },
+    /// The manifest asks for a generated patella with impossible sizes, or places it.
+    #[error("{}: {problem}", path.display())]
+    GeneratedPatella {
+        /// The manifest.
+        path: PathBuf,
+        /// What is wrong and the valid range.
+        problem: String,
+    },
+    /// The components are each in their own implant frame rather than assembled.
+    #[error(
+        "{}: the components look unassembled: {problem}; each STL is probably in its own implant frame: place them with [placement.femur], [placement.tibia] and [placement.patella] (translation, and matrix or xyz_body_rotation) in the manifest, or write the manifest from the OpenSim model with `import_osim`",
+        path.display()
+    )]
+    Unassembled {
+        /// The file.
+        path: PathBuf,
+        /// What looks unassembled.
+        problem: String,
     },
     /// A component (or the whole file) has triangles, but every one of them has zero area.
     #[error(

@@ -1,6 +1,6 @@
 //! [`RevolutionSolid`]: a closed solid of revolution (patellar buttons).
 
-use kneesim_mesh::SurfaceMesh;
+use crate::SurfaceMesh;
 use nalgebra::{Point3, Vector3};
 
 /// A closed solid of revolution about an axis: the profile `(r, t)` runs from the apex

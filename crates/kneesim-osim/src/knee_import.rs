@@ -1,0 +1,588 @@
+//! [`KneeImport`]: a knee found in an OpenSim model — femur, tibia and patella contact meshes
+//! placed at the default pose, the side, the ground's axis convention and the insert's
+//! material — and the kneesim manifest it writes.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use kneesim_mesh::read_stl_file;
+use kneesim_prosthesis::{
+    ComponentFiles, ContactMaterial, Frame, GeneratedPatella, Manifest, NamedFrame, PatellaSource,
+    Placement, Placements, Side, Units,
+};
+use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
+
+use crate::{ContactMesh, FrameKind, Joint, OsimError, OsimModel};
+
+/// A contact mesh of one body, placed in the model's ground at the default pose.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportedMesh {
+    /// The body's name (`femur_distal_r`).
+    pub body: String,
+    /// The `Smith2018ContactMesh`'s name.
+    pub mesh: String,
+    /// The mesh file, resolved as OpenSim does (beside the model, or in its `Geometry/`).
+    pub file: PathBuf,
+    /// Ground ← mesh: the body's pose at the default coordinates composed with the frames
+    /// and the mesh's `location`/`orientation` (m, ground axes).
+    pub placement: Isometry3<f64>,
+    /// The mesh's elastic layer as the model gives it.
+    pub material: ContactMaterial,
+    /// Bounding-box centre of the placed mesh (m, ground).
+    pub centre: Point3<f64>,
+}
+
+/// The knee of an OpenSim model, ready to become a kneesim manifest.
+///
+/// - **Bodies:** the bodies whose names contain `femur`, `tibia` and `patella` (any case) that
+///   carry a `Smith2018ContactMesh` (through any chain of `PhysicalOffsetFrame`s); where a body
+///   carries several, the one an articular contact force uses, else the first.
+/// - **Placement:** each body's ground pose follows the joint tree from ground, with every
+///   joint's `SpatialTransform` at its coordinates' `default_value`s (0 where none is given):
+///   `X_G,child = X_G,P · X_PC(q₀) · X_child,C⁻¹`; the mesh's is that composed with its frame's
+///   offsets and its own `location` and `orientation` (body-fixed XYZ).
+/// - **Side:** from the femur body's name (`…_r`, `…right…`; `…_l`, `…left…`), else the
+///   model's name.
+/// - **Frame:** superior is the ground axis nearest the direction from the tibial to the
+///   femoral mesh's centre; medio-lateral the ground axis nearest the knee's flexion axis (the
+///   rotation driven by the knee joint's coordinate named `…flex…`, else its first rotation);
+///   anterior the side of the patellar mesh if there is one, else the side towards which
+///   increasing knee flexion does *not* move the far end of the child segment (flexion moves
+///   the tibia's distal end, or the femur's proximal end, posteriorly). When that is OpenSim's
+///   convention (x anterior, y superior, z right) the manifest says `frame = "opensim"`, else
+///   it gives the rotation.
+/// - **Material:** `[contact]` from the tibial mesh (the insert): `elastic_modulus`,
+///   `poissons_ratio`, `thickness` (kneesim's defaults where missing).
+/// - **No patellar mesh:** the manifest asks for a generated dome
+///   ([`GeneratedPatella::default`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct KneeImport {
+    /// The model file.
+    pub source: PathBuf,
+    /// The model's name.
+    pub model: String,
+    /// Leg side.
+    pub side: Side,
+    /// The femoral mesh.
+    pub femur: ImportedMesh,
+    /// The tibial mesh (insert).
+    pub tibia: ImportedMesh,
+    /// The patellar mesh, if the model has one.
+    pub patella: Option<ImportedMesh>,
+    /// The ground's axis convention, as a kneesim `frame`.
+    pub frame: Frame,
+    /// The insert's elastic layer.
+    pub contact: ContactMaterial,
+    /// How each inference was made, for the manifest's header and the user.
+    pub notes: Vec<String>,
+}
+
+/// The signed coordinate axis nearest `v`.
+fn snap(v: Vector3<f64>) -> Vector3<f64> {
+    let i = v.iamax();
+    let mut out = Vector3::zeros();
+    out[i] = v[i].signum();
+    out
+}
+
+fn axis_name(v: &Vector3<f64>) -> String {
+    let i = v.iamax();
+    format!(
+        "{}{}",
+        if v[i] > 0.0 { "+" } else { "-" },
+        ["x", "y", "z"][i]
+    )
+}
+
+/// Euler angles `[a, b, c]` (rad) with `R = Rx(a)·Ry(b)·Rz(c)`.
+fn xyz_angles(m: &Matrix3<f64>) -> [f64; 3] {
+    let b = m[(0, 2)].clamp(-1.0, 1.0).asin();
+    if m[(0, 2)].abs() < 1.0 - 1e-12 {
+        [
+            (-m[(1, 2)]).atan2(m[(2, 2)]),
+            b,
+            (-m[(0, 1)]).atan2(m[(0, 0)]),
+        ]
+    } else {
+        [m[(2, 1)].atan2(m[(1, 1)]), b, 0.0]
+    }
+}
+
+/// `placement` as a manifest `[placement.…]` with body-fixed XYZ angles.
+pub(crate) fn placement_of(iso: &Isometry3<f64>) -> Placement {
+    let m = iso.rotation.to_rotation_matrix().into_inner();
+    let t = iso.translation.vector;
+    let angles = xyz_angles(&m);
+    Placement {
+        translation: [t.x, t.y, t.z],
+        matrix: None,
+        xyz_body_rotation: Some(angles.map(|a| if a == 0.0 { 0.0 } else { a })),
+    }
+}
+
+/// `to` relative to the directory `from` (both made absolute first).
+fn relative(from: &Path, to: &Path) -> PathBuf {
+    let abs = |p: &Path| {
+        std::fs::canonicalize(p).unwrap_or_else(|_| {
+            std::env::current_dir()
+                .map(|d| d.join(p))
+                .unwrap_or_else(|_| p.to_path_buf())
+        })
+    };
+    let (from, to) = (abs(from), abs(to));
+    let f: Vec<_> = from.components().collect();
+    let t: Vec<_> = to.components().collect();
+    let common = f.iter().zip(&t).take_while(|(a, b)| a == b).count();
+    if common == 0 {
+        return to;
+    }
+    let mut out = PathBuf::new();
+    for _ in common..f.len() {
+        out.push("..");
+    }
+    for c in &t[common..] {
+        out.push(c.as_os_str());
+    }
+    out
+}
+
+struct Poser<'a> {
+    model: &'a OsimModel,
+    defaults: HashMap<String, f64>,
+}
+
+impl Poser<'_> {
+    fn err(&self, message: String) -> OsimError {
+        OsimError::Model {
+            path: self.model.path.clone(),
+            message,
+        }
+    }
+
+    /// The body (or ground) a frame is fixed to, and the frame's pose in it.
+    fn on_body(&self, frame: &str, depth: usize) -> Result<(String, Isometry3<f64>), OsimError> {
+        if depth > 64 {
+            return Err(self.err(format!("{frame}: offset frames form a cycle")));
+        }
+        match self.model.frames.get(frame) {
+            Some(FrameKind::Ground | FrameKind::Body) => {
+                Ok((frame.to_string(), Isometry3::identity()))
+            }
+            Some(FrameKind::Offset { parent, offset }) => {
+                let (body, pose) = self.on_body(parent, depth + 1)?;
+                Ok((body, pose * offset))
+            }
+            None => Err(self.err(format!(
+                "the frame `{frame}` a socket names is not in the model (no ground, body or PhysicalOffsetFrame at that path)"
+            ))),
+        }
+    }
+
+    /// Ground pose of a frame at the default coordinates.
+    fn pose(&self, frame: &str, depth: usize) -> Result<Isometry3<f64>, OsimError> {
+        if depth > 64 {
+            return Err(self.err(format!("{frame}: the joint tree has a loop")));
+        }
+        let (body, in_body) = self.on_body(frame, 0)?;
+        if body == "/ground" {
+            return Ok(in_body);
+        }
+        let joint = self.joint_of(&body)?;
+        let (_, child_in_body) = self.on_body(&joint.child_frame, 0)?;
+        let parent = self.pose(&joint.parent_frame, depth + 1)?;
+        let x_pc = joint.transform.pose(&self.defaults);
+        Ok(parent * x_pc * child_in_body.inverse() * in_body)
+    }
+
+    /// The joint whose child frame is on `body`.
+    fn joint_of(&self, body: &str) -> Result<&Joint, OsimError> {
+        let mut found = None;
+        for j in &self.model.joints {
+            if self.on_body(&j.child_frame, 0)?.0 == body {
+                found = Some(j);
+                break;
+            }
+        }
+        found.ok_or_else(|| {
+            self.err(format!(
+                "no joint has `{body}` as its child, so its pose is unknown: connect it to the model"
+            ))
+        })
+    }
+}
+
+impl KneeImport {
+    /// Reads a `.osim` file and finds its knee.
+    pub fn read(path: &Path) -> Result<Self, OsimError> {
+        Self::from_model(&OsimModel::read(path)?)
+    }
+
+    /// Finds the knee of a parsed model (see the type's documentation).
+    pub fn from_model(model: &OsimModel) -> Result<Self, OsimError> {
+        let defaults = model
+            .joints
+            .iter()
+            .flat_map(|j| j.coordinates.iter().cloned())
+            .collect();
+        let poser = Poser { model, defaults };
+        let mut notes = Vec::new();
+        let femur = Self::body_mesh(&poser, "femur")?
+            .ok_or_else(|| poser.err(Self::missing("femur", model)))?;
+        let tibia = Self::body_mesh(&poser, "tibia")?
+            .ok_or_else(|| poser.err(Self::missing("tibia", model)))?;
+        let patella = Self::body_mesh(&poser, "patella")?;
+        let side = Self::side(model, &femur.body).ok_or_else(|| {
+            poser.err(format!(
+                "cannot tell the side from the body `{}` or the model `{}`: name them …_r or …_l",
+                femur.body, model.name
+            ))
+        })?;
+        notes.push(format!(
+            "side {} from the body and model names",
+            match side {
+                Side::Right => "right",
+                Side::Left => "left",
+            }
+        ));
+        let frame = Self::frame(&poser, &femur, &tibia, patella.as_ref(), &mut notes)?;
+        let contact = tibia.material;
+        notes.push(format!(
+            "[contact] from the tibial mesh `{}` (E {:.0} MPa, ν {}, {} mm)",
+            tibia.mesh,
+            contact.elastic_modulus_pa * 1e-6,
+            contact.poissons_ratio,
+            contact.thickness_m * 1e3
+        ));
+        if patella.is_none() {
+            notes.push(
+                "no patellar contact mesh: a dome button is generated on the trochlea".into(),
+            );
+        }
+        Ok(Self {
+            source: model.path.clone(),
+            model: model.name.clone(),
+            side,
+            femur,
+            tibia,
+            patella,
+            frame,
+            contact,
+            notes,
+        })
+    }
+
+    fn missing(what: &str, model: &OsimModel) -> String {
+        let meshes: Vec<_> = model
+            .contact_meshes
+            .iter()
+            .map(|m| format!("{} on {}", m.name, m.frame))
+            .collect();
+        format!(
+            "no body whose name contains `{what}` carries a Smith2018ContactMesh (bodies: {:?}; contact meshes: {:?}): add the {what}'s contact mesh to the model",
+            model.bodies, meshes
+        )
+    }
+
+    /// The contact mesh of the body named like `what`, placed in ground.
+    fn body_mesh(poser: &Poser, what: &str) -> Result<Option<ImportedMesh>, OsimError> {
+        let model = poser.model;
+        let mut candidates: Vec<(&ContactMesh, String)> = Vec::new();
+        for m in &model.contact_meshes {
+            let (body, _) = poser.on_body(&m.frame, 0)?;
+            let name = body
+                .rsplit('/')
+                .next()
+                .unwrap_or_default()
+                .to_ascii_lowercase();
+            if name.contains(what) {
+                candidates.push((m, body));
+            }
+        }
+        let Some((mesh, body)) = candidates
+            .iter()
+            .find(|(m, _)| model.meshes_in_contact.contains(&m.path))
+            .or(candidates.first())
+            .cloned()
+        else {
+            return Ok(None);
+        };
+        if mesh.scale_factors != [1.0; 3] {
+            return Err(poser.err(format!(
+                "{}: scale_factors {:?} are not supported: scale the mesh file instead",
+                mesh.path, mesh.scale_factors
+            )));
+        }
+        let dir = model.path.parent().unwrap_or(Path::new("."));
+        let file = [
+            dir.join(&mesh.mesh_file),
+            dir.join("Geometry").join(&mesh.mesh_file),
+        ]
+        .into_iter()
+        .find(|p| p.is_file())
+        .ok_or_else(|| {
+            poser.err(format!(
+                "{}: mesh_file `{}` is neither beside the model nor in its Geometry/ folder",
+                mesh.path, mesh.mesh_file
+            ))
+        })?;
+        let placement = poser.pose(&mesh.frame, 0)? * mesh.offset;
+        let stl = read_stl_file(&file).map_err(|e| poser.err(format!("{}: {e}", mesh.path)))?;
+        let mut merged = stl.merged_mesh();
+        merged.transform(&placement);
+        let centre = merged.aabb().map(|b| b.center()).ok_or_else(|| {
+            poser.err(format!(
+                "{}: {} has no triangles",
+                mesh.path,
+                file.display()
+            ))
+        })?;
+        let d = ContactMaterial::default();
+        Ok(Some(ImportedMesh {
+            body: body.rsplit('/').next().unwrap_or_default().to_string(),
+            mesh: mesh.name.clone(),
+            file,
+            placement,
+            material: ContactMaterial {
+                elastic_modulus_pa: mesh.elastic_modulus_pa.unwrap_or(d.elastic_modulus_pa),
+                poissons_ratio: mesh.poissons_ratio.unwrap_or(d.poissons_ratio),
+                thickness_m: mesh.thickness_m.unwrap_or(d.thickness_m),
+            },
+            centre,
+        }))
+    }
+
+    fn side(model: &OsimModel, body: &str) -> Option<Side> {
+        [body, model.name.as_str()].iter().find_map(|n| {
+            let n = n.to_ascii_lowercase();
+            if n.ends_with("_r") || n.contains("_r_") || n.contains("right") {
+                Some(Side::Right)
+            } else if n.ends_with("_l") || n.contains("_l_") || n.contains("left") {
+                Some(Side::Left)
+            } else {
+                None
+            }
+        })
+    }
+
+    /// The ground's axes as a kneesim frame (see the type's documentation).
+    fn frame(
+        poser: &Poser,
+        femur: &ImportedMesh,
+        tibia: &ImportedMesh,
+        patella: Option<&ImportedMesh>,
+        notes: &mut Vec<String>,
+    ) -> Result<Frame, OsimError> {
+        let superior = snap(femur.centre - tibia.centre);
+        notes.push(format!(
+            "superior = ground {} (from the tibial to the femoral mesh)",
+            axis_name(&superior)
+        ));
+        let (knee, tibia_is_child) = Self::knee_joint(poser, &femur.body, &tibia.body)?;
+        let flexion = knee
+            .coordinates
+            .iter()
+            .map(|c| c.0.as_str())
+            .find(|c| c.to_ascii_lowercase().contains("flex"))
+            .or_else(|| {
+                knee.transform
+                    .rotations
+                    .first()
+                    .and_then(|a| a.coordinate.as_deref())
+            })
+            .ok_or_else(|| poser.err(format!("joint `{}` has no flexion coordinate", knee.name)))?;
+        let axis_p = knee
+            .transform
+            .rotation_axis_of(flexion, &poser.defaults)
+            .ok_or_else(|| {
+                poser.err(format!(
+                    "joint `{}`: coordinate `{flexion}` drives no rotation",
+                    knee.name
+                ))
+            })?;
+        let parent = poser.pose(&knee.parent_frame, 0)?;
+        let flexion_g = parent.rotation * axis_p;
+        let medio_lateral = snap(flexion_g);
+        if medio_lateral.dot(&superior) != 0.0 {
+            return Err(poser.err(format!(
+                "the knee's flexion axis ({}) is along the superior axis ({}): check the model's knee joint",
+                axis_name(&medio_lateral),
+                axis_name(&superior)
+            )));
+        }
+        let mut anterior = superior.cross(&medio_lateral);
+        match patella {
+            Some(p) => {
+                if (p.centre - femur.centre).dot(&anterior) < 0.0 {
+                    anterior = -anterior;
+                }
+                notes.push(format!(
+                    "anterior = ground {} (towards the patella)",
+                    axis_name(&anterior)
+                ));
+            }
+            None => {
+                // Rotating the child by +θ about f moves its far end (−superior for the
+                // tibia, +superior for the femur) by θ f × end, posteriorly.
+                let end = if tibia_is_child { -superior } else { superior };
+                if medio_lateral.cross(&end).dot(&anterior) > 0.0 {
+                    anterior = -anterior;
+                }
+                notes.push(format!(
+                    "anterior = ground {} (knee flexion `{flexion}` of joint `{}` moves the {} posteriorly)",
+                    axis_name(&anterior),
+                    knee.name,
+                    if tibia_is_child { "tibia's distal end" } else { "femur's proximal end" }
+                ));
+            }
+        }
+        let x = superior.cross(&anterior);
+        let rows = [x, superior, anterior];
+        // `+ 0.0` turns the −0.0 of the cross products into 0.0.
+        let rotation = rows.map(|r| [r.x + 0.0, r.y + 0.0, r.z + 0.0]);
+        let opensim = [[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]];
+        Ok(if rotation == opensim {
+            notes.push(
+                "the ground follows OpenSim's convention (x anterior, y superior, z right)".into(),
+            );
+            Frame::Named(NamedFrame::Opensim)
+        } else {
+            notes.push(format!(
+                "the ground does not follow OpenSim's convention: project x (subject's left), y (superior), z (anterior) are ground {}, {}, {}",
+                axis_name(&x),
+                axis_name(&superior),
+                axis_name(&anterior)
+            ));
+            Frame::Rotation { rotation }
+        })
+    }
+
+    /// The joint between the femur and the tibia, and whether the tibia is its child.
+    fn knee_joint<'m>(
+        poser: &Poser<'m>,
+        femur: &str,
+        tibia: &str,
+    ) -> Result<(&'m Joint, bool), OsimError> {
+        let name = |frame: &str| -> Result<String, OsimError> {
+            Ok(poser
+                .on_body(frame, 0)?
+                .0
+                .rsplit('/')
+                .next()
+                .unwrap_or_default()
+                .to_string())
+        };
+        for j in &poser.model.joints {
+            let (p, c) = (name(&j.parent_frame)?, name(&j.child_frame)?);
+            if p == femur && c == tibia {
+                return Ok((j, true));
+            }
+            if p == tibia && c == femur {
+                return Ok((j, false));
+            }
+        }
+        Err(poser.err(format!(
+            "no joint connects `{femur}` and `{tibia}` directly: the knee's flexion axis cannot be found"
+        )))
+    }
+
+    /// The kneesim manifest for this knee, with paths relative to `manifest_dir`.
+    pub fn manifest(&self, manifest_dir: &Path) -> Manifest {
+        let placed = |m: &ImportedMesh| Some(placement_of(&m.placement));
+        Manifest {
+            name: Some(self.model.clone()),
+            description: Some(format!(
+                "imported from {} by import_osim",
+                self.source
+                    .file_name()
+                    .map(|f| f.to_string_lossy().into_owned())
+                    .unwrap_or_default()
+            )),
+            units: Units::M,
+            frame: self.frame,
+            side: self.side,
+            components: Some(ComponentFiles {
+                femur: relative(manifest_dir, &self.femur.file),
+                tibia: relative(manifest_dir, &self.tibia.file),
+                patella: match &self.patella {
+                    Some(p) => PatellaSource::File(relative(manifest_dir, &p.file)),
+                    None => PatellaSource::Generated(GeneratedPatella::default()),
+                },
+            }),
+            placement: Placements {
+                femur: placed(&self.femur),
+                tibia: placed(&self.tibia),
+                patella: self.patella.as_ref().and_then(placed),
+            },
+            contact: self.contact,
+            ..Manifest::default()
+        }
+    }
+
+    /// The manifest's text: a header saying where it came from and what was inferred, then
+    /// the TOML.
+    pub fn manifest_text(&self, manifest_dir: &Path) -> String {
+        let mut s = format!(
+            "# Written by import_osim from {} (model `{}`).\n",
+            self.source.display(),
+            self.model
+        );
+        for n in &self.notes {
+            s += &format!("# {n}\n");
+        }
+        // Inline arrays (`translation = [0.0, 0.008, -0.02]`) read better than the pretty
+        // printer's one number per line; serialising plain data cannot fail.
+        s + &toml::to_string(&self.manifest(manifest_dir)).unwrap_or_default()
+    }
+
+    /// Writes the manifest to `path` atomically (a temporary file beside it, renamed): an
+    /// error leaves no partial file.
+    pub fn write_manifest(&self, path: &Path) -> Result<(), OsimError> {
+        let dir = path
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        let io = |e: std::io::Error| OsimError::Io {
+            path: path.to_path_buf(),
+            action: "cannot write",
+            source: e,
+        };
+        let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(io)?;
+        use std::io::Write;
+        tmp.write_all(self.manifest_text(dir).as_bytes())
+            .map_err(io)?;
+        tmp.as_file().sync_all().map_err(io)?;
+        tmp.persist(path).map_err(|e| io(e.error))?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use kneesim_prosthesis::xyz_body_fixed;
+
+    #[test]
+    fn euler_angles_round_trip() {
+        for a in [[0.1, -0.4, 0.7], [0.0, 0.0, 0.0], [-2.0, 1.2, 3.0]] {
+            let m = xyz_body_fixed(a).into_inner();
+            let b = xyz_angles(&m);
+            assert!(
+                (xyz_body_fixed(b).into_inner() - m).norm() < 1e-12,
+                "{a:?} → {b:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn relative_paths() {
+        let d = std::env::temp_dir();
+        assert_eq!(
+            relative(&d.join("a"), &d.join("a/b/c.stl")),
+            PathBuf::from("b/c.stl")
+        );
+        assert_eq!(
+            relative(&d.join("a/x"), &d.join("a/b/c.stl")),
+            PathBuf::from("../b/c.stl")
+        );
+    }
+}

@@ -1,0 +1,22 @@
+//! OpenSim model import for kneesim: reads an OpenSim 4 model (`.osim` XML) of a knee — the
+//! femur, tibia and patella bodies (right or left), their `Smith2018ContactMesh`es, the
+//! `PhysicalOffsetFrame`s and joints at the coordinates' default values — and writes the
+//! kneesim manifest that loads its contact meshes assembled: `[components]`, `[placement.…]`,
+//! `[contact]`, side and frame.
+//!
+//! Inside, everything is SI (metres, radians) in the model's ground frame until the manifest
+//! names the frame; see [`KneeImport`].
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+#![warn(missing_docs)]
+
+mod knee_import;
+mod osim_error;
+mod osim_model;
+mod spatial_transform;
+mod transform_function;
+
+pub use knee_import::{ImportedMesh, KneeImport};
+pub use osim_error::OsimError;
+pub use osim_model::{ContactMesh, FrameKind, Joint, OsimModel};
+pub use spatial_transform::{SpatialTransform, TransformAxis};
+pub use transform_function::TransformFunction;
