@@ -71,7 +71,7 @@ impl GeneratedPatella {
     /// seating closes it.
     pub const CLEARANCE_M: f64 = 1e-3;
     /// Target triangle edge length of the generated mesh (m).
-    pub const EDGE_M: f64 = 0.8e-3;
+    pub const EDGE_M: f64 = 1.5e-3;
 
     fn default_diameter_mm() -> f64 {
         35.0

@@ -21,6 +21,7 @@ mod manifest;
 mod manifest_problem;
 mod model_check;
 mod multibody_layout;
+mod numerics;
 pub mod parry_bridge;
 mod patella_balance;
 mod placement;

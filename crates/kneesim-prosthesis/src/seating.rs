@@ -7,6 +7,7 @@ use parry3d_f64::query::{self, ShapeCastOptions};
 use parry3d_f64::shape::TriMesh;
 use serde::{Deserialize, Serialize};
 
+use crate::numerics::{golden, refine, root, root_near};
 use crate::parry_bridge::{to_glam_vector, to_point, to_pose, to_trimesh, to_vector};
 use crate::{Compartment, ContactSurfaces, PatellaBalance, Prosthesis, ProsthesisError};
 
@@ -164,29 +165,6 @@ fn distance(a: &TriMesh, pose: &Isometry3<f64>, b: &TriMesh) -> f64 {
         .map_or(f64::NAN, |d| d.distance)
 }
 
-/// Golden-section minimisation of `f` on `[a, b]`.
-fn golden(mut a: f64, mut b: f64, iterations: usize, f: &mut dyn FnMut(f64) -> f64) -> f64 {
-    let g = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
-    let (mut fc, mut fd) = (f(c), f(d));
-    for _ in 0..iterations {
-        if fc < fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - g * (b - a);
-            fc = f(c);
-        } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + g * (b - a);
-            fd = f(d);
-        }
-    }
-    0.5 * (a + b)
-}
-
 /// Bracket width at which the seating's roots are final (rad of rotation, or m): 1 nm at the
 /// 0.45 m of a segment.
 const ROOT_TOLERANCE: f64 = 2e-9;
@@ -196,85 +174,6 @@ const PATELLA_BACK_OFF_M: f64 = 0.03;
 
 /// Bracket width at which the patella's equilibrium tilt is final (rad, 0.0001°).
 const TILT_TOLERANCE: f64 = 2e-6;
-
-/// Root of `f` on `[a, b]` by scanning for a sign change then refining it; `None` if none.
-fn root(a: f64, b: f64, steps: usize, f: &mut dyn FnMut(f64) -> f64) -> Option<f64> {
-    let mut x0 = a;
-    let mut f0 = f(a);
-    for i in 1..=steps {
-        let x1 = a + (b - a) * i as f64 / steps as f64;
-        let f1 = f(x1);
-        if f0.is_finite() && f1.is_finite() && f0 * f1 <= 0.0 {
-            return Some(refine(x0, f0, x1, f1, ROOT_TOLERANCE, f));
-        }
-        x0 = x1;
-        f0 = f1;
-    }
-    None
-}
-
-/// Root of `f` near `x0`: steps of `step` outwards on both sides (within `[lo, hi]`) until the
-/// sign changes, then [`refine`]; `None` if none.
-fn root_near(x0: f64, step: f64, lo: f64, hi: f64, f: &mut dyn FnMut(f64) -> f64) -> Option<f64> {
-    let f0 = f(x0);
-    let mut last = [(x0, f0), (x0, f0)];
-    let steps = ((hi - lo) / step).ceil() as usize;
-    for k in 1..=steps {
-        for (side, dir) in [(0, 1.0), (1, -1.0)] {
-            let x = x0 + dir * step * k as f64;
-            if !(lo..=hi).contains(&x) {
-                continue;
-            }
-            let fx = f(x);
-            let (xp, fp) = last[side];
-            if fp.is_finite() && fx.is_finite() && fp * fx <= 0.0 {
-                return Some(refine(xp, fp, x, fx, ROOT_TOLERANCE, f));
-            }
-            last[side] = (x, fx);
-        }
-    }
-    None
-}
-
-/// Refines a bracketed root (`fa·fb ≤ 0`, both finite) by the Illinois variant of regula
-/// falsi until the bracket is shorter than `tol`; where `f` is not finite it halves the
-/// bracket instead.
-fn refine(
-    mut a: f64,
-    mut fa: f64,
-    mut b: f64,
-    mut fb: f64,
-    tol: f64,
-    f: &mut dyn FnMut(f64) -> f64,
-) -> f64 {
-    for _ in 0..100 {
-        if fb == 0.0 || (b - a).abs() < tol {
-            return b;
-        }
-        if fa == 0.0 {
-            return a;
-        }
-        let secant = b - fb * (b - a) / (fb - fa);
-        let c = if secant.is_finite() && secant > a.min(b) && secant < a.max(b) {
-            secant
-        } else {
-            0.5 * (a + b)
-        };
-        let fc = f(c);
-        if !fc.is_finite() {
-            // Undefined there: keep the half with the finite end `b`.
-            (a, fa) = (c, fa);
-            continue;
-        }
-        if fc * fb < 0.0 {
-            (a, fa) = (b, fb);
-        } else {
-            fa *= 0.5;
-        }
-        (b, fb) = (c, fc);
-    }
-    b
-}
 
 /// The tilt in `[-range, range]` nearest 0 where the patella's moment vanishes with the
 /// moment restoring (falling through zero as the tilt grows) and both the tendon and the
@@ -303,6 +202,57 @@ fn stable_balance(range: f64, balance: &dyn Fn(f64) -> Option<PatellaBalance>) -
     best
 }
 
+/// The femur seated on the tibia (model frame of the tibia, before the leg is stood up).
+struct FemurSeat {
+    pose: Isometry3<f64>,
+    ap_shift: f64,
+    roll: f64,
+    gaps: [f64; 2],
+    contacts: [Point3<f64>; 2],
+}
+
+/// The patella seated on the femoral trochlea.
+struct PatellaSeat {
+    pose: Isometry3<f64>,
+    gap: f64,
+    tendon_length: f64,
+    tilt: f64,
+    balance: PatellaBalance,
+}
+
+impl Shapes {
+    /// Checks the surfaces and builds their collision meshes.
+    fn new(p: &Prosthesis, surfaces: &ContactSurfaces) -> Result<Self, ProsthesisError> {
+        let err = |m: String| ProsthesisError::Seating(format!("{}: {m}", p.name));
+        for (name, m) in [
+            ("medial femoral", &surfaces.femur_medial),
+            ("lateral femoral", &surfaces.femur_lateral),
+            ("medial tibial", &surfaces.tibia_medial),
+            ("lateral tibial", &surfaces.tibia_lateral),
+            ("patellar", &surfaces.patella),
+        ] {
+            if m.is_empty() {
+                return Err(err(format!(
+                    "the {name} articular surface is empty: check the frame and the side"
+                )));
+            }
+        }
+        Ok(Self {
+            femur: to_trimesh(&surfaces.femur_all())?,
+            tibia: to_trimesh(&surfaces.tibia_all())?,
+            patella: to_trimesh(&surfaces.patella)?,
+            femur_c: [
+                to_trimesh(&surfaces.femur_medial)?,
+                to_trimesh(&surfaces.femur_lateral)?,
+            ],
+            tibia_c: [
+                to_trimesh(&surfaces.tibia_medial)?,
+                to_trimesh(&surfaces.tibia_lateral)?,
+            ],
+        })
+    }
+}
+
 impl SeatedPose {
     /// Seats the prosthesis: the femur is flexed by `flexion_deg` about the flexion axis
     /// through the knee centre, dropped vertically onto the tibia (shape casts, leaving
@@ -324,33 +274,35 @@ impl SeatedPose {
                 reason: "initial flexion must be within 0°–160°".into(),
             });
         }
+        let sh = Shapes::new(p, surfaces)?;
+        let femur = Self::seat_femur(p, &sh, s)?;
+        let patella = Self::seat_patella(p, &sh, s, &femur.pose)?;
+        let (g, tilt) = Self::stand_leg(p, &femur.pose);
+        Ok(Self {
+            flexion: s.flexion_deg.to_radians(),
+            femur: g * femur.pose,
+            tibia: g,
+            patella: g * patella.pose,
+            compartment_gaps: femur.gaps,
+            compartment_contacts: femur.contacts.map(|p| g * p),
+            patella_gap: patella.gap,
+            tendon_length: patella.tendon_length,
+            patella_tilt: patella.tilt,
+            patella_balance: patella.balance,
+            tibia_tilt: tilt,
+            femur_ap_shift: femur.ap_shift,
+            femur_roll: femur.roll,
+        })
+    }
+
+    /// Stage 1: the femur flexed about the knee centre, dropped onto the tibia at the AP shift
+    /// of the lowest resting height, rolled in varus–valgus until both compartments touch.
+    fn seat_femur(
+        p: &Prosthesis,
+        sh: &Shapes,
+        s: &SeatingSettings,
+    ) -> Result<FemurSeat, ProsthesisError> {
         let err = |m: String| ProsthesisError::Seating(format!("{}: {m}", p.name));
-        for (name, m) in [
-            ("medial femoral", &surfaces.femur_medial),
-            ("lateral femoral", &surfaces.femur_lateral),
-            ("medial tibial", &surfaces.tibia_medial),
-            ("lateral tibial", &surfaces.tibia_lateral),
-            ("patellar", &surfaces.patella),
-        ] {
-            if m.is_empty() {
-                return Err(err(format!(
-                    "the {name} articular surface is empty: check the frame and the side"
-                )));
-            }
-        }
-        let sh = Shapes {
-            femur: to_trimesh(&surfaces.femur_all())?,
-            tibia: to_trimesh(&surfaces.tibia_all())?,
-            patella: to_trimesh(&surfaces.patella)?,
-            femur_c: [
-                to_trimesh(&surfaces.femur_medial)?,
-                to_trimesh(&surfaces.femur_lateral)?,
-            ],
-            tibia_c: [
-                to_trimesh(&surfaces.tibia_medial)?,
-                to_trimesh(&surfaces.tibia_lateral)?,
-            ],
-        };
         let lm = &p.landmarks;
         let flexion = s.flexion_deg.to_radians();
         let knee = lm.femur.knee_centre();
@@ -388,7 +340,14 @@ impl SeatedPose {
         let roll = if roll_residual(0.0).abs() <= 10.0 * s.contact_gap {
             0.0
         } else {
-            root(-roll_range, roll_range, 16, &mut roll_residual).ok_or_else(|| {
+            root(
+                -roll_range,
+                roll_range,
+                16,
+                ROOT_TOLERANCE,
+                &mut roll_residual,
+            )
+            .ok_or_else(|| {
                 err(format!(
                     "no varus–valgus roll within ±{}° lets both condyles touch",
                     s.roll_range_deg
@@ -410,6 +369,29 @@ impl SeatedPose {
             )?;
         }
 
+        Ok(FemurSeat {
+            pose: femur,
+            ap_shift: dz,
+            roll,
+            gaps: compartment_gaps,
+            contacts,
+        })
+    }
+
+    /// Stage 2: the patella carried with the femur, rotated along the trochlea about the
+    /// flexion axis and tilted about its dome apex, cast onto the femur; for each tilt the
+    /// tendon length fixes the rotation, and the tilt is the one where quadriceps, tendon and
+    /// contact balance.
+    fn seat_patella(
+        p: &Prosthesis,
+        sh: &Shapes,
+        s: &SeatingSettings,
+        femur: &Isometry3<f64>,
+    ) -> Result<PatellaSeat, ProsthesisError> {
+        let err = |m: String| ProsthesisError::Seating(format!("{}: {m}", p.name));
+        let lm = &p.landmarks;
+        let femur = *femur;
+        let knee = lm.femur.knee_centre();
         // Patella: carried with the femur, rotated about the femoral flexion axis, tilted about
         // its dome apex, cast onto the femur; for each tilt the tendon fixes the rotation, and
         // the tilt is the one where quadriceps, tendon and contact force balance.
@@ -447,14 +429,16 @@ impl SeatedPose {
         let range = s.patella_range_deg.to_radians();
         let residual =
             |beta: f64, tilt: f64| place(beta, tilt).map_or(f64::NAN, |(q, _)| tendon(&q) - length);
-        let untilted_beta = root(-range, range, 18, &mut |beta| residual(beta, 0.0));
+        let untilted_beta = root(-range, range, 18, ROOT_TOLERANCE, &mut |beta| {
+            residual(beta, 0.0)
+        });
         // A small change of tilt moves the tendon attachment by millimetres: the root is
         // searched near the last one found.
         let last_beta = std::cell::Cell::new(untilted_beta);
         let on_tendon = |tilt: f64| -> Option<(Isometry3<f64>, Touch)> {
             let beta = root_near(
                 last_beta.get()?,
-                2f64.to_radians(),
+                (2f64.to_radians(), ROOT_TOLERANCE),
                 -range,
                 range,
                 &mut |beta| residual(beta, tilt),
@@ -487,28 +471,26 @@ impl SeatedPose {
         let patella_balance = balance(patella_tilt).unwrap_or(untilted);
         let tendon_length = tendon(&patella);
         let patella_gap = distance(&sh.patella, &(femur.inverse() * patella), &sh.femur);
+        Ok(PatellaSeat {
+            pose: patella,
+            gap: patella_gap,
+            tendon_length,
+            tilt: patella_tilt,
+            balance: patella_balance,
+        })
+    }
 
+    /// Stage 3: the rotation of the whole leg about the ankle (about x) that puts the hip
+    /// vertically above it, and its angle (rad).
+    fn stand_leg(p: &Prosthesis, femur: &Isometry3<f64>) -> (Isometry3<f64>, f64) {
+        let lm = &p.landmarks;
         // Whole leg about the ankle so the hip is vertically above it.
         let ankle = lm.tibia.ankle;
-        let hip = femur * lm.femur.hip;
+        let hip = *femur * lm.femur.hip;
         let v = hip - ankle;
         let tilt = (-v.z).atan2(v.y);
         let g = rotation_about(ankle, Vector3::x(), tilt);
-        Ok(Self {
-            flexion,
-            femur: g * femur,
-            tibia: g,
-            patella: g * patella,
-            compartment_gaps,
-            compartment_contacts: contacts.map(|p| g * p),
-            patella_gap,
-            tendon_length,
-            patella_tilt,
-            patella_balance,
-            tibia_tilt: tilt,
-            femur_ap_shift: dz,
-            femur_roll: roll,
-        })
+        (g, tilt)
     }
 
     /// Femur–tibia gap of one compartment (m).
