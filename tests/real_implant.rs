@@ -29,26 +29,34 @@ fn load_cams() -> (Prosthesis, tempfile::TempDir) {
 #[test]
 fn cams_loads_seats_and_verifies_with_a_generated_patella() {
     let (p, _dir) = load_cams();
-    println!(
-        "{} triangles; landmarks {:?}",
-        p.triangle_count(),
-        p.landmarks
+    println!("{} triangles", p.triangle_count());
+    assert!(
+        p.patella.generated.is_some(),
+        "the CAMS set has no button: it is generated"
     );
+    assert!(p.patella.origin().starts_with("generated dome 35 × 9 mm"));
+    // Detected on the open surfaces: the dwell points at the bottom of each dish, under the
+    // condyles (the insert is symmetric: ±23.8 mm), medial on +x for a right knee.
+    let (lm, f) = (&p.landmarks.tibia, &p.landmarks.femur);
+    for (dwell, condyle) in [
+        (lm.medial_dwell, f.medial_condyle),
+        (lm.lateral_dwell, f.lateral_condyle),
+    ] {
+        assert!(
+            (dwell.x - condyle.x).abs() < 2e-3,
+            "dwell {dwell:?} vs condyle {condyle:?}"
+        );
+        assert!(
+            (dwell.z - condyle.z).abs() < 2e-3,
+            "dwell {dwell:?} vs condyle {condyle:?}"
+        );
+    }
+    assert!(lm.medial_dwell.x > 0.015 && lm.lateral_dwell.x < -0.015);
     let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
-    println!(
-        "surfaces: femur {} {} {} tibia {} {} {} patella {}",
-        surfaces.femur_medial.triangle_count(),
-        surfaces.femur_lateral.triangle_count(),
-        surfaces.femur_intercondylar.triangle_count(),
-        surfaces.tibia_medial.triangle_count(),
-        surfaces.tibia_lateral.triangle_count(),
-        surfaces.tibia_intercondylar.triangle_count(),
-        surfaces.patella.triangle_count()
-    );
     let t0 = std::time::Instant::now();
     let seated = SeatedPose::seat(&p, &surfaces, &SeatingSettings::default())
         .unwrap_or_else(|e| panic!("{e}"));
-    println!("seated in {:.2} s: {seated:#?}", t0.elapsed().as_secs_f64());
+    println!("seated in {:.2} s: {seated:?}", t0.elapsed().as_secs_f64());
     let layout = MultibodyLayout::thesis(&p.anthropometry, false, false);
     let check = ModelCheck::verify(&p, &layout, &surfaces, &seated, 1e-5).unwrap();
     print!("{check}");
@@ -115,10 +123,10 @@ fn unplaced_cams_components_are_reported_unassembled() {
     );
 }
 
-/// A coarse squat on CAMS with the default contact model: through the load ramp and past
-/// t = 0.035 s, where rapier's rigid trimesh contact blew up on these open surfaces.
+/// A coarse squat on CAMS with the default contact model: 0.1 s of the load ramp, past
+/// t = 0.035 s, where rapier's rigid trimesh contact once blew up on these open surfaces
+/// (with hand-assembled meshes and hand-given patellar landmarks); no health check stops it.
 #[test]
-#[ignore = "needs the elastic-foundation contact of issue 12"]
 fn cams_squats_through_the_load_ramp() {
     let (p, _dir) = load_cams();
     let s = SquatSettings {

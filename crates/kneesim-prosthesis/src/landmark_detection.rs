@@ -82,6 +82,9 @@ pub struct LandmarkInputs<'a> {
     pub to_model: ToModel<'a>,
     /// The file named in errors.
     pub path: &'a Path,
+    /// The tibia's own superior axis in the model frame (unit): `y`, turned by the tibia's
+    /// `[placement.tibia]` rotation. Dwell points are the lowest points along it.
+    pub tibia_up: Vector3<f64>,
 }
 
 impl LandmarkInputs<'_> {
@@ -199,29 +202,34 @@ impl LandmarkInputs<'_> {
 
     /// Tibia landmarks (m, model frame).
     pub fn tibia(&self, tibia: &SurfaceMesh) -> Result<TibiaLandmarks, ProsthesisError> {
-        let tf = facets(tibia);
         let tbox = self.tibia_box(tibia)?;
         let mid = tbox.center().x;
         let ms = self.side.medial_sign();
         let o = &self.overrides.tibia;
         let pick = |v| self.pick(ComponentKind::Tibia, v);
+        let up = self.tibia_up;
+        let boundary = boundary_vertices(tibia);
         let dwell = |s: f64, given: Option<[f64; 3]>, name: &'static str| {
-            pick(given)
-                .or_else(|| {
-                    extreme_patch(
-                        &tf,
-                        |c, n| n.y > 0.9 && (c.x - mid) * s > 0.0,
-                        |c| c.y,
-                        3e-4,
-                    )
-                })
-                .ok_or_else(|| {
-                    self.err(
-                        "tibia",
-                        name,
-                        "no upward-facing facet on that side of the mid-plane",
-                    )
-                })
+            if let Some(p) = pick(given) {
+                return Ok(p);
+            }
+            let on_side =
+                |c: &Point3<f64>, n: &Vector3<f64>| n.dot(&up) > 0.9 && (c.x - mid) * s > 0.0;
+            let Some(lowest) = lowest_patch(tibia, &on_side, &up, 3e-4) else {
+                return Err(self.err(
+                    "tibia",
+                    name,
+                    "no upward-facing facet on that side of the mid-plane",
+                ));
+            };
+            if !boundary.is_empty() && patch_on_boundary(tibia, &on_side, &up, 3e-4, &boundary) {
+                return Err(self.err(
+                    "tibia",
+                    name,
+                    "the lowest upward-facing point on that side lies on the edge of the open surface, so it is not the bottom of a dish (the insert may be cut off there, or tilted in the file)",
+                ));
+            }
+            Ok(lowest)
         };
         let medial_dwell = dwell(ms, o.medial_dwell, "medial_dwell")?;
         let lateral_dwell = dwell(-ms, o.lateral_dwell, "lateral_dwell")?;
@@ -255,8 +263,8 @@ impl LandmarkInputs<'_> {
         let o = &self.overrides.patella;
         let pick = |v| self.pick(ComponentKind::Patella, v);
         let pf = facets(patella);
-        let base = extreme_patch(&pf, |_, n| n.z > 0.5, |c| -c.z, 1e-3);
-        let base_normal = {
+        let mut base = extreme_patch(&pf, |_, n| n.z > 0.5, |c| -c.z, 1e-3);
+        let mut base_normal = {
             let (mut acc, mut w) = (Vector3::zeros(), 0.0);
             for (_, n, a) in pf.iter().filter(|(_, n, _)| n.z > 0.5) {
                 acc += n * *a;
@@ -264,6 +272,13 @@ impl LandmarkInputs<'_> {
             }
             (w > 0.0).then(|| acc.normalize())
         };
+        if base.is_none() {
+            // An open dome (the articular surface only): the base plane is the rim's,
+            // perpendicular to the dome's axis.
+            if let Some((b, n)) = open_dome_base(patella, &pf) {
+                (base, base_normal) = (Some(b), Some(n));
+            }
+        }
         // The apex is the point farthest along the dome axis (opposite the base normal).
         let axis = base_normal.map_or(-Vector3::z(), |n| -n);
         let dome_apex = match pick(o.dome_apex) {
@@ -286,7 +301,7 @@ impl LandmarkInputs<'_> {
                     self.err(
                         "patella",
                         name,
-                        "no anterior-facing base found on the patellar button",
+                        "the patellar mesh has no anterior-facing base and is not an open dome facing posteriorly (its mean normal must point at the femur, its rim bound it)",
                     )
                 })
         };
@@ -305,6 +320,88 @@ impl LandmarkInputs<'_> {
     pub fn mid_plane(&self, tibia: &SurfaceMesh) -> Result<f64, ProsthesisError> {
         Ok(self.tibia_box(tibia)?.center().x)
     }
+}
+
+/// Base of an open patellar dome (no base facets): the dome axis is the area-weighted mean
+/// of the outward normals (towards the femur); the base plane is perpendicular to it through
+/// the rim (boundary vertices), its centre the rim's centroid projected onto the axis through
+/// the apex. Returns the base centre and the base normal (minus the axis, facing anterior);
+/// `None` for a closed mesh, a dome not facing posteriorly, or no rim.
+fn open_dome_base(
+    patella: &SurfaceMesh,
+    pf: &[(Point3<f64>, Vector3<f64>, f64)],
+) -> Option<(Point3<f64>, Vector3<f64>)> {
+    let mean: Vector3<f64> = pf.iter().map(|(_, n, a)| n * *a).sum();
+    let axis = mean.try_normalize(1e-12)?;
+    if !(axis.z < -0.5) {
+        return None;
+    }
+    let rim = boundary_vertices(patella);
+    if rim.is_empty() {
+        return None;
+    }
+    let rim_centre = rim
+        .iter()
+        .map(|&v| patella.vertices[v as usize].coords)
+        .sum::<Vector3<f64>>()
+        / rim.len() as f64;
+    let apex = patella
+        .vertices
+        .iter()
+        .max_by(|a, b| a.coords.dot(&axis).total_cmp(&b.coords.dot(&axis)))?;
+    let depth = (apex.coords - rim_centre).dot(&axis);
+    Some((apex - axis * depth, -axis))
+}
+
+/// Vertices on the mesh's boundary (edges used by one triangle): empty for a closed mesh.
+fn boundary_vertices(mesh: &SurfaceMesh) -> std::collections::HashSet<u32> {
+    let mut count: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
+    for t in &mesh.triangles {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            *count.entry((a.min(b), a.max(b))).or_default() += 1;
+        }
+    }
+    count
+        .into_iter()
+        .filter(|(_, n)| *n == 1)
+        .flat_map(|((a, b), _)| [a, b])
+        .collect()
+}
+
+/// The area-weighted centroid of the facets selected by `keep` within `band` of the lowest
+/// one along `up` ([`extreme_patch`] with key `c·up`).
+fn lowest_patch(
+    mesh: &SurfaceMesh,
+    keep: &dyn Fn(&Point3<f64>, &Vector3<f64>) -> bool,
+    up: &Vector3<f64>,
+    band: f64,
+) -> Option<Point3<f64>> {
+    let f = facets(mesh);
+    extreme_patch(&f, |c, n| keep(c, n), |c| c.coords.dot(up), band)
+}
+
+/// Whether a facet of the lowest patch (as [`lowest_patch`]) has a vertex on the mesh
+/// boundary.
+fn patch_on_boundary(
+    mesh: &SurfaceMesh,
+    keep: &dyn Fn(&Point3<f64>, &Vector3<f64>) -> bool,
+    up: &Vector3<f64>,
+    band: f64,
+    boundary: &std::collections::HashSet<u32>,
+) -> bool {
+    let sel: Vec<(usize, f64)> = (0..mesh.triangle_count())
+        .filter_map(|i| {
+            let an = mesh.triangle_area_normal(i);
+            let n = an.try_normalize(0.0)?;
+            let c = mesh.triangle_centroid(i);
+            keep(&c, &n).then(|| (i, c.coords.dot(up)))
+        })
+        .collect();
+    let min = sel.iter().map(|s| s.1).fold(f64::INFINITY, f64::min);
+    sel.iter()
+        .filter(|s| s.1 <= min + band)
+        .any(|(i, _)| mesh.triangles[*i].iter().any(|v| boundary.contains(v)))
 }
 
 /// Centre of the least-squares sagittal circle ([`CircleFit`]) through the femoral facets
@@ -357,4 +454,89 @@ pub fn resolve_landmarks(
         tibia: tibia_lm,
         patella: patella_lm,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::GeneratedPatella;
+
+    fn with_inputs<R>(f: impl FnOnce(&LandmarkInputs<'_>) -> R) -> R {
+        let anthropometry = Anthropometry::default();
+        let overrides = LandmarkOverrides::default();
+        let to_model = |_: ComponentKind, p: [f64; 3]| Point3::from(p);
+        f(&LandmarkInputs {
+            side: Side::Right,
+            anthropometry: &anthropometry,
+            overrides: &overrides,
+            to_model: &to_model,
+            path: Path::new("test.toml"),
+            tibia_up: Vector3::y(),
+        })
+    }
+
+    #[test]
+    fn an_open_dome_gets_the_landmarks_of_the_closed_button() {
+        // A default dome facing straight back (groove straight in front of the knee centre).
+        let p = Point3::origin;
+        let femur = FemurLandmarks {
+            medial_condyle: p(),
+            lateral_condyle: p(),
+            medial_condyle_centre: Point3::new(0.02, 0.0, 0.0),
+            lateral_condyle_centre: Point3::new(-0.02, 0.0, 0.0),
+            trochlear_groove: Point3::new(0.0, 0.0, 0.03),
+            quadriceps_origin: p(),
+            medial_epicondyle: p(),
+            lateral_epicondyle: p(),
+            hip: p(),
+        };
+        let button = GeneratedPatella::default().build(&femur).unwrap();
+        let closed = &button.mesh;
+        let open = closed.filter_triangles(|i| closed.triangle_unit_normal(i).z < 0.5);
+        assert!(open.triangle_count() < closed.triangle_count() && !open.is_closed());
+        let exact = button.landmarks;
+        for mesh in [closed, &open] {
+            let lm = with_inputs(|i| i.patella(mesh)).unwrap();
+            for (a, b) in [
+                (lm.superior_pole, exact.superior_pole),
+                (lm.inferior_pole, exact.inferior_pole),
+                (lm.dome_apex, exact.dome_apex),
+            ] {
+                assert!((a - b).norm() < 1e-9, "{a:?} vs {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_surface_lowest_at_its_edge_has_no_dwell_point() {
+        // An open plateau falling away to both sides, y = −0.1·|x|: its lowest points are on
+        // its medio-lateral edges, not in a dish.
+        let (n, w) = (12, 0.03);
+        let mut mesh = SurfaceMesh::default();
+        for i in 0..=n {
+            for k in 0..=n {
+                let x = -w + 2.0 * w * i as f64 / n as f64;
+                let z = -0.02 + 0.04 * k as f64 / n as f64;
+                mesh.vertices.push(Point3::new(x, -0.1 * x.abs(), z));
+            }
+        }
+        let id = |i: usize, k: usize| (i * (n + 1) + k) as u32;
+        for i in 0..n {
+            for k in 0..n {
+                mesh.triangles.push([id(i, k), id(i, k + 1), id(i + 1, k)]);
+                mesh.triangles
+                    .push([id(i + 1, k), id(i, k + 1), id(i + 1, k + 1)]);
+            }
+        }
+        assert!(mesh.triangle_unit_normal(0).y > 0.9, "normals point up");
+        let e = with_inputs(|i| i.tibia(&mesh)).unwrap_err().to_string();
+        assert!(
+            e.contains("medial_dwell") && e.contains("edge of the open surface"),
+            "{e}"
+        );
+        assert!(
+            e.contains("[landmarks.tibia]") && e.contains("medial_dwell = [x, y, z]"),
+            "{e}"
+        );
+    }
 }

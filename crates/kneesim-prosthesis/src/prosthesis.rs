@@ -177,6 +177,7 @@ impl Prosthesis {
             overrides: &manifest.landmarks,
             to_model: &to_model,
             path: source,
+            tibia_up: tibia_superior(&placements[ComponentKind::Tibia as usize], &rotation),
         };
         let tibia_lm = inputs.tibia(&tibia.mesh)?;
         let femur_lm = inputs.femur(&femur.mesh, inputs.mid_plane(&tibia.mesh)?)?;
@@ -385,6 +386,17 @@ impl Prosthesis {
             (ComponentKind::Patella, &self.patella.repair),
         ]
     }
+}
+
+/// The tibia's own superior axis in the model frame: the file frame's superior axis turned by
+/// the tibia's placement, `R_frame · R_placement · R_frameᵀ · y`; exactly `y` without a
+/// placement rotation.
+fn tibia_superior(placement: &Isometry3<f64>, frame: &Rotation3<f64>) -> Vector3<f64> {
+    if placement.rotation == nalgebra::UnitQuaternion::identity() {
+        return Vector3::y();
+    }
+    let r = placement.rotation.to_rotation_matrix();
+    (frame * r * frame.inverse() * Vector3::y()).normalize()
 }
 
 /// The generated patella the manifest asks for, checked; `None` for a patella file.

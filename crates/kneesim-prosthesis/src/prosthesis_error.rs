@@ -231,7 +231,7 @@ pub enum ProsthesisError {
         problem: String,
     },
     /// A landmark could not be detected on the mesh.
-    #[error("{}: cannot detect landmark {landmark}: {reason}; give it in the manifest under [landmarks.{component}]", path.display())]
+    #[error("{}: cannot detect landmark {landmark}: {reason}; give it in the manifest under [landmarks.{component}] as `{landmark} = [x, y, z]` (the manifest's units and frame, in the {component} STL's coordinates)", path.display())]
     Landmark {
         /// The file.
         path: PathBuf,
