@@ -30,15 +30,22 @@ fn main() -> anyhow::Result<()> {
             .join("assets")
             .join("multi-radius-primary.stl")
     });
+    let t_load = std::time::Instant::now();
     let p = Prosthesis::load(&input).with_context(|| format!("loading {}", input.display()))?;
     println!(
-        "{} ({:?} knee), {} triangles",
+        "{} ({:?} knee), {} triangles, loaded in {:.2} s",
         p.name,
         p.side,
-        p.triangle_count()
+        p.triangle_count(),
+        t_load.elapsed().as_secs_f64()
     );
+    if p.patella.generated.is_some() {
+        println!("  patella  {}", p.patella.origin());
+    }
     for (kind, r) in p.repairs() {
-        println!("  {:<8} {r}", kind.name());
+        if p.component(kind).generated.is_none() {
+            println!("  {:<8} {r}", kind.name());
+        }
     }
     let mm = |v: nalgebra::Point3<f64>| {
         format!(
@@ -65,6 +72,7 @@ fn main() -> anyhow::Result<()> {
         println!("  {name:<20} {}", mm(v));
     }
     let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
+    let t_seat = std::time::Instant::now();
     let seated = SeatedPose::seat(
         &p,
         &surfaces,
@@ -74,8 +82,9 @@ fn main() -> anyhow::Result<()> {
         },
     )?;
     println!(
-        "seated at {:.1}°: gaps medial {:.4} mm, lateral {:.4} mm, patella {:.4} mm; tendon {:.2} mm; tibia tilted {:.2}°",
+        "seated at {:.1}° in {:.2} s: gaps medial {:.4} mm, lateral {:.4} mm, patella {:.4} mm; tendon {:.2} mm; tibia tilted {:.2}°",
         seated.flexion.to_degrees(),
+        t_seat.elapsed().as_secs_f64(),
         seated.compartment_gaps[0] * 1e3,
         seated.compartment_gaps[1] * 1e3,
         seated.patella_gap * 1e3,

@@ -1,5 +1,5 @@
-//! Mesh ingest for kneesim: the [`SurfaceMesh`] type, robust STL reading and writing, repair
-//! and splitting into connected shells.
+//! Mesh ingest for kneesim: the [`SurfaceMesh`] type, robust STL reading and writing, repair,
+//! splitting into connected shells, and [`RevolutionSolid`]s.
 //!
 //! Coordinates leave this crate in the unit of the file they came from; unit conversion and
 //! frame changes belong to the prosthesis loader.

@@ -211,30 +211,8 @@ impl OsimModel {
                     );
                 }
                 "Smith2018ContactMesh" => {
-                    let frame = text(n, "socket_frame").ok_or_else(|| {
-                        err(format!("{here}: contact mesh without <socket_frame>"))
-                    })?;
-                    let opt = |tag: &str| -> Result<Option<f64>, OsimError> {
-                        text(n, tag)
-                            .map(|s| number(s, &format!("{here} <{tag}>")))
-                            .transpose()
-                    };
-                    out.contact_meshes.push(ContactMesh {
-                        name: n.attribute("name").unwrap_or_default().to_string(),
-                        path: here.clone(),
-                        frame: resolve(&here, frame),
-                        offset: pose(n, "location", "orientation", &here)?,
-                        mesh_file: text(n, "mesh_file")
-                            .filter(|s| !s.is_empty())
-                            .ok_or_else(|| {
-                                err(format!("{here}: contact mesh without <mesh_file>"))
-                            })?
-                            .to_string(),
-                        elastic_modulus_pa: opt("elastic_modulus")?,
-                        poissons_ratio: opt("poissons_ratio")?,
-                        thickness_m: opt("thickness")?,
-                        scale_factors: vec3(text(n, "scale_factors"), &here, [1.0; 3])?,
-                    });
+                    let mesh = Self::contact_mesh(n, &here, &number, &vec3, &pose, &err)?;
+                    out.contact_meshes.push(mesh);
                 }
                 t if t.ends_with("ContactForce") => {
                     for s in ["socket_target_mesh", "socket_casting_mesh"] {
@@ -252,6 +230,38 @@ impl OsimModel {
             }
         }
         Ok(out)
+    }
+
+    /// One `Smith2018ContactMesh` element at component path `here`.
+    fn contact_mesh(
+        n: roxmltree::Node,
+        here: &str,
+        number: &dyn Fn(&str, &str) -> Result<f64, OsimError>,
+        vec3: &dyn Fn(Option<&str>, &str, [f64; 3]) -> Result<[f64; 3], OsimError>,
+        pose: &dyn Fn(roxmltree::Node, &str, &str, &str) -> Result<Isometry3<f64>, OsimError>,
+        err: &dyn Fn(String) -> OsimError,
+    ) -> Result<ContactMesh, OsimError> {
+        let frame = text(n, "socket_frame")
+            .ok_or_else(|| err(format!("{here}: contact mesh without <socket_frame>")))?;
+        let opt = |tag: &str| -> Result<Option<f64>, OsimError> {
+            text(n, tag)
+                .map(|s| number(s, &format!("{here} <{tag}>")))
+                .transpose()
+        };
+        Ok(ContactMesh {
+            name: n.attribute("name").unwrap_or_default().to_string(),
+            path: here.to_string(),
+            frame: resolve(here, frame),
+            offset: pose(n, "location", "orientation", here)?,
+            mesh_file: text(n, "mesh_file")
+                .filter(|s| !s.is_empty())
+                .ok_or_else(|| err(format!("{here}: contact mesh without <mesh_file>")))?
+                .to_string(),
+            elastic_modulus_pa: opt("elastic_modulus")?,
+            poissons_ratio: opt("poissons_ratio")?,
+            thickness_m: opt("thickness")?,
+            scale_factors: vec3(text(n, "scale_factors"), here, [1.0; 3])?,
+        })
     }
 
     fn joint(
