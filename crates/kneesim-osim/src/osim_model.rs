@@ -85,6 +85,12 @@ pub struct OsimModel {
     pub meshes_in_contact: Vec<String>,
 }
 
+/// Reads a `Vec3` property (text, what for errors, default when absent).
+type Vec3Reader<'a> = dyn Fn(Option<&str>, &str, [f64; 3]) -> Result<[f64; 3], OsimError> + 'a;
+/// Reads a pose from a node's translation and orientation properties (names given).
+type PoseReader<'a> =
+    dyn Fn(roxmltree::Node, &str, &str, &str) -> Result<Isometry3<f64>, OsimError> + 'a;
+
 fn child<'a>(n: roxmltree::Node<'a, 'a>, tag: &str) -> Option<roxmltree::Node<'a, 'a>> {
     n.children().find(|c| c.has_tag_name(tag))
 }
@@ -237,8 +243,8 @@ impl OsimModel {
         n: roxmltree::Node,
         here: &str,
         number: &dyn Fn(&str, &str) -> Result<f64, OsimError>,
-        vec3: &dyn Fn(Option<&str>, &str, [f64; 3]) -> Result<[f64; 3], OsimError>,
-        pose: &dyn Fn(roxmltree::Node, &str, &str, &str) -> Result<Isometry3<f64>, OsimError>,
+        vec3: &Vec3Reader,
+        pose: &PoseReader,
         err: &dyn Fn(String) -> OsimError,
     ) -> Result<ContactMesh, OsimError> {
         let frame = text(n, "socket_frame")
@@ -338,9 +344,8 @@ impl OsimModel {
         let function = ta
             .children()
             .filter(|c| c.is_element() && !matches!(c.tag_name().name(), "coordinates" | "axis"))
-            .find_map(|f| Some(Self::function(f, &nums)))
-            .transpose()?
-            .flatten();
+            .find_map(|f| Self::function(f, &nums).transpose())
+            .transpose()?;
         let function = match function {
             Some(f) => f,
             None => {
