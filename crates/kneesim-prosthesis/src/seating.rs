@@ -101,6 +101,16 @@ struct Touch {
 
 /// Where `moving` (at `pose`), travelling along `dir`, first touches `fixed` (at identity),
 /// stopping `gap` short; `None` if it never touches within `max`.
+///
+/// The same as one parry shape cast of the two triangle meshes — the first touch of any pair
+/// of triangles — but faster on large meshes: parry's mesh–mesh cast searches, for every
+/// triangle of the moving mesh, the whole travel `max` through the fixed mesh's tree, because
+/// it bounds each triangle only by the fixed mesh's box. Here the moving triangles are cast
+/// one by one (the call parry makes for each), leading ones first — ordered by the lower bound
+/// on their travel, the distance their leading vertex has to go to reach the fixed mesh's
+/// box — each searching only up to the best touch found so far, and the loop stops at the
+/// first triangle whose lower bound exceeds it. Each triangle's touch is computed by the same
+/// parry call with the same poses, so the first touch is the same.
 fn cast_touch(
     moving: &TriMesh,
     pose: &Isometry3<f64>,
@@ -115,16 +125,62 @@ fn cast_touch(
         stop_at_penetration: true,
         compute_impact_geometry_on_penetration: false,
     };
-    let hit = query::cast_shapes(
-        &to_pose(pose),
-        to_glam_vector(&dir),
-        moving,
-        &to_pose(&Isometry3::identity()),
+    let speed = dir.norm();
+    if !(speed > 0.0) {
+        return None;
+    }
+    let unit = dir / speed;
+    let b = fixed.local_aabb();
+    let fixed_near = (0..8)
+        .map(|i| {
+            let c = Vector3::new(
+                if i & 1 == 0 { b.mins.x } else { b.maxs.x },
+                if i & 2 == 0 { b.mins.y } else { b.maxs.y },
+                if i & 4 == 0 { b.mins.z } else { b.maxs.z },
+            );
+            c.dot(&unit)
+        })
+        .fold(f64::INFINITY, f64::min);
+    let vertices = moving.vertices();
+    let mut order: Vec<(f64, u32)> = moving
+        .indices()
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            let lead = t
+                .iter()
+                .map(|&v| (pose * to_point(vertices[v as usize])).coords.dot(&unit))
+                .fold(f64::NEG_INFINITY, f64::max);
+            // Travel (in cast time, |dir| per unit) before the leading vertex can come within
+            // `gap` of the fixed box; a hair less, so rounding cannot skip a touch.
+            ((fixed_near - gap - lead) / speed - 1e-9, i as u32)
+        })
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (pose_g, dir_g) = (to_pose(pose), to_glam_vector(&dir));
+    let (identity, zero) = (
+        to_pose(&Isometry3::identity()),
         to_glam_vector(&Vector3::zeros()),
-        fixed,
-        options,
     );
-    hit.ok().flatten().map(|h| Touch {
+    let mut best: Option<parry3d_f64::query::ShapeCastHit> = None;
+    for (lower_bound, i) in order {
+        let bound = best.map_or(max, |h| h.time_of_impact);
+        if lower_bound > bound {
+            break;
+        }
+        let triangle = moving.triangle(i);
+        let options = ShapeCastOptions {
+            max_time_of_impact: bound,
+            ..options
+        };
+        if let Ok(Some(hit)) =
+            query::cast_shapes(&pose_g, dir_g, &triangle, &identity, zero, fixed, options)
+            && best.is_none_or(|b| hit.time_of_impact < b.time_of_impact)
+        {
+            best = Some(hit);
+        }
+    }
+    best.map(|h| Touch {
         distance: h.time_of_impact,
         point: to_point(h.witness2),
         normal: to_vector(h.normal2),
