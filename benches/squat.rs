@@ -1,0 +1,44 @@
+//! A whole squat of the shipped default stand-in with the default settings (seating, load ramp,
+//! settle, controlled descent 20°→120°, recording and health checks every step): about a minute
+//! in a release build, so ten samples of one squat each (plus one warm-up squat) make this bench
+//! take about 11 minutes. The µs per step of each run are printed from its `RunSummary`.
+
+use std::time::{Duration, Instant};
+
+use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
+use kneesim::prosthesis::Prosthesis;
+use kneesim::squat::{SquatSettings, SquatSimulation};
+
+fn squat(c: &mut Criterion) {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl");
+    let p = Prosthesis::load(&path).expect("the shipped default stand-in");
+    let settings = SquatSettings::default();
+    let mut group = c.benchmark_group("squat");
+    group.sample_size(10);
+    group.sampling_mode(SamplingMode::Flat);
+    group.warm_up_time(Duration::from_millis(1));
+    group.measurement_time(Duration::from_secs(600));
+    group.bench_function("multi-radius-primary/20-120deg", |b| {
+        b.iter_custom(|iters| {
+            let t = Instant::now();
+            for _ in 0..iters {
+                let run = SquatSimulation::run(&p, &settings, &mut |_| {}).expect("the default squat completes");
+                let s = &run.summary;
+                eprintln!(
+                    "squat: {} steps, {:.1} s simulation + {:.1} s seating, {:.0} µs per step, flexion {:.1}° → {:.1}°",
+                    s.steps,
+                    s.wall_time_s,
+                    s.seating_time_s,
+                    s.wall_time_s * 1e6 / s.steps.max(1) as f64,
+                    s.flexion_range_deg[0],
+                    s.flexion_range_deg[1]
+                );
+            }
+            t.elapsed()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, squat);
+criterion_main!(benches);

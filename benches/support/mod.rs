@@ -1,0 +1,185 @@
+//! What the benches share: the contact models to compare, the tessellations of the femoral
+//! component, and the loaded, seated knee they all start from.
+//!
+//! Every bench includes this module with `mod support;`; `examples/peer_scene.rs` includes it by
+//! path so that the MuJoCo peer is built from exactly the scene the benches step.
+#![allow(dead_code)] // each bench uses its own part of it
+
+use std::path::Path;
+
+use anyhow::Context;
+use kneesim::design::{ProsthesisDesign, Resolution};
+use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
+use kneesim::squat::{AdamsStep, SquatSettings, SquatWorld};
+
+/// The contact models every contact bench runs, by the name used in the bench ids and in
+/// BENCHMARKS.md. Adding a model is one line here.
+pub fn contact_models() -> Vec<(&'static str, SquatSettings)> {
+    vec![
+        ("rapier", SquatSettings::default()),
+        // When `SquatSettings::contact` lands:
+        // ("elastic-foundation", SquatSettings { contact: ContactModel::ElasticFoundation, ..SquatSettings::default() }),
+    ]
+}
+
+/// Knee flexions (°) at which the contact benches step the loaded knee.
+pub const FLEXIONS_DEG: [f64; 3] = [20.0, 60.0, 100.0];
+
+/// Tessellations of the default stand-in, by the bench id, and the triangulation edge length
+/// (m) that gives a femoral component of about that many triangles (measured: see
+/// BENCHMARKS.md; triangles ∝ 1/edge²).
+pub const TESSELLATIONS: [(&str, f64); 4] = [
+    ("5k", 2.6e-3),
+    ("20k", 1.3e-3),
+    ("80k", 0.65e-3),
+    ("320k", 0.325e-3),
+];
+
+/// Edge length (m) at which the knee is seated and loaded once per flexion; the finer
+/// tessellations of the same geometry start from these poses (seating a 320k-triangle mesh
+/// takes minutes; the chord sag of a 1.3 mm edge on the ≥ 18 mm radii is below 12 µm).
+pub const SEATING_EDGE_M: f64 = 1.3e-3;
+
+/// Simulated steps of the load ramp that brings the seated knee to full body weight before the
+/// loaded pose is taken.
+const RAMP_STEPS: usize = 200;
+
+/// Steps at full load after the ramp.
+const HOLD_STEPS: usize = 40;
+
+/// A prosthesis generated from the default design at a given edge length, loaded through the
+/// same files and loader as a user's STL, with its cropped contact surfaces.
+pub struct BenchProsthesis {
+    /// The loaded prosthesis (metres, project frame).
+    pub prosthesis: Prosthesis,
+    /// Its articular contact surfaces.
+    pub surfaces: ContactSurfaces,
+    /// Triangles of the generated femoral component.
+    pub femur_triangles: usize,
+    /// Triangles of the generated tibial and patellar components.
+    pub other_triangles: usize,
+}
+
+impl BenchProsthesis {
+    /// Generates the default stand-in at `edge_m` into `dir` and loads it.
+    pub fn generate(edge_m: f64, dir: &Path) -> anyhow::Result<Self> {
+        let design = ProsthesisDesign::multi_radius_primary();
+        let g = design
+            .generate(Resolution::Edge(edge_m))
+            .with_context(|| format!("generating {} at {edge_m} m", design.name))?;
+        g.write(dir)?;
+        let count = |v: &[kneesim::mesh::SurfaceMesh]| {
+            v.iter().map(|m| m.triangle_count()).sum::<usize>()
+        };
+        let femur_triangles = count(&g.femur);
+        let other_triangles = count(&g.tibia) + count(&g.patella);
+        let path = dir.join(format!("{}.stl", g.name));
+        let prosthesis =
+            Prosthesis::load(&path).with_context(|| format!("loading {}", path.display()))?;
+        let surfaces = ContactSurfaces::new(&prosthesis, &CropSettings::default());
+        Ok(Self {
+            prosthesis,
+            surfaces,
+            femur_triangles,
+            other_triangles,
+        })
+    }
+}
+
+/// The knee seated at a flexion and brought to full body weight: the body poses and the
+/// quadriceps rest length that holds them.
+#[derive(Debug, Clone)]
+pub struct LoadedKnee {
+    /// Poses after the load ramp (the seating's other fields as seated).
+    pub pose: SeatedPose,
+    /// Quadriceps rest length (m) at full load.
+    pub quadriceps_rest_m: f64,
+    /// Hip load (N): the body weight.
+    pub load_n: f64,
+    /// Flexion (°) as seated and after the ramp.
+    pub flexion_deg: [f64; 2],
+}
+
+impl LoadedKnee {
+    /// Seats `p` at `flexion_deg`, estimates the quadriceps tension that holds the load by
+    /// virtual work (`F = W·Δh_hip/Δl_quadriceps` between the seated poses at the flexion and
+    /// 2° more, as the squat does), ramps the load on over [`RAMP_STEPS`] steps (ADAMS STEP),
+    /// holds it [`HOLD_STEPS`] steps, and keeps the resulting poses.
+    pub fn new(
+        p: &BenchProsthesis,
+        settings: &SquatSettings,
+        flexion_deg: f64,
+    ) -> anyhow::Result<Self> {
+        let (pr, surfaces) = (&p.prosthesis, &p.surfaces);
+        let seat = |deg: f64| {
+            SeatedPose::seat(
+                pr,
+                surfaces,
+                &SeatingSettings {
+                    flexion_deg: deg,
+                    ..SeatingSettings::default()
+                },
+            )
+            .with_context(|| format!("seating {} at {deg}°", pr.name))
+        };
+        let seated = seat(flexion_deg)?;
+        let next = seat(flexion_deg + 2.0)?;
+        let lm = &pr.landmarks;
+        let hip = |s: &SeatedPose| (s.femur * lm.femur.hip).y;
+        let quad = |s: &SeatedPose| {
+            ((s.femur * lm.femur.quadriceps_origin)
+                - (s.patella * lm.patella.quadriceps_attachment))
+                .norm()
+        };
+        let w = pr.anthropometry.body_weight;
+        let preload = w * (hip(&seated) - hip(&next)) / (quad(&next) - quad(&seated));
+        let k = settings.quadriceps_stiffness_n_per_mm * 1e3;
+        let l0 = quad(&seated);
+        let mut world = SquatWorld::new(pr, surfaces, &seated, settings, l0)?;
+        let ramp = AdamsStep::new(0.0, 0.0, RAMP_STEPS as f64, w);
+        for i in 1..=RAMP_STEPS + HOLD_STEPS {
+            let load = ramp.value(i as f64);
+            world.set_quadriceps_rest_length(l0 - preload * (load / w) / k);
+            world.step(load);
+        }
+        let mut pose = seated.clone();
+        pose.femur = world.body_state(world.femur).pose;
+        pose.tibia = world.body_state(world.tibia).pose;
+        pose.patella = world.body_state(world.patella).pose;
+        pose.flexion = world.flexion();
+        let c = world.contacts();
+        anyhow::ensure!(
+            !c.medial.points.is_empty()
+                && !c.lateral.points.is_empty()
+                && !c.patellofemoral.points.is_empty(),
+            "the loaded knee at {flexion_deg}° lost a contact during the ramp"
+        );
+        Ok(Self {
+            pose,
+            quadriceps_rest_m: l0 - preload / k,
+            load_n: w,
+            flexion_deg: [flexion_deg, world.flexion().to_degrees()],
+        })
+    }
+
+    /// A fresh world of `p` at the loaded pose (bodies at rest), stepped `settle` steps at full
+    /// load so that the contacts carry it.
+    pub fn world(
+        &self,
+        p: &BenchProsthesis,
+        settings: &SquatSettings,
+        settle: usize,
+    ) -> anyhow::Result<SquatWorld> {
+        let mut world = SquatWorld::new(
+            &p.prosthesis,
+            &p.surfaces,
+            &self.pose,
+            settings,
+            self.quadriceps_rest_m,
+        )?;
+        for _ in 0..settle {
+            world.step(self.load_n);
+        }
+        Ok(world)
+    }
+}
