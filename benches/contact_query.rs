@@ -125,9 +125,7 @@ fn contact_query(c: &mut Criterion) {
         let mut group = c.benchmark_group(format!("contact_query/{model}"));
         group.sampling_mode(SamplingMode::Flat);
         for (name, edge_m) in TESSELLATIONS {
-            let sub = dir.path().join(name);
-            std::fs::create_dir_all(&sub).expect("temporary directory");
-            let p = BenchProsthesis::generate(edge_m, &sub).expect("tessellation");
+            let p = BenchProsthesis::generate(edge_m, &dir.path().join(name)).expect("tessellation");
             group.sample_size(if edge_m < 1e-3 { 10 } else { 20 });
             for knee in &loaded {
                 let mut scene = Scene::new(&p, knee, settings.solver.prediction_distance_m);
@@ -145,5 +143,10 @@ fn contact_query(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, contact_query);
+criterion_group! {
+    name = benches;
+    // No plots: criterion's plotters backend needs system fonts the machines do not have.
+    config = Criterion::default().without_plots();
+    targets = contact_query
+}
 criterion_main!(benches);

@@ -3,7 +3,7 @@
 //! components of about 5k, 20k, 80k and 320k triangles, for every contact model.
 //!
 //! Bench ids: `contact_step/<model>/<tessellation>/<flexion>deg`. The knee is seated and
-//! loaded once per flexion on the 20k tessellation (see `support::SEATING_EDGE_M`); every
+//! loaded once per flexion on the 5k tessellation (see `support::SEATING_EDGE_M`); every
 //! tessellation starts from those poses. Each timed run of steps starts from a fresh world at the
 //! loaded pose (settled for a few untimed steps) and is at most `CHUNK_STEPS` long, so the
 //! knee, which no controller holds here, stays where it was loaded.
@@ -33,9 +33,7 @@ fn contact_step(c: &mut Criterion) {
         let mut group = c.benchmark_group(format!("contact_step/{model}"));
         group.sampling_mode(SamplingMode::Flat);
         for (name, edge_m) in TESSELLATIONS {
-            let sub = dir.path().join(name);
-            std::fs::create_dir_all(&sub).expect("temporary directory");
-            let p = BenchProsthesis::generate(edge_m, &sub).expect("tessellation");
+            let p = BenchProsthesis::generate(edge_m, &dir.path().join(name)).expect("tessellation");
             if edge_m < 1e-3 {
                 group.sample_size(10);
                 group.warm_up_time(Duration::from_secs(1));
@@ -78,5 +76,10 @@ fn contact_step(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, contact_step);
+criterion_group! {
+    name = benches;
+    // No plots: criterion's plotters backend needs system fonts the machines do not have.
+    config = Criterion::default().without_plots();
+    targets = contact_step
+}
 criterion_main!(benches);

@@ -34,5 +34,10 @@ fn postprocess(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, postprocess);
+criterion_group! {
+    name = benches;
+    // No plots: criterion's plotters backend needs system fonts the machines do not have.
+    config = Criterion::default().without_plots();
+    targets = postprocess
+}
 criterion_main!(benches);

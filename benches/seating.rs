@@ -25,5 +25,10 @@ fn seating(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, seating);
+criterion_group! {
+    name = benches;
+    // No plots: criterion's plotters backend needs system fonts the machines do not have.
+    config = Criterion::default().without_plots();
+    targets = seating
+}
 criterion_main!(benches);

@@ -40,5 +40,10 @@ fn squat(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, squat);
+criterion_group! {
+    name = benches;
+    // No plots: criterion's plotters backend needs system fonts the machines do not have.
+    config = Criterion::default().without_plots();
+    targets = squat
+}
 criterion_main!(benches);

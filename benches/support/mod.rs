@@ -10,7 +10,7 @@ use std::path::Path;
 use anyhow::Context;
 use kneesim::design::{ProsthesisDesign, Resolution};
 use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
-use kneesim::squat::{AdamsStep, SquatSettings, SquatWorld};
+use kneesim::squat::{AdamsStep, Drive, SquatSettings, SquatWorld};
 
 /// The contact models every contact bench runs, by the name used in the bench ids and in
 /// BENCHMARKS.md. Adding a model is one line here.
@@ -26,19 +26,22 @@ pub fn contact_models() -> Vec<(&'static str, SquatSettings)> {
 pub const FLEXIONS_DEG: [f64; 3] = [20.0, 60.0, 100.0];
 
 /// Tessellations of the default stand-in, by the bench id, and the triangulation edge length
-/// (m) that gives a femoral component of about that many triangles (measured: see
-/// BENCHMARKS.md; triangles ∝ 1/edge²).
+/// (m) that gives a femoral component of about that many triangles (measured: 4,892, 19,734,
+/// 79,516 and 319,730; the tibial insert and patellar button have about 0.35 and 0.33 times the
+/// femoral count each).
 pub const TESSELLATIONS: [(&str, f64); 4] = [
-    ("5k", 2.6e-3),
-    ("20k", 1.3e-3),
-    ("80k", 0.65e-3),
-    ("320k", 0.325e-3),
+    ("5k", 2.2e-3),
+    ("20k", 1.06e-3),
+    ("80k", 0.515e-3),
+    ("320k", 0.255e-3),
 ];
 
-/// Edge length (m) at which the knee is seated and loaded once per flexion; the finer
-/// tessellations of the same geometry start from these poses (seating a 320k-triangle mesh
-/// takes minutes; the chord sag of a 1.3 mm edge on the ≥ 18 mm radii is below 12 µm).
-pub const SEATING_EDGE_M: f64 = 1.3e-3;
+/// Edge length (m) at which the knee is seated and loaded once per flexion: the 5k
+/// tessellation. The finer tessellations of the same geometry start from these poses (seating
+/// and loading the 20k one already takes minutes, the 320k one far longer). Their facets lie
+/// up to the chord sag of the coarse one, e²/8R ≈ 34 µm on the 18 mm radius, further out, which
+/// the settling steps of [`LoadedKnee::world`] push out at the solver's corrective velocity.
+pub const SEATING_EDGE_M: f64 = 2.2e-3;
 
 /// Simulated steps of the load ramp that brings the seated knee to full body weight before the
 /// loaded pose is taken.
@@ -67,6 +70,7 @@ impl BenchProsthesis {
         let g = design
             .generate(Resolution::Edge(edge_m))
             .with_context(|| format!("generating {} at {edge_m} m", design.name))?;
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         g.write(dir)?;
         let count = |v: &[kneesim::mesh::SurfaceMesh]| {
             v.iter().map(|m| m.triangle_count()).sum::<usize>()
@@ -92,7 +96,7 @@ impl BenchProsthesis {
 pub struct LoadedKnee {
     /// Poses after the load ramp (the seating's other fields as seated).
     pub pose: SeatedPose,
-    /// Quadriceps rest length (m) at full load.
+    /// Quadriceps rest length (m) that held the loaded pose at the end of the ramp.
     pub quadriceps_rest_m: f64,
     /// Hip load (N): the body weight.
     pub load_n: f64,
@@ -103,8 +107,9 @@ pub struct LoadedKnee {
 impl LoadedKnee {
     /// Seats `p` at `flexion_deg`, estimates the quadriceps tension that holds the load by
     /// virtual work (`F = W·Δh_hip/Δl_quadriceps` between the seated poses at the flexion and
-    /// 2° more, as the squat does), ramps the load on over [`RAMP_STEPS`] steps (ADAMS STEP),
-    /// holds it [`HOLD_STEPS`] steps, and keeps the resulting poses.
+    /// 2° more, as the squat does), ramps the load on over [`RAMP_STEPS`] steps (ADAMS STEP)
+    /// while the squat's flexion controller holds the seated flexion, holds it [`HOLD_STEPS`]
+    /// steps more, and keeps the resulting poses and quadriceps rest length.
     pub fn new(
         p: &BenchProsthesis,
         settings: &SquatSettings,
@@ -137,9 +142,15 @@ impl LoadedKnee {
         let l0 = quad(&seated);
         let mut world = SquatWorld::new(pr, surfaces, &seated, settings, l0)?;
         let ramp = AdamsStep::new(0.0, 0.0, RAMP_STEPS as f64, w);
+        let hold = HoldFlexion::new(settings, seated.flexion, world.dt());
+        let mut correction = 0.0;
+        let mut rest = l0;
         for i in 1..=RAMP_STEPS + HOLD_STEPS {
             let load = ramp.value(i as f64);
-            world.set_quadriceps_rest_length(l0 - preload * (load / w) / k);
+            let schedule = (world.quadriceps().force / preload.max(1.0)).max(1.0);
+            correction += hold.correction(world.flexion(), world.flexion_rate(), schedule);
+            rest = l0 - preload * (load / w) / k + correction;
+            world.set_quadriceps_rest_length(rest);
             world.step(load);
         }
         let mut pose = seated.clone();
@@ -156,7 +167,7 @@ impl LoadedKnee {
         );
         Ok(Self {
             pose,
-            quadriceps_rest_m: l0 - preload / k,
+            quadriceps_rest_m: rest,
             load_n: w,
             flexion_deg: [flexion_deg, world.flexion().to_degrees()],
         })
@@ -181,5 +192,54 @@ impl LoadedKnee {
             world.step(self.load_n);
         }
         Ok(world)
+    }
+}
+
+/// The squat's incremental PID on the quadriceps rest length (`Drive::Controlled`, same gains),
+/// here holding a constant flexion: `du = Kp·s·(de + e·dt/Ti + Td·dė)`.
+struct HoldFlexion {
+    target_rad: f64,
+    dt_s: f64,
+    kp_m_per_rad: f64,
+    integral_time_s: f64,
+    derivative_time_s: f64,
+    previous: std::cell::Cell<(f64, f64)>,
+}
+
+impl HoldFlexion {
+    fn new(settings: &SquatSettings, target_rad: f64, dt_s: f64) -> Self {
+        let (kp, ti, td) = match settings.drive {
+            Drive::Controlled {
+                gain_mm_per_deg,
+                integral_time_s,
+                derivative_time_s,
+                ..
+            } => (
+                gain_mm_per_deg * 1e-3 * 180.0 / std::f64::consts::PI,
+                integral_time_s,
+                derivative_time_s,
+            ),
+            // The load-driven mode has no controller: the knee goes where the load takes it.
+            Drive::LoadDriven { .. } => (0.0, 1.0, 0.0),
+        };
+        Self {
+            target_rad,
+            dt_s,
+            kp_m_per_rad: kp,
+            integral_time_s: ti,
+            derivative_time_s: td,
+            previous: std::cell::Cell::new((0.0, 0.0)),
+        }
+    }
+
+    /// Rest-length increment (m) for the flexion (rad), its rate (rad/s) and the gain
+    /// schedule.
+    fn correction(&self, flexion_rad: f64, rate_rad_s: f64, schedule: f64) -> f64 {
+        let (e_prev, de_prev) = self.previous.get();
+        let (e, de) = (self.target_rad - flexion_rad, -rate_rad_s);
+        self.previous.set((e, de));
+        self.kp_m_per_rad
+            * schedule
+            * ((e - e_prev) + e * self.dt_s / self.integral_time_s + self.derivative_time_s * (de - de_prev))
     }
 }
