@@ -5,7 +5,8 @@
 //! prediction distance), on the loaded, seated default stand-in at 20°, 60° and 100°, for
 //! femoral components of about 5k, 20k, 80k and 320k triangles.
 //!
-//! Bench ids: `contact_query/<model>/<tessellation>/<flexion>deg`. The colliders are the same
+//! Bench ids: `contact_query/<model>/<tessellation>/<flexion>deg` (wall time), or
+//! `contact_query/cpu/<model>/…` with `KNEESIM_BENCH_CLOCK=cpu` (the thread's CPU time). The colliders are the same
 //! cropped articular surfaces `SquatWorld` builds (merged duplicate vertices), at the body poses
 //! of the loaded knee; pairs are the femoral surfaces against the tibial compartments, the post
 //! and the patella, as rapier's collision groups allow. Rapier's broad phase, contact clustering
@@ -21,7 +22,7 @@ use parry3d_f64::query::{
     ContactManifold, ContactManifoldsWorkspace, DefaultQueryDispatcher, PersistentQueryDispatcher,
 };
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};
-use support::{BenchProsthesis, FLEXIONS_DEG, LoadedKnee, SEATING_EDGE_M, TESSELLATIONS};
+use support::{BenchProsthesis, Clock, FLEXIONS_DEG, LoadedKnee, SEATING_EDGE_M, TESSELLATIONS};
 
 /// A collider pair with rapier's persistent per-pair state.
 struct Pair {
@@ -111,6 +112,7 @@ impl Scene {
 
 fn contact_query(c: &mut Criterion) {
     let dir = tempfile::tempdir().expect("temporary directory");
+    let clock = Clock::from_env();
     for (model, settings) in support::contact_models() {
         // Other contact models bring their own query; rapier's is parry's.
         if model != "rapier" {
@@ -122,7 +124,7 @@ fn contact_query(c: &mut Criterion) {
             .iter()
             .map(|&f| LoadedKnee::new(&seating, &settings, f).expect("loaded knee"))
             .collect();
-        let mut group = c.benchmark_group(format!("contact_query/{model}"));
+        let mut group = c.benchmark_group(format!("contact_query/{}{model}", clock.id_prefix()));
         group.sampling_mode(SamplingMode::Flat);
         for (name, edge_m) in TESSELLATIONS {
             let p = BenchProsthesis::generate(edge_m, &dir.path().join(name)).expect("tessellation");
@@ -136,7 +138,15 @@ fn contact_query(c: &mut Criterion) {
                     p.surfaces.triangle_count()
                 );
                 let id = BenchmarkId::new(name, format!("{:.0}deg", knee.flexion_deg[0]));
-                group.bench_function(id, |b| b.iter(|| scene.query()));
+                group.bench_function(id, |b| {
+                    b.iter_custom(|iters| {
+                        let t = clock.now();
+                        for _ in 0..iters {
+                            std::hint::black_box(scene.query());
+                        }
+                        clock.now() - t
+                    })
+                });
             }
         }
         group.finish();

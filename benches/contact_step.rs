@@ -2,7 +2,8 @@
 //! of the loaded, seated default stand-in at 20°, 60° and 100° of flexion, for femoral
 //! components of about 5k, 20k, 80k and 320k triangles, for every contact model.
 //!
-//! Bench ids: `contact_step/<model>/<tessellation>/<flexion>deg`. The knee is seated and
+//! Bench ids: `contact_step/<model>/<tessellation>/<flexion>deg` (wall time), or
+//! `contact_step/cpu/<model>/…` with `KNEESIM_BENCH_CLOCK=cpu` (the thread's CPU time). The knee is seated and
 //! loaded once per flexion on the 5k tessellation (see `support::SEATING_EDGE_M`); every
 //! tessellation starts from those poses. Each timed run of steps starts from a fresh world at the
 //! loaded pose (settled for a few untimed steps) and is at most `CHUNK_STEPS` long, so the
@@ -10,10 +11,10 @@
 
 mod support;
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
-use support::{BenchProsthesis, FLEXIONS_DEG, LoadedKnee, SEATING_EDGE_M, TESSELLATIONS};
+use support::{BenchProsthesis, Clock, FLEXIONS_DEG, LoadedKnee, SEATING_EDGE_M, TESSELLATIONS};
 
 /// Untimed steps at full load on each fresh world before timing.
 const SETTLE_STEPS: usize = 3;
@@ -23,6 +24,7 @@ const CHUNK_STEPS: u64 = 25;
 
 fn contact_step(c: &mut Criterion) {
     let dir = tempfile::tempdir().expect("temporary directory");
+    let clock = Clock::from_env();
     for (model, settings) in support::contact_models() {
         let seating = BenchProsthesis::generate(SEATING_EDGE_M, &dir.path().join("seating"))
             .expect("seating tessellation");
@@ -30,7 +32,7 @@ fn contact_step(c: &mut Criterion) {
             .iter()
             .map(|&f| LoadedKnee::new(&seating, &settings, f).expect("loaded knee"))
             .collect();
-        let mut group = c.benchmark_group(format!("contact_step/{model}"));
+        let mut group = c.benchmark_group(format!("contact_step/{}{model}", clock.id_prefix()));
         group.sampling_mode(SamplingMode::Flat);
         for (name, edge_m) in TESSELLATIONS {
             let p = BenchProsthesis::generate(edge_m, &dir.path().join(name)).expect("tessellation");
@@ -60,11 +62,11 @@ fn contact_step(c: &mut Criterion) {
                             let mut world = knee
                                 .world(&p, &settings, SETTLE_STEPS)
                                 .expect("world at the loaded pose");
-                            let t = Instant::now();
+                            let t = clock.now();
                             for _ in 0..n {
                                 world.step(knee.load_n);
                             }
-                            spent += t.elapsed();
+                            spent += clock.now() - t;
                             left -= n;
                         }
                         spent

@@ -2,8 +2,12 @@
 //! settle, controlled descent 20°→120°, recording and health checks every step): about a minute
 //! in a release build, so ten samples of one squat each (plus one warm-up squat) make this bench
 //! take about 11 minutes. The µs per step of each run are printed from its `RunSummary`.
+//! Bench id `squat/multi-radius-primary/20-120deg` (wall time), or `squat/cpu/…` with
+//! `KNEESIM_BENCH_CLOCK=cpu` (the thread's CPU time).
 
-use std::time::{Duration, Instant};
+mod support;
+
+use std::time::Duration;
 
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
 use kneesim::prosthesis::Prosthesis;
@@ -13,14 +17,18 @@ fn squat(c: &mut Criterion) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl");
     let p = Prosthesis::load(&path).expect("the shipped default stand-in");
     let settings = SquatSettings::default();
-    let mut group = c.benchmark_group("squat");
+    let clock = support::Clock::from_env();
+    let mut group = c.benchmark_group(match clock {
+        support::Clock::Wall => "squat",
+        support::Clock::ThreadCpu => "squat/cpu",
+    });
     group.sample_size(10);
     group.sampling_mode(SamplingMode::Flat);
     group.warm_up_time(Duration::from_millis(1));
     group.measurement_time(Duration::from_secs(600));
     group.bench_function("multi-radius-primary/20-120deg", |b| {
         b.iter_custom(|iters| {
-            let t = Instant::now();
+            let t = clock.now();
             for _ in 0..iters {
                 let run = SquatSimulation::run(&p, &settings, &mut |_| {}).expect("the default squat completes");
                 let s = &run.summary;
@@ -34,7 +42,7 @@ fn squat(c: &mut Criterion) {
                     s.flexion_range_deg[1]
                 );
             }
-            t.elapsed()
+            clock.now() - t
         })
     });
     group.finish();

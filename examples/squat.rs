@@ -174,7 +174,8 @@ fn main() -> anyhow::Result<()> {
                 Some(&p.tibia.mesh),
             )?;
             println!("{}", serde_json::to_string_pretty(&run.summary)?);
-            println!("results in {}", out.display());
+            let cost = kneesim::report::step_cost(&timing).unwrap_or_default();
+            println!("results in {} ({cost})", out.display());
             Ok(())
         }
         Err(SquatError::Unhealthy {

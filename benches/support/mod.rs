@@ -12,6 +12,56 @@ use kneesim::design::{ProsthesisDesign, Resolution};
 use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
 use kneesim::squat::{AdamsStep, Drive, SquatSettings, SquatWorld};
 
+/// What the contact benches time: wall-clock time (criterion's default), or with
+/// `KNEESIM_BENCH_CLOCK=cpu` the CPU time of the benchmarking thread, which on a shared,
+/// oversubscribed machine leaves out the time other processes held the core (it still includes
+/// their cache and memory-bandwidth interference).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Clock {
+    /// Wall-clock time (`std::time::Instant`).
+    Wall,
+    /// This thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`).
+    ThreadCpu,
+}
+
+impl Clock {
+    /// The clock chosen by `KNEESIM_BENCH_CLOCK` (`wall`, the default, or `cpu`).
+    pub fn from_env() -> Self {
+        match std::env::var("KNEESIM_BENCH_CLOCK").as_deref() {
+            Ok("cpu") => Clock::ThreadCpu,
+            _ => Clock::Wall,
+        }
+    }
+
+    /// Time since an arbitrary fixed origin of this clock.
+    pub fn now(self) -> std::time::Duration {
+        match self {
+            Clock::Wall => {
+                static ORIGIN: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
+                ORIGIN.get_or_init(std::time::Instant::now).elapsed()
+            }
+            Clock::ThreadCpu => {
+                let mut ts = libc::timespec {
+                    tv_sec: 0,
+                    tv_nsec: 0,
+                };
+                // SAFETY: `ts` is a valid, writable timespec; CLOCK_THREAD_CPUTIME_ID exists on
+                // every Linux, and a failure leaves `ts` at zero.
+                unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+                std::time::Duration::new(ts.tv_sec as u64, ts.tv_nsec as u32)
+            }
+        }
+    }
+
+    /// The name used in the bench group ids ("" for wall time, "cpu/" for CPU time).
+    pub fn id_prefix(self) -> &'static str {
+        match self {
+            Clock::Wall => "",
+            Clock::ThreadCpu => "cpu/",
+        }
+    }
+}
+
 /// The contact models every contact bench runs, by the name used in the bench ids and in
 /// BENCHMARKS.md. Adding a model is one line here.
 pub fn contact_models() -> Vec<(&'static str, SquatSettings)> {

@@ -13,4 +13,4 @@ pub use provenance::{InputFile, Provenance, sha256_file};
 pub use report_error::ReportError;
 pub use report_summary::{ChiAt, ReportSummary};
 pub use squat_report::SquatReport;
-pub use wall_clock::{WALL_CLOCK_KEYS, split_wall_clock};
+pub use wall_clock::{WALL_CLOCK_KEYS, split_wall_clock, step_cost};
