@@ -1,13 +1,15 @@
 //! The post-processor alone: `SlideRollAnalysis::run` (contact tracks, tangential velocities,
 //! path arc lengths, flexion by Eq. 3.57 and Grood & Suntay, monotonic descent, χ bins) on a
-//! whole squat recorded in the setup — the coarse default stand-in, default settings,
-//! 20°→120° (about 20 s of setup; the analysis cost depends on the samples, not the mesh).
+//! squat recorded in the setup — the coarse default stand-in, default settings, from 20° until
+//! it reaches 120° or a health check stops it (at 117.9°, penetration, on the measured build):
+//! the partial trajectory is what the squat example re-analyses then (about 40 s of setup; the
+//! analysis cost depends on the samples, not the mesh).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kneesim::design::{ProsthesisDesign, Resolution};
 use kneesim::prosthesis::Prosthesis;
 use kneesim::slideroll::{Settings, SlideRollAnalysis};
-use kneesim::squat::{SquatSettings, SquatSimulation};
+use kneesim::squat::{SquatError, SquatSettings, SquatSimulation};
 
 fn postprocess(c: &mut Criterion) {
     let dir = tempfile::tempdir().expect("temporary directory");
@@ -16,14 +18,26 @@ fn postprocess(c: &mut Criterion) {
         .expect("coarse stand-in");
     g.write(dir.path()).expect("write the stand-in");
     let p = Prosthesis::load(&dir.path().join(format!("{}.stl", g.name))).expect("load it");
-    let run = SquatSimulation::run(&p, &SquatSettings::default(), &mut |_| {})
-        .unwrap_or_else(|e| panic!("the coarse squat: {e}"));
-    let tr = run.trajectory;
+    let tr = match SquatSimulation::run(&p, &SquatSettings::default(), &mut |_| {}) {
+        Ok(run) => run.trajectory,
+        Err(SquatError::Unhealthy {
+            trajectory,
+            problem,
+            ..
+        }) => {
+            eprintln!("postprocess: the coarse squat stopped early ({problem}); using its partial trajectory");
+            *trajectory
+        }
+        Err(e) => panic!("the coarse squat: {e}"),
+    };
+    let flexion_deg = |s: Option<&kneesim::trajectory::Sample>| {
+        s.map_or(f64::NAN, |s| kneesim::trajectory::ForceRow::flexion(s).to_degrees())
+    };
     eprintln!(
         "postprocess: {} samples, flexion {:.1}° → {:.1}°",
         tr.samples.len(),
-        run.summary.flexion_range_deg[0],
-        run.summary.flexion_range_deg[1]
+        flexion_deg(tr.samples.first()),
+        flexion_deg(tr.samples.last())
     );
     let settings = Settings::default();
     let mut group = c.benchmark_group("postprocess");

@@ -4,9 +4,12 @@ Reads the scene written by `cargo run --release --example peer_scene -- --out DI
 (femur.stl, tibia.stl, patella.stl in mm, model frame; scene.json in SI units), decomposes
 each component into convex parts with CoACD (MuJoCo collides convex hulls only), builds the
 same three bodies, joints, springs and load as kneesim's SquatWorld as far as MuJoCo allows,
-steps it and prints one JSON line with the microseconds per step.
+steps it as the bench does (runs of at most 25 steps from the loaded pose at rest, after 3
+untimed steps) and prints one JSON line with the microseconds per step and what the contacts
+did (mean contact count, tibiofemoral normal force, deepest penetration, hip drop and flexion
+change over a run).
 
-    python mujoco_peer.py DIR [--steps 4000] [--warmup 400]
+    python mujoco_peer.py DIR [--steps 4000]
 
 What maps how:
 - femur: a slide joint along world y and a ball joint at the hip (kneesim: hip point held
@@ -34,6 +37,11 @@ import numpy as np
 
 import coacd
 import mujoco
+
+
+# The contact_step bench's chunking (benches/contact_step.rs).
+SETTLE_STEPS = 3
+CHUNK_STEPS = 25
 
 
 def read_stl_mm(path):
@@ -165,7 +173,6 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dir", type=Path)
     ap.add_argument("--steps", type=int, default=4000)
-    ap.add_argument("--warmup", type=int, default=400)
     args = ap.parse_args()
     scene = json.loads((args.dir / "scene.json").read_text())
     parts, decomposition_s = {}, {}
@@ -175,28 +182,47 @@ def main():
     d = mujoco.MjData(m)
     d.ctrl[0] = -scene["load_n"]
     mujoco.mj_forward(m, d)
-    hip0 = d.site("hip").xpos.copy()
-    flex0 = flexion_deg(m, d)
-    mujoco.mj_step(m, d, nstep=args.warmup)
-    t, cpu = time.perf_counter(), time.thread_time()
-    mujoco.mj_step(m, d, nstep=args.steps)
-    spent, spent_cpu = time.perf_counter() - t, time.thread_time() - cpu
-    ncon, tibial_force, deepest = contact_state(m, d)
+    qpos0 = d.qpos.copy()
+    # As in the contact_step bench: no controller holds the knee, so every timed run of at most
+    # CHUNK_STEPS starts again from the loaded pose at rest, after SETTLE_STEPS untimed steps.
+    spent = spent_cpu = 0.0
+    contacts, forces, deepest, drops, flexions = [], [], 0.0, [], []
+    left = args.steps
+    while left > 0:
+        n = min(left, CHUNK_STEPS)
+        mujoco.mj_resetData(m, d)
+        d.qpos[:] = qpos0
+        d.ctrl[0] = -scene["load_n"]
+        mujoco.mj_forward(m, d)
+        hip0, flex0 = d.site("hip").xpos[1], flexion_deg(m, d)
+        mujoco.mj_step(m, d, nstep=SETTLE_STEPS)
+        t, cpu = time.perf_counter(), time.thread_time()
+        mujoco.mj_step(m, d, nstep=n)
+        spent += time.perf_counter() - t
+        spent_cpu += time.thread_time() - cpu
+        left -= n
+        ncon, tibial_force, deep = contact_state(m, d)
+        contacts.append(ncon)
+        forces.append(tibial_force)
+        deepest = max(deepest, deep)
+        drops.append(hip0 - d.site("hip").xpos[1])
+        flexions.append(flexion_deg(m, d) - flex0)
     out = {
         "engine": f"mujoco {mujoco.__version__}",
         "us_per_step": spent * 1e6 / args.steps,
         "cpu_us_per_step": spent_cpu * 1e6 / args.steps,
         "steps": args.steps,
+        "chunk_steps": CHUNK_STEPS,
         "dt_s": m.opt.timestep,
         "convex_parts": {k: len(v) for k, v in parts.items()},
         "coacd_s": decomposition_s,
-        "contacts": ncon,
-        "tibiofemoral_normal_force_n": tibial_force,
+        "mean_contacts": float(np.mean(contacts)),
+        "tibiofemoral_normal_force_n": float(np.mean(forces)),
         "load_n": scene["load_n"],
         "deepest_penetration_mm": deepest * 1e3,
-        "hip_drop_mm": float((hip0[1] - d.site("hip").xpos[1]) * 1e3),
-        "flexion_change_deg": float(flexion_deg(m, d) - flex0),
-        "simulated_s": (args.warmup + args.steps) * m.opt.timestep,
+        "hip_drop_mm": float(np.mean(drops) * 1e3),
+        "flexion_change_deg": float(np.mean(flexions)),
+        "simulated_s_per_chunk": (SETTLE_STEPS + CHUNK_STEPS) * m.opt.timestep,
     }
     print(json.dumps(out))
     return 0
