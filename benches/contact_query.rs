@@ -127,7 +127,8 @@ fn contact_query(c: &mut Criterion) {
         let mut group = c.benchmark_group(format!("contact_query/{}{model}", clock.id_prefix()));
         group.sampling_mode(SamplingMode::Flat);
         for (name, edge_m) in TESSELLATIONS {
-            let p = BenchProsthesis::generate(edge_m, &dir.path().join(name)).expect("tessellation");
+            let p =
+                BenchProsthesis::generate(edge_m, &dir.path().join(name)).expect("tessellation");
             group.sample_size(if edge_m < 1e-3 { 10 } else { 20 });
             for knee in &loaded {
                 let mut scene = Scene::new(&p, knee, settings.solver.prediction_distance_m);

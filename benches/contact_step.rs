@@ -35,7 +35,8 @@ fn contact_step(c: &mut Criterion) {
         let mut group = c.benchmark_group(format!("contact_step/{}{model}", clock.id_prefix()));
         group.sampling_mode(SamplingMode::Flat);
         for (name, edge_m) in TESSELLATIONS {
-            let p = BenchProsthesis::generate(edge_m, &dir.path().join(name)).expect("tessellation");
+            let p =
+                BenchProsthesis::generate(edge_m, &dir.path().join(name)).expect("tessellation");
             if edge_m < 1e-3 {
                 group.sample_size(10);
                 group.warm_up_time(Duration::from_secs(1));

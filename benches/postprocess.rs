@@ -25,13 +25,17 @@ fn postprocess(c: &mut Criterion) {
             problem,
             ..
         }) => {
-            eprintln!("postprocess: the coarse squat stopped early ({problem}); using its partial trajectory");
+            eprintln!(
+                "postprocess: the coarse squat stopped early ({problem}); using its partial trajectory"
+            );
             *trajectory
         }
         Err(e) => panic!("the coarse squat: {e}"),
     };
     let flexion_deg = |s: Option<&kneesim::trajectory::Sample>| {
-        s.map_or(f64::NAN, |s| kneesim::trajectory::ForceRow::flexion(s).to_degrees())
+        s.map_or(f64::NAN, |s| {
+            kneesim::trajectory::ForceRow::flexion(s).to_degrees()
+        })
     };
     eprintln!(
         "postprocess: {} samples, flexion {:.1}° → {:.1}°",

@@ -8,7 +8,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
 
 fn seating(c: &mut Criterion) {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl");
     let p = Prosthesis::load(&path).expect("the shipped default stand-in");
     let mut group = c.benchmark_group("seating");
     group.bench_function("crop/multi-radius-primary", |b| {
@@ -18,9 +19,7 @@ fn seating(c: &mut Criterion) {
     group.sample_size(10);
     group.measurement_time(Duration::from_secs(30));
     group.bench_function("seat/multi-radius-primary/20deg", |b| {
-        b.iter(|| {
-            SeatedPose::seat(&p, &surfaces, &SeatingSettings::default()).expect("seated")
-        })
+        b.iter(|| SeatedPose::seat(&p, &surfaces, &SeatingSettings::default()).expect("seated"))
     });
     group.finish();
 }

@@ -14,7 +14,8 @@ use kneesim::prosthesis::Prosthesis;
 use kneesim::squat::{SquatSettings, SquatSimulation};
 
 fn squat(c: &mut Criterion) {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl");
     let p = Prosthesis::load(&path).expect("the shipped default stand-in");
     let settings = SquatSettings::default();
     let clock = support::Clock::from_env();

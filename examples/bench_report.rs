@@ -45,7 +45,8 @@ fn estimate_ms(dir: &Path) -> anyhow::Result<Option<[f64; 3]>> {
     if !path.is_file() {
         return Ok(None);
     }
-    let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let text =
+        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let v: serde_json::Value =
         serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
     let ns = |p: &serde_json::Value| p.as_f64().context("estimates.json without a mean");
@@ -89,14 +90,23 @@ fn read_group(root: &Path, group: &str) -> anyhow::Result<Costs> {
 }
 
 fn cell(c: Option<[f64; 3]>) -> String {
-    c.map_or("–".into(), |[m, lo, hi]| format!("{m:.2} ({lo:.2}–{hi:.2})"))
+    c.map_or("–".into(), |[m, lo, hi]| {
+        format!("{m:.2} ({lo:.2}–{hi:.2})")
+    })
 }
 
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
     let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let root = args.criterion.clone().unwrap_or_else(|| repo.join("target/criterion"));
-    let prefix = if args.clock == ClockArg::Cpu { "cpu_" } else { "" };
+    let root = args
+        .criterion
+        .clone()
+        .unwrap_or_else(|| repo.join("target/criterion"));
+    let prefix = if args.clock == ClockArg::Cpu {
+        "cpu_"
+    } else {
+        ""
+    };
     let work = tempfile::tempdir()?;
     let mut counts = Vec::new();
     for (name, edge_m) in TESSELLATIONS {
@@ -104,14 +114,28 @@ fn main() -> anyhow::Result<()> {
         counts.push((p.femur_triangles, p.surfaces.triangle_count()));
     }
     let mut chart = LineChart::new(
-        "Cost of one step of the loaded knee against femoral triangles (log–log)",
+        format!(
+            "Loaded knee: cost per step (solid) and per contact query (dashed), {}",
+            if args.clock == ClockArg::Cpu {
+                "thread CPU time"
+            } else {
+                "wall clock"
+            }
+        ),
         "log10 femoral component triangles",
         "log10 cost (ms)",
     );
     for (m, (model, _)) in support::contact_models().iter().enumerate() {
         let step = read_group(&root, &format!("contact_step_{prefix}{model}"))?;
         let query = read_group(&root, &format!("contact_query_{prefix}{model}"))?;
-        println!("\n{model} ({}): mean ms (95 % CI)\n", if prefix.is_empty() { "wall clock" } else { "thread CPU time" });
+        println!(
+            "\n{model} ({}): mean ms (95 % CI)\n",
+            if prefix.is_empty() {
+                "wall clock"
+            } else {
+                "thread CPU time"
+            }
+        );
         print!("| femur triangles | collider triangles |");
         for f in FLEXIONS_DEG {
             print!(" step {f:.0}° | query {f:.0}° |");
@@ -124,7 +148,10 @@ fn main() -> anyhow::Result<()> {
             }
             println!();
         }
-        for (what, costs, style) in [("step", &step, SeriesStyle::solid()), ("query", &query, SeriesStyle::dashed())] {
+        for (what, costs, style) in [
+            ("step", &step, SeriesStyle::solid()),
+            ("query", &query, SeriesStyle::dashed()),
+        ] {
             let mut all = Vec::new();
             for (k, f) in FLEXIONS_DEG.iter().enumerate() {
                 let points: Vec<(f64, f64)> = counts
@@ -137,14 +164,25 @@ fn main() -> anyhow::Result<()> {
                     .zip(costs.iter())
                     .filter_map(|(&(_, colliders), c)| c[k].map(|c| (colliders as f64, c[0])))
                     .collect();
-                if let (Some(b), Some(bc)) = (growth_exponent(&points), growth_exponent(&per_collider)) {
-                    println!("{model} {what} {f:.0}°: cost ∝ femoral triangles^{b:.3} (collider triangles^{bc:.3})");
+                if let (Some(b), Some(bc)) =
+                    (growth_exponent(&points), growth_exponent(&per_collider))
+                {
+                    println!(
+                        "{model} {what} {f:.0}°: cost ∝ femoral triangles^{b:.3} (collider triangles^{bc:.3})"
+                    );
                     chart = chart.with_series(
                         Series::new(
                             format!("{model} {what} {f:.0}° (exponent {b:.2})"),
-                            points.iter().map(|&(x, y)| (x.log10(), y.log10())).collect(),
+                            points
+                                .iter()
+                                .map(|&(x, y)| (x.log10(), y.log10()))
+                                .collect(),
                         )
-                        .with_style(style.clone().with_color(kneesim::plot::Rgb::palette(m * 3 + k))),
+                        .with_style(
+                            style
+                                .clone()
+                                .with_color(kneesim::plot::Rgb::palette(m * 3 + k)),
+                        ),
                     );
                 }
                 all.extend(points);
@@ -155,9 +193,14 @@ fn main() -> anyhow::Result<()> {
         }
     }
     let figure = args.figure.unwrap_or_else(|| {
-        repo.join(format!("docs/figures/contact_step_cost{}.png", if prefix.is_empty() { "" } else { "_cpu" }))
+        repo.join(format!(
+            "docs/figures/contact_step_cost{}.png",
+            if prefix.is_empty() { "" } else { "_cpu" }
+        ))
     });
-    chart.write_png(&figure).with_context(|| format!("writing {}", figure.display()))?;
+    chart
+        .write_png(&figure)
+        .with_context(|| format!("writing {}", figure.display()))?;
     println!("\nfigure: {}", figure.display());
     Ok(())
 }

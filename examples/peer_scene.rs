@@ -63,9 +63,7 @@ fn bodies(p: &Prosthesis, settings: &SquatSettings) -> serde_json::Value {
         patella.mass *= f;
         patella.inertia *= f;
     }
-    let body = |m: &kneesim::prosthesis::SegmentMass, com: Point3<f64>| {
-        json!({ "mass_kg": m.mass, "com_m": point(&com), "inertia_kg_m2": [m.inertia.x, m.inertia.y, m.inertia.z] })
-    };
+    let body = |m: &kneesim::prosthesis::SegmentMass, com: Point3<f64>| json!({ "mass_kg": m.mass, "com_m": point(&com), "inertia_kg_m2": [m.inertia.x, m.inertia.y, m.inertia.z] });
     json!({
         "femur": body(&a.femur, femur_com),
         "tibia": body(&a.tibia, tibia_com),
@@ -126,6 +124,7 @@ fn main() -> anyhow::Result<()> {
             "tendon_attachment": point(&lm.patella.tendon_attachment),
         },
         "load_n": knee.load_n,
+        "kneesim_tibiofemoral_force_n": knee.tibiofemoral_force_n,
         "quadriceps": { "stiffness_n_per_m": s.quadriceps_stiffness_n_per_mm * 1e3, "damping_ns_per_m": s.tendon_damping_ns_per_mm * 1e3, "rest_length_m": knee.quadriceps_rest_m },
         "patellar_tendon_length_m": p.anthropometry.patellar_tendon_length,
         "friction": { "static": s.static_friction, "dynamic": s.dynamic_friction },

@@ -48,7 +48,8 @@ print(f"scene: {scene['prosthesis']} {scene['tessellation']} at {scene['flexion_
       f"MuJoCo {peer['convex_parts']} convex parts)")
 print(f"kneesim (rapier trimesh): {kneesim_us:9.1f} µs per step ({clock}; 95% CI {lo:.1f}–{hi:.1f})")
 print(f"MuJoCo {peer['engine'].split()[-1]} (CoACD):    {mujoco_us:9.1f} µs per step ({clock}; {peer['steps']} steps; "
-      f"mean {peer['mean_contacts']:.1f} contacts, tibiofemoral normal force {peer['tibiofemoral_normal_force_n']:.0f} N, "
+      f"mean {peer['mean_contacts']:.1f} contacts, tibiofemoral normal force {peer['tibiofemoral_normal_force_n']:.0f} N "
+      f"(kneesim at the loaded pose: {scene['kneesim_tibiofemoral_force_n']:.0f} N), "
       f"deepest penetration {peer['deepest_penetration_mm']:.3f} mm; per run of {peer['chunk_steps']} steps: hip drop "
       f"{peer['hip_drop_mm']:.3f} mm, flexion change {peer['flexion_change_deg']:+.3f}°)")
 print(f"ratio kneesim / MuJoCo: {kneesim_us / mujoco_us:.1f}")

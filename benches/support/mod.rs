@@ -122,9 +122,8 @@ impl BenchProsthesis {
             .with_context(|| format!("generating {} at {edge_m} m", design.name))?;
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         g.write(dir)?;
-        let count = |v: &[kneesim::mesh::SurfaceMesh]| {
-            v.iter().map(|m| m.triangle_count()).sum::<usize>()
-        };
+        let count =
+            |v: &[kneesim::mesh::SurfaceMesh]| v.iter().map(|m| m.triangle_count()).sum::<usize>();
         let femur_triangles = count(&g.femur);
         let other_triangles = count(&g.tibia) + count(&g.patella);
         let path = dir.join(format!("{}.stl", g.name));
@@ -152,6 +151,9 @@ pub struct LoadedKnee {
     pub load_n: f64,
     /// Flexion (°) as seated and after the ramp.
     pub flexion_deg: [f64; 2],
+    /// Tibiofemoral contact force (N, magnitude of the medial + lateral + cam–post total) at
+    /// the end of the ramp.
+    pub tibiofemoral_force_n: f64,
 }
 
 impl LoadedKnee {
@@ -203,7 +205,7 @@ impl LoadedKnee {
             world.set_quadriceps_rest_length(rest);
             world.step(load);
         }
-        let mut pose = seated.clone();
+        let mut pose = seated;
         pose.femur = world.body_state(world.femur).pose;
         pose.tibia = world.body_state(world.tibia).pose;
         pose.patella = world.body_state(world.patella).pose;
@@ -220,6 +222,10 @@ impl LoadedKnee {
             quadriceps_rest_m: rest,
             load_n: w,
             flexion_deg: [flexion_deg, world.flexion().to_degrees()],
+            tibiofemoral_force_n: (c.medial.total_force()
+                + c.lateral.total_force()
+                + c.cam_post.total_force())
+            .norm(),
         })
     }
 
@@ -290,6 +296,8 @@ impl HoldFlexion {
         self.previous.set((e, de));
         self.kp_m_per_rad
             * schedule
-            * ((e - e_prev) + e * self.dt_s / self.integral_time_s + self.derivative_time_s * (de - de_prev))
+            * ((e - e_prev)
+                + e * self.dt_s / self.integral_time_s
+                + self.derivative_time_s * (de - de_prev))
     }
 }

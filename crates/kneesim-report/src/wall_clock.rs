@@ -19,7 +19,9 @@ pub fn split_wall_clock(mut summary: serde_json::Value) -> (serde_json::Value, s
             }
         }
         let steps = obj.get("steps").and_then(serde_json::Value::as_u64);
-        let wall_s = timing.get("wall_time_s").and_then(serde_json::Value::as_f64);
+        let wall_s = timing
+            .get("wall_time_s")
+            .and_then(serde_json::Value::as_f64);
         if let Some(steps) = steps {
             timing.insert("steps".into(), steps.into());
             if let (Some(wall_s), true) = (wall_s, steps > 0) {
