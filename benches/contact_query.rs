@@ -1,22 +1,28 @@
-//! The contact computation alone, without the solver: for rapier's rigid trimesh contact, the
-//! query its narrow phase runs for every collider pair
-//! (`PersistentQueryDispatcher::contact_manifolds` of parry's `DefaultQueryDispatcher`, BVH
-//! traversal and triangle–triangle manifolds, with a persistent workspace and the solver's
-//! prediction distance), on the loaded, seated default stand-in at 20°, 60° and 100°, for
-//! femoral components of about 5k, 20k, 80k and 320k triangles.
+//! The contact computation alone, without the solver, on the loaded, seated default stand-in
+//! at 20°, 60° and 100°, for femoral components of about 5k, 20k, 80k and 320k triangles:
+//!
+//! - elastic foundation: the loads of its three contacts (`CompliantContacts::evaluate`:
+//!   surface elements against the insert's and the button's height fields) at the loaded
+//!   poses, bodies at rest;
+//! - rapier's rigid trimesh contact: the query its narrow phase runs for every collider pair
+//!   (`PersistentQueryDispatcher::contact_manifolds` of parry's `DefaultQueryDispatcher`: BVH
+//!   traversal and triangle–triangle manifolds, persistent workspace, the solver's prediction
+//!   distance) on the cropped articular surfaces `SquatWorld` builds (merged duplicate
+//!   vertices), the femoral surfaces against the tibial compartments, the post and the patella.
+//!   Rapier's broad phase, contact clustering and solver-contact bookkeeping are not in it
+//!   (they are in `contact_step`).
 //!
 //! Bench ids: `contact_query/<model>/<tessellation>/<flexion>deg` (wall time), or
-//! `contact_query/cpu/<model>/…` with `KNEESIM_BENCH_CLOCK=cpu` (the thread's CPU time). The colliders are the same
-//! cropped articular surfaces `SquatWorld` builds (merged duplicate vertices), at the body poses
-//! of the loaded knee; pairs are the femoral surfaces against the tibial compartments, the post
-//! and the patella, as rapier's collision groups allow. Rapier's broad phase, contact clustering
-//! and the solver-contact bookkeeping are not in it (they are in `contact_step`).
+//! `contact_query/cpu/<model>/…` with `KNEESIM_BENCH_CLOCK=cpu` (the thread's CPU time).
 
 mod support;
 
 use criterion::{BenchmarkId, Criterion, SamplingMode, criterion_group, criterion_main};
 use kneesim::mesh::SurfaceMesh;
 use kneesim::prosthesis::parry_bridge::{to_glam_point, to_pose};
+use kneesim::squat::{CompliantContacts, ContactModel};
+use kneesim::trajectory::BodyState;
+use nalgebra::{Isometry3, Vector3};
 use parry3d_f64::math::Pose;
 use parry3d_f64::query::{
     ContactManifold, ContactManifoldsWorkspace, DefaultQueryDispatcher, PersistentQueryDispatcher,
@@ -110,14 +116,20 @@ impl Scene {
     }
 }
 
+/// A body at rest at `pose`.
+fn at_rest(pose: Isometry3<f64>) -> BodyState {
+    BodyState {
+        pose,
+        linvel: Vector3::zeros(),
+        angvel: Vector3::zeros(),
+        com: pose.translation.vector.into(),
+    }
+}
+
 fn contact_query(c: &mut Criterion) {
     let dir = tempfile::tempdir().expect("temporary directory");
     let clock = Clock::from_env();
     for (model, settings) in support::contact_models() {
-        // Other contact models bring their own query; rapier's is parry's.
-        if model != "rapier" {
-            continue;
-        }
         let seating = BenchProsthesis::generate(SEATING_EDGE_M, &dir.path().join("seating"))
             .expect("seating tessellation");
         let loaded: Vec<LoadedKnee> = FLEXIONS_DEG
@@ -131,10 +143,30 @@ fn contact_query(c: &mut Criterion) {
                 BenchProsthesis::generate(edge_m, &dir.path().join(name)).expect("tessellation");
             group.sample_size(if edge_m < 1e-3 { 10 } else { 20 });
             for knee in &loaded {
-                let mut scene = Scene::new(&p, knee, settings.solver.prediction_distance_m);
-                let points = scene.query();
+                let mut query: Box<dyn FnMut() -> usize> = match settings.contact {
+                    ContactModel::Rapier => {
+                        let mut scene = Scene::new(&p, knee, settings.solver.prediction_distance_m);
+                        Box::new(move || scene.query())
+                    }
+                    ContactModel::ElasticFoundation => {
+                        let mut contacts = CompliantContacts::new(
+                            &p.surfaces,
+                            &p.prosthesis.contact_material,
+                            &settings,
+                        )
+                        .expect("compliant contacts");
+                        let [femur, tibia, patella] =
+                            [knee.pose.femur, knee.pose.tibia, knee.pose.patella].map(at_rest);
+                        Box::new(move || {
+                            let loads = contacts.evaluate(&femur, &tibia, &patella, None);
+                            std::hint::black_box(&loads);
+                            contacts.candidate_counts().iter().sum()
+                        })
+                    }
+                };
+                let points = query();
                 eprintln!(
-                    "contact_query/{model}/{name}/{:.0}deg: {} colliders' triangles, {points} contact points",
+                    "contact_query/{model}/{name}/{:.0}deg: {} colliders' triangles, {points} contact points or candidate elements",
                     knee.flexion_deg[0],
                     p.surfaces.triangle_count()
                 );
@@ -143,7 +175,7 @@ fn contact_query(c: &mut Criterion) {
                     b.iter_custom(|iters| {
                         let t = clock.now();
                         for _ in 0..iters {
-                            std::hint::black_box(scene.query());
+                            std::hint::black_box(query());
                         }
                         clock.now() - t
                     })

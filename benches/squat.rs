@@ -1,8 +1,9 @@
-//! A whole squat of the shipped default stand-in with the default settings (seating, load ramp,
-//! settle, controlled descent 20°→120°, recording and health checks every step): about a minute
-//! in a release build, so ten samples of one squat each (plus one warm-up squat) make this bench
-//! take about 11 minutes. The µs per step of each run are printed from its `RunSummary`.
-//! Bench id `squat/multi-radius-primary/20-120deg` (wall time), or `squat/cpu/…` with
+//! A whole squat of the shipped default stand-in with the default settings and each contact
+//! model (seating, load ramp, settle, controlled descent 20°→120°, recording and health checks
+//! every step): about a minute in a release build on an idle core, so ten samples of one squat
+//! each (plus one warm-up squat) make this bench take about 11 minutes per contact model. The
+//! µs per step of each run are printed from its `RunSummary`. Bench id
+//! `squat/<model>/multi-radius-primary/20-120deg` (wall time), or `squat/cpu/<model>/…` with
 //! `KNEESIM_BENCH_CLOCK=cpu` (the thread's CPU time).
 
 mod support;
@@ -11,13 +12,12 @@ use std::time::Duration;
 
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
 use kneesim::prosthesis::Prosthesis;
-use kneesim::squat::{SquatSettings, SquatSimulation};
+use kneesim::squat::SquatSimulation;
 
 fn squat(c: &mut Criterion) {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl");
     let p = Prosthesis::load(&path).expect("the shipped default stand-in");
-    let settings = SquatSettings::default();
     let clock = support::Clock::from_env();
     let mut group = c.benchmark_group(match clock {
         support::Clock::Wall => "squat",
@@ -27,14 +27,15 @@ fn squat(c: &mut Criterion) {
     group.sampling_mode(SamplingMode::Flat);
     group.warm_up_time(Duration::from_millis(1));
     group.measurement_time(Duration::from_secs(600));
-    group.bench_function("multi-radius-primary/20-120deg", |b| {
+    for (model, settings) in support::contact_models() {
+        group.bench_function(format!("{model}/multi-radius-primary/20-120deg"), |b| {
         b.iter_custom(|iters| {
             let t = clock.now();
             for _ in 0..iters {
                 let run = SquatSimulation::run(&p, &settings, &mut |_| {}).expect("the default squat completes");
                 let s = &run.summary;
                 eprintln!(
-                    "squat: {} steps, {:.1} s simulation + {:.1} s seating, {:.0} µs per step, flexion {:.1}° → {:.1}°",
+                    "squat/{model}: {} steps, {:.1} s simulation + {:.1} s seating, {:.0} µs per step, flexion {:.1}° → {:.1}°",
                     s.steps,
                     s.wall_time_s,
                     s.seating_time_s,
@@ -46,6 +47,7 @@ fn squat(c: &mut Criterion) {
             clock.now() - t
         })
     });
+    }
     group.finish();
 }
 

@@ -32,6 +32,9 @@ struct Args {
     /// Knee flexion at which the knee is seated and loaded (°).
     #[arg(long, default_value_t = 60.0)]
     flexion_deg: f64,
+    /// Contact model that seats and loads the knee (as named in the bench ids).
+    #[arg(long, default_value = "rapier")]
+    contact: String,
 }
 
 /// A pose as translation (m) and unit quaternion (w, x, y, z).
@@ -83,7 +86,7 @@ fn main() -> anyhow::Result<()> {
                 args.tessellation
             )
         })?;
-    let settings = SquatSettings::default();
+    let settings = support::contact_model(&args.contact)?;
     let work = tempfile::tempdir()?;
     let seating = BenchProsthesis::generate(SEATING_EDGE_M, &work.path().join("seating"))?;
     let knee = LoadedKnee::new(&seating, &settings, args.flexion_deg)?;
@@ -109,6 +112,7 @@ fn main() -> anyhow::Result<()> {
     let scene = json!({
         "prosthesis": p.name,
         "tessellation": args.tessellation,
+        "contact_model": args.contact,
         "stl_units": "mm",
         "frame": "model frame of each body: x medio-lateral, y superior, z anterior",
         "triangles": { "femur": p.femur.mesh.triangle_count(), "tibia": p.tibia.mesh.triangle_count(), "patella": p.patella.mesh.triangle_count(), "kneesim_colliders": bench.surfaces.triangle_count() },

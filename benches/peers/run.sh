@@ -3,7 +3,7 @@
 # MuJoCo (benches/peers/mujoco_peer.py, convex parts by CoACD), on the same STL files, and their
 # ratio. Creates its own Python virtual environment in benches/peers/.venv (gitignored).
 #
-#   benches/peers/run.sh [TESSELLATION=20k] [FLEXION_DEG=60]
+#   benches/peers/run.sh [TESSELLATION=20k] [FLEXION_DEG=60] [CONTACT_MODEL=rapier]
 #
 # KNEESIM_BENCH_CLOCK=cpu compares the threads' CPU times instead of wall-clock times.
 # MUJOCO_VERSION / COACD_VERSION pin other versions than the measured ones.
@@ -12,8 +12,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 tess=${1:-20k}
 flex=${2:-60}
+model=${3:-rapier}
 venv="$here/.venv"
-work="$here/.work/$tess-${flex}deg"
+work="$here/.work/$tess-${flex}deg-$model"
 mujoco_version=${MUJOCO_VERSION:-4.0.1}
 coacd_version=${COACD_VERSION:-1.0.14}
 
@@ -25,11 +26,11 @@ fi
 
 cd "$root"
 echo "== scene: $tess femoral tessellation, loaded at ${flex}°" >&2
-cargo run --quiet --release --example peer_scene -- --out "$work" --tessellation "$tess" --flexion-deg "$flex" >&2
+cargo run --quiet --release --example peer_scene -- --out "$work" --tessellation "$tess" --flexion-deg "$flex" --contact "$model" >&2
 
 echo "== kneesim: cargo bench --bench contact_step (this case only)" >&2
-cargo bench --quiet --bench contact_step -- "^contact_step/(cpu/)?rapier/$tess/${flex}deg\$" >&2
-if [ "${KNEESIM_BENCH_CLOCK:-wall}" = cpu ]; then group=contact_step_cpu_rapier; else group=contact_step_rapier; fi
+cargo bench --quiet --bench contact_step -- "^contact_step/(cpu/)?$model/$tess/${flex}deg\$" >&2
+if [ "${KNEESIM_BENCH_CLOCK:-wall}" = cpu ]; then group=contact_step_cpu_$model; else group=contact_step_$model; fi
 estimates="$root/target/criterion/$group/$tess/${flex}deg/new/estimates.json"
 
 echo "== MuJoCo: $here/mujoco_peer.py (CoACD decomposition cached in $work)" >&2
@@ -46,7 +47,7 @@ print(f"scene: {scene['prosthesis']} {scene['tessellation']} at {scene['flexion_
       f"(femur {scene['triangles']['femur']}, tibia {scene['triangles']['tibia']}, patella "
       f"{scene['triangles']['patella']} triangles; kneesim collides {scene['triangles']['kneesim_colliders']}, "
       f"MuJoCo {peer['convex_parts']} convex parts)")
-print(f"kneesim (rapier trimesh): {kneesim_us:9.1f} µs per step ({clock}; 95% CI {lo:.1f}–{hi:.1f})")
+print(f"kneesim ({scene['contact_model']}): {kneesim_us:9.1f} µs per step ({clock}; 95% CI {lo:.1f}–{hi:.1f})")
 print(f"MuJoCo {peer['engine'].split()[-1]} (CoACD):    {mujoco_us:9.1f} µs per step ({clock}; {peer['steps']} steps; "
       f"mean {peer['mean_contacts']:.1f} contacts, tibiofemoral normal force {peer['tibiofemoral_normal_force_n']:.0f} N "
       f"(kneesim at the loaded pose: {scene['kneesim_tibiofemoral_force_n']:.0f} N), "

@@ -10,7 +10,7 @@ use std::path::Path;
 use anyhow::Context;
 use kneesim::design::{ProsthesisDesign, Resolution};
 use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
-use kneesim::squat::{AdamsStep, Drive, SquatSettings, SquatWorld};
+use kneesim::squat::{AdamsStep, ContactModel, DescentController, SquatSettings, SquatWorld};
 
 /// What the contact benches time: wall-clock time (criterion's default), or with
 /// `KNEESIM_BENCH_CLOCK=cpu` the CPU time of the benchmarking thread, which on a shared,
@@ -66,10 +66,32 @@ impl Clock {
 /// BENCHMARKS.md. Adding a model is one line here.
 pub fn contact_models() -> Vec<(&'static str, SquatSettings)> {
     vec![
-        ("rapier", SquatSettings::default()),
-        // When `SquatSettings::contact` lands:
-        // ("elastic-foundation", SquatSettings { contact: ContactModel::ElasticFoundation, ..SquatSettings::default() }),
+        (
+            "rapier",
+            SquatSettings {
+                contact: ContactModel::Rapier,
+                ..SquatSettings::default()
+            },
+        ),
+        (
+            "elastic-foundation",
+            SquatSettings {
+                contact: ContactModel::ElasticFoundation,
+                ..SquatSettings::default()
+            },
+        ),
     ]
+}
+
+/// The settings of a contact model of [`contact_models`] by its name.
+pub fn contact_model(name: &str) -> anyhow::Result<SquatSettings> {
+    contact_models()
+        .into_iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, s)| s)
+        .with_context(|| {
+            format!("unknown contact model {name:?}: use rapier or elastic-foundation")
+        })
 }
 
 /// Knee flexions (°) at which the contact benches step the loaded knee.
@@ -160,7 +182,7 @@ impl LoadedKnee {
     /// Seats `p` at `flexion_deg`, estimates the quadriceps tension that holds the load by
     /// virtual work (`F = W·Δh_hip/Δl_quadriceps` between the seated poses at the flexion and
     /// 2° more, as the squat does), ramps the load on over [`RAMP_STEPS`] steps (ADAMS STEP)
-    /// while the squat's flexion controller holds the seated flexion, holds it [`HOLD_STEPS`]
+    /// while the squat's flexion controller (`DescentController`) holds the seated flexion, holds it [`HOLD_STEPS`]
     /// steps more, and keeps the resulting poses and quadriceps rest length.
     pub fn new(
         p: &BenchProsthesis,
@@ -194,13 +216,20 @@ impl LoadedKnee {
         let l0 = quad(&seated);
         let mut world = SquatWorld::new(pr, surfaces, &seated, settings, l0)?;
         let ramp = AdamsStep::new(0.0, 0.0, RAMP_STEPS as f64, w);
-        let hold = HoldFlexion::new(settings, seated.flexion, world.dt());
-        let mut correction = 0.0;
+        // The squat's controller, which holds the seated flexion until the descent would start
+        // (after the squat's load ramp and settling, longer than this ramp and hold).
+        let mut controller = DescentController::new(settings, seated.flexion, preload);
+        let dt = world.dt();
         let mut rest = l0;
         for i in 1..=RAMP_STEPS + HOLD_STEPS {
             let load = ramp.value(i as f64);
-            let schedule = (world.quadriceps().force / preload.max(1.0)).max(1.0);
-            correction += hold.correction(world.flexion(), world.flexion_rate(), schedule);
+            let correction = controller.step(
+                i as f64 * dt,
+                dt,
+                world.flexion(),
+                world.flexion_rate(),
+                world.quadriceps().force,
+            );
             rest = l0 - preload * (load / w) / k + correction;
             world.set_quadriceps_rest_length(rest);
             world.step(load);
@@ -248,56 +277,5 @@ impl LoadedKnee {
             world.step(self.load_n);
         }
         Ok(world)
-    }
-}
-
-/// The squat's incremental PID on the quadriceps rest length (`Drive::Controlled`, same gains),
-/// here holding a constant flexion: `du = Kp·s·(de + e·dt/Ti + Td·dė)`.
-struct HoldFlexion {
-    target_rad: f64,
-    dt_s: f64,
-    kp_m_per_rad: f64,
-    integral_time_s: f64,
-    derivative_time_s: f64,
-    previous: std::cell::Cell<(f64, f64)>,
-}
-
-impl HoldFlexion {
-    fn new(settings: &SquatSettings, target_rad: f64, dt_s: f64) -> Self {
-        let (kp, ti, td) = match settings.drive {
-            Drive::Controlled {
-                gain_mm_per_deg,
-                integral_time_s,
-                derivative_time_s,
-                ..
-            } => (
-                gain_mm_per_deg * 1e-3 * 180.0 / std::f64::consts::PI,
-                integral_time_s,
-                derivative_time_s,
-            ),
-            // The load-driven mode has no controller: the knee goes where the load takes it.
-            Drive::LoadDriven { .. } => (0.0, 1.0, 0.0),
-        };
-        Self {
-            target_rad,
-            dt_s,
-            kp_m_per_rad: kp,
-            integral_time_s: ti,
-            derivative_time_s: td,
-            previous: std::cell::Cell::new((0.0, 0.0)),
-        }
-    }
-
-    /// Rest-length increment (m) for the flexion (rad), its rate (rad/s) and the gain
-    /// schedule.
-    fn correction(&self, flexion_rad: f64, rate_rad_s: f64, schedule: f64) -> f64 {
-        let (e_prev, de_prev) = self.previous.get();
-        let (e, de) = (self.target_rad - flexion_rad, -rate_rad_s);
-        self.previous.set((e, de));
-        self.kp_m_per_rad
-            * schedule
-            * ((e - e_prev)
-                + e * self.dt_s / self.integral_time_s
-                + self.derivative_time_s * (de - de_prev))
     }
 }
