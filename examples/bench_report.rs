@@ -95,6 +95,76 @@ fn cell(c: Option<[f64; 3]>) -> String {
     })
 }
 
+/// Prints one model's Markdown table of mean costs (ms, 95 % CI) per tessellation and flexion.
+fn print_table(counts: &[(usize, usize)], step: &Costs, query: &Costs) {
+    print!("| femur triangles | collider triangles |");
+    for f in FLEXIONS_DEG {
+        print!(" step {f:.0}° | query {f:.0}° |");
+    }
+    println!("\n|---|---|{}", "---|---|".repeat(FLEXIONS_DEG.len()));
+    for (t, &(femur, colliders)) in counts.iter().enumerate() {
+        print!("| {femur} | {colliders} |");
+        for k in 0..FLEXIONS_DEG.len() {
+            print!(" {} | {} |", cell(step[t][k]), cell(query[t][k]));
+        }
+        println!();
+    }
+}
+
+/// Prints the growth exponents of one model's step and query costs and adds their curves
+/// (log10–log10) to the chart.
+fn fit_and_plot(
+    mut chart: LineChart,
+    model: &str,
+    m: usize,
+    counts: &[(usize, usize)],
+    [step, query]: [&Costs; 2],
+) -> LineChart {
+    for (what, costs, style) in [
+        ("step", step, SeriesStyle::solid()),
+        ("query", query, SeriesStyle::dashed()),
+    ] {
+        let mut all = Vec::new();
+        for (k, f) in FLEXIONS_DEG.iter().enumerate() {
+            let points: Vec<(f64, f64)> = counts
+                .iter()
+                .zip(costs.iter())
+                .filter_map(|(&(femur, _), c)| c[k].map(|c| (femur as f64, c[0])))
+                .collect();
+            let per_collider: Vec<(f64, f64)> = counts
+                .iter()
+                .zip(costs.iter())
+                .filter_map(|(&(_, colliders), c)| c[k].map(|c| (colliders as f64, c[0])))
+                .collect();
+            if let (Some(b), Some(bc)) = (growth_exponent(&points), growth_exponent(&per_collider))
+            {
+                println!(
+                    "{model} {what} {f:.0}°: cost ∝ femoral triangles^{b:.3} (collider triangles^{bc:.3})"
+                );
+                chart = chart.with_series(
+                    Series::new(
+                        format!("{model} {what} {f:.0}° (exponent {b:.2})"),
+                        points
+                            .iter()
+                            .map(|&(x, y)| (x.log10(), y.log10()))
+                            .collect(),
+                    )
+                    .with_style(
+                        style
+                            .clone()
+                            .with_color(kneesim::plot::Rgb::palette(m * 3 + k)),
+                    ),
+                );
+            }
+            all.extend(points);
+        }
+        if let Some(b) = growth_exponent(&all) {
+            println!("{model} {what}, all flexions: cost ∝ femoral triangles^{b:.3}");
+        }
+    }
+    chart
+}
+
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
     let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
@@ -136,61 +206,8 @@ fn main() -> anyhow::Result<()> {
                 "thread CPU time"
             }
         );
-        print!("| femur triangles | collider triangles |");
-        for f in FLEXIONS_DEG {
-            print!(" step {f:.0}° | query {f:.0}° |");
-        }
-        println!("\n|---|---|{}", "---|---|".repeat(FLEXIONS_DEG.len()));
-        for (t, &(femur, colliders)) in counts.iter().enumerate() {
-            print!("| {femur} | {colliders} |");
-            for k in 0..FLEXIONS_DEG.len() {
-                print!(" {} | {} |", cell(step[t][k]), cell(query[t][k]));
-            }
-            println!();
-        }
-        for (what, costs, style) in [
-            ("step", &step, SeriesStyle::solid()),
-            ("query", &query, SeriesStyle::dashed()),
-        ] {
-            let mut all = Vec::new();
-            for (k, f) in FLEXIONS_DEG.iter().enumerate() {
-                let points: Vec<(f64, f64)> = counts
-                    .iter()
-                    .zip(costs.iter())
-                    .filter_map(|(&(femur, _), c)| c[k].map(|c| (femur as f64, c[0])))
-                    .collect();
-                let per_collider: Vec<(f64, f64)> = counts
-                    .iter()
-                    .zip(costs.iter())
-                    .filter_map(|(&(_, colliders), c)| c[k].map(|c| (colliders as f64, c[0])))
-                    .collect();
-                if let (Some(b), Some(bc)) =
-                    (growth_exponent(&points), growth_exponent(&per_collider))
-                {
-                    println!(
-                        "{model} {what} {f:.0}°: cost ∝ femoral triangles^{b:.3} (collider triangles^{bc:.3})"
-                    );
-                    chart = chart.with_series(
-                        Series::new(
-                            format!("{model} {what} {f:.0}° (exponent {b:.2})"),
-                            points
-                                .iter()
-                                .map(|&(x, y)| (x.log10(), y.log10()))
-                                .collect(),
-                        )
-                        .with_style(
-                            style
-                                .clone()
-                                .with_color(kneesim::plot::Rgb::palette(m * 3 + k)),
-                        ),
-                    );
-                }
-                all.extend(points);
-            }
-            if let Some(b) = growth_exponent(&all) {
-                println!("{model} {what}, all flexions: cost ∝ femoral triangles^{b:.3}");
-            }
-        }
+        print_table(&counts, &step, &query);
+        chart = fit_and_plot(chart, model, m, &counts, [&step, &query]);
     }
     let figure = args.figure.unwrap_or_else(|| {
         repo.join(format!(
