@@ -94,16 +94,22 @@ pub struct SegmentOverrides {
     pub patellar_tendon_length_m: Option<f64>,
 }
 
+/// Largest manifest file read (bytes): a manifest with every landmark is a few kilobytes.
+pub const MAX_MANIFEST_BYTES: u64 = 1024 * 1024;
+
 /// A prosthesis manifest (`prosthesis.toml`, or a sidecar `name.toml` beside `name.stl`).
 ///
-/// ```toml
+/// ```
+/// # use kneesim_prosthesis::{Manifest, Side, Units};
+/// let manifest = Manifest::from_toml(
+///     r#"
 /// name = "tp-primary"
 /// units = "mm"            # or "m"
-/// frame = "kneesim"       # or "opensim", or { rotation = [(…),(…),(…)] }
+/// frame = "kneesim"       # or "opensim", or { rotation = [[…], […], […]] }
 /// side = "right"          # decides which side is medial
 /// stl = "tp-primary.stl"  # one file with all three components …
-/// # [components]          # … or one file each
-/// # femur = "femur.stl"; tibia = "tibia.stl"; patella = "patella.stl"
+/// ## [components]         # … or one file each
+/// ## femur = "femur.stl"; tibia = "tibia.stl"; patella = "patella.stl"
 /// [segments]
 /// body_weight_n = 800.0
 /// [landmarks.tibia]
@@ -111,6 +117,15 @@ pub struct SegmentOverrides {
 /// [contact]               # the elastic layer (UHMWPE by default): see ContactMaterial
 /// thickness_m = 0.005
 /// [squat]                 # passed unchanged to the squat simulation settings
+/// initial_flexion_deg = 20.0
+/// "#,
+///     "tp-primary.toml".as_ref(),
+/// )?;
+/// assert_eq!((manifest.units, manifest.side), (Units::Mm, Side::Right));
+/// assert_eq!(manifest.segments.body_weight_n, Some(800.0));
+/// assert_eq!(manifest.contact.thickness_m, 0.005);
+/// assert!(manifest.squat.unwrap().contains_key("initial_flexion_deg"));
+/// # Ok::<(), kneesim_prosthesis::ProsthesisError>(())
 /// ```
 /// Relative paths are relative to the manifest's directory.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
@@ -186,10 +201,26 @@ impl Manifest {
 
     /// Reads a manifest file.
     pub fn read(path: &Path) -> Result<Self, ProsthesisError> {
-        let bytes = std::fs::read(path).map_err(|e| ProsthesisError::Io {
-            path: path.to_path_buf(),
-            source: e,
-        })?;
+        let bytes =
+            kneesim_mesh::read_regular_file(path, MAX_MANIFEST_BYTES).map_err(|refusal| {
+                let source = match refusal {
+                    kneesim_mesh::ReadRefusal::Io(e) => e,
+                    kneesim_mesh::ReadRefusal::NotARegularFile(kind) => std::io::Error::new(
+                        std::io::ErrorKind::InvalidInput,
+                        format!(
+                            "not a regular file but a {kind}: give the path of a .toml manifest"
+                        ),
+                    ),
+                    kneesim_mesh::ReadRefusal::TooLarge(bytes, limit) => std::io::Error::new(
+                        std::io::ErrorKind::InvalidInput,
+                        format!("{bytes} bytes is more than a manifest can need ({limit} bytes)"),
+                    ),
+                };
+                ProsthesisError::Io {
+                    path: path.to_path_buf(),
+                    source,
+                }
+            })?;
         let text = String::from_utf8(bytes).map_err(|e| {
             let at = e.utf8_error().valid_up_to();
             let line = 1 + e.as_bytes()[..at].iter().filter(|&&b| b == b'\n').count();
