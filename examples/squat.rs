@@ -138,7 +138,15 @@ fn main() -> anyhow::Result<()> {
             if let Some(run) = &output.run {
                 println!("{}", serde_json::to_string_pretty(run)?);
             }
-            println!("results in {}", output.dir.display());
+            // The run's cost, as timing.json states it.
+            let cost = match &output.run {
+                Some(run) => {
+                    let (_, timing) = kneesim::report::split_wall_clock(serde_json::to_value(run)?);
+                    kneesim::report::step_cost(&timing).unwrap_or_default()
+                }
+                None => String::new(),
+            };
+            println!("results in {} ({cost})", output.dir.display());
             Ok(())
         }
         stopped @ JobStatus::Stopped { .. } => anyhow::bail!(
