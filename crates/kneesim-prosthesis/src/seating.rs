@@ -454,32 +454,14 @@ impl SeatedPose {
         let knee_w = femur * knee;
         let length = p.anthropometry.patellar_tendon_length;
         let quadriceps_origin = femur * lm.femur.quadriceps_origin;
-        // `cast_touch` holds `fixed` at identity, so the patella is cast in the femur's frame.
-        let place = |beta: f64, tilt: f64| -> Option<(Isometry3<f64>, Touch)> {
-            let carried = rotation_about(knee_w, Vector3::x(), beta) * femur;
-            let pose = rotation_about(carried * lm.patella.dome_apex, Vector3::x(), tilt) * carried;
-            let apex = pose * lm.patella.dome_apex;
-            let dir_w = (knee_w - apex).try_normalize(1e-12)?;
-            // Backed off far enough to clear the femur whatever the tilt (the dome's rim moves
-            // by at most its radius).
-            let back_w = Translation3::from(-dir_w * PATELLA_BACK_OFF_M) * pose;
-            let dir_f = femur.inverse_transform_vector(&dir_w);
-            let touch = cast_touch(
-                &sh.patella,
-                &(femur.inverse() * back_w),
-                dir_f,
-                &sh.femur,
-                s.contact_gap,
-                2.0 * PATELLA_BACK_OFF_M,
-            )
-            .filter(|t| t.distance > 0.0)?;
-            let touch_w = Touch {
-                point: femur * touch.point,
-                normal: femur * touch.normal,
-                ..touch
-            };
-            Some((Translation3::from(dir_w * touch.distance) * back_w, touch_w))
+        let cast = PatellaCast {
+            p,
+            sh,
+            s,
+            femur,
+            knee_w,
         };
+        let place = |beta: f64, tilt: f64| cast.place(beta, tilt);
         let tendon =
             |q: &Isometry3<f64>| (q * lm.patella.tendon_attachment - lm.tibia.tuberosity).norm();
         let range = s.patella_range_deg.to_radians();
@@ -552,5 +534,48 @@ impl SeatedPose {
     /// Femur–tibia gap of one compartment (m).
     pub fn gap(&self, c: Compartment) -> f64 {
         self.compartment_gaps[c as usize]
+    }
+}
+
+/// The patella of stage 2 placed on the femur: carried with it, rotated about the femoral
+/// flexion axis through the knee centre by `beta`, tilted about its dome apex by `tilt`, and
+/// cast onto the femur towards the knee centre.
+struct PatellaCast<'a> {
+    p: &'a Prosthesis,
+    sh: &'a Shapes,
+    s: &'a SeatingSettings,
+    femur: Isometry3<f64>,
+    knee_w: Point3<f64>,
+}
+
+impl PatellaCast<'_> {
+    /// The patella's pose touching the femur and the touch (world), if it touches.
+    fn place(&self, beta: f64, tilt: f64) -> Option<(Isometry3<f64>, Touch)> {
+        let lm = &self.p.landmarks;
+        let (femur, knee_w) = (self.femur, self.knee_w);
+        let carried = rotation_about(knee_w, Vector3::x(), beta) * femur;
+        let pose = rotation_about(carried * lm.patella.dome_apex, Vector3::x(), tilt) * carried;
+        let apex = pose * lm.patella.dome_apex;
+        let dir_w = (knee_w - apex).try_normalize(1e-12)?;
+        // Backed off far enough to clear the femur whatever the tilt (the dome's rim moves
+        // by at most its radius).
+        let back_w = Translation3::from(-dir_w * PATELLA_BACK_OFF_M) * pose;
+        let dir_f = femur.inverse_transform_vector(&dir_w);
+        // `cast_touch` holds `fixed` at identity, so the patella is cast in the femur's frame.
+        let touch = cast_touch(
+            &self.sh.patella,
+            &(femur.inverse() * back_w),
+            dir_f,
+            &self.sh.femur,
+            self.s.contact_gap,
+            2.0 * PATELLA_BACK_OFF_M,
+        )
+        .filter(|t| t.distance > 0.0)?;
+        let touch_w = Touch {
+            point: femur * touch.point,
+            normal: femur * touch.normal,
+            ..touch
+        };
+        Some((Translation3::from(dir_w * touch.distance) * back_w, touch_w))
     }
 }
