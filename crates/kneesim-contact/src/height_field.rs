@@ -42,6 +42,13 @@ pub struct HeightField {
     triangles: Vec<u32>,
 }
 
+/// Bilinear interpolation of the corner values (0,0), (1,0), (0,1), (1,1) at (s, t); NaN if
+/// any corner is.
+#[inline]
+fn bilinear([h00, h10, h01, h11]: [f64; 4], s: f64, t: f64) -> f64 {
+    (h00 * (1.0 - s) + h10 * s) * (1.0 - t) + (h01 * (1.0 - s) + h11 * s) * t
+}
+
 /// Two unit vectors completing `up` to a right-handed frame `(u, v, up)`.
 fn plane_axes(up: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     let seed = if up.x.abs() < 0.9 {
@@ -218,10 +225,10 @@ impl HeightField {
         self.origin + self.u * c.x + self.v * c.y + self.up * c.z
     }
 
-    /// The surface's height above grid coordinates (u, v) (m), if all four surrounding nodes
-    /// are on it: [`sample`](Self::sample) without the normal.
+    /// The grid cell holding grid coordinates (u, v): the index of its first node and the
+    /// fractions (s, t) across it, if the point is inside the grid.
     #[inline]
-    pub fn height_m(&self, u: f64, v: f64) -> Option<f64> {
+    fn cell(&self, u: f64, v: f64) -> Option<(usize, f64, f64)> {
         let (fu, fv) = (u / self.cell_m, v / self.cell_m);
         if !(fu >= 0.0 && fv >= 0.0) {
             return None;
@@ -230,37 +237,43 @@ impl HeightField {
         if i + 1 >= self.nu || j + 1 >= self.nv {
             return None;
         }
-        let (s, t) = (fu - i as f64, fv - j as f64);
-        let k = j * self.nu + i;
-        let h = (self.heights[k] * (1.0 - s) + self.heights[k + 1] * s) * (1.0 - t)
-            + (self.heights[k + self.nu] * (1.0 - s) + self.heights[k + self.nu + 1] * s) * t;
+        Some((j * self.nu + i, fu - i as f64, fv - j as f64))
+    }
+
+    /// The four node heights of the cell starting at node `k`: (0,0), (1,0), (0,1), (1,1).
+    #[inline]
+    fn corners(&self, k: usize) -> [f64; 4] {
+        [
+            self.heights[k],
+            self.heights[k + 1],
+            self.heights[k + self.nu],
+            self.heights[k + self.nu + 1],
+        ]
+    }
+
+    /// The surface's height above grid coordinates (u, v) (m), if all four surrounding nodes
+    /// are on it: [`sample`](Self::sample) without the normal.
+    #[inline]
+    pub fn height_m(&self, u: f64, v: f64) -> Option<f64> {
+        let (k, s, t) = self.cell(u, v)?;
+        let h = bilinear(self.corners(k), s, t);
         h.is_finite().then_some(h)
     }
 
     /// The surface above grid coordinates (u, v) (m), if all four surrounding nodes are on it.
     #[inline]
     pub fn sample(&self, u: f64, v: f64) -> Option<SurfaceSample> {
-        let (fu, fv) = (u / self.cell_m, v / self.cell_m);
-        if !(fu >= 0.0 && fv >= 0.0) {
+        let (k, s, t) = self.cell(u, v)?;
+        let corners = self.corners(k);
+        let height_m = bilinear(corners, s, t);
+        if !height_m.is_finite() {
             return None;
         }
-        let (i, j) = (fu as usize, fv as usize);
-        if i + 1 >= self.nu || j + 1 >= self.nv {
-            return None;
-        }
-        let (s, t) = (fu - i as f64, fv - j as f64);
-        let k = j * self.nu + i;
-        let (h00, h10) = (self.heights[k], self.heights[k + 1]);
-        let (h01, h11) = (self.heights[k + self.nu], self.heights[k + self.nu + 1]);
-        if !(h00.is_finite() && h10.is_finite() && h01.is_finite() && h11.is_finite()) {
-            return None;
-        }
-        let height_m =
-            h00 * (1.0 - s) * (1.0 - t) + h10 * s * (1.0 - t) + h01 * (1.0 - s) * t + h11 * s * t;
+        let [h00, h10, h01, h11] = corners;
         let du = ((h10 - h00) * (1.0 - t) + (h11 - h01) * t) / self.cell_m;
         let dv = ((h01 - h00) * (1.0 - s) + (h11 - h10) * s) / self.cell_m;
         let normal = (self.up - self.u * du - self.v * dv).normalize();
-        let nearest = (j + usize::from(t > 0.5)) * self.nu + i + usize::from(s > 0.5);
+        let nearest = k + usize::from(t > 0.5) * self.nu + usize::from(s > 0.5);
         Some(SurfaceSample {
             height_m,
             normal,
