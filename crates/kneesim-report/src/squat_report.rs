@@ -138,17 +138,42 @@ impl SquatReport<'_> {
     ) -> Result<WrittenReport, ReportError> {
         let tr = self.trajectory;
         let rows = ForceRow::table(tr);
+        self.write_forces(dir, &rows)?;
+        let analysis = SlideRollAnalysis::run(tr, &self.settings)?;
+        self.write_chi(dir, &analysis)?;
+        ContactPathFigure {
+            analysis: &analysis,
+            tibia_mesh,
+            title: format!("{}: contact paths on the tibia", tr.prosthesis),
+        }
+        .write(dir, "contact_path")?;
+        write_pressure_maps(tr, &analysis, tibia_mesh, dir)?;
+        let summary = self.summary(&rows, &analysis, simulation, provenance);
+        write_atomically(
+            &dir.join("summary.json"),
+            serde_json::to_string_pretty(&summary)?.as_bytes(),
+        )?;
+        Ok(WrittenReport { summary, analysis })
+    }
+
+    /// The descent's rows (the load ramp and hold left out).
+    fn descent<'r>(&self, rows: &'r [ForceRow]) -> Vec<&'r ForceRow> {
+        rows.iter()
+            .filter(|r| r.time_s >= self.descent_from_s)
+            .collect()
+    }
+
+    /// `forces.csv` (every sample) and `forces.svg`/`.png` (the descent over the analytical
+    /// model).
+    fn write_forces(&self, dir: &Path, rows: &[ForceRow]) -> Result<(), ReportError> {
         let mut csv = String::from(ForceRow::CSV_HEADER);
         csv.push('\n');
-        for r in &rows {
+        for r in rows {
             csv.push_str(&r.csv_line());
             csv.push('\n');
         }
         write_atomically(&dir.join("forces.csv"), csv.as_bytes())?;
-        let descent: Vec<&ForceRow> = rows
-            .iter()
-            .filter(|r| r.time_s >= self.descent_from_s)
-            .collect();
+        let descent = self.descent(rows);
         let pick = |f: fn(&ForceRow) -> f64| {
             descent
                 .iter()
@@ -163,7 +188,7 @@ impl SquatReport<'_> {
                 .collect::<Vec<_>>()
         };
         LineChart::new(
-            format!("{}: forces in the squat", tr.prosthesis),
+            format!("{}: forces in the squat", self.trajectory.prosthesis),
             "flexion (°)",
             "force / body weight",
         )
@@ -175,8 +200,11 @@ impl SquatReport<'_> {
         .with_series(Series::new("Fpt analytical", model(|x| x.fpt_bw)).with_style(style(2, true)))
         .with_ranges(Some((20.0, 120.0)), None)
         .write_both(dir, "forces")?;
+        Ok(())
+    }
 
-        let analysis = SlideRollAnalysis::run(tr, &self.settings)?;
+    /// `chi.csv` and `chi.svg`/`.png`.
+    fn write_chi(&self, dir: &Path, analysis: &SlideRollAnalysis) -> Result<(), ReportError> {
         let table = &analysis.table;
         table.write_csv(&dir.join("chi.csv"))?;
         let chi = |name: &str, f: fn(&ChiBin) -> Option<f64>, color: usize, dashed: bool| {
@@ -188,7 +216,7 @@ impl SquatReport<'_> {
             Series::new(name, pts).with_style(style(color, dashed))
         };
         LineChart::new(
-            format!("{}: sliding-rolling ratio", tr.prosthesis),
+            format!("{}: sliding-rolling ratio", self.trajectory.prosthesis),
             "flexion (°)",
             "χ (0 rolling, 1 sliding)",
         )
@@ -199,22 +227,27 @@ impl SquatReport<'_> {
         // χ beyond [−1, 2] (a bin with almost no femoral travel) is clipped, not plotted to scale.
         .with_ranges(Some((20.0, 120.0)), Some((-1.0, 2.0)))
         .write_both(dir, "chi")?;
-        ContactPathFigure {
-            analysis: &analysis,
-            tibia_mesh,
-            title: format!("{}: contact paths on the tibia", tr.prosthesis),
-        }
-        .write(dir, "contact_path")?;
-        write_pressure_maps(tr, &analysis, tibia_mesh, dir)?;
+        Ok(())
+    }
 
-        let peak = descent.iter().fold((0.0f64, 0.0f64), |acc, r| {
+    /// The run's `summary.json` content.
+    fn summary(
+        &self,
+        rows: &[ForceRow],
+        analysis: &SlideRollAnalysis,
+        simulation: Option<serde_json::Value>,
+        provenance: Option<Provenance>,
+    ) -> ReportSummary {
+        let tr = self.trajectory;
+        let table = &analysis.table;
+        let peak = self.descent(rows).iter().fold((0.0f64, 0.0f64), |acc, r| {
             if r.ftf_bw > acc.0 {
                 (r.ftf_bw, r.flexion_deg)
             } else {
                 acc
             }
         });
-        let summary = ReportSummary {
+        ReportSummary {
             prosthesis: tr.prosthesis.clone(),
             tool_version: tr.tool_version.clone(),
             aborted: tr.aborted.clone(),
@@ -246,11 +279,6 @@ impl SquatReport<'_> {
             bin_width_deg: table.bin_width_deg,
             simulation,
             provenance,
-        };
-        write_atomically(
-            &dir.join("summary.json"),
-            serde_json::to_string_pretty(&summary)?.as_bytes(),
-        )?;
-        Ok(WrittenReport { summary, analysis })
+        }
     }
 }
