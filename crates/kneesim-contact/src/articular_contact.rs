@@ -75,7 +75,6 @@ pub struct ArticularContact {
     settings: ElasticFoundationSettings,
     candidates: Vec<u32>,
     culled_at: Option<Isometry3<f64>>,
-    rebuilds: usize,
 }
 
 impl ArticularContact {
@@ -115,23 +114,12 @@ impl ArticularContact {
             settings: *settings,
             candidates: Vec::new(),
             culled_at: None,
-            rebuilds: 0,
         })
-    }
-
-    /// Query elements of the rigid surface.
-    pub fn element_count(&self) -> usize {
-        self.elements.len()
     }
 
     /// Elements currently evaluated every step.
     pub fn candidate_count(&self) -> usize {
         self.candidates.len()
-    }
-
-    /// Times the candidate set was rebuilt from all elements.
-    pub fn rebuilds(&self) -> usize {
-        self.rebuilds
     }
 
     /// The compliant surface's height field.
@@ -184,7 +172,6 @@ impl ArticularContact {
             }
         }
         self.culled_at = Some(*relative);
-        self.rebuilds += 1;
     }
 
     /// The load of the contact at the bodies' current states; with `field`, every loaded

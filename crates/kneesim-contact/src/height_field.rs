@@ -184,14 +184,6 @@ impl HeightField {
         self.cell_m
     }
 
-    /// Nodes on the surface, and all nodes.
-    pub fn node_counts(&self) -> (usize, usize) {
-        (
-            self.heights.iter().filter(|h| h.is_finite()).count(),
-            self.heights.len(),
-        )
-    }
-
     /// Coordinates of a body-frame point: (u, v) in the grid plane relative to the grid's
     /// origin, and its height along `up`.
     #[inline]

@@ -90,12 +90,8 @@ impl CompliantContacts {
         })
     }
 
-    /// Query elements of the three contacts (medial, lateral, patellofemoral).
-    pub fn element_counts(&self) -> [usize; 3] {
-        [&self.medial, &self.lateral, &self.patellofemoral].map(|c| c.element_count())
-    }
-
-    /// Elements evaluated in the last step (the candidates), per contact.
+    /// Elements evaluated in the last step (the candidates), per contact (medial, lateral,
+    /// patellofemoral).
     pub fn candidate_counts(&self) -> [usize; 3] {
         [&self.medial, &self.lateral, &self.patellofemoral].map(|c| c.candidate_count())
     }

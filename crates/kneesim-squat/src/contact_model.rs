@@ -20,16 +20,3 @@ pub enum ContactModel {
     #[default]
     Rapier,
 }
-
-impl ContactModel {
-    /// Both models, the default first.
-    pub const ALL: [ContactModel; 2] = [ContactModel::Rapier, ContactModel::ElasticFoundation];
-
-    /// The name used in settings files.
-    pub fn name(self) -> &'static str {
-        match self {
-            ContactModel::ElasticFoundation => "elastic-foundation",
-            ContactModel::Rapier => "rapier",
-        }
-    }
-}

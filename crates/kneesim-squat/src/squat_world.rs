@@ -548,14 +548,6 @@ impl SquatWorld {
         self.pressure_map.take()
     }
 
-    /// Query elements and current candidates of the compliant contacts (medial, lateral,
-    /// patellofemoral); `None` for rigid contact.
-    pub fn compliant_element_counts(&self) -> Option<([usize; 3], [usize; 3])> {
-        self.compliant
-            .as_ref()
-            .map(|c| (c.element_counts(), c.candidate_counts()))
-    }
-
     /// State of a body.
     pub fn body_state(&self, h: RigidBodyHandle) -> BodyState {
         match self.world.bodies.get(h) {
