@@ -441,72 +441,90 @@ fn write_sensitivity(out: &mut String, c: &SquatComparison, mc: &MonteCarlo) -> 
     Ok(())
 }
 
-fn write_plots(dir: &Path, rows: &[Row], body_weight_n: f64) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    let non = Rgb::palette(0);
-    let std = Rgb::palette(1);
-    let x = "Flexion angle [°]";
-    let pts = |f: &dyn Fn(&Row) -> f64| rows.iter().map(|r| (r.flexion_deg, f(r))).collect();
-    let band = |force: Force| {
-        Band::new(
-            rows.iter()
-                .map(|r| {
-                    let b = r.band.band(force);
-                    (r.flexion_deg, b.lower, b.upper)
-                })
-                .collect(),
-        )
-        .with_label("Fekete 2013, 5–95 % band (Table 3.6 SDs, Monte Carlo; clipped)")
-    };
-    let force_chart =
-        |title: &str, y: &str, force: Force, standard: Option<&dyn Fn(&Row) -> f64>| {
-            let mut chart = LineChart::new(title, x, y).with_series(
-                Series::new(
-                    "Fekete 2013 – non-standard squat (Eqs. 3.3–3.12)",
-                    pts(&|r: &Row| r.fekete.values().get(force)),
-                )
-                .with_style(SeriesStyle::solid().with_color(non).with_band(band(force))),
-            );
-            if let Some(s) = standard {
-                chart = chart.with_series(
-                    Series::new("Mason et al. 2008 – standard squat", pts(s))
-                        .with_style(SeriesStyle::dashed().with_color(std)),
-                );
-            }
-            // y axis from the nominal curves (the 95 % quantile reaches ~45 BW at 120°, which would
-            // flatten them); the band is clipped at the top.
-            let peak = chart
-                .series
-                .iter()
-                .flat_map(|s| s.points.iter().map(|p| p.1))
-                .fold(0.0_f64, f64::max);
-            chart.y_range = Some((0.0, (1.35 * peak / 2.0).ceil().max(4.0) * 2.0));
-            chart
-        };
-    let moment = LineChart::new(
+const FLEXION_AXIS: &str = "Flexion angle [°]";
+
+/// A curve of the rows: (flexion, f(row)).
+fn curve(rows: &[Row], f: &dyn Fn(&Row) -> f64) -> Vec<(f64, f64)> {
+    rows.iter().map(|r| (r.flexion_deg, f(r))).collect()
+}
+
+/// Fig. 4.1: the net knee moment of both models.
+fn moment_chart(rows: &[Row], body_weight_n: f64) -> LineChart {
+    LineChart::new(
         format!("Fig. 4.1 – Net knee moment (BW = {body_weight_n:.0} N)"),
-        x,
+        FLEXION_AXIS,
         "M [N·m]",
     )
     .with_series(
         Series::new(
             "Standard squat model – without moving COG (Eq. 2.5)",
-            pts(&|r: &Row| r.mason.net_moment_per_bw_m * body_weight_n),
+            curve(rows, &|r: &Row| r.mason.net_moment_per_bw_m * body_weight_n),
         )
-        .with_style(SeriesStyle::dashed().with_color(std)),
+        .with_style(SeriesStyle::dashed().with_color(Rgb::palette(1))),
     )
     .with_series(
         Series::new(
             "With the effect of moving COG (Eq. 4.1)",
-            pts(&|r: &Row| r.moment_non_per_bw_m * body_weight_n),
+            curve(rows, &|r: &Row| r.moment_non_per_bw_m * body_weight_n),
         )
-        .with_style(SeriesStyle::solid().with_color(non)),
+        .with_style(SeriesStyle::solid().with_color(Rgb::palette(0))),
+    )
+}
+
+/// Figs. 4.2–4.5: one force of the non-standard squat with its Monte Carlo band, and the
+/// standard squat's where it has one.
+fn force_chart(
+    rows: &[Row],
+    title: &str,
+    y: &str,
+    force: Force,
+    standard: Option<&dyn Fn(&Row) -> f64>,
+) -> LineChart {
+    let band = Band::new(
+        rows.iter()
+            .map(|r| {
+                let b = r.band.band(force);
+                (r.flexion_deg, b.lower, b.upper)
+            })
+            .collect(),
+    )
+    .with_label("Fekete 2013, 5–95 % band (Table 3.6 SDs, Monte Carlo; clipped)");
+    let mut chart = LineChart::new(title, FLEXION_AXIS, y).with_series(
+        Series::new(
+            "Fekete 2013 – non-standard squat (Eqs. 3.3–3.12)",
+            curve(rows, &|r: &Row| r.fekete.values().get(force)),
+        )
+        .with_style(
+            SeriesStyle::solid()
+                .with_color(Rgb::palette(0))
+                .with_band(band),
+        ),
     );
+    if let Some(s) = standard {
+        chart = chart.with_series(
+            Series::new("Mason et al. 2008 – standard squat", curve(rows, s))
+                .with_style(SeriesStyle::dashed().with_color(Rgb::palette(1))),
+        );
+    }
+    // y axis from the nominal curves (the 95 % quantile reaches ~45 BW at 120°, which would
+    // flatten them); the band is clipped at the top.
+    let peak = chart
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| p.1))
+        .fold(0.0_f64, f64::max);
+    chart.y_range = Some((0.0, (1.35 * peak / 2.0).ceil().max(4.0) * 2.0));
+    chart
+}
+
+fn write_plots(dir: &Path, rows: &[Row], body_weight_n: f64) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     let mut charts = vec![
-        ("fig4_1_net_knee_moment", moment),
+        ("fig4_1_net_knee_moment", moment_chart(rows, body_weight_n)),
         (
             "fig4_2_quadriceps",
             force_chart(
+                rows,
                 "Fig. 4.2 – Quadriceps tendon force",
                 "Fq/BW [-]",
                 Force::Quadriceps,
@@ -516,6 +534,7 @@ fn write_plots(dir: &Path, rows: &[Row], body_weight_n: f64) -> Result<Vec<PathB
         (
             "fig4_3_patellar_tendon",
             force_chart(
+                rows,
                 "Fig. 4.3 – Patellar tendon force",
                 "Fpt/BW [-]",
                 Force::PatellarTendon,
@@ -525,6 +544,7 @@ fn write_plots(dir: &Path, rows: &[Row], body_weight_n: f64) -> Result<Vec<PathB
         (
             "fig4_4_patellofemoral",
             force_chart(
+                rows,
                 "Fig. 4.4 – Patellofemoral compression force",
                 "Fpf/BW [-]",
                 Force::Patellofemoral,
@@ -534,6 +554,7 @@ fn write_plots(dir: &Path, rows: &[Row], body_weight_n: f64) -> Result<Vec<PathB
         (
             "fig4_5_tibiofemoral",
             force_chart(
+                rows,
                 "Fig. 4.5 – Tibiofemoral compression force",
                 "Ftf/BW [-]",
                 Force::Tibiofemoral,
@@ -545,16 +566,15 @@ fn write_plots(dir: &Path, rows: &[Row], body_weight_n: f64) -> Result<Vec<PathB
     for (name, chart) in &mut charts {
         chart.legend = LegendPosition::UpperLeft;
         chart.x_range = Some((0.0, 120.0));
-        for ext in ["svg", "png"] {
-            let path = dir.join(format!("{name}.{ext}"));
-            if ext == "svg" {
-                chart.write_svg(&path)
-            } else {
-                chart.write_png(&path)
-            }
-            .with_context(|| format!("writing {}", path.display()))?;
-            written.push(path);
-        }
+        let svg = dir.join(format!("{name}.svg"));
+        chart
+            .write_svg(&svg)
+            .with_context(|| format!("writing {}", svg.display()))?;
+        let png = dir.join(format!("{name}.png"));
+        chart
+            .write_png(&png)
+            .with_context(|| format!("writing {}", png.display()))?;
+        written.extend([svg, png]);
     }
     Ok(written)
 }
