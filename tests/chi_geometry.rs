@@ -45,6 +45,7 @@ fn run() -> &'static Run {
                     gain_mm_per_deg,
                     integral_time_s,
                     derivative_time_s,
+                    derivative_filter_hz,
                     ..
                 } => Drive::Controlled {
                     flexion_rate_deg_s,
@@ -53,6 +54,7 @@ fn run() -> &'static Run {
                     gain_mm_per_deg,
                     integral_time_s,
                     derivative_time_s,
+                    derivative_filter_hz,
                 },
                 d => d,
             },

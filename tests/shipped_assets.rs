@@ -59,3 +59,34 @@ fn shipped_assets_load_with_their_sidecars() {
             .is_file()
     );
 }
+
+/// The quadriceps wrap cylinder fitted to each stand-in's trochlea carries the detected
+/// trochlear groove half a tendon thickness inside its surface (within 3 mm) and lies behind
+/// it, near the knee centre.
+#[test]
+fn the_quadriceps_wraps_over_a_cylinder_fitted_to_the_trochlea() {
+    for d in ProsthesisDesign::shipped() {
+        let p = Prosthesis::load(&assets().join(format!("{}.stl", d.name))).unwrap();
+        let f = &p.landmarks.femur;
+        let w = f.quadriceps_wrap;
+        assert!(w.is_active(), "{}", d.name);
+        let g = f.trochlear_groove;
+        let off_axis = ((g.y - w.centre.y).powi(2) + (g.z - w.centre.z).powi(2)).sqrt();
+        eprintln!(
+            "{}: wrap centre {:?} mm, R {:.1} mm, groove off-axis {:.1} mm, knee {:?}",
+            d.name,
+            w.centre.coords * 1e3,
+            w.radius_m * 1e3,
+            off_axis * 1e3,
+            f.knee_centre().coords * 1e3
+        );
+        let tendon = kneesim_prosthesis::QUADRICEPS_TENDON_HALF_THICKNESS;
+        assert!((off_axis + tendon - w.radius_m).abs() < 3e-3, "{}", d.name);
+        assert!(
+            g.z > w.centre.z,
+            "{}: the groove is in front of the axis",
+            d.name
+        );
+        assert!((w.centre - f.knee_centre()).norm() < 0.02, "{}", d.name);
+    }
+}

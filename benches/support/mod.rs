@@ -205,11 +205,7 @@ impl LoadedKnee {
         let next = seat(flexion_deg + 2.0)?;
         let lm = &pr.landmarks;
         let hip = |s: &SeatedPose| (s.femur * lm.femur.hip).y;
-        let quad = |s: &SeatedPose| {
-            ((s.femur * lm.femur.quadriceps_origin)
-                - (s.patella * lm.patella.quadriceps_attachment))
-                .norm()
-        };
+        let quad = |s: &SeatedPose| lm.quadriceps_path(&s.femur, &s.patella).length_m;
         let w = pr.anthropometry.body_weight;
         let preload = w * (hip(&seated) - hip(&next)) / (quad(&next) - quad(&seated));
         let k = settings.quadriceps_stiffness_n_per_mm * 1e3;

@@ -1,7 +1,9 @@
 //! [`Landmarks`]: the named anatomical points of the three bodies.
 
-use nalgebra::Point3;
+use nalgebra::{Isometry3, Point3};
 use serde::{Deserialize, Serialize};
+
+use crate::{WrapCylinder, WrapPath};
 
 /// Landmarks of the femur (femoral component plus femur segment), metres, model frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -17,9 +19,15 @@ pub struct FemurLandmarks {
     pub lateral_condyle_centre: Point3<f64>,
     /// Deepest point of the trochlear groove (patellar track) on the anterior flange.
     pub trochlear_groove: Point3<f64>,
-    /// Femoral end of the quadriceps (rectus femoris) spring: where the quadriceps tendon
-    /// leaves the anterior distal femur (see `QUADRICEPS_ORIGIN_HEIGHT`).
+    /// Femoral end of the quadriceps (rectus femoris) path, on the anterior femur above the
+    /// trochlea (see `QUADRICEPS_ORIGIN_HEIGHT`); the path runs from here over
+    /// [`quadriceps_wrap`](Self::quadriceps_wrap) to the patella.
     pub quadriceps_origin: Point3<f64>,
+    /// The cylinder (axis medio-lateral) the quadriceps path wraps over in flexion, fitted to
+    /// the trochlear groove's sagittal profile; radius 0 for a straight quadriceps (older
+    /// trajectories, which did not record it).
+    #[serde(default = "WrapCylinder::none")]
+    pub quadriceps_wrap: WrapCylinder,
     /// Medial epicondyle (origin of the medial collateral ligament).
     pub medial_epicondyle: Point3<f64>,
     /// Lateral epicondyle (origin of the lateral collateral ligament).
@@ -78,6 +86,19 @@ impl FemurLandmarks {
     /// Knee centre: midpoint of the two condyle centres (origin of the femoral flexion axis).
     pub fn knee_centre(&self) -> Point3<f64> {
         nalgebra::center(&self.medial_condyle_centre, &self.lateral_condyle_centre)
+    }
+}
+
+impl Landmarks {
+    /// The quadriceps path from [`FemurLandmarks::quadriceps_origin`] over the wrap cylinder to
+    /// [`PatellaLandmarks::quadriceps_attachment`], with the femur and patella at the given
+    /// poses (model frame → world); the result is in the femur's model frame (m).
+    pub fn quadriceps_path(&self, femur: &Isometry3<f64>, patella: &Isometry3<f64>) -> WrapPath {
+        let insertion =
+            femur.inverse_transform_point(&(patella * self.patella.quadriceps_attachment));
+        self.femur
+            .quadriceps_wrap
+            .path(&self.femur.quadriceps_origin, &insertion)
     }
 }
 

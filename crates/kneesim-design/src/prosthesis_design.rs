@@ -425,6 +425,9 @@ impl ProsthesisDesign {
                 QUADRICEPS_ORIGIN_HEIGHT,
                 QUADRICEPS_ORIGIN_ANTERIOR,
             ) + f),
+            // Fitted to the generated trochlea by the loader.
+            quadriceps_wrap_centre: None,
+            quadriceps_wrap_radius: None,
             medial_epicondyle: mm(Point3::new(ms * hw, 0.0, 0.0) + f),
             lateral_epicondyle: mm(Point3::new(-ms * hw, 0.0, 0.0) + f),
             hip: None,

@@ -175,6 +175,7 @@ mod tests {
             lateral_condyle_centre: Point3::new(-0.02, 0.0, 0.0),
             trochlear_groove: Point3::new(0.0, 0.01, 0.03),
             quadriceps_origin: p(),
+            quadriceps_wrap: crate::WrapCylinder::none(),
             medial_epicondyle: p(),
             lateral_epicondyle: p(),
             hip: p(),

@@ -7,7 +7,7 @@ use nalgebra::{Point3, Vector2, Vector3};
 
 use crate::{
     Anthropometry, CircleFit, ComponentKind, FemurLandmarks, LandmarkOverrides, Landmarks,
-    PatellaLandmarks, ProsthesisError, Side, TibiaLandmarks,
+    PatellaLandmarks, ProsthesisError, Side, TibiaLandmarks, WrapCylinder,
 };
 
 /// Height of the tibial tuberosity below the dwell level (m).
@@ -16,14 +16,15 @@ pub const TUBEROSITY_DEPTH: f64 = 0.035;
 pub const TUBEROSITY_ANTERIOR: f64 = 0.005;
 /// Height of the quadriceps origin above the knee centre along the femoral axis (m).
 ///
-/// The quadriceps is a straight spring from the patella's superior pole to the point where the
-/// quadriceps tendon leaves the anterior distal femur: 60 mm above and 45 mm in front of the
-/// knee centre. Beyond it the muscle runs along the femoral axis; that segment has constant
-/// length and, being collinear with its own force, no moment, so attaching the spring there is
-/// equivalent to a frictionless wrap over the femur. A straight spring to an origin on the
-/// femoral shaft (200 mm up, 25 mm in front) passes through the femoral component beyond about
-/// 60° of flexion: it then pulls the patella distally past the end of the trochlea and the
-/// patella jams near 90° (measured, `docs/notes/squat-simulation.md`).
+/// The quadriceps path starts 60 mm above and 45 mm in front of the knee centre, where the
+/// quadriceps tendon runs on the anterior distal femur; above it the muscle runs along the
+/// femoral axis, a segment of constant length that, collinear with its own force, adds no
+/// moment. From there the path wraps over the trochlear cylinder
+/// ([`FemurLandmarks::quadriceps_wrap`](crate::FemurLandmarks)) to the patella's superior
+/// pole, so in deep flexion the pull on the patella stays tangent to the trochlea. (A straight
+/// spring from this point pulled the patella distally beyond ~105°, F_pt/F_q fell to 0.23 and
+/// F_q reached 30 BW at 120°; one from the femoral shaft, 200 mm up, passed through the femoral
+/// component beyond ~60°: `docs/notes/squat-simulation.md`.)
 pub const QUADRICEPS_ORIGIN_HEIGHT: f64 = 0.060;
 /// Anterior offset of the quadriceps origin from the knee centre (m); see
 /// [`QUADRICEPS_ORIGIN_HEIGHT`].
@@ -31,6 +32,11 @@ pub const QUADRICEPS_ORIGIN_ANTERIOR: f64 = 0.045;
 /// Distance of each patellar pole from the patellar centre along its superior axis (m): half
 /// of a 44 mm patella.
 pub const PATELLA_POLE_DISTANCE: f64 = 0.022;
+/// How far the quadriceps tendon's line of action lies outside the trochlear surface (m): half
+/// of a tendon about 7 mm thick, an assumed typical adult value (give
+/// `quadriceps_wrap_radius` in the manifest to change it). The wrap cylinder's radius is the
+/// trochlear groove's fitted radius plus this.
+pub const QUADRICEPS_TENDON_HALF_THICKNESS: f64 = 0.0035;
 /// Depth of the patellar centre in front of the button's base (m): half of a 12 mm bone.
 pub const PATELLA_CENTRE_DEPTH: f64 = 0.006;
 
@@ -183,6 +189,7 @@ impl LandmarkInputs<'_> {
         let epicondyle = |s: f64, c: Point3<f64>| {
             Point3::new(if s > 0.0 { fbox.max.x } else { fbox.min.x }, c.y, c.z)
         };
+        let quadriceps_wrap = self.quadriceps_wrap(&ff, mid, knee)?;
         Ok(FemurLandmarks {
             medial_condyle,
             lateral_condyle,
@@ -192,12 +199,48 @@ impl LandmarkInputs<'_> {
             quadriceps_origin: pick(o.quadriceps_origin).unwrap_or(
                 knee + Vector3::new(0.0, QUADRICEPS_ORIGIN_HEIGHT, QUADRICEPS_ORIGIN_ANTERIOR),
             ),
+            quadriceps_wrap,
             medial_epicondyle: pick(o.medial_epicondyle)
                 .unwrap_or(epicondyle(ms, medial_condyle_centre)),
             lateral_epicondyle: pick(o.lateral_epicondyle)
                 .unwrap_or(epicondyle(-ms, lateral_condyle_centre)),
             hip: pick(o.hip).unwrap_or(knee + Vector3::y() * self.anthropometry.femur_length),
         })
+    }
+
+    /// The quadriceps wrap cylinder (m, model frame): the manifest's
+    /// `quadriceps_wrap_centre`/`quadriceps_wrap_radius` (both or neither), or
+    /// [`trochlear_cylinder`] fitted to the femur.
+    fn quadriceps_wrap(
+        &self,
+        ff: &[(Point3<f64>, Vector3<f64>, f64)],
+        mid: f64,
+        knee: Point3<f64>,
+    ) -> Result<WrapCylinder, ProsthesisError> {
+        let o = &self.overrides.femur;
+        match (o.quadriceps_wrap_centre, o.quadriceps_wrap_radius) {
+            (Some(c), Some(r)) if r.is_finite() && r >= 0.0 => {
+                let centre = (self.to_model)(ComponentKind::Femur, c);
+                // The model frame differs from the file's by a rigid motion and a scale.
+                let rim = (self.to_model)(ComponentKind::Femur, [c[0] + r, c[1], c[2]]);
+                Ok(WrapCylinder::new(centre, (rim - centre).norm()))
+            }
+            (None, None) => trochlear_cylinder(ff, mid, knee).ok_or_else(|| {
+                self.err(
+                    "femur",
+                    "quadriceps_wrap_centre",
+                    "too few anterior-distal facets near the mid-plane to fit the trochlear \
+                     groove; give quadriceps_wrap_centre and quadriceps_wrap_radius (radius 0 \
+                     for a straight quadriceps)",
+                )
+            }),
+            _ => Err(self.err(
+                "femur",
+                "quadriceps_wrap_radius",
+                "give quadriceps_wrap_centre and quadriceps_wrap_radius together (the radius \
+                 finite and ≥ 0)",
+            )),
+        }
     }
 
     /// Tibia landmarks (m, model frame).
@@ -419,6 +462,38 @@ fn condyle_centre(ff: &[(Point3<f64>, Vector3<f64>, f64)], p: Point3<f64>) -> Op
     Some(Point3::new(p.x, fit.centre.x, fit.centre.y))
 }
 
+/// The cylinder the quadriceps wraps over (axis along x): a least-squares circle
+/// ([`CircleFit`]) in the sagittal plane through the outward-facing femoral facets within
+/// 3 mm of the mid-plane `mid` whose normals lie between anterior and distal (the trochlear
+/// groove from the flange to the distal femur, the patella's track from extension to deep
+/// flexion), its radius enlarged by [`QUADRICEPS_TENDON_HALF_THICKNESS`] so that the cylinder
+/// carries the tendon's line of action. `knee` tells outward from inward (bone-side) facets. `None` with fewer than eight
+/// such facets or a fit whose centre is more than 30 mm from the knee centre.
+fn trochlear_cylinder(
+    ff: &[(Point3<f64>, Vector3<f64>, f64)],
+    mid: f64,
+    knee: Point3<f64>,
+) -> Option<WrapCylinder> {
+    let pts: Vec<Vector2<f64>> = ff
+        .iter()
+        .filter(|(c, n, _)| {
+            (c.x - mid).abs() < 3e-3
+                && n.z > -0.1
+                && n.y < 0.1
+                && n.x.abs() < 0.5
+                && (c - knee).dot(n) > 0.0
+        })
+        .map(|(c, _, _)| Vector2::new(c.y, c.z))
+        .collect();
+    if pts.len() < 8 {
+        return None;
+    }
+    let fit = CircleFit::fit(&pts)?;
+    let centre = Point3::new(mid, fit.centre.x, fit.centre.y);
+    ((centre - knee).norm() < 0.03)
+        .then(|| WrapCylinder::new(centre, fit.radius + QUADRICEPS_TENDON_HALF_THICKNESS))
+}
+
 /// Detects every landmark not given in `inputs.overrides` and returns the full set (m, model
 /// frame): [`LandmarkInputs::tibia`], then [`LandmarkInputs::femur`] (which needs the tibial
 /// mid-plane), then [`LandmarkInputs::patella`].
@@ -433,6 +508,7 @@ fn condyle_centre(ff: &[(Point3<f64>, Vector3<f64>, f64)], p: Point3<f64>) -> Op
 ///   femoral facets within 1.5 mm of the condyle's x whose normals are within ±20° of distal;
 /// - trochlear groove: the most exactly anterior-facing femoral facet within 2 mm of the
 ///   mid-plane;
+/// - quadriceps wrap: [`trochlear_cylinder`];
 /// - epicondyles: the femur's medio-lateral extremes at the condyle-centre height;
 /// - patella: base = the facets facing most anterior; dome apex = the vertex farthest along
 ///   minus the base normal; centre [`PATELLA_CENTRE_DEPTH`] in front of the base; poles ±[`PATELLA_POLE_DISTANCE`]
@@ -486,6 +562,7 @@ mod tests {
             lateral_condyle_centre: Point3::new(-0.02, 0.0, 0.0),
             trochlear_groove: Point3::new(0.0, 0.0, 0.03),
             quadriceps_origin: p(),
+            quadriceps_wrap: crate::WrapCylinder::none(),
             medial_epicondyle: p(),
             lateral_epicondyle: p(),
             hip: p(),

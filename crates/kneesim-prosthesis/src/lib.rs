@@ -38,10 +38,13 @@ pub use contact_surfaces::{ContactSurfaces, CropSettings};
 pub use frame::{Frame, FrameError, NamedFrame};
 pub use generated_patella::{GeneratedButton, GeneratedPatella, PatellaShape};
 pub use kneesim_anatomy::{Compartment, Side};
-pub use kneesim_anatomy::{FemurLandmarks, Landmarks, PatellaLandmarks, TibiaLandmarks};
+pub use kneesim_anatomy::{
+    FemurLandmarks, Landmarks, PatellaLandmarks, TibiaLandmarks, WrapCylinder, WrapPath,
+};
 pub use landmark_detection::{
     LandmarkInputs, PATELLA_CENTRE_DEPTH, PATELLA_POLE_DISTANCE, QUADRICEPS_ORIGIN_ANTERIOR,
-    QUADRICEPS_ORIGIN_HEIGHT, TUBEROSITY_ANTERIOR, TUBEROSITY_DEPTH, ToModel, resolve_landmarks,
+    QUADRICEPS_ORIGIN_HEIGHT, QUADRICEPS_TENDON_HALF_THICKNESS, TUBEROSITY_ANTERIOR,
+    TUBEROSITY_DEPTH, ToModel, resolve_landmarks,
 };
 pub use manifest::{
     ComponentFiles, FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides,

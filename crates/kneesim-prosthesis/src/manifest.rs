@@ -44,6 +44,11 @@ pub struct FemurLandmarkOverrides {
     pub lateral_condyle_centre: Option<[f64; 3]>,
     pub trochlear_groove: Option<[f64; 3]>,
     pub quadriceps_origin: Option<[f64; 3]>,
+    /// A point on the axis of the quadriceps wrap cylinder (axis medio-lateral); with
+    /// `quadriceps_wrap_radius` it replaces the cylinder fitted to the trochlear groove.
+    pub quadriceps_wrap_centre: Option<[f64; 3]>,
+    /// Radius of the quadriceps wrap cylinder (file units); 0 for a straight quadriceps.
+    pub quadriceps_wrap_radius: Option<f64>,
     pub medial_epicondyle: Option<[f64; 3]>,
     pub lateral_epicondyle: Option<[f64; 3]>,
     pub hip: Option<[f64; 3]>,

@@ -39,7 +39,8 @@ fn cross_x(a: &Vector3<f64>, b: &Vector3<f64>) -> f64 {
 }
 
 impl PatellaBalance {
-    /// Statics from the attachments, the quadriceps origin, the tuberosity, and the contact
+    /// Statics from the attachments, the quadriceps origin (for a wrapping quadriceps, where
+    /// its path leaves the femur: [`WrapPath::departure`](crate::WrapPath)), the tuberosity, and the contact
     /// point and normal (all in one frame, m; `normal` points out of the femur). A degenerate
     /// geometry (force lines parallel to the contact normal) gives non-finite ratios.
     pub fn of(

@@ -453,7 +453,6 @@ impl SeatedPose {
         // the tilt is the one where quadriceps, tendon and contact force balance.
         let knee_w = femur * knee;
         let length = p.anthropometry.patellar_tendon_length;
-        let quadriceps_origin = femur * lm.femur.quadriceps_origin;
         let cast = PatellaCast {
             p,
             sh,
@@ -486,9 +485,10 @@ impl SeatedPose {
         };
         let balance = |tilt: f64| {
             on_tendon(tilt).map(|(q, touch)| {
+                // The quadriceps pulls towards where its path leaves the femur.
                 PatellaBalance::of(
                     q * lm.patella.quadriceps_attachment,
-                    quadriceps_origin,
+                    femur * lm.quadriceps_path(&femur, &q).departure,
                     q * lm.patella.tendon_attachment,
                     lm.tibia.tuberosity,
                     touch.point,

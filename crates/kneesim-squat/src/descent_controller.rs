@@ -5,8 +5,8 @@ use crate::{Drive, SquatSettings};
 /// The controller of [`Drive::Controlled`] (like OpenSim's `Controller::computeControls`):
 /// holds the initial flexion until the descent starts, then ramps the target flexion at the
 /// drive's rate to its final flexion, and pays out the quadriceps rest length by an
-/// incremental PID on the flexion error, gain-scheduled by the quadriceps tension (see
-/// [`Drive::Controlled`]). For [`Drive::LoadDriven`] it commands nothing: the rest length
+/// incremental PID on the flexion error, gain-scheduled by the quadriceps tension, its
+/// derivative term on the low-pass-filtered flexion rate (see [`Drive::Controlled`]). For [`Drive::LoadDriven`] it commands nothing: the rest length
 /// stays at its preloaded value.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DescentController {
@@ -18,6 +18,8 @@ pub struct DescentController {
     gain_m_per_rad: f64,
     integral_time_s: f64,
     derivative_time_s: f64,
+    derivative_filter_s: f64,
+    filtered_rate: Option<f64>,
     preload_n: f64,
     error_prev: f64,
     rate_error_prev: f64,
@@ -37,6 +39,8 @@ impl DescentController {
             gain_m_per_rad: 0.0,
             integral_time_s: 1.0,
             derivative_time_s: 0.0,
+            derivative_filter_s: 0.0,
+            filtered_rate: None,
             preload_n,
             error_prev: 0.0,
             rate_error_prev: 0.0,
@@ -48,9 +52,11 @@ impl DescentController {
             gain_mm_per_deg,
             integral_time_s,
             derivative_time_s,
+            derivative_filter_hz,
             ..
         } = settings.drive
         {
+            c.derivative_filter_s = 1.0 / (std::f64::consts::TAU * derivative_filter_hz);
             c.controlled = true;
             c.final_flexion = final_flexion_deg.to_radians();
             c.rate = flexion_rate_deg_s.to_radians();
@@ -105,7 +111,14 @@ impl DescentController {
             return 0.0;
         }
         let error = self.target(t_s) - flexion;
-        let rate_error = self.target_rate(t_s) - flexion_rate;
+        // First-order low-pass of the measured rate for the derivative term.
+        let alpha = dt_s / (self.derivative_filter_s + dt_s);
+        let rate = match self.filtered_rate {
+            Some(r) => r + alpha * (flexion_rate - r),
+            None => flexion_rate,
+        };
+        self.filtered_rate = Some(rate);
+        let rate_error = self.target_rate(t_s) - rate;
         // The load's destabilising moment grows with the forces in the knee.
         let schedule = (quadriceps_n / self.preload_n.max(1.0)).max(1.0);
         self.correction_m += self.gain_m_per_rad

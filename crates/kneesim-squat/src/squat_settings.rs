@@ -49,7 +49,21 @@ pub enum Drive {
         integral_time_s: f64,
         /// Derivative time Td (s).
         derivative_time_s: f64,
+        /// Cut-off of the first-order low-pass filter on the measured flexion rate that the
+        /// derivative term uses (Hz); it keeps the contact's high-frequency rocking out of the
+        /// command. Optional in TOML (default 20 Hz).
+        #[serde(default = "Drive::default_derivative_filter_hz")]
+        derivative_filter_hz: f64,
     },
+}
+
+impl Drive {
+    /// Default cut-off of the flexion-rate filter of the derivative term (Hz).
+    pub const DEFAULT_DERIVATIVE_FILTER_HZ: f64 = 20.0;
+
+    fn default_derivative_filter_hz() -> f64 {
+        Self::DEFAULT_DERIVATIVE_FILTER_HZ
+    }
 }
 
 impl Default for Drive {
@@ -61,6 +75,7 @@ impl Default for Drive {
             gain_mm_per_deg: 4.0,
             integral_time_s: 0.2,
             derivative_time_s: 0.0,
+            derivative_filter_hz: Drive::DEFAULT_DERIVATIVE_FILTER_HZ,
         }
     }
 }
@@ -414,6 +429,7 @@ impl SquatSettings {
                 gain_mm_per_deg,
                 integral_time_s,
                 derivative_time_s,
+                derivative_filter_hz,
             } => vec![
                 ("drive.flexion_rate_deg_s", flexion_rate_deg_s, 1e-3, 1e4),
                 (
@@ -426,6 +442,7 @@ impl SquatSettings {
                 ("drive.gain_mm_per_deg", gain_mm_per_deg, 0.0, 1e3),
                 ("drive.integral_time_s", integral_time_s, 1e-3, 1e3),
                 ("drive.derivative_time_s", derivative_time_s, 0.0, 10.0),
+                ("drive.derivative_filter_hz", derivative_filter_hz, 0.1, 1e5),
             ],
         }
     }

@@ -96,11 +96,7 @@ impl SquatSimulation {
             },
         )?;
         let hip = |s: &SeatedPose| (s.femur * lm.femur.hip).y;
-        let quad = |s: &SeatedPose| {
-            ((s.femur * lm.femur.quadriceps_origin)
-                - (s.patella * lm.patella.quadriceps_attachment))
-                .norm()
-        };
+        let quad = |s: &SeatedPose| lm.quadriceps_path(&s.femur, &s.patella).length_m;
         let dh = hip(seated) - hip(&next);
         let dl = quad(&next) - quad(seated);
         if !(dl > 1e-6 && dh > 0.0) {
@@ -195,9 +191,7 @@ impl StartState {
         };
         let seated = SeatedPose::seat(p, &surfaces, &seating)?;
         let lm = p.landmarks;
-        let quadriceps_length_m = ((seated.femur * lm.femur.quadriceps_origin)
-            - (seated.patella * lm.patella.quadriceps_attachment))
-            .norm();
+        let quadriceps_length_m = lm.quadriceps_path(&seated.femur, &seated.patella).length_m;
         let preload_n = match settings.drive {
             Drive::LoadDriven { preload_n, .. } => preload_n,
             Drive::Controlled { .. } => SquatSimulation::virtual_work_tension(

@@ -3,7 +3,7 @@
 
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::parry_bridge::{to_glam_point, to_isometry, to_point, to_pose, to_vector};
-use kneesim_prosthesis::{ContactSurfaces, Landmarks, Prosthesis, SeatedPose};
+use kneesim_prosthesis::{ContactSurfaces, Landmarks, Prosthesis, SeatedPose, WrapPath};
 use kneesim_trajectory::{BodyState, ContactSet, ForceElementState, PressureMap};
 use nalgebra::{Point3, Vector3};
 use rapier3d_f64::prelude::*;
@@ -71,6 +71,7 @@ pub struct SquatWorld {
     quadriceps_stiffness: f64,
     quadriceps_damping: f64,
     quadriceps_rest: f64,
+    quadriceps_path: WrapPath,
     tendon_length: f64,
     ligament_forces: Vec<ForceElementState>,
 }
@@ -115,6 +116,7 @@ struct Bodies {
 /// The spring and rope joints of the extensor mechanism and the collateral ligaments.
 struct ForceElements {
     quadriceps: ImpulseJointHandle,
+    quadriceps_path: WrapPath,
     tendon: ImpulseJointHandle,
     tendon_length: f64,
     ligaments: Vec<Ligament>,
@@ -302,8 +304,10 @@ fn insert_constraints(
     );
 }
 
-/// Quadriceps spring (rest length `quadriceps_rest`, m), inextensible patellar tendon, and
-/// the collateral ligaments if modelled (slack at the seated length).
+/// Quadriceps spring (rest length of its whole path `quadriceps_rest`, m), inextensible
+/// patellar tendon, and the collateral ligaments if modelled (slack at the seated length).
+/// The quadriceps spring joint spans only the free end of the path, from where it leaves the
+/// femur's wrap cylinder to the patella (see [`SquatWorld::update_quadriceps_path`]).
 fn insert_force_elements(
     world: &mut PhysicsWorld,
     bodies: &Bodies,
@@ -315,11 +319,12 @@ fn insert_force_elements(
     let lm = &p.landmarks;
     let k = settings.quadriceps_stiffness_n_per_mm * 1e3;
     let c = settings.tendon_damping_ns_per_mm * 1e3;
+    let quadriceps_path = lm.quadriceps_path(&seated.femur, &seated.patella);
     let quadriceps = world.impulse_joints.insert(
         bodies.femur,
         bodies.patella,
-        SpringJointBuilder::new(quadriceps_rest, k, c)
-            .local_anchor1(to_glam_point(&lm.femur.quadriceps_origin))
+        SpringJointBuilder::new(quadriceps_rest - quadriceps_path.wrapped_length_m, k, c)
+            .local_anchor1(to_glam_point(&quadriceps_path.departure))
             .local_anchor2(to_glam_point(&lm.patella.quadriceps_attachment)),
         true,
     );
@@ -356,6 +361,7 @@ fn insert_force_elements(
     };
     ForceElements {
         quadriceps,
+        quadriceps_path,
         tendon,
         tendon_length,
         ligaments,
@@ -422,6 +428,7 @@ impl SquatWorld {
             quadriceps_stiffness: settings.quadriceps_stiffness_n_per_mm * 1e3,
             quadriceps_damping: settings.tendon_damping_ns_per_mm * 1e3,
             quadriceps_rest,
+            quadriceps_path: elements.quadriceps_path,
             tendon_length: elements.tendon_length,
             ligament_forces: Vec::new(),
         })
@@ -436,12 +443,32 @@ impl SquatWorld {
         self.world.integration_parameters.num_solver_iterations as f64
     }
 
-    /// Sets the quadriceps rest length (m).
+    /// Sets the rest length of the whole quadriceps path (m).
     pub fn set_quadriceps_rest_length(&mut self, rest: f64) {
         self.quadriceps_rest = rest;
+        self.update_quadriceps_path();
+    }
+
+    /// Re-wraps the quadriceps at the current poses: its spring joint runs from where the path
+    /// leaves the femur's wrap cylinder ([`WrapPath::departure`], fixed in the femur during
+    /// the step) to the patella, with the rest length of the whole path less the wrapped part.
+    /// The spring's tension `k·(L − L₀) + c·L̇` is then that of the whole path, its pull on the
+    /// patella is along the path's free end, and the femur receives the equal and opposite
+    /// force at the departure point, which is what the origin pull and the cylinder's
+    /// reaction add up to (see [`kneesim_prosthesis::WrapCylinder`]).
+    fn update_quadriceps_path(&mut self) {
+        let (femur, patella) = (
+            self.body_state(self.femur).pose,
+            self.body_state(self.patella).pose,
+        );
+        let path = self.landmarks.quadriceps_path(&femur, &patella);
+        self.quadriceps_path = path;
+        let rest = self.quadriceps_rest - path.wrapped_length_m;
         let (k, c) = (self.quadriceps_stiffness, self.quadriceps_damping);
         if let Some(j) = self.world.impulse_joints.get_mut(self.quadriceps, true) {
-            j.data.set_motor_position(JointAxis::LinX, rest, k, c);
+            j.data
+                .set_local_anchor1(to_glam_point(&path.departure))
+                .set_motor_position(JointAxis::LinX, rest, k, c);
         }
     }
 
@@ -450,10 +477,11 @@ impl SquatWorld {
         self.quadriceps_rest
     }
 
-    /// Advances one step with a downward hip load of `load` (N): forces are cleared, the load
-    /// (space-fixed, −y), the ligament forces and the compliant contact loads applied, then
-    /// rapier steps.
+    /// Advances one step with a downward hip load of `load` (N): the quadriceps is re-wrapped,
+    /// forces are cleared, the load (space-fixed, −y), the ligament forces and the compliant
+    /// contact loads applied, then rapier steps.
     pub fn step(&mut self, load: f64) {
+        self.update_quadriceps_path();
         self.apply_load(load);
         self.apply_ligaments();
         self.apply_compliant_contact();
@@ -590,16 +618,18 @@ impl SquatWorld {
         }
     }
 
-    /// The quadriceps spring: geometry, and the tension rapier's spring applied during the last
-    /// step (motor impulse / dt).
+    /// The quadriceps: its free end (`from` where the path leaves the femur, `to` the patellar
+    /// attachment), the length of the whole path and its rate, and the tension rapier's spring
+    /// applied during the last step (motor impulse / dt).
     pub fn quadriceps(&self) -> ForceElementState {
         let lm = &self.landmarks;
         let mut st = self.force_element(
             self.femur,
-            lm.femur.quadriceps_origin,
+            self.quadriceps_path.departure,
             self.patella,
             lm.patella.quadriceps_attachment,
         );
+        st.length += self.quadriceps_path.wrapped_length_m;
         st.rest_length = self.quadriceps_rest;
         let impulse = self
             .world

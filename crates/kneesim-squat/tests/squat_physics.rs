@@ -21,6 +21,7 @@ fn coarse_run(max_time: f64) -> (Prosthesis, Trajectory, SquatSettings) {
         gain_mm_per_deg: 10.0,
         integral_time_s: 0.2,
         derivative_time_s: 0.05,
+        derivative_filter_hz: Drive::DEFAULT_DERIVATIVE_FILTER_HZ,
     };
     let s = SquatSettings {
         drive,

@@ -3,10 +3,12 @@
 use nalgebra::Point3;
 use serde::{Deserialize, Serialize};
 
-/// State of a two-point force element (quadriceps, patellar tendon, ligament) at one instant.
+/// State of a force element (quadriceps, patellar tendon, ligament) at one instant. For the
+/// quadriceps, which wraps over the femur, `from`–`to` is the free end of its path (`from`
+/// where it leaves the femur) and `length` the length of the whole path.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ForceElementState {
-    /// First attachment in the world (m).
+    /// First attachment in the world (m), or where a wrapping path leaves its wrap.
     pub from: Point3<f64>,
     /// Second attachment in the world (m).
     pub to: Point3<f64>,

@@ -56,6 +56,7 @@ pub fn landmarks(plateau_y: f64, lever: f64, side: Side) -> Landmarks {
             lateral_condyle_centre: p(-m, 0.0, 0.0),
             trochlear_groove: p(0.0, 0.01, 0.03),
             quadriceps_origin: p(0.0, 0.2, 0.02),
+            quadriceps_wrap: kneesim_anatomy::WrapCylinder::none(),
             medial_epicondyle: p(1.5 * m, 0.01, 0.0),
             lateral_epicondyle: p(-1.5 * m, 0.01, 0.0),
             hip: p(0.0, 0.45, 0.0),

@@ -120,6 +120,7 @@ pub fn landmarks(r: f64) -> Landmarks {
             lateral_condyle_centre: p(-HALF_LENGTH, r, 0.0),
             trochlear_groove: p(0.0, r, r),
             quadriceps_origin: p(0.0, 0.1, 0.04),
+            quadriceps_wrap: kneesim_prosthesis::WrapCylinder::none(),
             medial_epicondyle: p(HALF_LENGTH, r, 0.0),
             lateral_epicondyle: p(-HALF_LENGTH, r, 0.0),
             hip: p(0.0, r + 0.45, 0.0),
