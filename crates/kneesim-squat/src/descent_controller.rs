@@ -170,6 +170,38 @@ mod tests {
     }
 
     #[test]
+    fn derivative_term_uses_the_low_pass_filtered_rate() {
+        let s = SquatSettings::default();
+        let Drive::Controlled {
+            gain_mm_per_deg,
+            integral_time_s,
+            derivative_time_s,
+            derivative_filter_hz,
+            ..
+        } = s.drive
+        else {
+            unreachable!("the default drive is controlled")
+        };
+        assert!(derivative_time_s > 0.0);
+        let mut c = DescentController::new(&s, 0.0, 1000.0);
+        let dt = 2.5e-4;
+        // Before the descent (target rate 0), on target: the first rate seeds the filter.
+        c.step(0.0, dt, 0.0, 0.3, 500.0);
+        // A rate jump from 0.3 to 1.3 rad/s passes the filter by α = dt/(τ + dt).
+        let tau = 1.0 / (std::f64::consts::TAU * derivative_filter_hz);
+        let alpha = dt / (tau + dt);
+        let u = c.step(dt, dt, 0.0, 1.3, 500.0);
+        let kp = gain_mm_per_deg * 1e-3 * 180.0 / std::f64::consts::PI;
+        let first = kp * derivative_time_s * (-0.3 - 0.0);
+        let second = kp * derivative_time_s * (-alpha * 1.0);
+        let expected = first + second;
+        assert!(
+            (u - expected).abs() < 1e-12,
+            "{u} vs {expected} (Ti {integral_time_s})"
+        );
+    }
+
+    #[test]
     fn load_driven_commands_nothing() {
         let s = SquatSettings {
             drive: Drive::LoadDriven {

@@ -31,11 +31,13 @@ pub enum Drive {
     /// `du = Kp·s·(de + e·dt/Ti + Td·dė)`, gain-scheduled by `s = max(1, F_q/F₀)` because the
     /// load's destabilising moment grows with the forces in the knee. The proportional term
     /// makes the quadriceps stiffer than that moment (a 40 N/mm spring alone lets the loaded
-    /// knee collapse). Defaults Kp = 4 mm/°, Ti = 0.2 s and no derivative term (Td = 0): the
-    /// derivative of the measured flexion rate fed a 125 Hz rocking of the femur in its dish
-    /// (3 mm of centre-of-pressure travel with Td = 0.05 s, 0.3 mm without), and Kp = 10 mm/°
-    /// made the compliant contact unstable; rapier's rigid contact completes 20°→120° with
-    /// these defaults too (peak Ftf 8.33 BW at 112.4°).
+    /// knee collapse). Defaults Kp = 4 mm/°, Ti = 0.2 s, Td = 0.02 s on the flexion rate
+    /// low-pass filtered at 20 Hz: without the derivative term the descent rate swung between
+    /// 10 and 90 °/s at about 7 Hz (the leg on the quadriceps spring) and the forces by ±15 %;
+    /// with it the rate is 50 ± 4.6 °/s (default stand-in, rapier contact). The unfiltered
+    /// derivative fed a 125 Hz rocking of the femur in its dish (3 mm of centre-of-pressure
+    /// travel with Td = 0.05 s, 0.3 mm without), and Kp = 10 mm/° made the compliant contact
+    /// unstable.
     Controlled {
         /// Flexion rate of the descent (°/s).
         flexion_rate_deg_s: f64,
@@ -74,7 +76,7 @@ impl Default for Drive {
             settle_s: 0.15,
             gain_mm_per_deg: 4.0,
             integral_time_s: 0.2,
-            derivative_time_s: 0.0,
+            derivative_time_s: 0.02,
             derivative_filter_hz: Drive::DEFAULT_DERIVATIVE_FILTER_HZ,
         }
     }
