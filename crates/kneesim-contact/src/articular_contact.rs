@@ -35,6 +35,12 @@ pub struct ContactLoad {
     /// `d` from the centre of pressure to each element): tilting by θ about a tangent axis
     /// `a` resists with `(n × a)ᵀ·S·(n × a)·θ`.
     pub tilt_stiffness: nalgebra::Matrix3<f64>,
+    /// Translational stiffness tensor `K = Σ (dp/dδ)·A·n·nᵀ` (N/m, world; `n` each element's
+    /// surface normal): moving the rigid body by `u` changes the elastic force on it by
+    /// `−K·u`. Its normal part is [`normal_stiffness_n_per_m`](Self::normal_stiffness_n_per_m)
+    /// for a flat patch; on a conforming one its tangential part is what centres the rigid
+    /// body in the dish.
+    pub translation_stiffness: nalgebra::Matrix3<f64>,
     /// The record: one point at the centre of pressure carrying the whole load, and the patch.
     pub contact: ContactSet,
 }
@@ -45,6 +51,7 @@ struct Accumulator {
     stiffness: f64,
     stiffness_first: Vector3<f64>,
     stiffness_second: nalgebra::Matrix3<f64>,
+    translation: nalgebra::Matrix3<f64>,
     force: Vector3<f64>,
     moment: Vector3<f64>,
     weight: f64,
@@ -211,6 +218,7 @@ impl ArticularContact {
             acc.stiffness += k;
             acc.stiffness_first += world.coords * k;
             acc.stiffness_second += world.coords * world.coords.transpose() * k;
+            acc.translation += normal * normal.transpose() * k;
             let f = normal * (elastic * area);
             let w = elastic * area;
             acc.force += f;
@@ -269,6 +277,7 @@ impl ArticularContact {
             centre_of_pressure: cop,
             normal_stiffness_n_per_m: acc.stiffness,
             tilt_stiffness,
+            translation_stiffness: acc.translation,
             contact: ContactSet {
                 points: vec![ContactPoint {
                     world: nalgebra::center(&(rigid.pose * cop_on_rigid), &world_on_surface),

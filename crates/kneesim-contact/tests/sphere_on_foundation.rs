@@ -85,7 +85,7 @@ fn exact_force(k: f64, delta: f64) -> f64 {
         * ((delta - R) * a2 / 2.0 - ((R * R - a2).powf(1.5) - R.powi(3)) / 3.0)
 }
 
-fn pressed(rings: usize, max_element_area_m2: f64, delta: f64) -> (f64, Point3<f64>, usize) {
+fn plate_contact(rings: usize, max_element_area_m2: f64) -> ArticularContact {
     let foundation = ElasticFoundation::new(463e6, 0.46, 5e-3, FoundationLaw::Linear);
     let settings = ElasticFoundationSettings {
         law: FoundationLaw::Linear,
@@ -98,7 +98,7 @@ fn pressed(rings: usize, max_element_area_m2: f64, delta: f64) -> (f64, Point3<f
         stiction_velocity_m_s: 1e-3,
         transition_velocity_m_s: 2e-3,
     };
-    let mut contact = ArticularContact::new(
+    ArticularContact::new(
         "plate",
         &sphere_cap(rings),
         &plate(),
@@ -107,7 +107,11 @@ fn pressed(rings: usize, max_element_area_m2: f64, delta: f64) -> (f64, Point3<f
         frictionless,
         &settings,
     )
-    .unwrap();
+    .unwrap()
+}
+
+fn pressed(rings: usize, max_element_area_m2: f64, delta: f64) -> (f64, Point3<f64>, usize) {
+    let mut contact = plate_contact(rings, max_element_area_m2);
     let sphere = at_rest(Isometry3::translation(0.0, R - delta, 0.0));
     let ground = at_rest(Isometry3::identity());
     let load = contact.evaluate(&sphere, &ground, None);
@@ -157,4 +161,34 @@ fn force_converges_with_mesh_refinement() {
     println!("relative force errors at 8/16/32/64 rings: {errors:?}");
     assert!(errors.windows(2).all(|w| w[1] < w[0]), "errors {errors:?}");
     assert!(errors[3] < 0.005, "errors {errors:?}");
+}
+
+#[test]
+fn translational_stiffness_predicts_the_force_change() {
+    // On a flat foundation K = k·n·nᵀ: its normal part is the normal stiffness, its tangential
+    // part nil, and it predicts the force of a small further approach (linear law: exactly
+    // up to the growth of the patch).
+    let mut contact = plate_contact(60, 0.01e-6);
+    let ground = at_rest(Isometry3::identity());
+    let delta = 5e-5;
+    let load = contact.evaluate(
+        &at_rest(Isometry3::translation(0.0, R - delta, 0.0)),
+        &ground,
+        None,
+    );
+    let kt = load.translation_stiffness;
+    assert!((kt[(1, 1)] / load.normal_stiffness_n_per_m - 1.0).abs() < 1e-12);
+    assert!(kt[(0, 0)].abs() < 1e-9 * kt[(1, 1)] && kt[(2, 2)].abs() < 1e-9 * kt[(1, 1)]);
+    let du = 1e-7;
+    let nearer = contact.evaluate(
+        &at_rest(Isometry3::translation(0.0, R - delta - du, 0.0)),
+        &ground,
+        None,
+    );
+    let predicted = load.force_n.y + kt[(1, 1)] * du;
+    assert!(
+        (nearer.force_n.y / predicted - 1.0).abs() < 0.01,
+        "{} vs {predicted}",
+        nearer.force_n.y
+    );
 }

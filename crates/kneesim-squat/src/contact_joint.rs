@@ -6,19 +6,29 @@ use kneesim_prosthesis::parry_bridge::to_pose;
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude::*;
 
-/// The joint axes that carry the contact: the approach along the normal and the two tilts.
-const CARRYING_AXES: [JointAxis; 3] = [JointAxis::LinX, JointAxis::AngY, JointAxis::AngZ];
+/// The joint axes that carry the contact: the approach along the normal, the two tangential
+/// translations and the two tilts.
+const CARRYING_AXES: [JointAxis; 5] = [
+    JointAxis::LinX,
+    JointAxis::LinY,
+    JointAxis::LinZ,
+    JointAxis::AngY,
+    JointAxis::AngZ,
+];
 
 /// One compliant contact's load as an implicit spring–damper between the compliant body and
 /// the femur. Each step the elastic-foundation load is evaluated at the current state and
 /// linearised about it; this joint — free in all six directions, with force-based motors on
-/// the normal (`LinX`) and the two tilts about the tangent axes (`AngY`, `AngZ`), its frame at
-/// the centre of pressure with x along the contact normal — then applies
+/// the normal (`LinX`), the two tangents (`LinY`, `LinZ`) and the two tilts about the tangent
+/// axes (`AngY`, `AngZ`), its frame at the centre of pressure with x along the contact
+/// normal — then applies
 ///
-/// `F = F₀ + k·Δδ + c·δ̇` along the normal, `M = k_θ·Δθ (+ c_θ·θ̇)` about each tangent axis,
+/// `F = F₀ + k·Δδ + c·δ̇` along the normal, `F_t = −k_t·Δu_t` along each tangent,
+/// `M = k_θ·Δθ (+ c_θ·θ̇)` about each tangent axis,
 ///
-/// with `F₀` the pressure resultant, `k` and `k_θ` the foundation's normal and tilt
-/// stiffness, `c = β·F₀` (Hunt–Crossley) and `c_θ = k_θ·c/k` about the second tangent axis
+/// with `F₀` the pressure resultant, `k`, `k_t = tᵀ·K·t` and `k_θ` the foundation's normal,
+/// tangential (from the translational tensor `K`: a conforming dish centres the femur) and
+/// tilt stiffness, `c = β·F₀` (Hunt–Crossley) and `c_θ = k_θ·c/k` about the second tangent axis
 /// only — not about the first, the medio-lateral flexion axis, where a damper would brake
 /// the flexion (measured: it halved the extensor forces at 60°) —, solved by rapier inside
 /// its step. The same loads applied as explicit forces are unstable at the squat's time step
@@ -101,6 +111,15 @@ impl ContactJoint {
         let k_about_t1 = t2.dot(&(s * t2));
         let k_about_t2 = t1.dot(&(s * t1));
         joint.data.set_motor(JointAxis::LinX, force / k, 0.0, k, c);
+        // The tangential restoring force of a conforming patch, implicit within the step (the
+        // resultant F₀ already holds the current one).
+        let kt = &load.translation_stiffness;
+        joint
+            .data
+            .set_motor(JointAxis::LinY, 0.0, 0.0, t1.dot(&(kt * t1)).max(0.0), 0.0);
+        joint
+            .data
+            .set_motor(JointAxis::LinZ, 0.0, 0.0, t2.dot(&(kt * t2)).max(0.0), 0.0);
         // No damping about t1, the flexion (rolling) axis: the femur turns about it all through
         // the squat, and a damper there brakes the flexion like a viscous hinge.
         joint
