@@ -140,16 +140,25 @@ impl PressureMapFigure<'_> {
         chart
     }
 
-    /// Writes the four files of each body into `dir`; returns their stems.
-    pub fn write(&self, dir: &Path) -> Result<[String; 2], ReportError> {
+    /// Writes each body's `.vtp` into `dir`, and its PNG and SVG if the body was in contact (a
+    /// body without loaded elements has nothing to draw); returns the stems of the figures
+    /// drawn.
+    pub fn write(&self, dir: &Path) -> Result<Vec<String>, ReportError> {
         let (tibia, patella) = (self.stem("tibia"), self.stem("patella"));
-        self.tibia_chart().write_both(dir, &tibia)?;
-        self.patella_chart().write_both(dir, &patella)?;
+        let mut drawn = Vec::new();
+        if !(self.map.medial.is_empty() && self.map.lateral.is_empty()) {
+            self.tibia_chart().write_both(dir, &tibia)?;
+            drawn.push(tibia.clone());
+        }
+        if !self.map.patellofemoral.is_empty() {
+            self.patella_chart().write_both(dir, &patella)?;
+            drawn.push(patella.clone());
+        }
         let mut tibial = self.map.medial.clone();
         tibial.extend_from_slice(&self.map.lateral);
         VtpPolyData::of_elements(&tibial).write(&dir.join(format!("{tibia}.vtp")))?;
         VtpPolyData::of_elements(&self.map.patellofemoral)
             .write(&dir.join(format!("{patella}.vtp")))?;
-        Ok([tibia, patella])
+        Ok(drawn)
     }
 }

@@ -73,8 +73,11 @@ impl CompliantContacts {
             ArticularContact::new(name, rigid, compliant, up, foundation, friction, ef)
                 .map_err(|e| SquatError::Build(e.to_string()))
         };
+        // The patella meets the whole femoral component, including a narrow intercondylar shell
+        // (the separate trochlear shell of a unicondylar pair; a cam it never reaches).
         let mut femur = surfaces.femur_medial.clone();
         femur.append(&surfaces.femur_lateral);
+        femur.append(&surfaces.femur_intercondylar);
         Ok(Self {
             medial: contact(
                 "medial tibial",
