@@ -39,6 +39,12 @@ pub struct ChiBin {
     pub fpf_bw: Option<f64>,
     /// Record samples whose flexion lies in the bin.
     pub samples: usize,
+    /// Mean loaded contact area of the medial, lateral and patellofemoral compliant contacts
+    /// over the bin's record samples (mm²); `None` for rigid contact.
+    pub contact_area_mm2: [Option<f64>; 3],
+    /// Highest contact pressure of the medial, lateral and patellofemoral compliant contacts
+    /// in the bin's record samples (MPa); `None` for rigid contact.
+    pub peak_pressure_mpa: [Option<f64>; 3],
 }
 
 impl ChiBin {

@@ -8,7 +8,7 @@ use crate::{ChiBin, FlexionMeasure, SlideRollError};
 
 /// Header of `chi.csv`: the required columns, then the flexion by both measures and
 /// their difference (°), the Eq. 3.51 validity residuals (m/s) and the sample count.
-pub const CHI_CSV_HEADER: &str = "flexion_deg,chi_medial,chi_lateral,chi_path_medial,chi_path_lateral,ftf_medial_bw,ftf_lateral_bw,ftf_bw,fq_bw,fpt_bw,fpf_bw,flexion_eq357_deg,flexion_gs_deg,flexion_difference_deg,validity_medial_mps,validity_lateral_mps,samples";
+pub const CHI_CSV_HEADER: &str = "flexion_deg,chi_medial,chi_lateral,chi_path_medial,chi_path_lateral,ftf_medial_bw,ftf_lateral_bw,ftf_bw,fq_bw,fpt_bw,fpf_bw,flexion_eq357_deg,flexion_gs_deg,flexion_difference_deg,validity_medial_mps,validity_lateral_mps,samples,contact_area_medial_mm2,contact_area_lateral_mm2,contact_area_patellofemoral_mm2,peak_pressure_medial_mpa,peak_pressure_lateral_mpa,peak_pressure_patellofemoral_mpa";
 
 /// χ(α) table: consecutive bins of equal width from the first to the deepest flexion of the
 /// monotonic descent.
@@ -59,6 +59,11 @@ impl ChiTable {
         let mut out = String::from(CHI_CSV_HEADER);
         out.push('\n');
         for b in &self.bins {
+            let patch = b
+                .contact_area_mm2
+                .iter()
+                .map(|&a| opt(a, 3))
+                .chain(b.peak_pressure_mpa.iter().map(|&p| opt(p, 4)));
             let fields = [
                 format!("{:.4}", b.flexion_deg),
                 opt(b.medial.chi, 6),
@@ -78,6 +83,7 @@ impl ChiTable {
                 opt(b.lateral.validity_residual, 9),
                 b.samples.to_string(),
             ];
+            let fields: Vec<String> = fields.into_iter().chain(patch).collect();
             out.push_str(&fields.join(","));
             out.push('\n');
         }

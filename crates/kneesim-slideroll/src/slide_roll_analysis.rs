@@ -183,6 +183,7 @@ impl SlideRollAnalysis {
             bin.flexion_eq357_deg = m[6].get();
             bin.flexion_gs_deg = m[7].get();
             bin.flexion_difference_deg = m[8].get();
+            bin.contact_area_mm2 = [m[9].get(), m[10].get(), m[11].get()];
             bin.medial.finish(min);
             bin.lateral.finish(min);
         }
@@ -237,8 +238,8 @@ impl SlideRollAnalysis {
         table: &mut ChiTable,
         grid: &BinGrid,
         alpha_deg: &[f64],
-    ) -> Vec<[Mean; 9]> {
-        let mut means = vec![[Mean::default(); 9]; table.bins.len()];
+    ) -> Vec<[Mean; 12]> {
+        let mut means = vec![[Mean::default(); 12]; table.bins.len()];
         for &i in &self.descent.indices {
             let Some(b) = grid.bin_of(alpha_deg[i]) else {
                 continue;
@@ -263,6 +264,21 @@ impl SlideRollAnalysis {
             .enumerate()
             {
                 m[k].add(v);
+            }
+            let bin = &mut table.bins[b];
+            for (j, (area, peak)) in f
+                .contact_area_mm2
+                .iter()
+                .zip(&f.peak_pressure_mpa)
+                .enumerate()
+            {
+                if let Some(a) = area {
+                    m[9 + j].add(*a);
+                }
+                if let Some(p) = peak.filter(|p| p.is_finite()) {
+                    let top = &mut bin.peak_pressure_mpa[j];
+                    *top = Some(top.map_or(p, |t| t.max(p)));
+                }
             }
             for c in Compartment::BOTH {
                 if let Some(p) = &self.track(c).points[i] {

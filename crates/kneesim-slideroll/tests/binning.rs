@@ -353,3 +353,55 @@ fn smoothing_keeps_a_steady_slip() {
         assert!((c - 0.5).abs() < 1e-3, "{bins:?}");
     }
 }
+
+#[test]
+fn pressure_columns_are_the_bin_mean_area_and_highest_peak() {
+    // Compliant patches on the medial compartment only: area 50 mm² on even samples and
+    // 70 mm² on odd ones, peak pressure growing 1 MPa per sample. Each bin reads the mean area
+    // (60 mm² for a bin of whole pairs) and its last sample's peak; lateral and patellofemoral
+    // stay empty, as for rigid contact.
+    let scene = circle_on_plane(0.025, 1.0, 0.5);
+    let mut t = trajectory(&scene, 400, 1e-3);
+    for (i, s) in t.samples.iter_mut().enumerate() {
+        s.medial.patch = Some(kneesim_trajectory::ContactPatch {
+            area_m2: if i % 2 == 0 { 50e-6 } else { 70e-6 },
+            peak_pressure_pa: i as f64 * 1e6,
+            mean_pressure_pa: 1e6,
+            loaded_elements: 10,
+        });
+    }
+    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+    let forces = &a.forces;
+    for b in a.table.bins.iter().filter(|b| b.samples > 0) {
+        let inside: Vec<usize> = a
+            .descent
+            .indices
+            .iter()
+            .copied()
+            .filter(|&i| {
+                let deg = a.flexion.measure(a.settings.flexion_measure)[i].to_degrees();
+                deg >= b.flexion_lo_deg && deg < b.flexion_hi_deg
+            })
+            .collect();
+        let mean = inside
+            .iter()
+            .map(|&i| forces[i].contact_area_mm2[0].unwrap())
+            .sum::<f64>()
+            / inside.len() as f64;
+        let peak = inside
+            .iter()
+            .map(|&i| forces[i].peak_pressure_mpa[0].unwrap())
+            .fold(f64::MIN, f64::max);
+        assert!((b.contact_area_mm2[0].unwrap() - mean).abs() < 1e-9);
+        assert_eq!(b.peak_pressure_mpa[0], Some(peak));
+        assert!(b.contact_area_mm2[1].is_none() && b.peak_pressure_mpa[2].is_none());
+    }
+    let csv = a.table.csv_string();
+    let header: Vec<&str> = CHI_CSV_HEADER.split(',').collect();
+    let col = header
+        .iter()
+        .position(|h| *h == "contact_area_medial_mm2")
+        .unwrap();
+    let first = csv.lines().nth(1).unwrap().split(',').nth(col).unwrap();
+    assert!(first.parse::<f64>().unwrap() >= 50.0);
+}
