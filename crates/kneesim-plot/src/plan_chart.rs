@@ -13,6 +13,13 @@ use crate::{
     Series, ShadedPolygon,
 };
 
+/// The chart context of a plan view (two linear f64 axes).
+type PlanContext<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
 use crate::chart_style::{
     AXIS_DESC_SIZE, LABEL_SIZE, MARGIN, TITLE_SIZE, X_LABEL_AREA, Y_LABEL_AREA,
 };
@@ -213,45 +220,11 @@ impl PlanChart {
         ((cx - 0.5 * w, cx + 0.5 * w), (cy - 0.5 * h, cy + 0.5 * h))
     }
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
-        root.fill(&WHITE).map_err(draw_error)?;
-        let (left, strip) = if self.color_bar.is_some() {
-            let (l, r) = root.split_horizontally(self.width - COLOR_BAR_STRIP);
-            (l, Some(r))
-        } else {
-            (root.clone(), None)
-        };
-        let area = left
-            .titled(&self.title, (FONT_FAMILY, TITLE_SIZE))
-            .map_err(draw_error)?;
-        let (aw, ah) = area.dim_in_pixel();
-        let pw = f64::from(aw) - f64::from(2 * MARGIN + Y_LABEL_AREA);
-        let ph = f64::from(ah) - f64::from(2 * MARGIN + X_LABEL_AREA);
-        let (xr, yr) = self.ranges(pw, ph);
-        let mut chart = ChartBuilder::on(&area)
-            .margin(MARGIN)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA)
-            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
-            .map_err(draw_error)?;
-        chart
-            .configure_mesh()
-            .x_desc(self.x_label.as_str())
-            .y_desc(self.y_label.as_str())
-            .label_style((FONT_FAMILY, LABEL_SIZE))
-            .axis_desc_style((FONT_FAMILY, AXIS_DESC_SIZE))
-            .light_line_style(RGBColor(245, 245, 245))
-            .bold_line_style(RGBColor(225, 225, 225))
-            .draw()
-            .map_err(draw_error)?;
-
-        chart
-            .draw_series(self.polygons.iter().map(|p| {
-                let c = p.color.to_plotters();
-                Polygon::new(p.points.clone(), c.filled())
-            }))
-            .map_err(draw_error)?;
-
+    /// The polyline series; whether any carries a legend entry.
+    fn draw_lines<'a, DB: DrawingBackend + 'a>(
+        &self,
+        chart: &mut PlanContext<'a, DB>,
+    ) -> Result<bool, PlotError> {
         let mut legend_entries = false;
         for (i, s) in self.series.iter().enumerate() {
             if s.points.is_empty() {
@@ -280,6 +253,15 @@ impl PlanChart {
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
             }
         }
+        Ok(legend_entries)
+    }
+
+    /// The marker series; whether any carries a legend entry.
+    fn draw_markers<'a, DB: DrawingBackend + 'a>(
+        &self,
+        chart: &mut PlanContext<'a, DB>,
+    ) -> Result<bool, PlotError> {
+        let mut legend_entries = false;
         for m in &self.markers {
             let size = m.size.max(1) as i32;
             let pts = m
@@ -325,13 +307,14 @@ impl PlanChart {
                 }
             }
         }
-        let font = (FONT_FAMILY, LABEL_SIZE).into_font().color(&BLACK);
-        chart
-            .draw_series(self.annotations.iter().map(|a| {
-                EmptyElement::at((a.x, a.y)) + Text::new(a.text.clone(), a.offset_px, font.clone())
-            }))
-            .map_err(draw_error)?;
+        Ok(legend_entries)
+    }
 
+    /// The legend box, unless hidden.
+    fn draw_legend<'a, DB: DrawingBackend + 'a>(
+        &self,
+        chart: &mut PlanContext<'a, DB>,
+    ) -> Result<(), PlotError> {
         let position = match self.legend {
             LegendPosition::UpperLeft => Some(SeriesLabelPosition::UpperLeft),
             LegendPosition::UpperRight => Some(SeriesLabelPosition::UpperRight),
@@ -339,7 +322,7 @@ impl PlanChart {
             LegendPosition::LowerRight => Some(SeriesLabelPosition::LowerRight),
             LegendPosition::Hidden => None,
         };
-        if let (Some(position), true) = (position, legend_entries) {
+        if let Some(position) = position {
             chart
                 .configure_series_labels()
                 .position(position)
@@ -349,6 +332,60 @@ impl PlanChart {
                 .border_style(RGBColor(160, 160, 160))
                 .draw()
                 .map_err(draw_error)?;
+        }
+        Ok(())
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
+        root.fill(&WHITE).map_err(draw_error)?;
+        let (left, strip) = if self.color_bar.is_some() {
+            let (l, r) = root.split_horizontally(self.width - COLOR_BAR_STRIP);
+            (l, Some(r))
+        } else {
+            (root.clone(), None)
+        };
+        let area = left
+            .titled(&self.title, (FONT_FAMILY, TITLE_SIZE))
+            .map_err(draw_error)?;
+        let (aw, ah) = area.dim_in_pixel();
+        let pw = f64::from(aw) - f64::from(2 * MARGIN + Y_LABEL_AREA);
+        let ph = f64::from(ah) - f64::from(2 * MARGIN + X_LABEL_AREA);
+        let (xr, yr) = self.ranges(pw, ph);
+        let mut chart = ChartBuilder::on(&area)
+            .margin(MARGIN)
+            .x_label_area_size(X_LABEL_AREA)
+            .y_label_area_size(Y_LABEL_AREA)
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+            .map_err(draw_error)?;
+        chart
+            .configure_mesh()
+            .x_desc(self.x_label.as_str())
+            .y_desc(self.y_label.as_str())
+            .label_style((FONT_FAMILY, LABEL_SIZE))
+            .axis_desc_style((FONT_FAMILY, AXIS_DESC_SIZE))
+            .light_line_style(RGBColor(245, 245, 245))
+            .bold_line_style(RGBColor(225, 225, 225))
+            .draw()
+            .map_err(draw_error)?;
+
+        chart
+            .draw_series(self.polygons.iter().map(|p| {
+                let c = p.color.to_plotters();
+                Polygon::new(p.points.clone(), c.filled())
+            }))
+            .map_err(draw_error)?;
+
+        let mut legend_entries = self.draw_lines(&mut chart)?;
+        legend_entries |= self.draw_markers(&mut chart)?;
+        let font = (FONT_FAMILY, LABEL_SIZE).into_font().color(&BLACK);
+        chart
+            .draw_series(self.annotations.iter().map(|a| {
+                EmptyElement::at((a.x, a.y)) + Text::new(a.text.clone(), a.offset_px, font.clone())
+            }))
+            .map_err(draw_error)?;
+
+        if legend_entries {
+            self.draw_legend(&mut chart)?;
         }
         if let (Some(bar), Some(strip)) = (&self.color_bar, strip) {
             draw_color_bar(&strip, bar)?;
