@@ -34,21 +34,47 @@ const UNMAPPED: u32 = u32::MAX;
 /// Triangle order is preserved (minus the removed ones); vertices keep their relative order,
 /// unreferenced ones are dropped. Never panics, whatever the input indices or coordinates.
 pub fn repair(mesh: &SurfaceMesh, settings: &RepairSettings) -> (SurfaceMesh, RepairReport) {
-    let nv = mesh.vertices.len();
     let mut report = RepairReport {
         input_triangles: mesh.triangles.len(),
-        input_vertices: nv,
+        input_vertices: mesh.vertices.len(),
         ..RepairReport::default()
     };
+    let (tris, used) = valid_triangles(mesh, &mut report);
+    let (points, map) = weld(mesh, &used, settings, &mut report);
+    let kept = drop_degenerate(&tris, &map, &points, &mut report);
+    let mut tris = drop_duplicates(kept, &mut report);
 
-    // 1. Valid triangles only.
+    // 5. Adjacency, orientation, outward closed patches.
+    let adj = EdgeAdjacency::build(&tris);
+    report.boundary_edges = adj.boundary_edges;
+    report.non_manifold_edges = adj.non_manifold_edges;
+    let flip = if settings.orient {
+        orient(&tris, &points, &adj, &mut report)
+    } else {
+        vec![]
+    };
+    for (t, f) in tris.iter_mut().zip(&flip) {
+        if *f {
+            t.swap(1, 2);
+        }
+    }
+    count_shells(&tris, &adj, points.len(), &mut report);
+    let vertices = compact_vertices(&mut tris, &points);
+    report.output_triangles = tris.len();
+    report.output_vertices = vertices.len();
+    (SurfaceMesh::new(vertices, tris), report)
+}
+
+/// Step 1: the triangles whose three vertices exist and are finite, and which vertices they
+/// use.
+fn valid_triangles(mesh: &SurfaceMesh, report: &mut RepairReport) -> (Vec<[u32; 3]>, Vec<bool>) {
     let finite: Vec<bool> = mesh
         .vertices
         .iter()
         .map(|p| p.coords.iter().all(|c| c.is_finite()))
         .collect();
     let valid = |v: u32| finite.get(v as usize).copied().unwrap_or(false);
-    let mut used = vec![false; nv];
+    let mut used = vec![false; mesh.vertices.len()];
     let mut tris: Vec<[u32; 3]> = Vec::with_capacity(mesh.triangles.len());
     for t in &mesh.triangles {
         if t.iter().all(|&v| valid(v)) {
@@ -60,25 +86,41 @@ pub fn repair(mesh: &SurfaceMesh, settings: &RepairSettings) -> (SurfaceMesh, Re
             report.invalid_triangles_removed += 1;
         }
     }
+    (tris, used)
+}
 
-    // 2. Weld the referenced vertices, in index order.
+/// Step 2: welds the referenced vertices, in index order; returns the welded points and the
+/// map from input vertex to welded point ([`UNMAPPED`] if unused or rejected).
+fn weld(
+    mesh: &SurfaceMesh,
+    used: &[bool],
+    settings: &RepairSettings,
+    report: &mut RepairReport,
+) -> (Vec<Point3<f64>>, Vec<u32>) {
     let used_count = used.iter().filter(|&&u| u).count();
-    report.unused_vertices_removed = nv - used_count;
+    report.unused_vertices_removed = mesh.vertices.len() - used_count;
     let mut welder = VertexWelder::new(settings.weld_tolerance, used_count);
-    let mut map = vec![UNMAPPED; nv];
+    let mut map = vec![UNMAPPED; mesh.vertices.len()];
     for (v, p) in mesh.vertices.iter().enumerate() {
         if used[v] {
             map[v] = welder.insert(*p).unwrap_or(UNMAPPED);
         }
     }
     report.welded_vertices = used_count - welder.len();
-    let points = welder.into_points();
+    (welder.into_points(), map)
+}
 
-    // 3. Remap; drop degenerate triangles.
-    let scale = bbox_max_extent(&points);
+/// Step 3: remaps the triangles onto the welded points and drops the degenerate ones.
+fn drop_degenerate(
+    tris: &[[u32; 3]],
+    map: &[u32],
+    points: &[Point3<f64>],
+    report: &mut RepairReport,
+) -> Vec<[u32; 3]> {
+    let scale = bbox_max_extent(points);
     let area_threshold = DEGENERATE_AREA_RELATIVE * scale * scale;
     let mut kept: Vec<[u32; 3]> = Vec::with_capacity(tris.len());
-    for t in &tris {
+    for t in tris {
         let r = t.map(|v| map[v as usize]);
         if r.contains(&UNMAPPED) {
             report.invalid_triangles_removed += 1;
@@ -93,9 +135,11 @@ pub fn repair(mesh: &SurfaceMesh, settings: &RepairSettings) -> (SurfaceMesh, Re
             }
         }
     }
-    drop(tris);
+    kept
+}
 
-    // 4. Drop duplicates (same vertex set), keeping the first.
+/// Step 4: drops duplicate triangles (same vertex set), keeping the first.
+fn drop_duplicates(kept: Vec<[u32; 3]>, report: &mut RepairReport) -> Vec<[u32; 3]> {
     let mut keys: Vec<([u32; 3], u32)> = kept
         .iter()
         .enumerate()
@@ -113,38 +157,21 @@ pub fn repair(mesh: &SurfaceMesh, settings: &RepairSettings) -> (SurfaceMesh, Re
             report.duplicate_triangles_removed += 1;
         }
     }
-    drop(keys);
-    let mut tris: Vec<[u32; 3]> = kept
-        .iter()
-        .zip(&keep)
-        .filter(|(_, k)| **k)
-        .map(|(t, _)| *t)
-        .collect();
-    drop(kept);
-    drop(keep);
+    kept.into_iter()
+        .zip(keep)
+        .filter(|(_, k)| *k)
+        .map(|(t, _)| t)
+        .collect()
+}
 
-    // 5. Adjacency, orientation, outward closed patches.
-    let adj = EdgeAdjacency::build(&tris);
-    report.boundary_edges = adj.boundary_edges;
-    report.non_manifold_edges = adj.non_manifold_edges;
-    let flip = if settings.orient {
-        orient(&tris, &points, &adj, &mut report)
-    } else {
-        vec![]
-    };
-    for (t, f) in tris.iter_mut().zip(&flip) {
-        if *f {
-            t.swap(1, 2);
-        }
-    }
-
-    // Shells over shared vertices.
-    let mut uf = UnionFind::new(points.len());
-    for t in &tris {
+/// Counts the shells (triangles connected over shared vertices), closed and open.
+fn count_shells(tris: &[[u32; 3]], adj: &EdgeAdjacency, points: usize, report: &mut RepairReport) {
+    let mut uf = UnionFind::new(points);
+    for t in tris {
         uf.union(t[0], t[1]);
         uf.union(t[1], t[2]);
     }
-    let mut shell_flags: Vec<Option<u8>> = vec![None; points.len()];
+    let mut shell_flags: Vec<Option<u8>> = vec![None; points];
     for (i, t) in tris.iter().enumerate() {
         let root = uf.find(t[0]) as usize;
         let f = shell_flags[root].get_or_insert(0);
@@ -159,10 +186,12 @@ pub fn repair(mesh: &SurfaceMesh, settings: &RepairSettings) -> (SurfaceMesh, Re
             report.open_shells += 1;
         }
     }
+}
 
-    // Compact vertices, keeping their order.
+/// Drops the vertices no triangle uses, keeping the others' order, and renumbers `tris`.
+fn compact_vertices(tris: &mut [[u32; 3]], points: &[Point3<f64>]) -> Vec<Point3<f64>> {
     let mut new_index = vec![UNMAPPED; points.len()];
-    for t in &tris {
+    for t in tris.iter() {
         for &v in t {
             new_index[v as usize] = 0;
         }
@@ -174,12 +203,10 @@ pub fn repair(mesh: &SurfaceMesh, settings: &RepairSettings) -> (SurfaceMesh, Re
             vertices.push(points[v]);
         }
     }
-    for t in &mut tris {
+    for t in tris.iter_mut() {
         *t = t.map(|v| new_index[v as usize]);
     }
-    report.output_triangles = tris.len();
-    report.output_vertices = vertices.len();
-    (SurfaceMesh::new(vertices, tris), report)
+    vertices
 }
 
 /// Largest bounding-box extent of `points` (0 if empty).
