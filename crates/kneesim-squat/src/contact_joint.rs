@@ -53,6 +53,15 @@ fn tangent_axes(n: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     (t1, n.cross(&t1))
 }
 
+/// Sets `axis`'s force-based motor to the spring–damper `k`, `c` about `target`. A motor with
+/// no stiffness and no damping would be a hard lock in rapier (its constraint force mixing
+/// becomes zero), so such an axis gets a zero force limit instead: it carries nothing.
+fn set_spring(joint: &mut GenericJoint, axis: JointAxis, target: f64, k: f64, c: f64) {
+    joint.set_motor(axis, target, 0.0, k, c);
+    let free = !(k > 0.0 || c > 0.0);
+    joint.set_motor_max_force(axis, if free { 0.0 } else { f64::INFINITY });
+}
+
 impl ContactJoint {
     /// An inert contact joint between `compliant` (insert or patella) and `femur`.
     pub fn insert(
@@ -63,7 +72,7 @@ impl ContactJoint {
         let mut joint = GenericJointBuilder::new(JointAxesMask::empty()).build();
         for axis in CARRYING_AXES {
             joint.set_motor_model(axis, MotorModel::ForceBased);
-            joint.set_motor(axis, 0.0, 0.0, 0.0, 0.0);
+            set_spring(&mut joint, axis, 0.0, 0.0, 0.0);
         }
         let handle = world.impulse_joints.insert(compliant, femur, joint, true);
         Self {
@@ -90,7 +99,7 @@ impl ContactJoint {
         let k = load.normal_stiffness_n_per_m;
         if !(force > 0.0 && k > 0.0) {
             for axis in CARRYING_AXES {
-                joint.data.set_motor(axis, 0.0, 0.0, 0.0, 0.0);
+                set_spring(&mut joint.data, axis, 0.0, 0.0, 0.0);
             }
             return;
         }
@@ -110,24 +119,23 @@ impl ContactJoint {
         // Tilt about t1 moves the elements along n by θ·(d·t2), about t2 by −θ·(d·t1).
         let k_about_t1 = t2.dot(&(s * t2));
         let k_about_t2 = t1.dot(&(s * t1));
-        joint.data.set_motor(JointAxis::LinX, force / k, 0.0, k, c);
+        set_spring(&mut joint.data, JointAxis::LinX, force / k, k, c);
         // The tangential restoring force of a conforming patch, implicit within the step (the
         // resultant F₀ already holds the current one).
         let kt = &load.translation_stiffness;
-        joint
-            .data
-            .set_motor(JointAxis::LinY, 0.0, 0.0, t1.dot(&(kt * t1)).max(0.0), 0.0);
-        joint
-            .data
-            .set_motor(JointAxis::LinZ, 0.0, 0.0, t2.dot(&(kt * t2)).max(0.0), 0.0);
+        let (k_t1, k_t2) = (t1.dot(&(kt * t1)), t2.dot(&(kt * t2)));
+        set_spring(&mut joint.data, JointAxis::LinY, 0.0, k_t1.max(0.0), 0.0);
+        set_spring(&mut joint.data, JointAxis::LinZ, 0.0, k_t2.max(0.0), 0.0);
         // No damping about t1, the flexion (rolling) axis: the femur turns about it all through
         // the squat, and a damper there brakes the flexion like a viscous hinge.
-        joint
-            .data
-            .set_motor(JointAxis::AngY, 0.0, 0.0, k_about_t1, 0.0);
-        joint
-            .data
-            .set_motor(JointAxis::AngZ, 0.0, 0.0, k_about_t2, k_about_t2 * c / k);
+        set_spring(&mut joint.data, JointAxis::AngY, 0.0, k_about_t1, 0.0);
+        set_spring(
+            &mut joint.data,
+            JointAxis::AngZ,
+            0.0,
+            k_about_t2,
+            k_about_t2 * c / k,
+        );
     }
 
     /// The normal force the joint applied on the femur during the last step (N, a push
