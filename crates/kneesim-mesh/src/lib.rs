@@ -36,6 +36,7 @@ mod stl_document;
 mod stl_reader;
 mod surface_mesh;
 mod union_find;
+mod unknown_key;
 mod vertex_welder;
 
 pub use ascii_stl_writer::write_stl_ascii;
@@ -52,3 +53,4 @@ pub use stl_reader::{
     read_stl_file_with_limit,
 };
 pub use surface_mesh::{Aabb, SurfaceMesh};
+pub use unknown_key::{MAX_MESSAGE_CHARS, elide, nearest_name, with_key_suggestion};

@@ -241,9 +241,15 @@ fn check_ranges(ranges: &[Range]) -> Result<(), SquatError> {
 
 impl SquatSettings {
     /// Parses settings from a TOML table (a manifest's `[squat]`, or a settings file).
+    /// Deserialised from the table itself (no text copy), so an error names the key path
+    /// (`in \`solver\``) rather than a line of an internal copy, quotes no long value, and
+    /// arrays of the wrong length are refused; an unknown key gets the nearest valid name.
     pub fn from_toml_table(table: &toml::Table) -> Result<Self, SquatError> {
-        let text = toml::to_string(table).map_err(|e| SquatError::Settings(e.to_string()))?;
-        toml::from_str(&text).map_err(|e| SquatError::Settings(e.to_string()))
+        toml::Value::Table(table.clone())
+            .try_into()
+            .map_err(|e: toml::de::Error| {
+                SquatError::Settings(kneesim_mesh::with_key_suggestion(&e.to_string()))
+            })
     }
 
     /// When the descent starts (s): after the load ramp and, for the controlled drive, the hold
@@ -452,7 +458,14 @@ mod tests {
         ] {
             let err = parse(text).unwrap_err().to_string();
             assert!(err.contains(key), "{text}: {err}");
+            assert!(err.contains("did you mean"), "{text}: {err}");
         }
+        // The key's path, and no quoted copy of a long value.
+        let err = parse("[solver]\ndt = 0.01").unwrap_err().to_string();
+        assert!(err.contains("in `solver`"), "{err}");
+        let huge = format!("load_ramp_s = [{}]", vec!["1.0"; 300_000].join(","));
+        let err = parse(&huge).unwrap_err().to_string();
+        assert!(err.contains("load_ramp_s") && err.len() < 2_000, "{} bytes", err.len());
         let ok = parse("contact = \"elastic-foundation\"\n[solver]\ndt_s = 1e-4").unwrap();
         assert_eq!(ok.solver.dt_s, 1e-4);
         assert_eq!(ok.contact, ContactModel::ElasticFoundation);
