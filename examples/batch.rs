@@ -67,6 +67,9 @@ struct Args {
     /// Do not write the (large) trajectory.json of each run.
     #[arg(long)]
     no_trajectory: bool,
+    /// Refuse a study of more runs than this (default: the study's `max_runs`, 10 000).
+    #[arg(long)]
+    max_runs: Option<usize>,
 }
 
 fn main() -> anyhow::Result<ExitCode> {
@@ -129,6 +132,9 @@ fn study(args: &Args) -> anyhow::Result<(Study, PathBuf)> {
     }
     if args.no_trajectory {
         study.write_trajectory = false;
+    }
+    if let Some(n) = args.max_runs {
+        study.max_runs = n;
     }
     apply_average_flags(args, &mut study.average);
     Ok((study, origin))

@@ -51,5 +51,5 @@ pub use run_record::{CurvePoint, RECORDS_DIR, RunRecord, RunStatus, SideResult};
 pub use run_spec::{Parameter, RunSpec};
 pub use shard::Shard;
 pub use single_run::{FIT_RANGE_DEG, run_one};
-pub use study::Study;
+pub use study::{DEFAULT_MAX_RUNS, MAX_STUDY_BYTES, Study};
 pub use summary_table::{CHI_ANGLES_DEG, summary_csv, summary_header};

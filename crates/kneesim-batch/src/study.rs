@@ -7,7 +7,9 @@ use kneesim_prosthesis::SegmentOverrides;
 use serde::{Deserialize, Serialize};
 
 use crate::run_spec::short_key;
-use crate::toml_paths::{display_value, set_path, value_order};
+use kneesim_squat::SquatSettings;
+
+use crate::toml_paths::{deep_merge, display_value, set_path, value_order};
 use crate::{
     AverageOptions, BatchError, LigamentMode, Parameter, Plan, ProsthesisSource, RunSpec,
     expand_inputs,
@@ -38,7 +40,12 @@ use crate::{
 /// Sweep keys: `squat.<dotted path>` (e.g. `squat.drive.flexion_rate_deg_s`,
 /// `squat.body_weight_n` — the load only), `segments.<field>` (e.g.
 /// `segments.body_weight_n` — load and de Leva masses, `segments.tibia_length_m`), and
-/// `friction_ratio`.
+/// `friction_ratio`. Each is checked against the real settings before anything is expanded
+/// (`squat.solver.dt` → "did you mean `squat.solver.dt_s`?").
+///
+/// **Size.** A study is counted before it is expanded: more than [`max_runs`](Self::max_runs)
+/// runs (default [`DEFAULT_MAX_RUNS`]) is refused with the count, before any plan is built or
+/// written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Study {
@@ -62,7 +69,18 @@ pub struct Study {
     /// Write each run's `trajectory.json` (large: ~130 MB for a full squat on a shipped mesh),
     /// for re-analysis without simulating.
     pub write_trajectory: bool,
+    /// The most runs the study may expand to (refused above, with the count); raise it on
+    /// purpose for a larger study (`batch --max-runs N`).
+    pub max_runs: usize,
 }
+
+/// Default [`Study::max_runs`]: 10 000 runs, about 11 h of a 2-core machine even for coarse
+/// 4-second squats and a ~13 MB `plan.json`; a real study (five prostheses, a few swept
+/// values) has tens to hundreds.
+pub const DEFAULT_MAX_RUNS: usize = 10_000;
+
+/// Largest study file read (bytes): a study is a few hundred bytes; 1 MiB as for manifests.
+pub const MAX_STUDY_BYTES: u64 = 1024 * 1024;
 
 impl Default for Study {
     fn default() -> Self {
@@ -76,6 +94,7 @@ impl Default for Study {
             analysis: kneesim_slideroll::Settings::default(),
             average: AverageOptions::default(),
             write_trajectory: true,
+            max_runs: DEFAULT_MAX_RUNS,
         }
     }
 }
@@ -83,11 +102,16 @@ impl Default for Study {
 impl Study {
     /// Reads a study file; its relative prosthesis paths are made relative to its directory.
     pub fn read(path: &Path) -> Result<Self, BatchError> {
-        let text = std::fs::read_to_string(path).map_err(BatchError::io(path))?;
-        let mut s: Study = toml::from_str(&text).map_err(|e| BatchError::Study {
+        let study_error = |message: String| BatchError::Study {
             path: path.to_path_buf(),
-            message: e.to_string(),
-        })?;
+            message,
+        };
+        let bytes = kneesim_mesh::read_regular_file(path, MAX_STUDY_BYTES)
+            .map_err(|e| study_error(format!("{e}")))?;
+        let text = String::from_utf8(bytes)
+            .map_err(|_| study_error("is not UTF-8 text: save it as UTF-8 TOML".into()))?;
+        let mut s: Study = toml::from_str(&text)
+            .map_err(|e| study_error(kneesim_mesh::with_key_suggestion(&e.to_string())))?;
         let base = path.parent().unwrap_or(Path::new("."));
         for p in &mut s.prostheses {
             if p.is_relative() {
@@ -116,11 +140,12 @@ impl Study {
             .validate()
             .map_err(|e| err(format!("[analysis]: {e}")))?;
         self.check_sweep_keys(origin)?;
-        let combos = self.sweep_combinations();
         let ligament_variants: Vec<Option<bool>> = match self.ligaments {
             Some(m) => m.variants().iter().map(|&l| Some(l)).collect(),
             None => vec![None],
         };
+        self.check_size(origin, inputs.len(), ligament_variants.len())?;
+        let combos = self.sweep_combinations();
         let mut manifests: HashMap<PathBuf, Option<toml::Table>> = HashMap::new();
         let mut runs = Vec::new();
         for input in &inputs {
@@ -169,15 +194,96 @@ impl Study {
                 || key.strip_prefix("squat.").is_some_and(|k| !k.is_empty())
                 || key.strip_prefix("segments.").is_some_and(|k| !k.is_empty());
             if !known {
+                let near = kneesim_mesh::nearest_name(key, ["friction_ratio"])
+                    .map(|n| format!(" (did you mean `{n}`?)"))
+                    .unwrap_or_default();
                 return Err(study_error(
                     origin,
                     format!(
-                        "[sweep] `{key}`: write `squat.<setting>`, `segments.<field>` or `friction_ratio`"
+                        "[sweep] `{key}`: write `squat.<setting>`, `segments.<field>` or `friction_ratio`{near}"
                     ),
                 ));
             }
         }
+        self.check_sweep_names(origin)
+    }
+
+    /// Every swept `squat.*` and `segments.*` key names a real setting: the study's shared
+    /// tables with only that key set to its first value must parse. An unknown key is named
+    /// with the nearest valid one (`squat.solver.dt` → `squat.solver.dt_s`).
+    fn check_sweep_names(&self, origin: &Path) -> Result<(), BatchError> {
+        let err = |message: String| study_error(origin, message);
+        let squat_with = |path: Option<(&str, &toml::Value)>| -> Result<(), String> {
+            let mut table =
+                toml::Table::try_from(SquatSettings::default()).map_err(|e| e.to_string())?;
+            deep_merge(&mut table, &self.squat);
+            if let Some((k, v)) = path {
+                set_path(&mut table, k, v.clone())?;
+            }
+            SquatSettings::from_toml_table(&table)
+                .map(|_| ())
+                .map_err(|e| e.to_string())
+        };
+        squat_with(None).map_err(|e| err(format!("[squat]: {e}")))?;
+        let segments =
+            toml::Table::try_from(&self.segments).map_err(|e| err(format!("[segments]: {e}")))?;
+        for (key, values) in &self.sweep {
+            let first = &values[0];
+            if let Some(k) = key.strip_prefix("squat.") {
+                squat_with(Some((k, first))).map_err(|e| {
+                    err(format!("[sweep] `{key}`: {}", qualify_suggestion(&e, key)))
+                })?;
+            } else if let Some(k) = key.strip_prefix("segments.") {
+                let mut t = segments.clone();
+                t.insert(k.to_string(), first.clone());
+                toml::Value::Table(t)
+                    .try_into::<SegmentOverrides>()
+                    .map_err(|e| {
+                        let m = kneesim_mesh::with_key_suggestion(&e.to_string());
+                        err(format!("[sweep] `{key}`: {}", qualify_suggestion(&m, key)))
+                    })?;
+            }
+        }
         Ok(())
+    }
+
+    /// The number of runs the study expands to (saturating: 10⁹⁰ does not overflow).
+    pub fn run_count(&self, inputs: usize, ligament_variants: usize) -> u128 {
+        self.sweep
+            .values()
+            .fold(inputs as u128 * ligament_variants as u128, |n, v| {
+                n.saturating_mul(v.len() as u128)
+            })
+    }
+
+    /// Refuses a study of more than `max_runs` runs, with the count and the product that
+    /// makes it.
+    fn check_size(
+        &self,
+        origin: &Path,
+        inputs: usize,
+        ligament_variants: usize,
+    ) -> Result<(), BatchError> {
+        let count = self.run_count(inputs, ligament_variants);
+        if count <= self.max_runs as u128 {
+            return Ok(());
+        }
+        let factors: Vec<String> = std::iter::once(format!("{inputs} prostheses"))
+            .chain((ligament_variants > 1).then(|| "2 ligament variants".to_string()))
+            .chain(
+                self.sweep
+                    .iter()
+                    .map(|(k, v)| format!("{} values of `{k}`", v.len())),
+            )
+            .collect();
+        Err(study_error(
+            origin,
+            format!(
+                "expands to {count} runs ({}), more than the limit of {}: sweep fewer values, or raise the limit (`max_runs` in the study, `batch --max-runs N`)",
+                factors.join(" × "),
+                self.max_runs
+            ),
+        ))
     }
 
     /// The Cartesian product of the swept values, keys in sorted order.
@@ -237,6 +343,17 @@ impl Study {
             .map_err(|e: toml::de::Error| err(format!("[segments] / segments.* sweep: {e}")))?;
         Ok((squat, segments, friction_ratio))
     }
+}
+
+/// A "did you mean `dt_s`?" turned into the whole sweep key: "did you mean
+/// `squat.solver.dt_s`?" for the key `squat.solver.dt`.
+fn qualify_suggestion(message: &str, key: &str) -> String {
+    let marker = "did you mean `";
+    let Some((before, after)) = message.split_once(marker) else {
+        return message.to_string();
+    };
+    let prefix = key.rsplit_once('.').map_or("", |(p, _)| p);
+    format!("{before}{marker}{prefix}.{after}")
 }
 
 fn study_error(origin: &Path, message: String) -> BatchError {

@@ -103,6 +103,25 @@ pub enum ReadRefusal {
     Io(std::io::Error),
 }
 
+impl std::fmt::Display for ReadRefusal {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ReadRefusal::NotARegularFile(kind) => {
+                write!(
+                    f,
+                    "not a regular file but a {kind}: give the path of a file"
+                )
+            }
+            ReadRefusal::TooLarge(bytes, limit) => {
+                write!(f, "{bytes} bytes, more than the limit of {limit} bytes")
+            }
+            ReadRefusal::Io(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ReadRefusal {}
+
 impl ReadRefusal {
     fn into_mesh_error(self, origin: String) -> MeshError {
         match self {

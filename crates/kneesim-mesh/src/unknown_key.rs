@@ -21,7 +21,10 @@ const SIMILARITY_MIN: f64 = 0.7;
 /// assert_eq!(kneesim_mesh::nearest_name("dt", names), Some("dt_s"));
 /// assert_eq!(kneesim_mesh::nearest_name("zzzz", names), None);
 /// ```
-pub fn nearest_name<'a>(given: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
+pub fn nearest_name<'a>(
+    given: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<&'a str> {
     let mut best: Option<(&str, f64)> = None;
     for c in candidates {
         let s = strsim::jaro_winkler(given, c);

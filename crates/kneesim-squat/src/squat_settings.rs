@@ -465,7 +465,11 @@ mod tests {
         assert!(err.contains("in `solver`"), "{err}");
         let huge = format!("load_ramp_s = [{}]", vec!["1.0"; 300_000].join(","));
         let err = parse(&huge).unwrap_err().to_string();
-        assert!(err.contains("load_ramp_s") && err.len() < 2_000, "{} bytes", err.len());
+        assert!(
+            err.contains("load_ramp_s") && err.len() < 2_000,
+            "{} bytes",
+            err.len()
+        );
         let ok = parse("contact = \"elastic-foundation\"\n[solver]\ndt_s = 1e-4").unwrap();
         assert_eq!(ok.solver.dt_s, 1e-4);
         assert_eq!(ok.contact, ContactModel::ElasticFoundation);

@@ -1,0 +1,211 @@
+//! Hostile and careless batch input (issue 16): a study too large to run is refused with its
+//! run count before anything is written; swept keys are checked against the real settings,
+//! with the nearest valid name; merges refuse records that are not the plan's; an empty
+//! shard says so and fails.
+//!
+//! The CLI checks run the `batch` example from `target/<profile>/examples/` (built by `cargo
+//! test`); without it they are skipped with a note.
+
+mod batch_support;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use kneesim::batch::{DEFAULT_MAX_RUNS, Study};
+use kneesim::design::ProsthesisDesign;
+
+fn example_binary(name: &str) -> Option<PathBuf> {
+    let exe = std::env::current_exe().ok()?;
+    let path = exe
+        .parent()?
+        .parent()?
+        .join("examples")
+        .join(format!("{name}{}", std::env::consts::EXE_SUFFIX));
+    path.is_file().then_some(path)
+}
+
+/// Ten values for each of nine swept keys: 10⁹ runs per prosthesis.
+fn billion_run_sweep() -> String {
+    let keys = [
+        "squat.quadriceps_stiffness_n_per_mm",
+        "squat.tendon_damping_ns_per_mm",
+        "squat.static_friction",
+        "squat.mcl_stiffness_n_per_mm",
+        "squat.lcl_stiffness_n_per_mm",
+        "squat.load_ramp_s",
+        "squat.initial_flexion_deg",
+        "friction_ratio",
+        "segments.body_weight_n",
+    ];
+    let mut text = String::from("[sweep]\n");
+    for k in keys {
+        let values: Vec<String> = (1..=10).map(|i| format!("{}.0", i + 10)).collect();
+        text.push_str(&format!("\"{k}\" = [{}]\n", values.join(", ")));
+    }
+    text
+}
+
+fn knees(dir: &Path) -> PathBuf {
+    let knees = dir.join("knees");
+    std::fs::create_dir_all(&knees).unwrap();
+    batch_support::coarse(&knees, &[ProsthesisDesign::single_radius_prototype()]);
+    knees
+}
+
+#[test]
+fn a_study_above_the_run_limit_is_refused_with_its_count() {
+    let dir = tempfile::tempdir().unwrap();
+    knees(dir.path());
+    let path = dir.path().join("study.toml");
+    std::fs::write(
+        &path,
+        format!("prostheses = [\"knees\"]\n{}", billion_run_sweep()),
+    )
+    .unwrap();
+    let study = Study::read(&path).unwrap();
+    assert_eq!(study.max_runs, DEFAULT_MAX_RUNS);
+    let start = std::time::Instant::now();
+    let e = study.plan(&path, &[]).unwrap_err().to_string();
+    assert!(
+        e.contains("study.toml") && e.contains("1000000000 runs") && e.contains("max-runs"),
+        "{e}"
+    );
+    // Refused from the count, not after expanding (which took 2.8 s and then aborted).
+    assert!(start.elapsed().as_secs_f64() < 1.0, "{:?}", start.elapsed());
+
+    // The limit is the study's: 2 runs against a limit of 1 are refused, a limit of 2 runs them.
+    let two = "prostheses = [\"knees\"]\n[sweep]\nfriction_ratio = [2.0, 3.0]\n";
+    std::fs::write(&path, format!("max_runs = 1\n{two}")).unwrap();
+    let e = Study::read(&path)
+        .unwrap()
+        .plan(&path, &[])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("expands to 2 runs") && e.contains("limit of 1"),
+        "{e}"
+    );
+    std::fs::write(&path, format!("max_runs = 2\n{two}")).unwrap();
+    assert_eq!(
+        Study::read(&path)
+            .unwrap()
+            .plan(&path, &[])
+            .unwrap()
+            .runs
+            .len(),
+        2
+    );
+
+    // The CLI refuses it at once, writes nothing, and --max-runs is the override.
+    let Some(bin) = example_binary("batch") else {
+        eprintln!(
+            "batch example not built (run `cargo test` for the workspace): CLI checks skipped"
+        );
+        return;
+    };
+    std::fs::write(
+        &path,
+        format!("prostheses = [\"knees\"]\n{}", billion_run_sweep()),
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let o = Command::new(&bin)
+        .arg("--study")
+        .arg(&path)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{stderr}");
+    assert!(stderr.contains("1000000000 runs"), "{stderr}");
+    assert!(stderr.len() < 4_000, "{} bytes of stderr", stderr.len());
+    assert!(!out.exists(), "nothing written");
+    std::fs::write(&path, two).unwrap();
+    let o = Command::new(&bin)
+        .arg("--study")
+        .arg(&path)
+        .args(["--max-runs", "1", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && stderr.contains("expands to 2 runs"),
+        "{stderr}"
+    );
+    assert!(!out.exists(), "nothing written");
+}
+
+#[test]
+fn sweep_keys_are_checked_against_the_real_settings_with_the_nearest_name() {
+    let dir = tempfile::tempdir().unwrap();
+    knees(dir.path());
+    let path = dir.path().join("study.toml");
+    let plan_error = |sweep: &str| {
+        std::fs::write(
+            &path,
+            format!("prostheses = [\"knees\"]\n[sweep]\n{sweep}\n"),
+        )
+        .unwrap();
+        Study::read(&path)
+            .and_then(|s| s.plan(&path, &[]))
+            .map(|p| p.runs.len())
+            .unwrap_err()
+            .to_string()
+    };
+    for (sweep, key, near) in [
+        (
+            "\"squat.solver.dt\" = [1e-4, 2e-4]",
+            "squat.solver.dt",
+            "squat.solver.dt_s",
+        ),
+        (
+            "\"squat.health.max_penetration\" = [1e-3]",
+            "squat.health.max_penetration",
+            "squat.health.max_penetration_m",
+        ),
+        (
+            "\"squat.drive.final_flexion\" = [60.0]",
+            "squat.drive.final_flexion",
+            "squat.drive.final_flexion_deg",
+        ),
+        (
+            "\"squat.quadriceps_stiffnes_n_per_mm\" = [15.0]",
+            "squat.quadriceps_stiffnes_n_per_mm",
+            "squat.quadriceps_stiffness_n_per_mm",
+        ),
+        (
+            "\"segments.femur_lenght_m\" = [0.4]",
+            "segments.femur_lenght_m",
+            "segments.femur_length_m",
+        ),
+        (
+            "friction_ration = [3.0]",
+            "friction_ration",
+            "friction_ratio",
+        ),
+    ] {
+        let e = plan_error(sweep);
+        assert!(
+            e.contains("study.toml")
+                && e.contains(&format!("`{key}`"))
+                && e.contains(&format!("did you mean `{near}`?")),
+            "{sweep}: {e}"
+        );
+    }
+    // A typo in the study's own [squat] table, at depth, is named too.
+    std::fs::write(
+        &path,
+        "prostheses = [\"knees\"]\n[squat.solver]\ndt = 1e-4\n",
+    )
+    .unwrap();
+    let e = Study::read(&path)
+        .and_then(|s| s.plan(&path, &[]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("did you mean `dt_s`?") && e.contains("solver"),
+        "{e}"
+    );
+}
