@@ -158,6 +158,13 @@ fn run_shard(args: &Args, root: &Path, out: &Path) -> anyhow::Result<Option<Exit
         args.shard,
         out.display()
     );
+    if mine == 0 {
+        return Err(kneesim::batch::BatchError::EmptyShard {
+            shard: args.shard.to_string(),
+            runs: plan.runs.len(),
+        }
+        .into());
+    }
     let bars = ProgressBars::new(mine);
     let records = BatchRunner {
         threads: args.threads,

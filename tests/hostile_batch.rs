@@ -11,7 +11,9 @@ mod batch_support;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use kneesim::batch::{DEFAULT_MAX_RUNS, Study};
+use kneesim::batch::{
+    BatchError, BatchRunner, DEFAULT_MAX_RUNS, RunRecord, Shard, Silent, Study, collect_records,
+};
 use kneesim::design::ProsthesisDesign;
 
 fn example_binary(name: &str) -> Option<PathBuf> {
@@ -208,4 +210,138 @@ fn sweep_keys_are_checked_against_the_real_settings_with_the_nearest_name() {
         e.contains("did you mean `dt_s`?") && e.contains("solver"),
         "{e}"
     );
+}
+
+/// A 2-run plan in `out` with a (failed, not simulated) record for each run: enough for the
+/// merge, which reads only records.
+fn two_run_batch(dir: &Path) -> (kneesim::batch::Plan, PathBuf) {
+    knees(dir);
+    let path = dir.join("study.toml");
+    std::fs::write(
+        &path,
+        "prostheses = [\"knees\"]\n[sweep]\nfriction_ratio = [2.0, 3.0]\n",
+    )
+    .unwrap();
+    let plan = Study::read(&path).unwrap().plan(&path, &[]).unwrap();
+    let out = dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    plan.write(&out).unwrap();
+    for spec in &plan.runs {
+        RunRecord::failed(&plan.hash, spec, "not simulated here".into())
+            .write(&out)
+            .unwrap();
+    }
+    assert_eq!(collect_records(&out, &[]).unwrap().1.len(), 2);
+    (plan, out)
+}
+
+#[test]
+fn merges_refuse_edited_and_foreign_records_naming_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let (plan, out) = two_run_batch(dir.path());
+    let [a, b] = [&plan.runs[0].id, &plan.runs[1].id];
+    let file_a = RunRecord::path(&out, a);
+    let good = std::fs::read(&file_a).unwrap();
+    let merge_error = || {
+        collect_records(&out, &[])
+            .map(|_| ())
+            .unwrap_err()
+            .to_string()
+    };
+
+    // The id edited by hand (as in the issue: exit 0, the report listed the edited run).
+    let text = String::from_utf8(good.clone()).unwrap();
+    let edited = text.replacen(&format!("\"id\": \"{a}\""), "\"id\": \"renamed\"", 1);
+    assert_ne!(edited, text);
+    std::fs::write(&file_a, &edited).unwrap();
+    let e = merge_error();
+    assert!(
+        e.contains(&format!("{a}.json")) && e.contains("edited"),
+        "{e}"
+    );
+
+    // The same edit with a recomputed content hash: refused against the plan.
+    let mut r = RunRecord::read(&out, b).unwrap();
+    r.id = "renamed".into();
+    r.write(&out).unwrap();
+    std::fs::rename(RunRecord::path(&out, "renamed"), &file_a).unwrap();
+    let e = merge_error();
+    assert!(
+        e.contains(&format!("{a}.json")) && e.contains("`renamed`") && e.contains(a.as_str()),
+        "{e}"
+    );
+
+    // A record of another plan under this run's name: the run has no record, and the foreign
+    // file is named.
+    let mut r = RunRecord::read(&out, b).unwrap();
+    r.plan_hash = "0".repeat(64);
+    r.id = a.clone();
+    r.index = 0;
+    r.parameters = plan.runs[0].parameters.clone();
+    r.write(&out).unwrap();
+    let e = merge_error();
+    assert!(
+        e.contains("1 of 2 runs") && e.contains("another plan") && e.contains(&format!("{a}.json")),
+        "{e}"
+    );
+
+    // Put back, the merge goes through again.
+    std::fs::write(&file_a, &good).unwrap();
+    assert_eq!(collect_records(&out, &[]).unwrap().1.len(), 2);
+
+    // The CLI: non-zero, naming the file, and the report left as it was (none here).
+    let Some(bin) = example_binary("batch") else {
+        eprintln!("batch example not built: CLI checks skipped");
+        return;
+    };
+    std::fs::write(&file_a, &edited).unwrap();
+    let o = Command::new(&bin)
+        .args(["--merge", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && stderr.contains(&format!("{a}.json")),
+        "{stderr}"
+    );
+    assert!(!out.join("summary.csv").exists() && !out.join("report.md").exists());
+}
+
+#[test]
+fn an_empty_shard_says_so_and_fails_before_writing() {
+    let dir = tempfile::tempdir().unwrap();
+    let (plan, _) = two_run_batch(dir.path());
+    let fresh = dir.path().join("fresh");
+    let e = BatchRunner {
+        threads: 1,
+        shard: Shard::new(3, 5).unwrap(),
+    }
+    .run(&plan, &fresh, &Silent)
+    .unwrap_err();
+    assert!(matches!(e, BatchError::EmptyShard { runs: 2, .. }), "{e}");
+    assert!(
+        e.to_string().contains("3/5") && e.to_string().contains("empty"),
+        "{e}"
+    );
+    assert!(!fresh.exists(), "nothing written");
+    let Some(bin) = example_binary("batch") else {
+        eprintln!("batch example not built: CLI checks skipped");
+        return;
+    };
+    let o = Command::new(&bin)
+        .arg("--study")
+        .arg(dir.path().join("study.toml"))
+        .args(["--shard", "3/5", "--out"])
+        .arg(&fresh)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("2 runs in the plan")
+            && stderr.contains("shard 3/5 of a 2-run plan is empty"),
+        "{stderr}"
+    );
+    assert!(!fresh.exists(), "nothing written");
 }

@@ -35,6 +35,24 @@ pub enum BatchError {
         /// What is missing or inconsistent.
         message: String,
     },
+    /// A run record whose content was changed after its run wrote it.
+    #[error("{}: {reason}, so it was edited after its run wrote it: delete it and re-run that run (its shard)", path.display())]
+    EditedRecord {
+        /// The record file.
+        path: PathBuf,
+        /// What does not match.
+        reason: String,
+    },
+    /// A shard that holds no run of the plan.
+    #[error(
+        "shard {shard} of a {runs}-run plan is empty (shard i/n holds the runs k with k mod n = i − 1): use at most {runs} shards"
+    )]
+    EmptyShard {
+        /// The shard, `i/n`.
+        shard: String,
+        /// Runs in the plan.
+        runs: usize,
+    },
     /// A file could not be read or written.
     #[error("{path}: {source}")]
     Io {

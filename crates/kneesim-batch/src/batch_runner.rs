@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use rayon::prelude::*;
 
-use crate::{BatchError, Plan, RunObserver, RunRecord, Shard, run_one};
+use crate::{BatchError, Plan, RunObserver, RunRecord, RunSpec, Shard, run_one};
 
 /// Runs the runs of one shard of a plan on a rayon pool.
 ///
@@ -23,7 +23,8 @@ pub struct BatchRunner {
 }
 
 impl BatchRunner {
-    /// Writes `out/plan.json`, runs this shard's runs (outputs in `out/<id>/`, records in
+    /// Refuses a shard that holds no run ([`BatchError::EmptyShard`]: `--shard 3/5` of a
+    /// 2-run plan), then writes `out/plan.json`, runs this shard's runs (outputs in `out/<id>/`, records in
     /// `out/records/`) and returns their records in plan order. A failing run is a record
     /// with [`RunStatus::Failed`](crate::RunStatus), not an error.
     pub fn run(
@@ -32,13 +33,19 @@ impl BatchRunner {
         out: &Path,
         observer: &dyn RunObserver,
     ) -> Result<Vec<RunRecord>, BatchError> {
-        std::fs::create_dir_all(out).map_err(BatchError::io(out))?;
-        plan.write(out)?;
         let selected: Vec<_> = plan
             .runs
             .iter()
             .filter(|r| self.shard.contains(r.index))
             .collect();
+        if selected.is_empty() {
+            return Err(BatchError::EmptyShard {
+                shard: self.shard.to_string(),
+                runs: plan.runs.len(),
+            });
+        }
+        std::fs::create_dir_all(out).map_err(BatchError::io(out))?;
+        plan.write(out)?;
         let threads = if self.threads == 0 {
             std::thread::available_parallelism().map_or(1, |n| n.get())
         } else {
@@ -71,11 +78,25 @@ pub fn collect_records(out: &Path, more: &[PathBuf]) -> Result<(Plan, Vec<RunRec
     let plan = Plan::read(out)?;
     let mut records = Vec::with_capacity(plan.runs.len());
     let mut missing = Vec::new();
+    let mut foreign = Vec::new();
     for spec in &plan.runs {
-        let found = std::iter::once(out)
-            .chain(more.iter().map(PathBuf::as_path))
-            .filter_map(|d| RunRecord::read(d, &spec.id).ok())
-            .find(|r| r.plan_hash == plan.hash);
+        let mut found = None;
+        for d in std::iter::once(out).chain(more.iter().map(PathBuf::as_path)) {
+            let path = RunRecord::path(d, &spec.id);
+            if !path.exists() {
+                continue;
+            }
+            // A record that exists but is edited, unreadable or of another run is refused by
+            // name; one of another plan (an earlier study in this directory) is passed over.
+            let r = RunRecord::read(d, &spec.id)?;
+            if r.plan_hash != plan.hash {
+                foreign.push(path.display().to_string());
+                continue;
+            }
+            check_against_plan(&r, spec, &path, out)?;
+            found = Some(r);
+            break;
+        }
         match found {
             Some(r) => records.push(r),
             None => missing.push(spec.id.clone()),
@@ -85,16 +106,18 @@ pub fn collect_records(out: &Path, more: &[PathBuf]) -> Result<(Plan, Vec<RunRec
         return Err(BatchError::Merge {
             dir: out.to_path_buf(),
             message: format!(
-                "{} of {} runs have no record of this plan ({}{}): run the missing shards (`--shard i/n`) into this directory, or give the directories they ran into (`--merge --out OUT DIR…`)",
+                "{} of {} runs have no record of this plan ({}){}: run the missing shards (`--shard i/n`) into this directory, or give the directories they ran into (`--merge --out OUT DIR…`)",
                 missing.len(),
                 plan.runs.len(),
-                missing
-                    .iter()
-                    .take(5)
-                    .cloned()
-                    .collect::<Vec<_>>()
-                    .join(", "),
-                if missing.len() > 5 { ", …" } else { "" }
+                first_few(&missing),
+                if foreign.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        "; records of another plan (another study, or the plan was re-made): {}",
+                        first_few(&foreign)
+                    )
+                }
             ),
         });
     }
@@ -116,4 +139,47 @@ pub fn collect_records(out: &Path, more: &[PathBuf]) -> Result<(Plan, Vec<RunRec
         }
     }
     Ok((plan, records))
+}
+
+/// Up to five names, comma-separated, then "…".
+fn first_few(names: &[String]) -> String {
+    let mut s = names.iter().take(5).cloned().collect::<Vec<_>>().join(", ");
+    if names.len() > 5 {
+        s.push_str(&format!(", … ({} in all)", names.len()));
+    }
+    s
+}
+
+/// A record of this plan must be the run its file name says: same id, index, stem, swept
+/// values and ligament switch as the plan's run.
+fn check_against_plan(
+    r: &RunRecord,
+    spec: &RunSpec,
+    path: &Path,
+    out: &Path,
+) -> Result<(), BatchError> {
+    let mismatch = if r.id != spec.id {
+        Some(format!("id `{}`", r.id))
+    } else if r.index != spec.index {
+        Some(format!("index {} (the plan's is {})", r.index, spec.index))
+    } else if r.stem != spec.stem {
+        Some(format!("prosthesis stem `{}`", r.stem))
+    } else if r.parameters != spec.parameters {
+        Some("other swept values".to_string())
+    } else if spec.ligaments.is_some_and(|l| l != r.ligaments) {
+        Some(format!("ligaments = {}", r.ligaments))
+    } else {
+        None
+    };
+    match mismatch {
+        None => Ok(()),
+        Some(what) => Err(BatchError::Merge {
+            dir: out.to_path_buf(),
+            message: format!(
+                "{} has {what}, not that of the plan's run `{}`: it was edited or copied from another run; delete it and re-run that run (its shard)",
+                path.display(),
+                spec.id
+            ),
+        }),
+    }
 }

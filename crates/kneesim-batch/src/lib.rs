@@ -47,7 +47,7 @@ pub use plan::{PLAN_FILE, Plan};
 pub use progress_bars::ProgressBars;
 pub use prosthesis_source::ProsthesisSource;
 pub use run_observer::{RunObserver, Silent};
-pub use run_record::{CurvePoint, RECORDS_DIR, RunRecord, RunStatus, SideResult};
+pub use run_record::{CONTENT_HASH_KEY, CurvePoint, RECORDS_DIR, RunRecord, RunStatus, SideResult};
 pub use run_spec::{Parameter, RunSpec};
 pub use shard::Shard;
 pub use single_run::{FIT_RANGE_DEG, run_one};

@@ -7,11 +7,27 @@ use kneesim_plot::write_atomically;
 use kneesim_report::ChiAt;
 use kneesim_trajectory::HealthProblem;
 use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
 
 use crate::{BatchError, Parameter};
 
 /// Directory of the run records in a batch output directory.
 pub const RECORDS_DIR: &str = "records";
+
+/// Key of a record file's SHA-256 (hex) of the rest of its JSON.
+pub const CONTENT_HASH_KEY: &str = "content_sha256";
+
+/// Largest record file read (bytes); a record is a few kB.
+const MAX_RECORD_BYTES: u64 = 16 * 1024 * 1024;
+
+/// SHA-256 (hex) of a record's JSON value (compact serialisation).
+fn content_hash(value: &serde_json::Value) -> Result<String, serde_json::Error> {
+    let bytes = serde_json::to_vec(value)?;
+    Ok(Sha256::digest(&bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect())
+}
 
 /// How a run ended.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -149,24 +165,60 @@ impl RunRecord {
         dir.join(RECORDS_DIR).join(format!("{id}.json"))
     }
 
-    /// Writes the record to `dir/records/<id>.json` atomically.
+    /// Writes the record to `dir/records/<id>.json` atomically, with its
+    /// [`CONTENT_HASH_KEY`] (SHA-256 of the record's JSON without it), which
+    /// [`read`](Self::read) checks.
     pub fn write(&self, dir: &Path) -> Result<(), BatchError> {
         let path = Self::path(dir, &self.id);
         if let Some(parent) = path.parent() {
             std::fs::create_dir_all(parent).map_err(BatchError::io(parent))?;
         }
-        let text = serde_json::to_string_pretty(self).map_err(|source| BatchError::Json {
+        let json = |source| BatchError::Json {
             path: path.clone(),
             source,
-        })?;
+        };
+        let mut value = serde_json::to_value(self).map_err(json)?;
+        let hash = content_hash(&value).map_err(json)?;
+        if let Some(o) = value.as_object_mut() {
+            o.insert(CONTENT_HASH_KEY.into(), hash.into());
+        }
+        let text = serde_json::to_string_pretty(&value).map_err(json)?;
         Ok(write_atomically(&path, text.as_bytes())?)
     }
 
-    /// Reads `dir/records/<id>.json`.
+    /// Reads `dir/records/<id>.json` and checks its content hash: a record edited after its
+    /// run wrote it (or written without a hash) is refused, naming the file.
     pub fn read(dir: &Path, id: &str) -> Result<Self, BatchError> {
         let path = Self::path(dir, id);
-        let text = std::fs::read_to_string(&path).map_err(BatchError::io(&path))?;
-        serde_json::from_str(&text).map_err(|source| BatchError::Json { path, source })
+        let bytes = kneesim_mesh::read_regular_file(&path, MAX_RECORD_BYTES).map_err(|e| {
+            BatchError::Io {
+                path: path.clone(),
+                source: match e {
+                    kneesim_mesh::ReadRefusal::Io(e) => e,
+                    other => {
+                        std::io::Error::new(std::io::ErrorKind::InvalidData, other.to_string())
+                    }
+                },
+            }
+        })?;
+        let json = |source| BatchError::Json {
+            path: path.clone(),
+            source,
+        };
+        let mut value: serde_json::Value = serde_json::from_slice(&bytes).map_err(json)?;
+        let stored = value
+            .as_object_mut()
+            .and_then(|o| o.remove(CONTENT_HASH_KEY));
+        let edited = |why: &str| BatchError::EditedRecord {
+            path: path.clone(),
+            reason: why.into(),
+        };
+        match stored.as_ref().and_then(|h| h.as_str()) {
+            Some(h) if h == content_hash(&value).map_err(json)? => {}
+            Some(_) => return Err(edited("its content hash does not match its content")),
+            None => return Err(edited("it has no content hash")),
+        }
+        serde_json::from_value(value).map_err(json)
     }
 
     /// The compartment results, medial or lateral.
