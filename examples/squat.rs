@@ -123,7 +123,7 @@ fn main() -> anyhow::Result<()> {
     let out = args
         .out
         .clone()
-        .unwrap_or_else(|| root.join("results").join(&job.prosthesis.name));
+        .unwrap_or_else(|| job.default_output_dir(&root.join("results")));
     eprintln!(
         "{}: {} triangles, simulating…",
         job.prosthesis.name,

@@ -37,7 +37,43 @@ fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> JobError + '_ {
     }
 }
 
+/// Longest file name [`OutputDirectory::file_name_for`] gives (characters).
+const MAX_NAME_CHARS: usize = 100;
+
 impl OutputDirectory {
+    /// A prosthesis name (a manifest's `name`, free text) made a single, safe file name, for
+    /// the default output directory `results/<name>/`: every character but ASCII letters,
+    /// digits and `._-+` becomes `_` (so `/`, `\` and `..` cannot leave the results root),
+    /// leading dots are dropped (no hidden or `..` directory), at most 100 characters, and
+    /// `prosthesis` if nothing is left.
+    ///
+    /// ```
+    /// use kneesim_job::OutputDirectory;
+    /// assert_eq!(OutputDirectory::file_name_for("../../../../tmp/x"), "_.._.._.._tmp_x");
+    /// assert_eq!(OutputDirectory::file_name_for("/tmp/x"), "_tmp_x");
+    /// assert_eq!(OutputDirectory::file_name_for("PS knee, size 3"), "PS_knee__size_3");
+    /// assert_eq!(OutputDirectory::file_name_for(".."), "prosthesis");
+    /// ```
+    pub fn file_name_for(name: &str) -> String {
+        let safe: String = name
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || "._-+".contains(c) {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .skip_while(|&c| c == '.')
+            .take(MAX_NAME_CHARS)
+            .collect();
+        if safe.is_empty() {
+            "prosthesis".into()
+        } else {
+            safe
+        }
+    }
+
     /// Checks `dir` and creates an empty staging directory beside it (creating the parent
     /// directories).
     ///

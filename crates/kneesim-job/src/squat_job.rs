@@ -134,6 +134,13 @@ impl SquatJob {
         Self::from_prosthesis(prosthesis)
     }
 
+    /// The default output directory under `results_root`: `results_root/<name>` with the
+    /// prosthesis name made a safe file name ([`OutputDirectory::file_name_for`]), so a
+    /// manifest `name = "../../tmp/x"` stays inside `results_root`.
+    pub fn default_output_dir(&self, results_root: &Path) -> PathBuf {
+        results_root.join(OutputDirectory::file_name_for(&self.prosthesis.name))
+    }
+
     /// The same job with these post-processing settings.
     pub fn with_post_processing(self, post_processing: PostProcessing) -> Self {
         Self {

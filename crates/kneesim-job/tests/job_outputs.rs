@@ -127,3 +127,49 @@ fn the_manifest_squat_table_is_applied_and_checked() {
     assert!(matches!(e, JobError::Settings { .. }), "{e}");
     assert!(e.to_string().contains("short.toml"), "{e}");
 }
+
+#[test]
+fn a_manifest_name_never_leads_the_default_output_out_of_the_results_root() {
+    let tmp = tempfile::tempdir().unwrap();
+    let p = coarse(tmp.path());
+    let stl = p.source.clone();
+    let root = tmp.path().join("results");
+    for name in [
+        "../../../../tmp/x",
+        "/tmp/x",
+        "..",
+        "a/../../b",
+        "C:\\\\x",
+        ".hidden",
+    ] {
+        let manifest = tmp.path().join("named.toml");
+        std::fs::write(
+            &manifest,
+            format!(
+                "name = {}\nstl = {:?}\n",
+                toml_string(name),
+                stl.file_name().unwrap().to_str().unwrap()
+            ),
+        )
+        .unwrap();
+        let job = SquatJob::load(&manifest).unwrap();
+        assert_eq!(job.prosthesis.name, name);
+        let dir = job.default_output_dir(&root);
+        assert_eq!(
+            dir.parent(),
+            Some(root.as_path()),
+            "{name}: {}",
+            dir.display()
+        );
+        let last = dir.file_name().unwrap().to_str().unwrap();
+        assert!(
+            !last.starts_with('.') && !last.contains('/'),
+            "{name}: {last}"
+        );
+    }
+}
+
+/// A TOML basic string.
+fn toml_string(s: &str) -> String {
+    format!("\"{}\"", s.replace('\\', "\\\\").replace('"', "\\\""))
+}
