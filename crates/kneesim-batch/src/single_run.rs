@@ -115,9 +115,11 @@ fn record(
     status: RunStatus,
     output: &JobOutput,
 ) -> RunRecord {
+    // The descent's healthy part: a stopped run's last samples are the failure.
+    let until = output.trajectory.healthy_until_s().unwrap_or(f64::INFINITY);
     let descent: Vec<ForceRow> = ForceRow::table(&output.trajectory)
         .into_iter()
-        .filter(|r| r.time_s >= job.descent_start_s())
+        .filter(|r| r.time_s >= job.descent_start_s() && r.time_s < until)
         .collect();
     let table = &output.analysis.table;
     let summary = &output.summary;

@@ -173,3 +173,80 @@ fn a_manifest_name_never_leads_the_default_output_out_of_the_results_root() {
 fn toml_string(s: &str) -> String {
     format!("\"{}\"", s.replace('\\', "\\\\").replace('"', "\\\""))
 }
+
+#[test]
+fn outputs_share_one_mode_and_peaks_leave_out_the_unhealthy_tail() {
+    use kneesim_report::SquatReport;
+    use kneesim_trajectory::ForceRow;
+    let tmp = tempfile::tempdir().unwrap();
+    let p = coarse(tmp.path());
+    let out = tmp.path().join("out");
+    let short = SquatSettings {
+        max_time_s: 0.06,
+        ..SquatSettings::default()
+    };
+    let done = SquatJob::new(p, short).run(&out, &mut |_| {}).unwrap();
+    assert_eq!(done.status, JobStatus::Complete);
+
+    // Every output has the mode of the others (trajectory.json and chi.csv were 0600).
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let modes: Vec<(String, u32)> = names(&out)
+            .into_iter()
+            .map(|n| {
+                let m = std::fs::metadata(out.join(&n))
+                    .unwrap()
+                    .permissions()
+                    .mode()
+                    & 0o777;
+                (n, m)
+            })
+            .collect();
+        let summary_mode = modes.iter().find(|(n, _)| n == "summary.json").unwrap().1;
+        assert!(modes.iter().all(|(_, m)| *m == summary_mode), "{modes:?}");
+    }
+
+    // The same samples as a run that a health check stopped at its last sample, where that
+    // sample carries a 1000-fold medial contact force and a 10 mm penetration (what a
+    // failing step looks like): the peaks are those of the samples before it.
+    let mut stopped = done.trajectory.clone();
+    let last = stopped.samples.last_mut().unwrap();
+    assert!(
+        !last.medial.points.is_empty(),
+        "the medial condyle carries load"
+    );
+    for c in &mut last.medial.points {
+        c.normal_force *= 1000.0;
+        c.penetration = 0.01;
+    }
+    stopped.aborted = Some(HealthProblem::Penetration {
+        depth_m: 0.01,
+        limit_m: 5e-4,
+    });
+    let healthy = &stopped.samples[..stopped.samples.len() - 1];
+    assert_eq!(stopped.healthy_samples().len(), healthy.len());
+    let want_peak = healthy
+        .iter()
+        .map(|s| ForceRow::of(s, stopped.body_weight).ftf_bw)
+        .fold(0.0, f64::max);
+    let want_penetration_mm = healthy
+        .iter()
+        .map(|s| s.max_penetration())
+        .fold(0.0, f64::max)
+        * 1e3;
+    let dir = tmp.path().join("stopped");
+    std::fs::create_dir(&dir).unwrap();
+    let written = SquatReport {
+        trajectory: &stopped,
+        settings: kneesim_slideroll::Settings::default(),
+        descent_from_s: 0.0,
+    }
+    .write_all(&dir, None, None, None)
+    .unwrap();
+    let spiked = ForceRow::of(stopped.samples.last().unwrap(), stopped.body_weight).ftf_bw;
+    assert!(spiked > 100.0 * want_peak, "{spiked} vs {want_peak}");
+    assert_eq!(written.summary.peak_ftf_bw, want_peak);
+    assert_eq!(written.summary.max_penetration_mm, want_penetration_mm);
+    assert!(written.summary.max_penetration_mm < 1.0);
+}

@@ -38,11 +38,12 @@ pub struct ReportSummary {
     pub flexion_range_deg: [f64; 2],
     /// χ at 20, 40, … 120° (bins without data are omitted).
     pub chi: Vec<ChiAt>,
-    /// Peak total tibiofemoral force over body weight during the descent.
+    /// Peak total tibiofemoral force over body weight during the descent, over the healthy
+    /// part of the run ([`Trajectory::healthy_until_s`](kneesim_trajectory::Trajectory::healthy_until_s)).
     pub peak_ftf_bw: f64,
     /// Flexion of that peak (°).
     pub peak_ftf_flexion_deg: f64,
-    /// Largest penetration (mm).
+    /// Largest penetration (mm) over the healthy part of the run.
     pub max_penetration_mm: f64,
     /// Recorded samples.
     pub samples: usize,

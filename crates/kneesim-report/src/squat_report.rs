@@ -240,13 +240,21 @@ impl SquatReport<'_> {
     ) -> ReportSummary {
         let tr = self.trajectory;
         let table = &analysis.table;
-        let peak = self.descent(rows).iter().fold((0.0f64, 0.0f64), |acc, r| {
-            if r.ftf_bw > acc.0 {
-                (r.ftf_bw, r.flexion_deg)
-            } else {
-                acc
-            }
-        });
+        // Peaks of the healthy part only: a stopped run's last samples are the failure.
+        let healthy = tr.healthy_samples();
+        let until = tr.healthy_until_s().unwrap_or(f64::INFINITY);
+        let healthy_rows: Vec<ForceRow> =
+            rows.iter().filter(|r| r.time_s < until).cloned().collect();
+        let peak = self
+            .descent(&healthy_rows)
+            .iter()
+            .fold((0.0f64, 0.0f64), |acc, r| {
+                if r.ftf_bw > acc.0 {
+                    (r.ftf_bw, r.flexion_deg)
+                } else {
+                    acc
+                }
+            });
         ReportSummary {
             prosthesis: tr.prosthesis.clone(),
             tool_version: tr.tool_version.clone(),
@@ -269,8 +277,7 @@ impl SquatReport<'_> {
                 .collect(),
             peak_ftf_bw: peak.0,
             peak_ftf_flexion_deg: peak.1,
-            max_penetration_mm: tr
-                .samples
+            max_penetration_mm: healthy
                 .iter()
                 .map(Sample::max_penetration)
                 .fold(0.0, f64::max)

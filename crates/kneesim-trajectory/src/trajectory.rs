@@ -53,7 +53,44 @@ pub struct Trajectory {
     pub pressure_maps: Vec<PressureMap>,
 }
 
+/// Contact-loss window used when the recorded settings do not say (s): the squat's default
+/// `health.max_contact_loss_s`.
+const DEFAULT_CONTACT_LOSS_S: f64 = 0.05;
+
 impl Trajectory {
+    /// Until when (s, exclusive) the run was healthy: `None` for a run no health check
+    /// stopped. A stopped run's last sample is the one that failed the check; a lost contact
+    /// (a condyle, the patella, both condyles) had been lost for the tolerance before that
+    /// (the problem's `limit_s`, else the recorded `health.max_contact_loss_s`), so the run was
+    /// unhealthy from then on. Peaks and summaries use only the samples before this time.
+    pub fn healthy_until_s(&self) -> Option<f64> {
+        let problem = self.aborted.as_ref()?;
+        let stop = self.samples.last().map_or(0.0, |s| s.time);
+        let window = match problem {
+            HealthProblem::CondyleContactLost { limit_s, .. }
+            | HealthProblem::PatellaContactLost { limit_s } => *limit_s,
+            HealthProblem::FemurLeftTibia => self
+                .settings
+                .pointer("/health/max_contact_loss_s")
+                .and_then(serde_json::Value::as_f64)
+                .unwrap_or(DEFAULT_CONTACT_LOSS_S),
+            _ => 0.0,
+        };
+        Some(stop - window)
+    }
+
+    /// The samples of the healthy part of the run ([`healthy_until_s`](Self::healthy_until_s)):
+    /// all of them for a run no health check stopped.
+    pub fn healthy_samples(&self) -> &[Sample] {
+        match self.healthy_until_s() {
+            None => &self.samples,
+            Some(until) => {
+                let n = self.samples.partition_point(|s| s.time < until);
+                &self.samples[..n]
+            }
+        }
+    }
+
     /// Writes the trajectory as JSON, atomically ([`write_file_atomically`](crate::write_file_atomically)).
     pub fn write_json(&self, path: &Path) -> Result<(), TrajectoryError> {
         let io = |e: std::io::Error| TrajectoryError::Io {
