@@ -30,8 +30,9 @@ struct Args {
     #[arg(long)]
     out: Option<PathBuf>,
     /// Re-analyse the trajectory in this directory (`trajectory.json` or
-    /// `trajectory-partial.json`) instead of simulating; writes into the same directory.
-    #[arg(long, value_name = "DIR")]
+    /// `trajectory-partial.json`) instead of simulating; writes into the same directory (so
+    /// not with --out).
+    #[arg(long, value_name = "DIR", conflicts_with = "out")]
     reanalyse: Option<PathBuf>,
     /// Width of the flexion bins of χ (°; default: the post-processor's, 5°).
     #[arg(long)]

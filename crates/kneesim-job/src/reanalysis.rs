@@ -27,7 +27,7 @@ impl Reanalysis<'_> {
     /// The trajectory file of the directory: the complete one if present.
     pub fn trajectory_path(&self) -> PathBuf {
         let full = self.dir.join(TRAJECTORY_FILE);
-        if full.is_file() {
+        if full.exists() {
             full
         } else {
             self.dir.join(TRAJECTORY_PARTIAL_FILE)

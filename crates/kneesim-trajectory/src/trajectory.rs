@@ -10,6 +10,12 @@ use crate::{HealthProblem, PressureMap, Sample, TrajectoryError};
 /// Version of the on-disk trajectory format.
 pub const TRAJECTORY_FORMAT: u32 = 1;
 
+/// Largest trajectory file read (bytes): 2 GiB. A full default squat writes about 130 MB;
+/// parsing holds roughly as much again in memory, so 2 GiB stays within a workstation's
+/// memory while allowing squats 15 times longer or finer. Larger:
+/// [`Trajectory::read_json_with_limit`].
+pub const MAX_TRAJECTORY_BYTES: u64 = 2 * 1024 * 1024 * 1024;
+
 /// Mass properties of the three bodies, as simulated (kg; kg·m² about the centre of mass in
 /// model axes).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -103,29 +109,100 @@ impl Trajectory {
         .map_err(io)
     }
 
-    /// Reads a trajectory written by [`write_json`](Self::write_json).
+    /// Reads a trajectory written by [`write_json`](Self::write_json), of at most
+    /// [`MAX_TRAJECTORY_BYTES`], and checks it ([`check`](Self::check)).
+    ///
+    /// # Errors
+    /// As [`read_json_with_limit`](Self::read_json_with_limit).
     pub fn read_json(path: &Path) -> Result<Self, TrajectoryError> {
+        Self::read_json_with_limit(path, MAX_TRAJECTORY_BYTES)
+    }
+
+    /// [`read_json`](Self::read_json) with another size limit (bytes). The path (links
+    /// followed) must be a regular file — a FIFO or device is refused from its metadata,
+    /// before it is opened, so nothing blocks — of at most `max_bytes`.
+    ///
+    /// # Errors
+    /// [`TrajectoryError::Io`] for a missing or unreadable file, [`TrajectoryError::Format`]
+    /// for a special file, one above the limit, a file that is not a trajectory of this
+    /// format, or one that fails [`check`](Self::check); each names the file.
+    pub fn read_json_with_limit(path: &Path, max_bytes: u64) -> Result<Self, TrajectoryError> {
+        use std::io::Read;
         let io = |e: std::io::Error| TrajectoryError::Io {
             path: path.to_path_buf(),
             source: e,
         };
-        let file = std::fs::File::open(path).map_err(io)?;
-        let t: Trajectory =
-            serde_json::from_reader(std::io::BufReader::new(file)).map_err(|e| {
-                TrajectoryError::Format {
-                    path: path.to_path_buf(),
-                    message: e.to_string(),
-                }
-            })?;
-        if t.format != TRAJECTORY_FORMAT {
-            return Err(TrajectoryError::Format {
-                path: path.to_path_buf(),
-                message: format!(
-                    "format version {} (this tool reads {TRAJECTORY_FORMAT}): re-run the squat",
-                    t.format
-                ),
-            });
+        let format = |message: String| TrajectoryError::Format {
+            path: path.to_path_buf(),
+            message,
+        };
+        let meta = std::fs::metadata(path).map_err(io)?;
+        if !meta.file_type().is_file() {
+            return Err(format(
+                "not a regular file (a FIFO, device or directory): give the trajectory.json a squat wrote".into(),
+            ));
         }
+        if meta.len() > max_bytes {
+            return Err(format(format!(
+                "{} bytes, more than the limit of {max_bytes} bytes for a trajectory",
+                meta.len()
+            )));
+        }
+        let file = std::fs::File::open(path).map_err(io)?;
+        let reader = std::io::BufReader::new(file.take(max_bytes + 1));
+        let t: Trajectory = serde_json::from_reader(reader).map_err(|e| {
+            format(if e.is_eof() && meta.len() >= max_bytes {
+                format!("grew beyond the limit of {max_bytes} bytes while it was read")
+            } else {
+                e.to_string()
+            })
+        })?;
+        if t.format != TRAJECTORY_FORMAT {
+            return Err(format(format!(
+                "format version {} (this tool reads {TRAJECTORY_FORMAT}): re-run the squat",
+                t.format
+            )));
+        }
+        t.check().map_err(format)?;
         Ok(t)
+    }
+
+    /// Checks what the post-processor relies on: a finite, positive body weight and time
+    /// step, and sample times that are finite and strictly increasing.
+    ///
+    /// # Errors
+    /// What is wrong, with the sample index and times.
+    pub fn check(&self) -> Result<(), String> {
+        if !(self.body_weight.is_finite() && self.body_weight > 0.0) {
+            return Err(format!(
+                "body_weight = {} N: forces are reported per body weight, which must be finite and positive; re-run the squat with body_weight_n > 0",
+                self.body_weight
+            ));
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(format!(
+                "dt = {} s: the time step must be finite and positive",
+                self.dt
+            ));
+        }
+        for (i, w) in self.samples.windows(2).enumerate() {
+            if !(w[1].time > w[0].time) {
+                return Err(format!(
+                    "time goes backwards or stands still at sample {}: {} s after {} s; the samples must be in time order (re-run the squat, or restore the file)",
+                    i + 1,
+                    w[1].time,
+                    w[0].time
+                ));
+            }
+        }
+        if let Some((i, s)) = self
+            .samples
+            .iter()
+            .enumerate()
+            .find(|(_, s)| !s.time.is_finite())
+        {
+            return Err(format!("sample {i} has time {} s", s.time));
+        }
+        Ok(())
     }
 }

@@ -1,0 +1,112 @@
+//! `--reanalyse` of a careless or hostile trajectory (issue 16): time going backwards, a zero
+//! body weight, a FIFO, a file above the size limit are refused at once, naming the file,
+//! before anything of the earlier report is rewritten. Coarse stand-in, 0.06 s simulated.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use kneesim_design::{ProsthesisDesign, Resolution};
+use kneesim_job::{JobError, JobStatus, Reanalysis, SquatJob};
+use kneesim_prosthesis::Prosthesis;
+use kneesim_squat::SquatSettings;
+use kneesim_trajectory::{Trajectory, TrajectoryError};
+
+/// Every file of `dir` and its bytes.
+fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap())
+        .filter(|e| e.file_type().unwrap().is_file())
+        .map(|e| {
+            (
+                e.file_name().into_string().unwrap(),
+                std::fs::read(e.path()).unwrap(),
+            )
+        })
+        .collect()
+}
+
+fn reanalyse(dir: &Path) -> Result<(), JobError> {
+    Reanalysis {
+        dir,
+        post_processing: kneesim_slideroll::Settings::default(),
+        tibia_mesh: None,
+    }
+    .run()
+    .map(|_| ())
+}
+
+#[test]
+fn bad_trajectories_are_refused_before_anything_is_rewritten() {
+    let tmp = tempfile::tempdir().unwrap();
+    let g = ProsthesisDesign::multi_radius_primary()
+        .generate(Resolution::Coarse)
+        .unwrap();
+    g.write(tmp.path()).unwrap();
+    let p = Prosthesis::load(&tmp.path().join(format!("{}.stl", g.name))).unwrap();
+    let out = tmp.path().join("out");
+    let settings = SquatSettings {
+        max_time_s: 0.06,
+        ..SquatSettings::default()
+    };
+    let done = SquatJob::new(p, settings).run(&out, &mut |_| {}).unwrap();
+    assert_eq!(done.status, JobStatus::Complete);
+    reanalyse(&out).unwrap();
+    let path = out.join("trajectory.json");
+
+    let mut backwards = done.trajectory.clone();
+    let n = backwards.samples.len();
+    backwards.samples[n / 2].time = backwards.samples[n / 2 - 2].time;
+    let mut weightless = done.trajectory.clone();
+    weightless.body_weight = 0.0;
+    for (bad, expected) in [
+        (backwards, "time goes backwards"),
+        (weightless, "body_weight = 0 N"),
+    ] {
+        bad.write_json(&path).unwrap();
+        let before = files(&out);
+        let e = reanalyse(&out).unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            matches!(e, JobError::Trajectory(TrajectoryError::Format { .. })),
+            "{msg}"
+        );
+        assert!(
+            msg.contains("trajectory.json") && msg.contains(expected),
+            "{msg}"
+        );
+        assert!(
+            files(&out) == before,
+            "{expected}: the earlier report was rewritten"
+        );
+    }
+
+    // Above a size limit: refused from the file's size.
+    done.trajectory.write_json(&path).unwrap();
+    let e = Trajectory::read_json_with_limit(&path, 1000).unwrap_err();
+    assert!(
+        e.to_string().contains("trajectory.json") && e.to_string().contains("limit of 1000 bytes"),
+        "{e}"
+    );
+    assert!(Trajectory::read_json(&path).is_ok());
+
+    // A FIFO in place of the trajectory: refused at once (reading it would block forever).
+    std::fs::remove_file(&path).unwrap();
+    let fifo = out.join("trajectory-partial.json");
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    if !made.is_ok_and(|s| s.success()) {
+        eprintln!("mkfifo unavailable: FIFO case skipped");
+        return;
+    }
+    let (tx, rx) = std::sync::mpsc::channel();
+    let dir = out.clone();
+    std::thread::spawn(move || tx.send(reanalyse(&dir).map_err(|e| e.to_string())));
+    let result = rx
+        .recv_timeout(std::time::Duration::from_secs(20))
+        .expect("re-analysing a FIFO blocked");
+    let msg = result.unwrap_err();
+    assert!(
+        msg.contains("trajectory-partial.json") && msg.contains("not a regular file"),
+        "{msg}"
+    );
+}
