@@ -62,6 +62,12 @@ struct Row {
 
 fn main() -> Result<()> {
     let args = Args::parse();
+    // Checked before anything is computed or any directory made.
+    anyhow::ensure!(
+        args.body_weight_n.is_finite() && args.body_weight_n > 0.0,
+        "--body-weight-n {}: give a body weight in newtons, finite and > 0 (e.g. 800)",
+        args.body_weight_n
+    );
     let comparison = SquatComparison::default();
     let mc = MonteCarlo::new(
         comparison.fekete.parameters(),

@@ -329,6 +329,67 @@ fn cases() -> Vec<Case> {
             settings!(SquatError::Settings(_)),
             "quad_stiffness",
         ),
+        // Round two (issue 16).
+        c(
+            "squat-solver-dt.toml",
+            settings!(SquatError::Settings(_)),
+            "did you mean `dt_s`?",
+        ),
+        c(
+            "squat-health-typo.toml",
+            settings!(SquatError::Settings(_)),
+            "did you mean `max_penetration_m`?",
+        ),
+        c(
+            "squat-drive-typo.toml",
+            settings!(SquatError::Settings(_)),
+            "did you mean `final_flexion_deg`?",
+        ),
+        c(
+            "squat-drive-mode-typo.toml",
+            settings!(SquatError::Settings(_)),
+            "did you mean `controlled`?",
+        ),
+        c(
+            "landmark-four-coordinates.toml",
+            load!(P::Manifest {
+                problem: ManifestProblem::WrongType,
+                ..
+            }),
+            "invalid length 4",
+        ),
+        c(
+            "manifest-as-stl.stl",
+            load!(P::Mesh(MeshError::NotAnStl {
+                kind: "a TOML file",
+                ..
+            })),
+            "give it as the prosthesis",
+        ),
+        c(
+            "text-file.stl",
+            load!(P::Mesh(MeshError::NotAnStl {
+                kind: "a text file",
+                ..
+            })),
+            "not an STL file",
+        ),
+        c(
+            "utf16.stl",
+            load!(P::Mesh(MeshError::NotAnStl {
+                kind: "UTF-16 text",
+                ..
+            })),
+            "re-save it as ASCII/UTF-8",
+        ),
+        c(
+            "names-itself.toml",
+            load!(P::Mesh(MeshError::NotAnStl {
+                kind: "a TOML file",
+                ..
+            })),
+            "not an STL file",
+        ),
     ]
 }
 

@@ -251,5 +251,49 @@ pub fn files() -> Vec<(String, Vec<u8>)> {
     add("infinite-duration.toml", squat("max_time_s = inf\n"));
     add("zero-record-interval.toml", squat("record_every = 0\n"));
     add("unknown-squat-key.toml", squat("quad_stiffness = 40.0\n"));
+
+    // --- Round two (issue 16): careless input ---
+    // Typos at depth in [squat]: each gets the nearest valid name.
+    add("squat-solver-dt.toml", squat("[squat.solver]\ndt = 0.01\n"));
+    add(
+        "squat-health-typo.toml",
+        squat("[squat.health]\nmax_penetration = 1.0\n"),
+    );
+    add(
+        "squat-drive-typo.toml",
+        squat("[squat.drive]\nmode = \"controlled\"\nfinal_flexion = 60.0\n"),
+    );
+    add(
+        "squat-drive-mode-typo.toml",
+        squat("[squat.drive]\nmode = \"controled\"\n"),
+    );
+    // A landmark with four coordinates (the fourth used to be dropped without a word).
+    add(
+        "landmark-four-coordinates.toml",
+        toml(
+            "stl = \"parts/knee-boxes.stl\"\n[landmarks.tibia]\ntuberosity = [0.0, 5.0, 28.0, 1.0]\n",
+        ),
+    );
+    // Not STL at all, given as one: a manifest, a text file, UTF-16 text.
+    add(
+        "manifest-as-stl.stl",
+        toml("name = \"knee\"\nstl = \"manifest-as-stl.stl\"\n[squat]\nligaments = true\n"),
+    );
+    add(
+        "text-file.stl",
+        toml("root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n"),
+    );
+    let mut utf16 = vec![0xff, 0xfe];
+    for c in good_ascii
+        .chars()
+        .take(400)
+        .collect::<String>()
+        .encode_utf16()
+    {
+        utf16.extend_from_slice(&c.to_le_bytes());
+    }
+    add("utf16.stl", utf16);
+    // A manifest that names itself as its STL.
+    add("names-itself.toml", toml("stl = \"names-itself.toml\"\n"));
     f
 }

@@ -40,6 +40,20 @@ pub enum MeshError {
         limit: u64,
     },
 
+    /// The file is text (or UTF-16 text) that is not an ASCII STL, and its length does not fit
+    /// a binary STL: a manifest, a note or a UTF-16 export given as the mesh.
+    #[error(
+        "{origin}: not an STL file but {kind}: give the implant's STL export (binary, or ASCII text starting with `solid`){hint}"
+    )]
+    NotAnStl {
+        /// File name.
+        origin: String,
+        /// What it looks like (`a text file`, `UTF-16 text`, `a TOML file`).
+        kind: &'static str,
+        /// More advice for this kind (may be empty).
+        hint: &'static str,
+    },
+
     /// The file has no content (zero bytes, or only whitespace).
     #[error("{origin}: file is empty (re-export the mesh from CAD; the export may have failed)")]
     EmptyFile {

@@ -41,6 +41,56 @@ fn looks_textual(bytes: &[u8]) -> bool {
         .all(|&b| !(b < 0x20 || b == 0x7f) || matches!(b, b'\t' | b'\n' | b'\r' | 0x0b | 0x0c))
 }
 
+/// What a file that is text looks like (and advice for it), or `None` for binary data:
+/// UTF-16 (a byte-order mark, or every other byte NUL among printable ASCII), a TOML file
+/// (a `[table]` or `key = value` line), or other UTF-8 text without control characters.
+fn text_kind(bytes: &[u8]) -> Option<(&'static str, &'static str)> {
+    const UTF16_HINT: &str = "; re-save it as ASCII/UTF-8 or export a binary STL";
+    if bytes.starts_with(&[0xff, 0xfe]) || bytes.starts_with(&[0xfe, 0xff]) {
+        return Some(("UTF-16 text", UTF16_HINT));
+    }
+    let head = &bytes[..bytes.len().min(512)];
+    let printable = |b: u8| (0x20..0x7f).contains(&b) || matches!(b, b'\t' | b'\n' | b'\r');
+    let interleaved = |nul_at: usize| {
+        head.len() >= 8
+            && head.iter().enumerate().all(|(i, &b)| {
+                if i % 2 == nul_at {
+                    b == 0
+                } else {
+                    printable(b)
+                }
+            })
+    };
+    if interleaved(0) || interleaved(1) {
+        return Some(("UTF-16 text", UTF16_HINT));
+    }
+    let text = std::str::from_utf8(bytes).ok()?;
+    if text.trim().is_empty()
+        || text
+            .chars()
+            .any(|c| c.is_control() && !matches!(c, '\t' | '\n' | '\r'))
+    {
+        return None;
+    }
+    let toml_like = text.lines().map(str::trim).any(|l| {
+        (l.starts_with('[') && l.ends_with(']'))
+            || l.split_once('=').is_some_and(|(k, _)| {
+                let k = k.trim().trim_matches('"');
+                !k.is_empty()
+                    && k.chars()
+                        .all(|c| c.is_ascii_alphanumeric() || "_-.".contains(c))
+            })
+    });
+    Some(if toml_like {
+        (
+            "a TOML file",
+            "; if it is the prosthesis manifest, give it as the prosthesis (not as a component's STL)",
+        )
+    } else {
+        ("a text file", "")
+    })
+}
+
 /// Parses an STL file held in memory; `origin` (usually the file name) is quoted in errors.
 ///
 /// ASCII and binary are told apart by [`detect_stl_format`]. Vertex coordinates are converted
@@ -58,7 +108,20 @@ pub fn parse_stl(bytes: &[u8], origin: &str) -> Result<StlDocument, MeshError> {
         });
     }
     match detect_stl_format(bytes) {
-        StlFormat::Binary => parse_binary(bytes, origin),
+        StlFormat::Binary => {
+            // Text that is no ASCII STL and whose length fits no binary one: say what it is
+            // rather than quoting a triangle count read from its first characters.
+            let exact =
+                declared_count(bytes).is_some_and(|n| expected_len(n) == bytes.len() as u64);
+            match (exact, text_kind(bytes)) {
+                (false, Some((kind, hint))) => Err(MeshError::NotAnStl {
+                    origin: origin.to_owned(),
+                    kind,
+                    hint,
+                }),
+                _ => parse_binary(bytes, origin),
+            }
+        }
         StlFormat::Ascii => {
             let end = bytes.iter().rposition(|&b| b != 0).map_or(0, |i| i + 1);
             AsciiStlParser::new(bytes.get(..end).unwrap_or_default(), origin).parse()

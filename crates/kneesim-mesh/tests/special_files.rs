@@ -68,3 +68,35 @@ fn a_file_above_the_limit_is_refused_before_it_is_read() {
     assert!(err.to_string().contains("big.stl") && err.to_string().contains("decimate"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn text_that_is_not_an_stl_is_named_as_such() {
+    // Before: "binary STL header declares 3407927 triangles … truncated".
+    let manifest = b"name = \"knee\"\nstl = \"knee.stl\"\n[squat]\nligaments = true\n".to_vec();
+    let passwd =
+        b"root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n"
+            .to_vec();
+    let mut utf16 = vec![0xff, 0xfe];
+    for c in "solid knee\n facet normal 0 0 1\n".encode_utf16() {
+        utf16.extend_from_slice(&c.to_le_bytes());
+    }
+    let utf16_no_bom: Vec<u8> = utf16[2..].to_vec();
+    for (bytes, kind) in [
+        (manifest, "a TOML file"),
+        (passwd, "a text file"),
+        (utf16, "UTF-16 text"),
+        (utf16_no_bom, "UTF-16 text"),
+    ] {
+        let e = kneesim_mesh::parse_stl(&bytes, "femur.stl").unwrap_err();
+        assert!(
+            matches!(&e, MeshError::NotAnStl { kind: k, .. } if *k == kind),
+            "{kind}: {e}"
+        );
+        let msg = e.to_string();
+        assert!(
+            msg.contains("femur.stl") && msg.contains("not an STL"),
+            "{msg}"
+        );
+        assert!(!msg.contains("triangles"), "{msg}");
+    }
+}

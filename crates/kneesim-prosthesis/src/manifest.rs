@@ -186,14 +186,22 @@ impl Manifest {
     /// manifest; [`ProsthesisError::NonFiniteValue`] if a landmark coordinate is NaN or
     /// infinite (TOML allows `nan` and `inf`).
     pub fn from_toml(text: &str, origin: &Path) -> Result<Self, ProsthesisError> {
-        let m: Self = toml::from_str(text).map_err(|e| {
-            let message = e.to_string();
+        let error = |e: toml::de::Error| {
+            let message = kneesim_mesh::with_key_suggestion(e.to_string().trim_end());
             ProsthesisError::Manifest {
                 path: origin.to_path_buf(),
                 problem: ManifestProblem::classify(&message),
-                message: message.trim_end().to_string(),
+                message,
             }
-        })?;
+        };
+        // Parsed from the text (errors point at the user's line and column)…
+        let m: Self = toml::from_str(text).map_err(error)?;
+        // …and once more from the parsed table, which also refuses arrays of the wrong length
+        // (the text parser drops a landmark's fourth coordinate); its errors name the key path.
+        let table: toml::Table = toml::from_str(text).map_err(error)?;
+        toml::Value::Table(table)
+            .try_into::<Self>()
+            .map_err(error)?;
         m.check_finite(origin)?;
         Ok(m)
     }

@@ -79,10 +79,12 @@ impl Prosthesis {
         let (manifest, manifest_path) = match ext.as_deref() {
             Some("toml") => (Manifest::read(path)?, path.to_path_buf()),
             Some("stl") => {
-                if !path.exists() {
+                // The OS's own reason: "no such file", or a symbolic-link loop, or no
+                // permission (`exists()` says "no" to all three).
+                if let Err(source) = std::fs::metadata(path) {
                     return Err(ProsthesisError::Io {
                         path: path.to_path_buf(),
-                        source: std::io::Error::new(std::io::ErrorKind::NotFound, "no such file"),
+                        source,
                     });
                 }
                 let sidecar = path.with_extension("toml");
@@ -568,14 +570,19 @@ fn check_named_file(
             path: path.to_path_buf(),
         });
     }
-    if !path.exists() {
-        return Err(ProsthesisError::MissingFile {
+    match std::fs::metadata(path) {
+        Ok(_) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Err(ProsthesisError::MissingFile {
             manifest: manifest.to_path_buf(),
             key,
             path: path.to_path_buf(),
-        });
+        }),
+        // A symbolic-link loop or no permission: the OS's reason, not "does not exist".
+        Err(source) => Err(ProsthesisError::Io {
+            path: path.to_path_buf(),
+            source,
+        }),
     }
-    Ok(())
 }
 
 fn unreachable_err(path: &Path) -> ProsthesisError {

@@ -19,9 +19,10 @@ pub enum HealthProblem {
     NonFiniteState,
     /// A rigid contact: the femur sank into the tibia or the patella deeper than the limit.
     #[error(
-        "penetration {:.3} mm exceeds {:.3} mm: reduce solver.dt_s or raise solver.contact_natural_frequency_hz",
-        depth_m * 1e3,
-        limit_m * 1e3
+        "penetration {} exceeds {}: reduce solver.dt_s or raise solver.contact_natural_frequency_hz{}",
+        length(*depth_m),
+        length(*limit_m),
+        zero_limit(*limit_m, "health.max_penetration_m")
     )]
     Penetration {
         /// Deepest penetration of the sample (m).
@@ -32,9 +33,10 @@ pub enum HealthProblem {
     /// A compliant contact's elastic layer is pressed deeper than the limit: the contact is
     /// overloaded or the layer too thin.
     #[error(
-        "the elastic layer is pressed {:.3} mm deep, beyond {:.3} mm: the contact is overloaded, or the layer is too thin (check [contact] thickness_m)",
-        depth_m * 1e3,
-        limit_m * 1e3
+        "the elastic layer is pressed {} deep, beyond {}: the contact is overloaded, or the layer is too thin (check [contact] thickness_m){}",
+        length(*depth_m),
+        length(*limit_m),
+        zero_limit(*limit_m, "health.max_compliant_depth_m")
     )]
     ElasticLayerOverloaded {
         /// Deepest compression of the layer in the sample (m).
@@ -83,6 +85,27 @@ pub enum HealthProblem {
     },
 }
 
+/// A length given in m, shown in mm to 3 decimals, or in µm when that would read 0.000 mm
+/// (a limit of 0 and a depth of a few µm are then still told apart).
+fn length(m: f64) -> String {
+    if m == 0.0 {
+        "0 mm".into()
+    } else if (m * 1e3).abs() < 5e-4 {
+        format!("{:.3} µm", m * 1e6)
+    } else {
+        format!("{:.3} mm", m * 1e3)
+    }
+}
+
+/// Advice when a depth limit is 0: any contact at all exceeds it.
+fn zero_limit(limit_m: f64, key: &str) -> String {
+    if limit_m == 0.0 {
+        format!(" (a limit of 0 stops any contact: set {key} > 0, e.g. its default)")
+    } else {
+        String::new()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -96,6 +119,16 @@ mod tests {
         assert_eq!(
             p.to_string(),
             "penetration 0.600 mm exceeds 0.500 mm: reduce solver.dt_s or raise solver.contact_natural_frequency_hz"
+        );
+        let tiny = HealthProblem::Penetration {
+            depth_m: 4e-7,
+            limit_m: 0.0,
+        };
+        assert!(
+            tiny.to_string()
+                .starts_with("penetration 0.400 µm exceeds 0 mm")
+                && tiny.to_string().contains("health.max_penetration_m > 0"),
+            "{tiny}"
         );
         let c = HealthProblem::CondyleContactLost {
             compartment: Compartment::Lateral,
