@@ -1,0 +1,138 @@
+//! Careless command lines (issue 16, round two): each gives a clear, immediate error, exits
+//! non-zero and leaves nothing behind. Runs the `squat` and `analytic` examples from
+//! `target/<profile>/examples/` (built by `cargo test`); without them the checks are skipped
+//! with a note.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn example_binary(name: &str) -> Option<PathBuf> {
+    let exe = std::env::current_exe().ok()?;
+    let path = exe
+        .parent()?
+        .parent()?
+        .join("examples")
+        .join(format!("{name}{}", std::env::consts::EXE_SUFFIX));
+    let found = path.is_file().then_some(path);
+    if found.is_none() {
+        eprintln!("{name} example not built (run `cargo test` for the workspace): skipped");
+    }
+    found
+}
+
+fn run(bin: &Path, args: &[&std::ffi::OsStr]) -> (Output, String) {
+    let o = Command::new(bin).args(args).output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    (o, stderr)
+}
+
+fn shipped_stl() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl")
+}
+
+#[test]
+fn reanalyse_with_out_is_refused_not_ignored() {
+    let Some(bin) = example_binary("squat") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("elsewhere");
+    let (o, stderr) = run(
+        &bin,
+        &[
+            "--reanalyse".as_ref(),
+            tmp.path().as_os_str(),
+            "--out".as_ref(),
+            out.as_os_str(),
+        ],
+    );
+    assert!(!o.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("--out") && stderr.contains("--reanalyse"),
+        "{stderr}"
+    );
+    assert!(!out.exists());
+}
+
+#[test]
+fn analytic_with_a_nan_body_weight_leaves_no_directory() {
+    let Some(bin) = example_binary("analytic") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("plots");
+    for bw in ["NaN", "0", "-800", "inf"] {
+        let arg = format!("--body-weight-n={bw}");
+        let (o, stderr) = run(
+            &bin,
+            &[
+                arg.as_ref(),
+                "--samples".as_ref(),
+                "10".as_ref(),
+                "--out".as_ref(),
+                out.as_os_str(),
+            ],
+        );
+        assert!(!o.status.success(), "{bw}: {stderr}");
+        assert!(stderr.contains("--body-weight-n"), "{bw}: {stderr}");
+        assert!(!out.exists(), "{bw}: {} made", out.display());
+        assert!(o.stdout.is_empty(), "{bw}: printed a table first");
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn a_symlink_loop_is_named_as_such() {
+    let Some(bin) = example_binary("squat") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let looped = tmp.path().join("loop.stl");
+    std::os::unix::fs::symlink(&looped, &looped).unwrap();
+    let out = tmp.path().join("out");
+    let (o, stderr) = run(
+        &bin,
+        &[looped.as_os_str(), "--out".as_ref(), out.as_os_str()],
+    );
+    assert!(!o.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("loop.stl") && stderr.contains("symbolic links"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("no such file"), "{stderr}");
+    assert!(!out.exists());
+}
+
+#[test]
+fn a_huge_array_under_squat_is_not_echoed() {
+    // 150 000 numbers (about 750 kB, under the 1 MiB manifest limit) where a number belongs:
+    // the message names the key, not the value (a 3-million-element array gave 15 MB of
+    // stderr).
+    let Some(bin) = example_binary("squat") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let manifest = tmp.path().join("huge.toml");
+    let values = vec!["1.0"; 150_000].join(",");
+    std::fs::write(
+        &manifest,
+        format!(
+            "stl = {:?}\n[squat]\nquadriceps_stiffness_n_per_mm = [{values}]\n",
+            shipped_stl().to_str().unwrap()
+        ),
+    )
+    .unwrap();
+    let out = tmp.path().join("out");
+    let (o, stderr) = run(
+        &bin,
+        &[manifest.as_os_str(), "--out".as_ref(), out.as_os_str()],
+    );
+    assert!(!o.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("huge.toml") && stderr.contains("quadriceps_stiffness_n_per_mm"),
+        "{stderr}"
+    );
+    assert!(stderr.len() < 4_000, "{} bytes of stderr", stderr.len());
+    assert!(!out.exists());
+}
