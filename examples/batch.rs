@@ -79,6 +79,14 @@ fn main() -> anyhow::Result<ExitCode> {
         .out
         .clone()
         .unwrap_or_else(|| root.join("results").join("batch"));
+    // Interrupted (Ctrl-C, SIGTERM, SIGHUP): remove this process's staging directories and
+    // temporary files, then exit 130. (A SIGKILL's are swept by the next batch here.)
+    let leftovers = kneesim::job::Leftovers::in_dirs(kneesim::batch::leftover_dirs(&out));
+    ctrlc::set_handler(move || {
+        leftovers.remove_own();
+        std::process::exit(130);
+    })
+    .context("installing the interrupt handler")?;
     if !args.merge
         && let Some(shard_exit) = run_shard(&args, &root, &out)?
     {

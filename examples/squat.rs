@@ -15,7 +15,7 @@ use std::path::PathBuf;
 use anyhow::Context;
 use clap::Parser;
 use kneesim::SquatJob;
-use kneesim::job::{JobStatus, Reanalysis};
+use kneesim::job::{JobStatus, Leftovers, Reanalysis};
 use kneesim::prosthesis::Prosthesis;
 use kneesim::report::ReportSummary;
 use kneesim::slideroll::Settings as SlideRollSettings;
@@ -110,9 +110,21 @@ fn reanalyse(args: &Args, dir: &std::path::Path) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// On Ctrl-C, SIGTERM or SIGHUP: remove this process's staging directories and temporary
+/// files in `dirs`, then exit 130. (A SIGKILL's are swept by the next run there.)
+fn clean_up_when_interrupted(dirs: Vec<PathBuf>) -> anyhow::Result<()> {
+    let leftovers = Leftovers::in_dirs(dirs);
+    ctrlc::set_handler(move || {
+        leftovers.remove_own();
+        std::process::exit(130);
+    })
+    .context("installing the interrupt handler")
+}
+
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
     if let Some(dir) = &args.reanalyse {
+        clean_up_when_interrupted(vec![dir.clone()])?;
         return reanalyse(&args, dir);
     }
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
@@ -125,6 +137,11 @@ fn main() -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| job.default_output_dir(&root.join("results")));
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    clean_up_when_interrupted(vec![parent, out.clone()])?;
     eprintln!(
         "{}: {} triangles, simulating…",
         job.prosthesis.name,

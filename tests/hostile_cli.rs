@@ -136,3 +136,59 @@ fn a_huge_array_under_squat_is_not_echoed() {
     assert!(stderr.len() < 4_000, "{} bytes of stderr", stderr.len());
     assert!(!out.exists());
 }
+
+#[cfg(unix)]
+#[test]
+fn an_interrupted_squat_leaves_nothing_hidden_behind() {
+    use kneesim::design::{ProsthesisDesign, Resolution};
+    let Some(bin) = example_binary("squat") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let g = ProsthesisDesign::multi_radius_primary()
+        .generate(Resolution::Coarse)
+        .unwrap();
+    g.write(tmp.path()).unwrap();
+    let stl = tmp.path().join(format!("{}.stl", g.name));
+    let results = tmp.path().join("results");
+    std::fs::create_dir(&results).unwrap();
+    let out = results.join("knee");
+    let mut child = Command::new(&bin)
+        .arg(&stl)
+        .arg("--out")
+        .arg(&out)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let hidden = || -> Vec<String> {
+        std::fs::read_dir(&results)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
+            .filter(|n| n.starts_with('.'))
+            .collect()
+    };
+    // Wait for the staging directory (made before simulating), then a little more.
+    let start = std::time::Instant::now();
+    while hidden().is_empty() {
+        assert!(
+            start.elapsed().as_secs() < 60,
+            "no staging directory appeared"
+        );
+        if let Some(status) = child.try_wait().unwrap() {
+            panic!("the squat ended before it was interrupted: {status}");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "{stderr}");
+    assert!(hidden().is_empty(), "left {:?}", hidden());
+    assert!(!out.exists());
+}

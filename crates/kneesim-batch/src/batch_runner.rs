@@ -45,6 +45,9 @@ impl BatchRunner {
             });
         }
         std::fs::create_dir_all(out).map_err(BatchError::io(out))?;
+        // Leftovers of killed batches (staging directories, temporary files) of processes
+        // gone from this machine.
+        kneesim_job::Leftovers::in_dirs(leftover_dirs(out)).sweep_stale();
         plan.write(out)?;
         let threads = if self.threads == 0 {
             std::thread::available_parallelism().map_or(1, |n| n.get())
@@ -182,4 +185,14 @@ fn check_against_plan(
             ),
         }),
     }
+}
+
+/// The directories of a batch output where an interrupted batch can leave hidden staging
+/// directories and temporary files: `out`, `out/records`, `out/figures`.
+pub fn leftover_dirs(out: &Path) -> Vec<PathBuf> {
+    vec![
+        out.to_path_buf(),
+        out.join(crate::RECORDS_DIR),
+        out.join("figures"),
+    ]
 }

@@ -11,12 +11,14 @@
 
 mod job_error;
 mod job_output;
+mod leftovers;
 mod output_directory;
 mod reanalysis;
 mod squat_job;
 
 pub use job_error::JobError;
 pub use job_output::{JobOutput, JobStatus};
+pub use leftovers::{Leftovers, STALE_TEMPORARY_S, host_tag};
 pub use output_directory::{OutputDirectory, SUMMARY_FILE};
 pub use reanalysis::Reanalysis;
 pub use squat_job::{SquatJob, TIMING_FILE, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};

@@ -11,8 +11,9 @@ use crate::JobError;
 pub const SUMMARY_FILE: &str = "summary.json";
 
 /// Where a job writes: the final directory `dir` and a staging directory beside it
-/// (`.<name>.staging-<pid>-<n>` in the same parent, so the final rename stays on one file
-/// system).
+/// (`.<name>.staging-<host>-<pid>-<n>` in the same parent, so the final rename stays on one
+/// file system). Preparing sweeps the parent of the staging directories of runs that were
+/// killed ([`Leftovers::sweep_stale`](crate::Leftovers::sweep_stale)).
 ///
 /// [`prepare`](Self::prepare) checks `dir` before anything is simulated: it must not exist, be
 /// an empty directory, or be a previous job's output (it holds `summary.json`); anything else
@@ -91,9 +92,12 @@ impl OutputDirectory {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         };
+        // Leftovers of interrupted runs beside it (of processes gone from this machine).
+        crate::Leftovers::in_dirs([parent.clone()]).sweep_stale();
         let staging = parent.join(format!(
-            ".{}.staging-{}-{}",
+            ".{}.staging-{}-{}-{}",
             name.to_string_lossy(),
+            crate::host_tag(),
             std::process::id(),
             STAGING_COUNTER.fetch_add(1, Ordering::Relaxed)
         ));
