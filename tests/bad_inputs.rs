@@ -383,6 +383,14 @@ fn cases() -> Vec<Case> {
             "re-save it as ASCII/UTF-8",
         ),
         c(
+            "stray-vertex.stl",
+            load!(P::DegenerateMesh {
+                stray_vertex: Some(_),
+                ..
+            }),
+            "a stray vertex at (1.000e20, 5.000, -25.000)",
+        ),
+        c(
             "names-itself.toml",
             load!(P::Mesh(MeshError::NotAnStl {
                 kind: "a TOML file",

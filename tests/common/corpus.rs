@@ -293,6 +293,12 @@ pub fn files() -> Vec<(String, Vec<u8>)> {
         utf16.extend_from_slice(&c.to_le_bytes());
     }
     add("utf16.stl", utf16);
+    // One vertex at x = 1e20 (triangle 5, vertex 0): the bounding box so large that every
+    // triangle counts as zero-area.
+    let mut stray = knee_bin.clone();
+    let at = 84 + 50 * 5 + 12;
+    stray[at..at + 4].copy_from_slice(&1e20f32.to_le_bytes());
+    add("stray-vertex.stl", stray);
     // A manifest that names itself as its STL.
     add("names-itself.toml", toml("stl = \"names-itself.toml\"\n"));
     f

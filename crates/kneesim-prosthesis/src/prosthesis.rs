@@ -320,6 +320,7 @@ impl Prosthesis {
                 path: path.to_path_buf(),
                 what: "file",
                 triangles: merged.triangle_count(),
+                stray_vertex: stray_vertex(&merged),
             });
         }
         let scale = units.to_metres();
@@ -475,6 +476,7 @@ fn build_component(
             path: raw.sources[k].clone(),
             what: kind.name(),
             triangles: merged.triangle_count(),
+            stray_vertex: stray_vertex(&merged),
         });
     }
     check_units(&mesh, kind, units, &raw.sources[k], manifest_path)?;
@@ -556,6 +558,44 @@ fn box_gap(a: &kneesim_mesh::Aabb, b: &kneesim_mesh::Aabb) -> f64 {
         .sum::<f64>()
         .sqrt()
 }
+
+/// A vertex that lies more than [`STRAY_VERTEX_FACTOR`] times the mesh's typical extent
+/// from the median vertex (per axis), shown as `(x, y, z)` in the file's unit: one such
+/// vertex (a coordinate of 1e20) makes the bounding box so large that every real triangle
+/// counts as zero-area. The typical extent is the 90th percentile of the vertices' distances
+/// from the median.
+fn stray_vertex(mesh: &SurfaceMesh) -> Option<String> {
+    let n = mesh.vertices.len();
+    if n < 4 {
+        return None;
+    }
+    let median = |axis: usize| {
+        let mut c: Vec<f64> = mesh.vertices.iter().map(|v| v[axis]).collect();
+        c.sort_by(f64::total_cmp);
+        c[n / 2]
+    };
+    let centre = nalgebra::Point3::new(median(0), median(1), median(2));
+    let mut d: Vec<f64> = mesh.vertices.iter().map(|v| (v - centre).norm()).collect();
+    d.sort_by(f64::total_cmp);
+    let typical = d[(n * 9) / 10];
+    let far = mesh
+        .vertices
+        .iter()
+        .max_by(|a, b| (*a - centre).norm().total_cmp(&(*b - centre).norm()))?;
+    ((far - centre).norm() > STRAY_VERTEX_FACTOR * typical && typical > 0.0).then(|| {
+        let show = |c: f64| {
+            if c == 0.0 || (1e-3..1e6).contains(&c.abs()) {
+                format!("{c:.3}")
+            } else {
+                format!("{c:.3e}")
+            }
+        };
+        format!("({}, {}, {})", show(far.x), show(far.y), show(far.z))
+    })
+}
+
+/// How far (in typical extents of the mesh) a vertex must lie to count as stray.
+const STRAY_VERTEX_FACTOR: f64 = 1e3;
 
 /// A path named by the manifest must be an existing file.
 fn check_named_file(

@@ -128,8 +128,14 @@ pub enum ProsthesisError {
     },
     /// A component (or the whole file) has triangles, but every one of them has zero area.
     #[error(
-        "{}: all {triangles} triangles of the {what} have zero area (all-zero or collapsed vertices), so there is no surface; re-export the mesh from CAD",
-        path.display()
+        "{}: all {triangles} triangles of the {what} have zero area{}",
+        path.display(),
+        match stray_vertex {
+            Some(v) => format!(
+                " next to the mesh's size, because a stray vertex at {v} makes the mesh far larger than its surface; remove that vertex (or re-export the mesh from CAD)"
+            ),
+            None => " (all-zero or collapsed vertices), so there is no surface; re-export the mesh from CAD".to_string(),
+        }
     )]
     DegenerateMesh {
         /// The file.
@@ -138,6 +144,9 @@ pub enum ProsthesisError {
         what: &'static str,
         /// Triangles in the file before repair.
         triangles: usize,
+        /// A vertex far from all the others (its coordinates, file unit), when one makes every
+        /// triangle small next to the mesh's bounding box.
+        stray_vertex: Option<String>,
     },
     /// A combined STL holds a shell far from every other: a stray part, a duplicate component
     /// or scanner debris, which would be glued to whichever body it is classified with.
