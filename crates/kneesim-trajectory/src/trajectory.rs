@@ -186,7 +186,8 @@ impl Trajectory {
             ));
         }
         for (i, w) in self.samples.windows(2).enumerate() {
-            if !(w[1].time > w[0].time) {
+            // `partial_cmp` is `None` for a NaN time, which is refused too.
+            if w[1].time.partial_cmp(&w[0].time) != Some(std::cmp::Ordering::Greater) {
                 return Err(format!(
                     "time goes backwards or stands still at sample {}: {} s after {} s; the samples must be in time order (re-run the squat, or restore the file)",
                     i + 1,
