@@ -45,7 +45,9 @@ fn every_repository_manifest_round_trips_or_names_its_problem() {
                 assert!(!message.is_empty());
                 let expected = match path.file_name().unwrap().to_str().unwrap() {
                     "unknown-key.toml" => ManifestProblem::UnknownKey,
-                    "wrong-type.toml" | "unknown-unit.toml" => ManifestProblem::WrongType,
+                    "wrong-type.toml" | "unknown-unit.toml" | "landmark-four-coordinates.toml" => {
+                        ManifestProblem::WrongType
+                    }
                     "syntax-error.toml" => ManifestProblem::Syntax,
                     "not-utf8.toml" => ManifestProblem::NotUtf8,
                     "missing-component-key.toml" => ManifestProblem::MissingKey,
@@ -61,7 +63,7 @@ fn every_repository_manifest_round_trips_or_names_its_problem() {
         }
     }
     assert!(
-        parsed >= 5 && refused == 7,
+        parsed >= 5 && refused == 8,
         "{parsed} parsed, {refused} refused"
     );
 }
