@@ -16,10 +16,20 @@ pub enum JobError {
         source: Box<kneesim_prosthesis::ProsthesisError>,
     },
     /// The `[squat]` settings could not be read or are out of range.
-    #[error("[squat] settings of {}", path.display())]
+    #[error(
+        "[squat] settings of {}{}",
+        path.display(),
+        match at {
+            Some((file, at)) if file == path => format!(" ({at})"),
+            Some((file, at)) => format!(" ({}, {at})", file.display()),
+            None => String::new(),
+        }
+    )]
     Settings {
         /// The prosthesis file whose manifest holds them.
         path: PathBuf,
+        /// Where the setting at fault is in the user's manifest, when it can be found.
+        at: Option<(PathBuf, crate::SettingLocation)>,
         /// Why.
         source: Box<kneesim_squat::SquatError>,
     },

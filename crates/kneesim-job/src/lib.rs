@@ -14,6 +14,7 @@ mod job_output;
 mod leftovers;
 mod output_directory;
 mod reanalysis;
+mod setting_location;
 mod squat_job;
 
 pub use job_error::JobError;
@@ -21,4 +22,5 @@ pub use job_output::{JobOutput, JobStatus};
 pub use leftovers::{Leftovers, STALE_TEMPORARY_S, host_tag};
 pub use output_directory::{OutputDirectory, SUMMARY_FILE};
 pub use reanalysis::Reanalysis;
+pub use setting_location::{SettingLocation, manifest_of};
 pub use squat_job::{SquatJob, TIMING_FILE, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};

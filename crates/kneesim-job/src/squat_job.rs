@@ -109,7 +109,8 @@ impl SquatJob {
     /// # Errors
     /// [`JobError::Settings`] if the table does not parse or a value is out of range.
     pub fn from_prosthesis(prosthesis: Prosthesis) -> Result<Self, JobError> {
-        let settings_error = |source| JobError::Settings {
+        let settings_error = |source: SquatError| JobError::Settings {
+            at: locate(&prosthesis.source, &source),
             path: prosthesis.source.clone(),
             source: Box::new(source),
         };
@@ -174,6 +175,7 @@ impl SquatJob {
             .validate()
             .map_err(|source| JobError::Settings {
                 path: self.prosthesis.source.clone(),
+                at: None,
                 source: Box::new(source),
             })?;
         self.post_processing
@@ -269,4 +271,22 @@ impl SquatJob {
         )
         .map_err(JobError::Report)
     }
+}
+
+/// Where the key of a `[squat]` parse error is in the prosthesis's manifest (line and
+/// column in the user's file), if it has one and the key is found there.
+fn locate(source: &Path, error: &SquatError) -> Option<(PathBuf, crate::SettingLocation)> {
+    let key: Vec<String> = match error {
+        SquatError::Settings(message) => crate::SettingLocation::key_path(message),
+        SquatError::SettingOutOfRange { name, .. } | SquatError::SettingZero { name } => {
+            name.split('.').map(str::to_string).collect()
+        }
+        _ => return None,
+    };
+    let manifest = crate::manifest_of(source)?;
+    let bytes = kneesim_mesh::read_regular_file(&manifest, 1024 * 1024).ok()?;
+    let text = String::from_utf8(bytes).ok()?;
+    let mut path = vec!["squat".to_string()];
+    path.extend(key);
+    crate::SettingLocation::find(&text, &path).map(|at| (manifest, at))
 }

@@ -250,3 +250,40 @@ fn outputs_share_one_mode_and_peaks_leave_out_the_unhealthy_tail() {
     assert_eq!(written.summary.max_penetration_mm, want_penetration_mm);
     assert!(written.summary.max_penetration_mm < 1.0);
 }
+
+#[test]
+fn squat_setting_errors_point_into_the_users_manifest() {
+    let tmp = tempfile::tempdir().unwrap();
+    coarse(tmp.path());
+    let manifest = tmp.path().join("typo.toml");
+    for (squat, line, column) in [
+        // An unknown key at depth: line 5 (`dt = …`), column 1.
+        (
+            "[squat]\nligaments = true\n[squat.solver]\ndt = 0.01\n",
+            5,
+            1,
+        ),
+        // A value out of range, in an inline table: at its key.
+        (
+            "[squat]\nmax_time_s = 1.0\nsolver = { dt_s = 1.0 }\n",
+            4,
+            12,
+        ),
+        // Out of range at the top of [squat].
+        ("[squat]\n\ninitial_flexion_deg = 200.0\n", 4, 1),
+        // A wrong type: at the key.
+        ("\n\n[squat]\nload_ramp_s = [1.0, 2.0]\n", 5, 1),
+    ] {
+        std::fs::write(
+            &manifest,
+            format!("stl = \"multi-radius-primary.stl\"\n{squat}"),
+        )
+        .unwrap();
+        let e = SquatJob::load(&manifest).unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            msg.contains("typo.toml") && msg.contains(&format!("(line {line}, column {column})")),
+            "{squat}: {msg}"
+        );
+    }
+}
