@@ -67,6 +67,9 @@ struct Args {
     /// Do not write the (large) trajectory.json of each run.
     #[arg(long)]
     no_trajectory: bool,
+    /// Refuse a study of more runs than this (default: the study's `max_runs`, 10 000).
+    #[arg(long)]
+    max_runs: Option<usize>,
 }
 
 fn main() -> anyhow::Result<ExitCode> {
@@ -76,6 +79,14 @@ fn main() -> anyhow::Result<ExitCode> {
         .out
         .clone()
         .unwrap_or_else(|| root.join("results").join("batch"));
+    // Interrupted (Ctrl-C, SIGTERM, SIGHUP): remove this process's staging directories and
+    // temporary files, then exit 130. (A SIGKILL's are swept by the next batch here.)
+    let leftovers = kneesim::job::Leftovers::in_dirs(kneesim::batch::leftover_dirs(&out));
+    ctrlc::set_handler(move || {
+        leftovers.remove_own();
+        std::process::exit(130);
+    })
+    .context("installing the interrupt handler")?;
     if !args.merge
         && let Some(shard_exit) = run_shard(&args, &root, &out)?
     {
@@ -130,6 +141,9 @@ fn study(args: &Args) -> anyhow::Result<(Study, PathBuf)> {
     if args.no_trajectory {
         study.write_trajectory = false;
     }
+    if let Some(n) = args.max_runs {
+        study.max_runs = n;
+    }
     apply_average_flags(args, &mut study.average);
     Ok((study, origin))
 }
@@ -152,6 +166,13 @@ fn run_shard(args: &Args, root: &Path, out: &Path) -> anyhow::Result<Option<Exit
         args.shard,
         out.display()
     );
+    if mine == 0 {
+        return Err(kneesim::batch::BatchError::EmptyShard {
+            shard: args.shard.to_string(),
+            runs: plan.runs.len(),
+        }
+        .into());
+    }
     let bars = ProgressBars::new(mine);
     let records = BatchRunner {
         threads: args.threads,

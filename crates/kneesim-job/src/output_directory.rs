@@ -11,8 +11,9 @@ use crate::JobError;
 pub const SUMMARY_FILE: &str = "summary.json";
 
 /// Where a job writes: the final directory `dir` and a staging directory beside it
-/// (`.<name>.staging-<pid>-<n>` in the same parent, so the final rename stays on one file
-/// system).
+/// (`.<name>.staging-<host>-<pid>-<n>` in the same parent, so the final rename stays on one
+/// file system). Preparing sweeps the parent of the staging directories of runs that were
+/// killed ([`Leftovers::sweep_stale`](crate::Leftovers::sweep_stale)).
 ///
 /// [`prepare`](Self::prepare) checks `dir` before anything is simulated: it must not exist, be
 /// an empty directory, or be a previous job's output (it holds `summary.json`); anything else
@@ -37,7 +38,43 @@ fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> JobError + '_ {
     }
 }
 
+/// Longest file name [`OutputDirectory::file_name_for`] gives (characters).
+const MAX_NAME_CHARS: usize = 100;
+
 impl OutputDirectory {
+    /// A prosthesis name (a manifest's `name`, free text) made a single, safe file name, for
+    /// the default output directory `results/<name>/`: every character but ASCII letters,
+    /// digits and `._-+` becomes `_` (so `/`, `\` and `..` cannot leave the results root),
+    /// leading dots are dropped (no hidden or `..` directory), at most 100 characters, and
+    /// `prosthesis` if nothing is left.
+    ///
+    /// ```
+    /// use kneesim_job::OutputDirectory;
+    /// assert_eq!(OutputDirectory::file_name_for("../../../../tmp/x"), "_.._.._.._tmp_x");
+    /// assert_eq!(OutputDirectory::file_name_for("/tmp/x"), "_tmp_x");
+    /// assert_eq!(OutputDirectory::file_name_for("PS knee, size 3"), "PS_knee__size_3");
+    /// assert_eq!(OutputDirectory::file_name_for(".."), "prosthesis");
+    /// ```
+    pub fn file_name_for(name: &str) -> String {
+        let safe: String = name
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || "._-+".contains(c) {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .skip_while(|&c| c == '.')
+            .take(MAX_NAME_CHARS)
+            .collect();
+        if safe.is_empty() {
+            "prosthesis".into()
+        } else {
+            safe
+        }
+    }
+
     /// Checks `dir` and creates an empty staging directory beside it (creating the parent
     /// directories).
     ///
@@ -55,9 +92,12 @@ impl OutputDirectory {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         };
+        // Leftovers of interrupted runs beside it (of processes gone from this machine).
+        crate::Leftovers::in_dirs([parent.clone()]).sweep_stale();
         let staging = parent.join(format!(
-            ".{}.staging-{}-{}",
+            ".{}.staging-{}-{}-{}",
             name.to_string_lossy(),
+            crate::host_tag(),
             std::process::id(),
             STAGING_COUNTER.fetch_add(1, Ordering::Relaxed)
         ));
