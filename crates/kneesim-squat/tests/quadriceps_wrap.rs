@@ -2,18 +2,14 @@
 //! world its tension obeys the spring law on the whole path's length, and its free end leaves
 //! the cylinder tangentially, so the pull on the patella is tangent to the trochlea.
 
-use kneesim_design::{ProsthesisDesign, Resolution};
-use kneesim_prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
+mod common;
+
+use kneesim_prosthesis::{ContactSurfaces, CropSettings, SeatedPose, SeatingSettings};
 use kneesim_squat::{AdamsStep, SquatSettings, SquatWorld};
 
 #[test]
 fn the_wrapped_quadriceps_obeys_its_law_and_leaves_the_trochlea_tangentially() {
-    let g = ProsthesisDesign::multi_radius_primary()
-        .generate(Resolution::Coarse)
-        .unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    g.write(dir.path()).unwrap();
-    let p = Prosthesis::load(&dir.path().join(format!("{}.stl", g.name))).unwrap();
+    let p = common::coarse_default();
     let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
     let lm = p.landmarks;
     let wrap = lm.femur.quadriceps_wrap;

@@ -3,7 +3,8 @@
 //! cut at a fraction of a second of simulated time (a few seconds each). `squat_health.rs`
 //! covers the literal load-driven collapse and refused settings; these are the other checks.
 
-use kneesim_design::{ProsthesisDesign, Resolution};
+mod common;
+
 use kneesim_prosthesis::Compartment;
 use kneesim_prosthesis::Prosthesis;
 use kneesim_squat::{
@@ -13,12 +14,7 @@ use kneesim_squat::{
 use kneesim_trajectory::{ForceRow, Trajectory};
 
 fn coarse() -> Prosthesis {
-    let g = ProsthesisDesign::multi_radius_primary()
-        .generate(Resolution::Coarse)
-        .unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    g.write(dir.path()).unwrap();
-    Prosthesis::load(&dir.path().join(format!("{}.stl", g.name))).unwrap()
+    common::coarse_default()
 }
 
 struct Stop {

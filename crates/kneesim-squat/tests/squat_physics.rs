@@ -1,18 +1,14 @@
 //! Physics checks of the squat on a coarse stand-in: the constraints hold, the springs obey
 //! their laws, the load is the STEP ramp, and the contact forces close the load path.
 
-use kneesim_design::{ProsthesisDesign, Resolution};
+mod common;
+
 use kneesim_prosthesis::Prosthesis;
 use kneesim_squat::{AdamsStep, Drive, SquatSettings, SquatSimulation};
 use kneesim_trajectory::Trajectory;
 
 fn coarse_run(max_time: f64) -> (Prosthesis, Trajectory, SquatSettings) {
-    let g = ProsthesisDesign::multi_radius_primary()
-        .generate(Resolution::Coarse)
-        .unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    g.write(dir.path()).unwrap();
-    let p = Prosthesis::load(&dir.path().join(format!("{}.stl", g.name))).unwrap();
+    let p = common::coarse_default();
     // Load ramp then hold at the initial flexion: the quasi-static part of every run.
     let drive = Drive::Controlled {
         flexion_rate_deg_s: 50.0,

@@ -367,3 +367,14 @@ pub fn path_bins(a: &SlideRollAnalysis, lo: f64, hi: f64) -> Vec<(f64, f64, Opti
         .filter_map(|b| b.medial.chi_path.map(|c| (b.flexion_deg, c, b.medial.chi)))
         .collect()
 }
+
+/// The default stand-in at the coarse test resolution, generated into a temporary directory
+/// and loaded through the real loader (the directory is gone once it is loaded).
+pub fn coarse_default() -> kneesim_prosthesis::Prosthesis {
+    let g = kneesim_design::ProsthesisDesign::multi_radius_primary()
+        .generate(kneesim_design::Resolution::Coarse)
+        .unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    g.write(dir.path()).unwrap();
+    kneesim_prosthesis::Prosthesis::load(&dir.path().join(format!("{}.stl", g.name))).unwrap()
+}
