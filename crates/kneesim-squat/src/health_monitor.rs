@@ -4,7 +4,7 @@
 use kneesim_prosthesis::{Compartment, Landmarks};
 use kneesim_trajectory::{BodyMasses, HealthProblem, Sample};
 
-use crate::SquatSettings;
+use crate::{Drive, SquatSettings};
 
 /// Kinetic energy (J) always allowed on top of the fraction of the load's work, so that the
 /// first steps (no work done yet) do not stop the run.
@@ -15,15 +15,22 @@ const MEDIAL: usize = 0;
 const LATERAL: usize = 1;
 const PATELLA: usize = 2;
 
+/// Window over which the flexion rate is averaged for the collapse check (s).
+pub const FLEXION_RATE_WINDOW_S: f64 = 0.01;
+
 /// Checks every step: finite state, penetration, sustained loss of a condyle's or the patella's
 /// contact once the load is on, femur leaving the tibia, patellar dislocation (medio-lateral
-/// offset from the femoral mid-plane), and kinetic energy growing beyond the work of the load.
+/// offset from the femoral mid-plane), a controlled knee collapsing (flexion rate over 10 ms
+/// above `health.max_flexion_rate_ratio` × the drive's), and kinetic energy growing beyond the
+/// work of the load.
 pub struct HealthMonitor {
     settings: SquatSettings,
     /// Contact checks start after this time (s): the end of the load ramp.
     loaded_after: f64,
     /// Since when (s) the medial condyle, the lateral condyle and the patella carry no load.
     lost_since: [Option<f64>; 3],
+    /// Start (time s, flexion rad) of the current flexion-rate window.
+    rate_window: Option<(f64, f64)>,
 }
 
 impl HealthMonitor {
@@ -33,6 +40,7 @@ impl HealthMonitor {
             settings: *settings,
             loaded_after: settings.load_ramp_s,
             lost_since: [None; 3],
+            rate_window: None,
         }
     }
 
@@ -40,7 +48,8 @@ impl HealthMonitor {
     ///
     /// # Errors
     /// The first [`HealthProblem`] found, in this order: non-finite state, penetration, lost
-    /// contact (both condyles, one condyle, the patella), patellar dislocation, energy growth.
+    /// contact (both condyles, one condyle, the patella), patellar dislocation, collapse,
+    /// energy growth.
     pub fn check(
         &mut self,
         s: &Sample,
@@ -57,6 +66,7 @@ impl HealthMonitor {
             self.check_contact(s)?;
         }
         self.check_patella_tracking(s, lm)?;
+        self.check_flexion_rate(s.time, flexion)?;
         self.check_energy(s, work, masses)
     }
 
@@ -88,6 +98,36 @@ impl HealthMonitor {
         let (depth_m, limit_m) = (deepest(true), health.max_compliant_depth_m);
         if depth_m > limit_m {
             return Err(HealthProblem::ElasticLayerOverloaded { depth_m, limit_m });
+        }
+        Ok(())
+    }
+
+    /// The flexion rate over consecutive [`FLEXION_RATE_WINDOW_S`] windows may not exceed
+    /// `health.max_flexion_rate_ratio` times a controlled drive's rate (load-driven runs have
+    /// no rate to compare with; their collapse is the energy check's).
+    fn check_flexion_rate(&mut self, time: f64, flexion: f64) -> Result<(), HealthProblem> {
+        let Drive::Controlled {
+            flexion_rate_deg_s, ..
+        } = self.settings.drive
+        else {
+            return Ok(());
+        };
+        let Some((t0, a0)) = self.rate_window else {
+            self.rate_window = Some((time, flexion));
+            return Ok(());
+        };
+        if time - t0 < FLEXION_RATE_WINDOW_S {
+            return Ok(());
+        }
+        self.rate_window = Some((time, flexion));
+        let rate_deg_s = (flexion - a0).to_degrees() / (time - t0);
+        let limit_deg_s = self.settings.health.max_flexion_rate_ratio * flexion_rate_deg_s;
+        if rate_deg_s.abs() > limit_deg_s {
+            return Err(HealthProblem::FlexionRunaway {
+                rate_deg_s,
+                window_s: time - t0,
+                limit_deg_s,
+            });
         }
         Ok(())
     }

@@ -152,6 +152,10 @@ pub struct HealthSettings {
     pub max_patella_offset_m: f64,
     /// Kinetic energy may not exceed this fraction of the work done by the load plus 1 J.
     pub max_kinetic_to_work: f64,
+    /// In a controlled descent, the flexion rate averaged over 10 ms may not exceed this
+    /// multiple of the drive's rate: a knee that collapses faster than the contact-loss window
+    /// would otherwise read as a complete run.
+    pub max_flexion_rate_ratio: f64,
 }
 
 impl Default for HealthSettings {
@@ -162,6 +166,7 @@ impl Default for HealthSettings {
             max_contact_loss_s: 0.05,
             max_patella_offset_m: 0.015,
             max_kinetic_to_work: 0.5,
+            max_flexion_rate_ratio: 4.0,
         }
     }
 }
@@ -414,6 +419,12 @@ impl SquatSettings {
             (
                 "health.max_kinetic_to_work",
                 h.max_kinetic_to_work,
+                0.0,
+                1e6,
+            ),
+            (
+                "health.max_flexion_rate_ratio",
+                h.max_flexion_rate_ratio,
                 0.0,
                 1e6,
             ),

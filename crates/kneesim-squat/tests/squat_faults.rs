@@ -115,6 +115,50 @@ fn an_absurd_load_on_the_elastic_layer_stops_on_its_depth() {
 }
 
 #[test]
+fn a_descent_faster_than_the_rate_limit_stops_as_a_collapse() {
+    let p = coarse();
+    let d = SquatSettings::default();
+    // The default descent at 50 °/s against a limit of half that rate: the check must fire
+    // once the descent is under way, with the measured rate between the two.
+    let s = SquatSettings {
+        health: HealthSettings {
+            max_flexion_rate_ratio: 0.5,
+            ..d.health
+        },
+        max_time_s: 0.6,
+        ..d
+    };
+    let stop = stopped(&p, &s);
+    let HealthProblem::FlexionRunaway {
+        rate_deg_s,
+        window_s,
+        limit_deg_s,
+    } = stop.problem
+    else {
+        panic!("{}", stop.message)
+    };
+    assert_eq!(limit_deg_s, 25.0);
+    assert!(rate_deg_s > 25.0 && rate_deg_s < 200.0, "{}", stop.message);
+    assert!((window_s - kneesim_squat::FLEXION_RATE_WINDOW_S).abs() < 1e-3);
+    assert!(stop.time > s.descent_start_s(), "{}", stop.message);
+    // The recorded flexion over the last window gives the reported rate.
+    let tr = &stop.trajectory;
+    let last = tr.samples.last().unwrap();
+    let first = tr
+        .samples
+        .iter()
+        .rev()
+        .find(|x| last.time - x.time >= window_s - 1e-9)
+        .unwrap();
+    let measured = (ForceRow::flexion(last) - ForceRow::flexion(first)).to_degrees()
+        / (last.time - first.time);
+    assert!(
+        (measured - rate_deg_s).abs() < 0.05 * rate_deg_s,
+        "{measured} vs {rate_deg_s}"
+    );
+}
+
+#[test]
 fn an_absurdly_stiff_quadriceps_at_a_coarse_step_stops_on_energy_growth() {
     let p = coarse();
     let d = SquatSettings::default();

@@ -72,6 +72,19 @@ pub enum HealthProblem {
         /// `health.max_patella_offset_m` (m).
         limit_m: f64,
     },
+    /// In a controlled descent the knee flexed much faster than the drive: it collapsed.
+    #[error(
+        "the knee collapsed: flexion rate {rate_deg_s:.0} °/s over {:.0} ms, above {limit_deg_s:.0} °/s (health.max_flexion_rate_ratio × the drive's rate)",
+        window_s * 1e3
+    )]
+    FlexionRunaway {
+        /// Flexion rate over the last window (°/s).
+        rate_deg_s: f64,
+        /// The window the rate is averaged over (s).
+        window_s: f64,
+        /// The limit (°/s).
+        limit_deg_s: f64,
+    },
     /// The kinetic energy of the three bodies grew beyond the allowed fraction of the load's
     /// work (plus 1 J): the run is not quasi-static or the solver injects energy.
     #[error(

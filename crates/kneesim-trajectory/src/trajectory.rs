@@ -67,14 +67,15 @@ impl Trajectory {
     /// Until when (s, exclusive) the run was healthy: `None` for a run no health check
     /// stopped. A stopped run's last sample is the one that failed the check; a lost contact
     /// (a condyle, the patella, both condyles) had been lost for the tolerance before that
-    /// (the problem's `limit_s`, else the recorded `health.max_contact_loss_s`), so the run was
-    /// unhealthy from then on. Peaks and summaries use only the samples before this time.
+    /// (the problem's `limit_s`, else the recorded `health.max_contact_loss_s`), and a collapse
+    /// ran through its rate window, so the run was unhealthy from then on. Peaks and summaries use only the samples before this time.
     pub fn healthy_until_s(&self) -> Option<f64> {
         let problem = self.aborted.as_ref()?;
         let stop = self.samples.last().map_or(0.0, |s| s.time);
         let window = match problem {
             HealthProblem::CondyleContactLost { limit_s, .. }
             | HealthProblem::PatellaContactLost { limit_s } => *limit_s,
+            HealthProblem::FlexionRunaway { window_s, .. } => *window_s,
             HealthProblem::FemurLeftTibia => self
                 .settings
                 .pointer("/health/max_contact_loss_s")
