@@ -92,11 +92,17 @@ fn soft_contacts_under_an_absurd_load_stop_on_penetration() {
 fn an_absurd_load_on_the_elastic_layer_stops_on_its_depth() {
     let p = coarse();
     let d = SquatSettings::default();
-    // 10 kN on the default compliant contact presses the elastic layer beyond its limit.
+    // 10 kN on the default compliant contact presses the elastic layer beyond its limit. (The
+    // knee also starts to collapse under it, at 268 °/s by 0.09 s: the collapse check is
+    // switched off so that this test sees the layer's.)
     let s = SquatSettings {
         contact: ContactModel::ElasticFoundation,
         body_weight_n: Some(1e4),
         max_time_s: 0.3,
+        health: HealthSettings {
+            max_flexion_rate_ratio: 1e6,
+            ..d.health
+        },
         ..d
     };
     let stop = stopped(&p, &s);
