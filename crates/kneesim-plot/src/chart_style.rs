@@ -16,3 +16,20 @@ pub(crate) const MARGIN: u32 = 16;
 pub(crate) const X_LABEL_AREA: u32 = 52;
 /// Width of the y-axis label area (px).
 pub(crate) const Y_LABEL_AREA: u32 = 68;
+
+/// The chart context of every figure: two linear f64 axes.
+pub(crate) type Chart2d<'a, DB> = plotters::chart::ChartContext<
+    'a,
+    DB,
+    plotters::coord::cartesian::Cartesian2d<
+        plotters::coord::types::RangedCoordf64,
+        plotters::coord::types::RangedCoordf64,
+    >,
+>;
+
+/// A plotters drawing error as the crate's.
+pub(crate) fn draw_error<E: std::error::Error + Send + Sync>(
+    e: plotters::drawing::DrawingAreaErrorKind<E>,
+) -> crate::PlotError {
+    crate::PlotError::Draw(e.to_string())
+}

@@ -15,7 +15,7 @@ use crate::{LegendPosition, LinePattern, PlotError, Rgb, Series};
 const BAND_ALPHA: f64 = 0.18;
 
 use crate::chart_style::{
-    AXIS_DESC_SIZE, LABEL_SIZE, MARGIN, TITLE_SIZE, X_LABEL_AREA, Y_LABEL_AREA,
+    AXIS_DESC_SIZE, Chart2d, LABEL_SIZE, MARGIN, TITLE_SIZE, X_LABEL_AREA, Y_LABEL_AREA, draw_error,
 };
 
 /// An x–y line chart: title, axis labels, series (solid or dashed lines, optional shaded
@@ -205,32 +205,12 @@ impl LineChart {
         }
     }
 
-    fn draw<DB: DrawingBackend>(
+    /// The shaded bands of the series (clamped to the axis ranges), with their legend entries.
+    fn draw_bands<'a, DB: DrawingBackend + 'a>(
         &self,
-        root: &DrawingArea<DB, Shift>,
+        chart: &mut Chart2d<'a, DB>,
         ranges: Ranges,
     ) -> Result<(), PlotError> {
-        root.fill(&WHITE).map_err(draw_error)?;
-        let mut chart = ChartBuilder::on(root)
-            .caption(&self.title, (FONT_FAMILY, TITLE_SIZE))
-            .margin(MARGIN)
-            .x_label_area_size(X_LABEL_AREA)
-            .y_label_area_size(Y_LABEL_AREA)
-            .build_cartesian_2d(ranges.x.0..ranges.x.1, ranges.y.0..ranges.y.1)
-            .map_err(draw_error)?;
-        chart
-            .configure_mesh()
-            .x_desc(self.x_label.as_str())
-            .y_desc(self.y_label.as_str())
-            .x_label_formatter(&|v| tick_label(*v))
-            .y_label_formatter(&|v| tick_label(*v))
-            .label_style((FONT_FAMILY, LABEL_SIZE))
-            .axis_desc_style((FONT_FAMILY, AXIS_DESC_SIZE))
-            .light_line_style(RGBColor(238, 238, 238))
-            .bold_line_style(RGBColor(215, 215, 215))
-            .draw()
-            .map_err(draw_error)?;
-
         for (i, s) in self.series.iter().enumerate() {
             let Some(band) = &s.style.band else { continue };
             if band.points.is_empty() {
@@ -258,6 +238,15 @@ impl LineChart {
                     .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 24, y + 6)], fill));
             }
         }
+        Ok(())
+    }
+
+    /// The series' polylines, clipped to the axis ranges, with their legend entries.
+    fn draw_lines<'a, DB: DrawingBackend + 'a>(
+        &self,
+        chart: &mut Chart2d<'a, DB>,
+        ranges: Ranges,
+    ) -> Result<(), PlotError> {
         for (i, s) in self.series.iter().enumerate() {
             if s.points.is_empty() {
                 continue;
@@ -297,24 +286,38 @@ impl LineChart {
                 },
             );
         }
-        let position = match self.legend {
-            LegendPosition::UpperLeft => Some(SeriesLabelPosition::UpperLeft),
-            LegendPosition::UpperRight => Some(SeriesLabelPosition::UpperRight),
-            LegendPosition::LowerLeft => Some(SeriesLabelPosition::LowerLeft),
-            LegendPosition::LowerRight => Some(SeriesLabelPosition::LowerRight),
-            LegendPosition::Hidden => None,
-        };
-        if let Some(position) = position {
-            chart
-                .configure_series_labels()
-                .position(position)
-                .margin(12)
-                .label_font((FONT_FAMILY, LABEL_SIZE))
-                .background_style(WHITE.mix(0.9))
-                .border_style(RGBColor(160, 160, 160))
-                .draw()
-                .map_err(draw_error)?;
-        }
+        Ok(())
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        ranges: Ranges,
+    ) -> Result<(), PlotError> {
+        root.fill(&WHITE).map_err(draw_error)?;
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, (FONT_FAMILY, TITLE_SIZE))
+            .margin(MARGIN)
+            .x_label_area_size(X_LABEL_AREA)
+            .y_label_area_size(Y_LABEL_AREA)
+            .build_cartesian_2d(ranges.x.0..ranges.x.1, ranges.y.0..ranges.y.1)
+            .map_err(draw_error)?;
+        chart
+            .configure_mesh()
+            .x_desc(self.x_label.as_str())
+            .y_desc(self.y_label.as_str())
+            .x_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v))
+            .label_style((FONT_FAMILY, LABEL_SIZE))
+            .axis_desc_style((FONT_FAMILY, AXIS_DESC_SIZE))
+            .light_line_style(RGBColor(238, 238, 238))
+            .bold_line_style(RGBColor(215, 215, 215))
+            .draw()
+            .map_err(draw_error)?;
+
+        self.draw_bands(&mut chart, ranges)?;
+        self.draw_lines(&mut chart, ranges)?;
+        self.legend.draw(&mut chart)?;
         root.present().map_err(draw_error)?;
         Ok(())
     }
@@ -325,10 +328,6 @@ impl LineChart {
 struct Ranges {
     x: (f64, f64),
     y: (f64, f64),
-}
-
-fn draw_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> PlotError {
-    PlotError::Draw(e.to_string())
 }
 
 /// A tick label without trailing zeros (`20`, `2.5`, `0.125`).

@@ -13,15 +13,8 @@ use crate::{
     Series, ShadedPolygon,
 };
 
-/// The chart context of a plan view (two linear f64 axes).
-type PlanContext<'a, DB> = ChartContext<
-    'a,
-    DB,
-    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
->;
-
 use crate::chart_style::{
-    AXIS_DESC_SIZE, LABEL_SIZE, MARGIN, TITLE_SIZE, X_LABEL_AREA, Y_LABEL_AREA,
+    AXIS_DESC_SIZE, Chart2d, LABEL_SIZE, MARGIN, TITLE_SIZE, X_LABEL_AREA, Y_LABEL_AREA, draw_error,
 };
 
 /// Smallest data extent (data units) a plan view is scaled to, so that a single point or an
@@ -223,7 +216,7 @@ impl PlanChart {
     /// The polyline series; whether any carries a legend entry.
     fn draw_lines<'a, DB: DrawingBackend + 'a>(
         &self,
-        chart: &mut PlanContext<'a, DB>,
+        chart: &mut Chart2d<'a, DB>,
     ) -> Result<bool, PlotError> {
         let mut legend_entries = false;
         for (i, s) in self.series.iter().enumerate() {
@@ -259,7 +252,7 @@ impl PlanChart {
     /// The marker series; whether any carries a legend entry.
     fn draw_markers<'a, DB: DrawingBackend + 'a>(
         &self,
-        chart: &mut PlanContext<'a, DB>,
+        chart: &mut Chart2d<'a, DB>,
     ) -> Result<bool, PlotError> {
         let mut legend_entries = false;
         for m in &self.markers {
@@ -308,32 +301,6 @@ impl PlanChart {
             }
         }
         Ok(legend_entries)
-    }
-
-    /// The legend box, unless hidden.
-    fn draw_legend<'a, DB: DrawingBackend + 'a>(
-        &self,
-        chart: &mut PlanContext<'a, DB>,
-    ) -> Result<(), PlotError> {
-        let position = match self.legend {
-            LegendPosition::UpperLeft => Some(SeriesLabelPosition::UpperLeft),
-            LegendPosition::UpperRight => Some(SeriesLabelPosition::UpperRight),
-            LegendPosition::LowerLeft => Some(SeriesLabelPosition::LowerLeft),
-            LegendPosition::LowerRight => Some(SeriesLabelPosition::LowerRight),
-            LegendPosition::Hidden => None,
-        };
-        if let Some(position) = position {
-            chart
-                .configure_series_labels()
-                .position(position)
-                .margin(12)
-                .label_font((FONT_FAMILY, LABEL_SIZE))
-                .background_style(WHITE.mix(0.9))
-                .border_style(RGBColor(160, 160, 160))
-                .draw()
-                .map_err(draw_error)?;
-        }
-        Ok(())
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), PlotError> {
@@ -385,7 +352,7 @@ impl PlanChart {
             .map_err(draw_error)?;
 
         if legend_entries {
-            self.draw_legend(&mut chart)?;
+            self.legend.draw(&mut chart)?;
         }
         if let (Some(bar), Some(strip)) = (&self.color_bar, strip) {
             draw_color_bar(&strip, bar)?;
@@ -432,10 +399,6 @@ fn draw_color_bar<DB: DrawingBackend>(
     area.draw(&Text::new(bar.label.clone(), (4, top - 40), font))
         .map_err(draw_error)?;
     Ok(())
-}
-
-fn draw_error<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> PlotError {
-    PlotError::Draw(e.to_string())
 }
 
 #[cfg(test)]
