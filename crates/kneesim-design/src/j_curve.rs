@@ -58,8 +58,19 @@ impl JCurve {
 
     /// Index of the arc containing θ = 0, or the nearest one.
     fn distal_index(&self) -> usize {
+        // How far θ = 0 lies outside arc i (0 inside it).
+        let distance = |i: usize| {
+            let (a, b) = (self.arc_start(i), self.arcs[i].end_angle);
+            if a > 0.0 {
+                a
+            } else if b < 0.0 {
+                -b
+            } else {
+                0.0
+            }
+        };
         (0..self.arcs.len())
-            .find(|&i| self.arc_start(i) <= 0.0 && 0.0 <= self.arcs[i].end_angle)
+            .min_by(|&i, &j| distance(i).total_cmp(&distance(j)))
             .unwrap_or(0)
     }
 
@@ -159,6 +170,47 @@ impl JCurve {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_curve_ending_before_the_distal_point_keeps_the_nearest_arc_at_the_origin() {
+        // A trochlea-only curve (flange to −5°) shares its arcs with the full J-curve: the arc
+        // nearest θ = 0 (the last, 38 mm) has its centre at the origin, so both curves lie on
+        // each other.
+        let arcs = |end: f64| {
+            vec![
+                JArc {
+                    radius: 0.150,
+                    end_angle: (-90f64).to_radians(),
+                },
+                JArc {
+                    radius: 0.030,
+                    end_angle: (-20f64).to_radians(),
+                },
+                JArc {
+                    radius: 0.038,
+                    end_angle: end.to_radians(),
+                },
+            ]
+        };
+        let start = (-100f64).to_radians();
+        let full = JCurve {
+            start_angle: start,
+            arcs: arcs(45.0),
+        };
+        let partial = JCurve {
+            start_angle: start,
+            arcs: arcs(-5.0),
+        };
+        assert!(partial.centres()[2].norm() < 1e-15);
+        for deg in [-95.0, -60.0, -10.0] {
+            let t = f64::to_radians(deg);
+            let (a, b) = (
+                full.point(&full.centres(), t, 0.0),
+                partial.point(&partial.centres(), t, 0.0),
+            );
+            assert!((a - b).norm() < 1e-12, "{deg}°: {a:?} vs {b:?}");
+        }
+    }
 
     #[test]
     fn multi_radius_curve_is_continuous_and_distal_centre_at_origin() {
