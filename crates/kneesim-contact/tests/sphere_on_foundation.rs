@@ -14,44 +14,12 @@ const R: f64 = 0.02;
 /// The lower cap (polar angle ≤ 12°) of a sphere of radius `R` about the origin, `rings`
 /// latitude rings of `4·rings` segments, outward normals.
 fn sphere_cap(rings: usize) -> SurfaceMesh {
-    let theta_max = 12f64.to_radians();
-    let segments = 4 * rings;
-    let mut vertices = vec![Point3::new(0.0, -R, 0.0)];
-    for k in 1..=rings {
-        let theta = theta_max * k as f64 / rings as f64;
-        for j in 0..segments {
-            let phi = std::f64::consts::TAU * j as f64 / segments as f64;
-            vertices.push(Point3::new(
-                R * theta.sin() * phi.cos(),
-                -R * theta.cos(),
-                R * theta.sin() * phi.sin(),
-            ));
-        }
+    kneesim_mesh::SphereCap {
+        radius_m: R,
+        polar_angle_max: 12f64.to_radians(),
+        rings,
     }
-    let ring = |k: usize, j: usize| (1 + (k - 1) * segments + j % segments) as u32;
-    let mut triangles = Vec::new();
-    for j in 0..segments {
-        triangles.push([0, ring(1, j), ring(1, j + 1)]);
-    }
-    for k in 1..rings {
-        for j in 0..segments {
-            triangles.push([ring(k, j), ring(k + 1, j), ring(k + 1, j + 1)]);
-            triangles.push([ring(k, j), ring(k + 1, j + 1), ring(k, j + 1)]);
-        }
-    }
-    let mut mesh = SurfaceMesh::new(vertices, triangles);
-    // Orient outward.
-    for t in &mut mesh.triangles {
-        let [a, b, c] = t.map(|i| mesh.vertices[i as usize]);
-        if (b - a)
-            .cross(&(c - a))
-            .dot(&(a.coords + b.coords + c.coords))
-            < 0.0
-        {
-            t.swap(1, 2);
-        }
-    }
-    mesh
+    .mesh()
 }
 
 /// A flat square plate at y = 0 facing +y.

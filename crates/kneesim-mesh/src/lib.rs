@@ -1,5 +1,5 @@
 //! Mesh ingest for kneesim: the [`SurfaceMesh`] type, robust STL reading and writing, repair,
-//! splitting into connected shells, and [`RevolutionSolid`]s.
+//! splitting into connected shells, [`RevolutionSolid`]s and [`SphereCap`]s.
 //!
 //! Coordinates leave this crate in the unit of the file they came from; unit conversion and
 //! frame changes belong to the prosthesis loader.
@@ -31,6 +31,7 @@ mod repair;
 mod repair_report;
 mod repair_settings;
 mod revolution_solid;
+mod sphere_cap;
 mod split_shells;
 mod stl_document;
 mod stl_reader;
@@ -46,6 +47,7 @@ pub use repair::{DEGENERATE_AREA_RELATIVE, repair};
 pub use repair_report::RepairReport;
 pub use repair_settings::RepairSettings;
 pub use revolution_solid::RevolutionSolid;
+pub use sphere_cap::SphereCap;
 pub use split_shells::split_shells;
 pub use stl_document::{NamedSolid, StlDocument, StlFormat};
 pub use stl_reader::{

@@ -146,42 +146,12 @@ fn spinning_in_place_is_pure_sliding() {
 
 /// The lower half of a sphere of radius `r` about the origin, outward normals.
 fn hemisphere(r: f64, rings: usize) -> SurfaceMesh {
-    let segments = 4 * rings;
-    let mut vertices = vec![Point3::new(0.0, -r, 0.0)];
-    for k in 1..=rings {
-        let theta = std::f64::consts::FRAC_PI_2 * k as f64 / rings as f64;
-        for j in 0..segments {
-            let phi = std::f64::consts::TAU * j as f64 / segments as f64;
-            vertices.push(Point3::new(
-                r * theta.sin() * phi.cos(),
-                -r * theta.cos(),
-                r * theta.sin() * phi.sin(),
-            ));
-        }
+    kneesim_mesh::SphereCap {
+        radius_m: r,
+        polar_angle_max: std::f64::consts::FRAC_PI_2,
+        rings,
     }
-    let ring = |k: usize, j: usize| (1 + (k - 1) * segments + j % segments) as u32;
-    let mut triangles = Vec::new();
-    for j in 0..segments {
-        triangles.push([0, ring(1, j), ring(1, j + 1)]);
-    }
-    for k in 1..rings {
-        for j in 0..segments {
-            triangles.push([ring(k, j), ring(k + 1, j), ring(k + 1, j + 1)]);
-            triangles.push([ring(k, j), ring(k + 1, j + 1), ring(k, j + 1)]);
-        }
-    }
-    let mut mesh = SurfaceMesh::new(vertices, triangles);
-    for t in &mut mesh.triangles {
-        let [a, b, c] = t.map(|i| mesh.vertices[i as usize]);
-        if (b - a)
-            .cross(&(c - a))
-            .dot(&(a.coords + b.coords + c.coords))
-            < 0.0
-        {
-            t.swap(1, 2);
-        }
-    }
-    mesh
+    .mesh()
 }
 
 #[test]
