@@ -10,7 +10,9 @@ use std::path::Path;
 use anyhow::Context;
 use kneesim::design::{ProsthesisDesign, Resolution};
 use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
-use kneesim::squat::{AdamsStep, ContactModel, DescentController, SquatSettings, SquatWorld};
+use kneesim::squat::{
+    AdamsStep, ContactModel, DescentController, SquatSettings, SquatSimulation, SquatWorld,
+};
 
 /// What the contact benches time: wall-clock time (criterion's default), or with
 /// `KNEESIM_BENCH_CLOCK=cpu` the CPU time of the benchmarking thread, which on a shared,
@@ -190,26 +192,20 @@ impl LoadedKnee {
         flexion_deg: f64,
     ) -> anyhow::Result<Self> {
         let (pr, surfaces) = (&p.prosthesis, &p.surfaces);
-        let seat = |deg: f64| {
-            SeatedPose::seat(
-                pr,
-                surfaces,
-                &SeatingSettings {
-                    flexion_deg: deg,
-                    ..SeatingSettings::default()
-                },
-            )
-            .with_context(|| format!("seating {} at {deg}°", pr.name))
+        let seating = SeatingSettings {
+            flexion_deg,
+            ..SeatingSettings::default()
         };
-        let seated = seat(flexion_deg)?;
-        let next = seat(flexion_deg + 2.0)?;
-        let lm = &pr.landmarks;
-        let hip = |s: &SeatedPose| (s.femur * lm.femur.hip).y;
-        let quad = |s: &SeatedPose| lm.quadriceps_path(&s.femur, &s.patella).length_m;
+        let seated = SeatedPose::seat(pr, surfaces, &seating)
+            .with_context(|| format!("seating {} at {flexion_deg}°", pr.name))?;
         let w = pr.anthropometry.body_weight;
-        let preload = w * (hip(&seated) - hip(&next)) / (quad(&next) - quad(&seated));
+        let preload = SquatSimulation::virtual_work_tension(pr, surfaces, &seating, &seated, w)
+            .with_context(|| format!("quadriceps preload of {} at {flexion_deg}°", pr.name))?;
         let k = settings.quadriceps_stiffness_n_per_mm * 1e3;
-        let l0 = quad(&seated);
+        let l0 = pr
+            .landmarks
+            .quadriceps_path(&seated.femur, &seated.patella)
+            .length_m;
         let mut world = SquatWorld::new(pr, surfaces, &seated, settings, l0)?;
         let ramp = AdamsStep::new(0.0, 0.0, RAMP_STEPS as f64, w);
         // The squat's controller, which holds the seated flexion until the descent would start

@@ -78,8 +78,12 @@ pub struct SquatSimulation;
 impl SquatSimulation {
     /// Estimates the quadriceps tension that holds the seated knee under the load `w` by
     /// virtual work: `F = w · Δh_hip / Δl_quadriceps` between the seated poses at the initial
-    /// flexion and 2° more (friction neglected).
-    fn virtual_work_tension(
+    /// flexion and 2° more (friction neglected). `seated` is the pose at `seating`; N.
+    ///
+    /// # Errors
+    /// Seating at the larger flexion fails, or the quadriceps does not lengthen (or the hip
+    /// not sink) as the knee flexes.
+    pub fn virtual_work_tension(
         p: &Prosthesis,
         surfaces: &ContactSurfaces,
         seating: &SeatingSettings,

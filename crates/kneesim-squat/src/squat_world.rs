@@ -443,10 +443,10 @@ impl SquatWorld {
         self.world.integration_parameters.num_solver_iterations as f64
     }
 
-    /// Sets the rest length of the whole quadriceps path (m).
+    /// Sets the rest length of the whole quadriceps path (m); the next [`step`](Self::step)
+    /// re-wraps the path and hands the spring its share.
     pub fn set_quadriceps_rest_length(&mut self, rest: f64) {
         self.quadriceps_rest = rest;
-        self.update_quadriceps_path();
     }
 
     /// Re-wraps the quadriceps at the current poses: its spring joint runs from where the path
