@@ -6,8 +6,8 @@ use kneesim_trajectory::{BodyState, ContactPatch, ContactPoint, ContactSet, Pres
 use nalgebra::{Isometry3, Point3, Vector3};
 
 use crate::{
-    ContactError, CoulombFriction, ElasticFoundation, ElasticFoundationSettings, HeightField,
-    SurfaceElements,
+    ContactError, ContactStiffness, CoulombFriction, ElasticFoundation, ElasticFoundationSettings,
+    HeightField, SurfaceElements,
 };
 
 /// The candidate set is rebuilt once the relative motion since the last rebuild could have
@@ -31,16 +31,16 @@ pub struct ContactLoad {
     /// Normal stiffness `Σ (dp/dδ)·A` of the loaded elements (N/m): the force's growth per
     /// metre of approach along the normal.
     pub normal_stiffness_n_per_m: f64,
-    /// Rotational stiffness tensor about the centre of pressure `Σ (dp/dδ)·A·d·dᵀ` (N·m, world;
-    /// `d` from the centre of pressure to each element): tilting by θ about a tangent axis
-    /// `a` resists with `(n × a)ᵀ·S·(n × a)·θ`.
-    pub tilt_stiffness: nalgebra::Matrix3<f64>,
-    /// Translational stiffness tensor `K = Σ (dp/dδ)·A·n·nᵀ` (N/m, world; `n` each element's
-    /// surface normal): moving the rigid body by `u` changes the elastic force on it by
-    /// `−K·u`. Its normal part is [`normal_stiffness_n_per_m`](Self::normal_stiffness_n_per_m)
-    /// for a flat patch; on a conforming one its tangential part is what centres the rigid
-    /// body in the dish.
-    pub translation_stiffness: nalgebra::Matrix3<f64>,
+    /// The loaded elements' material stiffness for small translations and rotations of the
+    /// rigid body (world). Its translation block's normal part is
+    /// [`normal_stiffness_n_per_m`](Self::normal_stiffness_n_per_m) for a flat patch; on a
+    /// conforming one its tangential part is what centres the rigid body in the dish.
+    pub stiffness: ContactStiffness,
+    /// The same sums weighted by each element's pressure force `pᵢ·Aᵢ` instead of its
+    /// stiffness (N, N·m, N·m²; world): per-element Hunt–Crossley damping `pᵢ·(1 + β·δ̇ᵢ)`
+    /// resists a relative velocity `[v; ω]` of the rigid body with `β` times this tensor's
+    /// `K(o)·[v; ω]`. Its normal part is the pressure resultant's magnitude for a flat patch.
+    pub pressure_tensor: ContactStiffness,
     /// The record: one point at the centre of pressure carrying the whole load, and the patch.
     pub contact: ContactSet,
 }
@@ -49,9 +49,8 @@ pub struct ContactLoad {
 #[derive(Default)]
 struct Accumulator {
     stiffness: f64,
-    stiffness_first: Vector3<f64>,
-    stiffness_second: nalgebra::Matrix3<f64>,
-    translation: nalgebra::Matrix3<f64>,
+    tensor: ContactStiffness,
+    pressure_tensor: ContactStiffness,
     force: Vector3<f64>,
     moment: Vector3<f64>,
     weight: f64,
@@ -70,8 +69,8 @@ struct Accumulator {
 /// by `δ` along the surface normal and carries `p(δ)·A` on its footprint `A` on that surface
 /// (its area times the cosine between the normals; [`ElasticFoundation`]); friction
 /// ([`CoulombFriction`]) acts at the centre of pressure against the slip velocity there. The
-/// load comes with its linearisation (normal and tilt stiffness about the centre of
-/// pressure), so that a caller can integrate it implicitly. Only elements within the search
+/// load comes with its linearisation (the normal stiffness and the material
+/// [`ContactStiffness`] for translations and rotations), so that a caller can integrate it implicitly. Only elements within the search
 /// margin are evaluated each step.
 #[derive(Debug, Clone)]
 pub struct ArticularContact {
@@ -216,11 +215,10 @@ impl ArticularContact {
             let elastic = self.foundation.pressure_pa(depth);
             let k = self.foundation.pressure_slope_pa_per_m(depth) * area;
             acc.stiffness += k;
-            acc.stiffness_first += world.coords * k;
-            acc.stiffness_second += world.coords * world.coords.transpose() * k;
-            acc.translation += normal * normal.transpose() * k;
+            acc.tensor.add(k, &world.coords, &normal);
             let f = normal * (elastic * area);
             let w = elastic * area;
+            acc.pressure_tensor.add(w, &world.coords, &normal);
             acc.force += f;
             acc.moment += world.coords.cross(&f);
             acc.weight += w;
@@ -264,11 +262,6 @@ impl ArticularContact {
             Vector3::zeros()
         };
         let world_on_surface = compliant.pose * cop_on_surface;
-        let c = cop.coords;
-        let tilt_stiffness = acc.stiffness_second
-            - c * acc.stiffness_first.transpose()
-            - acc.stiffness_first * c.transpose()
-            + c * c.transpose() * acc.stiffness;
         ContactLoad {
             force_n: acc.force + friction,
             moment_nm: acc.moment + cop.coords.cross(&friction),
@@ -276,8 +269,8 @@ impl ArticularContact {
             friction_n: friction,
             centre_of_pressure: cop,
             normal_stiffness_n_per_m: acc.stiffness,
-            tilt_stiffness,
-            translation_stiffness: acc.translation,
+            stiffness: acc.tensor,
+            pressure_tensor: acc.pressure_tensor,
             contact: ContactSet {
                 points: vec![ContactPoint {
                     world: nalgebra::center(&(rigid.pose * cop_on_rigid), &world_on_surface),

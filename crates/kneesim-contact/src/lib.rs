@@ -9,6 +9,7 @@
 mod adams_step;
 mod articular_contact;
 mod contact_error;
+mod contact_stiffness;
 mod coulomb_friction;
 mod elastic_foundation;
 mod elastic_foundation_settings;
@@ -18,6 +19,7 @@ mod surface_elements;
 pub use adams_step::AdamsStep;
 pub use articular_contact::{ArticularContact, ContactLoad};
 pub use contact_error::ContactError;
+pub use contact_stiffness::{ContactStiffness, StiffnessBlocks};
 pub use coulomb_friction::CoulombFriction;
 pub use elastic_foundation::{ElasticFoundation, FoundationLaw};
 pub use elastic_foundation_settings::ElasticFoundationSettings;

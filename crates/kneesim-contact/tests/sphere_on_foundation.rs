@@ -144,7 +144,17 @@ fn translational_stiffness_predicts_the_force_change() {
         &ground,
         None,
     );
-    let kt = load.translation_stiffness;
+    let kt = load.stiffness.translation;
+    // The pressure-weighted tensor's normal part is the pressure resultant (flat: all normals
+    // equal), and on a flat patch nothing couples, so the sagittal pivot is the centre of
+    // pressure itself.
+    let pt = load.pressure_tensor.translation;
+    assert!((pt[(1, 1)] / load.pressure_force_n.y - 1.0).abs() < 1e-12);
+    let cop = load.centre_of_pressure;
+    let pivot =
+        load.stiffness
+            .sagittal_pivot(&cop, &Vector3::y(), &Vector3::x(), &-Vector3::z(), 0.2);
+    assert!((pivot - cop).norm() < 1e-12, "{pivot} vs {cop}");
     assert!((kt[(1, 1)] / load.normal_stiffness_n_per_m - 1.0).abs() < 1e-12);
     assert!(kt[(0, 0)].abs() < 1e-9 * kt[(1, 1)] && kt[(2, 2)].abs() < 1e-9 * kt[(1, 1)]);
     let du = 1e-7;

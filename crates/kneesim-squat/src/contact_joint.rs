@@ -2,6 +2,8 @@
 //! stiffness and damping are integrated implicitly.
 
 use kneesim_contact::ContactLoad;
+#[cfg(doc)]
+use kneesim_contact::ContactStiffness;
 use kneesim_prosthesis::parry_bridge::to_pose;
 use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude::*;
@@ -16,22 +18,38 @@ const CARRYING_AXES: [JointAxis; 5] = [
     JointAxis::AngZ,
 ];
 
+/// The joint's frame moves at most this far from the centre of pressure along the normal
+/// (m): beyond it a patch is flat enough that the coupling does not matter.
+const MAX_PIVOT_OFFSET_M: f64 = 0.2;
+
 /// One compliant contact's load as an implicit spring–damper between the compliant body and
 /// the femur. Each step the elastic-foundation load is evaluated at the current state and
 /// linearised about it; this joint — free in all six directions, with force-based motors on
 /// the normal (`LinX`), the two tangents (`LinY`, `LinZ`) and the two tilts about the tangent
-/// axes (`AngY`, `AngZ`), its frame at the centre of pressure with x along the contact
-/// normal — then applies
+/// axes (`AngY`, `AngZ`), x along the contact normal `n` — then applies
 ///
-/// `F = F₀ + k·Δδ + c·δ̇` along the normal, `F_t = −k_t·Δu_t` along each tangent,
-/// `M = k_θ·Δθ (+ c_θ·θ̇)` about each tangent axis,
+/// `F = F₀ + k·Δδ + c·δ̇` along the normal, `F_t = −k_t·Δu_t − c_t·u̇_t` along each tangent,
+/// `M = −k_θ·Δθ − c_θ·θ̇` about each tangent axis,
 ///
-/// with `F₀` the pressure resultant, `k`, `k_t = tᵀ·K·t` and `k_θ` the foundation's normal,
-/// tangential (from the translational tensor `K`: a conforming dish centres the femur) and
-/// tilt stiffness, `c = β·F₀` (Hunt–Crossley) and `c_θ = k_θ·c/k` about the second tangent axis
-/// only — not about the first, the medio-lateral flexion axis, where a damper would brake
-/// the flexion (measured: it halved the extensor forces at 60°) —, solved by rapier inside
-/// its step. The same loads applied as explicit forces are unstable at the squat's time step
+/// solved by rapier inside its step. `F₀` is the pressure resultant, `k` the normal stiffness;
+/// `k_t`, `k_θ` are the diagonal of the material [`ContactStiffness`] `K = Σ kᵢ·gᵢ·gᵢᵀ` and
+/// `c`, `c_t`, `c_θ` that of the per-element Hunt–Crossley damping `β·Σ pᵢAᵢ·gᵢ·gᵢᵀ`
+/// (`gᵢ = [nᵢ; (xᵢ − o) × nᵢ]`), both about the joint's origin `o`.
+///
+/// **The origin.** The joint's axes are independent springs, so the translation–rotation
+/// coupling of `K` is not carried implicitly. About the centre of pressure that coupling is as
+/// large as it can be on a conforming patch (turning the femur about its condyle's centre
+/// presses no element, but reads there as a tangential shift plus a tilt, each resisted).
+/// The origin is therefore put on the normal through the centre of pressure at the point
+/// where the antero-posterior translation and the flexion tilt uncouple
+/// ([`ContactStiffness::sagittal_pivot`]): the centre of the sagittal curvature the patch
+/// conforms to. There rolling and spinning of the condyle press nothing and are not braked,
+/// while an antero-posterior shift of the femur in its dish meets the patch's stiffness and
+/// damping. Measured on the default stand-in (`docs/notes/compliant-contact.md`): the
+/// tibia's ~85 Hz antero-posterior vibration fell from 0.14 mm to 0.02 mm rms of the centre
+/// of pressure, the forces unchanged within 0.5 %.
+///
+/// The same loads applied as explicit forces are unstable at the squat's time step
 /// (`docs/notes/compliant-contact.md`). Friction is small (µ ≤ 0.003) and is applied
 /// explicitly at the centre of pressure.
 #[derive(Debug, Clone, Copy)]
@@ -105,37 +123,61 @@ impl ContactJoint {
         }
         let n = load.pressure_force_n / force;
         let (t1, t2) = tangent_axes(&n);
+        // The frame sits on the normal through the centre of pressure, at the point about which
+        // the antero-posterior translation and the flexion tilt do not couple (the centre of
+        // the sagittal curvature the patch conforms to): the coupling the joint's independent
+        // axes cannot carry is then nil there, and rolling about that centre presses nothing.
+        let pivot = load.stiffness.sagittal_pivot(
+            &load.centre_of_pressure,
+            &n,
+            &t1,
+            &t2,
+            MAX_PIVOT_OFFSET_M,
+        );
         let rotation = UnitQuaternion::from_matrix(&Matrix3::from_columns(&[n, t1, t2]));
         let frame = to_pose(&Isometry3::from_parts(
-            Translation3::from(load.centre_of_pressure.coords),
+            Translation3::from(pivot.coords),
             rotation,
         ));
         joint
             .data
             .set_local_frame1(compliant_pose.inverse() * frame);
         joint.data.set_local_frame2(femur_pose.inverse() * frame);
-        let c = beta * force;
-        let s = &load.tilt_stiffness;
-        // Tilt about t1 moves the elements along n by θ·(d·t2), about t2 by −θ·(d·t1).
-        let k_about_t1 = t2.dot(&(s * t2));
-        let k_about_t2 = t1.dot(&(s * t1));
-        set_spring(&mut joint.data, JointAxis::LinX, force / k, k, c);
-        // The tangential restoring force of a conforming patch, implicit within the step (the
-        // resultant F₀ already holds the current one).
-        let kt = &load.translation_stiffness;
-        let (k_t1, k_t2) = (t1.dot(&(kt * t1)), t2.dot(&(kt * t2)));
-        set_spring(&mut joint.data, JointAxis::LinY, 0.0, k_t1.max(0.0), 0.0);
-        set_spring(&mut joint.data, JointAxis::LinZ, 0.0, k_t2.max(0.0), 0.0);
-        // No damping about t1, the flexion (rolling) axis: the femur turns about it all through
-        // the squat, and a damper there brakes the flexion like a viscous hinge.
-        set_spring(&mut joint.data, JointAxis::AngY, 0.0, k_about_t1, 0.0);
+        let k_blocks = load.stiffness.about(&pivot);
+        // Per-element Hunt–Crossley damping, linearised about the same point: β·Σ pᵢAᵢ·gᵢgᵢᵀ.
+        let c_blocks = load.pressure_tensor.about(&pivot);
+        let along = |m: &Matrix3<f64>, a: &Vector3<f64>| a.dot(&(m * a)).max(0.0);
+        let (kt, kr) = (&k_blocks.translation, &k_blocks.rotation);
+        let (ct, cr) = (&c_blocks.translation, &c_blocks.rotation);
         set_spring(
             &mut joint.data,
-            JointAxis::AngZ,
-            0.0,
-            k_about_t2,
-            k_about_t2 * c / k,
+            JointAxis::LinX,
+            force / k,
+            k,
+            beta * along(ct, &n),
         );
+        // The tangential restoring force of a conforming patch, implicit within the step (the
+        // resultant F₀ already holds the current one).
+        for (axis, t) in [(JointAxis::LinY, &t1), (JointAxis::LinZ, &t2)] {
+            set_spring(
+                &mut joint.data,
+                axis,
+                0.0,
+                along(kt, t),
+                beta * along(ct, t),
+            );
+        }
+        // About the pivot, turning about the flexion axis t1 presses a conforming patch hardly
+        // at all, so its stiffness and damping there are small and do not brake the flexion.
+        for (axis, t) in [(JointAxis::AngY, &t1), (JointAxis::AngZ, &t2)] {
+            set_spring(
+                &mut joint.data,
+                axis,
+                0.0,
+                along(kr, t),
+                beta * along(cr, t),
+            );
+        }
     }
 
     /// The normal force the joint applied on the femur during the last step (N, a push

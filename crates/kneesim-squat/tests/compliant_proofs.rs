@@ -230,3 +230,82 @@ fn a_frictionless_undamped_drop_gains_no_energy() {
     );
     assert!(highest_after > r, "no rebound: {highest_after}");
 }
+
+/// A ball of radius 20 mm in a compliant spherical dish of 20.5 mm (conformity 0.976), 10 kg
+/// on it under gravity, frictionless: spun about its own centre (sliding in place, χ = 1) it
+/// keeps its spin, because the contact joint's origin sits at the dish's centre of curvature
+/// where turning presses no element; anchored at the centre of pressure instead, the joint's
+/// tangential spring and tilt resisted that slip and braked the spin (measured: 2 → 0.18 rad/s
+/// in 0.1 s).
+#[test]
+fn a_ball_spinning_in_a_conforming_dish_keeps_its_spin() {
+    let (g, mass, r, dish_r) = (9.81, 10.0, 0.02, 0.0205);
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vector::new(0.0, -g, 0.0);
+    world.integration_parameters.dt = 2.5e-4;
+    let ground = world.bodies.insert(RigidBodyBuilder::fixed());
+    let inertia = 0.4 * mass * r * r;
+    let ball = world.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .translation(Vector::new(0.0, r, 0.0))
+            .additional_mass_properties(MassProperties::new(
+                Vector::ZERO,
+                mass,
+                Vector::splat(inertia),
+            ))
+            .can_sleep(false),
+    );
+    let joint = ContactJoint::insert(&mut world, ground, ball);
+    let settings = ElasticFoundationSettings::default();
+    let mut dish = kneesim_mesh::SphereCap {
+        radius_m: dish_r,
+        polar_angle_max: 0.7,
+        rings: 40,
+    }
+    .mesh();
+    dish.flip();
+    dish.transform(&Isometry3::translation(0.0, dish_r, 0.0));
+    let mut contact = ArticularContact::new(
+        "dish",
+        &hemisphere(r, 64),
+        &dish,
+        Vector3::y(),
+        uhmwpe(),
+        frictionless(),
+        &settings,
+    )
+    .unwrap();
+    let mut run = |world: &mut PhysicsWorld, steps: usize| {
+        for _ in 0..steps {
+            let (b, o) = (state(world, ball), state(world, ground));
+            let load = contact.evaluate(&b, &o, None);
+            joint.carry(world, &load, settings.damping_s_per_m);
+            world.step();
+        }
+        state(world, ball)
+    };
+    // Settle on the layer.
+    run(&mut world, 400);
+    // Spin about the medio-lateral axis through the ball's centre.
+    let spin = 2.0;
+    world
+        .bodies
+        .get_mut(ball)
+        .unwrap()
+        .set_angvel(Vector::new(spin, 0.0, 0.0), true);
+    let after = run(&mut world, 400);
+    println!(
+        "spin after 0.1 s: {} rad/s (of {spin}); centre at {:?}",
+        after.angvel.x, after.com
+    );
+    assert!(
+        after.angvel.x > 0.95 * spin,
+        "the spin was braked to {} rad/s",
+        after.angvel.x
+    );
+    assert!(
+        after.com.z.abs() < 5e-4,
+        "the ball wandered to z = {}",
+        after.com.z
+    );
+}
