@@ -270,7 +270,12 @@ impl ProsthesisDesign {
     }
 
     /// Family 4 (BioMet Oxford Partial stand-in): two spherical condyles (R 23 mm) at ±22 mm
-    /// on congruent spherical bearings (R 23.5 mm), plus a trochlear shell for the patella.
+    /// on congruent spherical bearings (R 23.5 mm), plus a trochlear shell for the patella
+    /// (sagittal radius 23 mm round the distal end, flush with the condyles: with 20 mm the
+    /// inner edges of the two condyle shells — at x = ±11 mm a circle of 20.2 mm — stood
+    /// proud of the groove, and from ~85° the patellar dome, wider than the 21 mm shell,
+    /// wedged on those sharp edges; with compliant contact the patella jammed there at 101°,
+    /// the tendon carrying 17 kN).
     /// The bearings are fixed to the tibia (the thesis model has three bodies; a mobile
     /// bearing would be a fourth).
     pub fn spherical_unicondylar() -> Self {
@@ -292,7 +297,7 @@ impl ProsthesisDesign {
             inner_depth: 9.0 * MM,
         };
         let trochlea = FemoralShell {
-            curve: arcs(-100.0, &[(150.0, -90.0), (20.0, 35.0)]),
+            curve: arcs(-100.0, &[(150.0, -90.0), (23.0, 35.0)]),
             profile: CoronalProfile {
                 condyle_offset: 16.0 * MM,
                 flat_half_width: 0.0,
