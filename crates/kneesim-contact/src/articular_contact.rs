@@ -55,8 +55,9 @@ struct Accumulator {
     moment: Vector3<f64>,
     weight: f64,
     world: Vector3<f64>,
-    on_rigid: Vector3<f64>,
     on_surface: Vector3<f64>,
+    grid: nalgebra::Vector2<f64>,
+    depth_sum: f64,
     area: f64,
     peak: f64,
     loaded: usize,
@@ -223,9 +224,10 @@ impl ArticularContact {
             acc.moment += world.coords.cross(&f);
             acc.weight += w;
             acc.world += world.coords * w;
-            acc.on_rigid += e.position.coords * w;
             let on_surface = self.surface.point(&Vector3::new(c.x, c.y, s.height_m));
             acc.on_surface += on_surface.coords * w;
+            acc.grid += nalgebra::Vector2::new(c.x, c.y) * w;
+            acc.depth_sum += depth * w;
             acc.area += area;
             acc.peak = acc.peak.max(elastic);
             acc.loaded += 1;
@@ -248,8 +250,25 @@ impl ArticularContact {
         if !(acc.weight > 0.0) {
             return ContactLoad::default();
         }
-        let cop_on_rigid = Point3::from(acc.on_rigid / acc.weight);
-        let cop_on_surface = Point3::from(acc.on_surface / acc.weight);
+        // The contact point on each surface: the compliant surface's point under the centre of
+        // pressure (its grid coordinates pressure-weighted), and the rigid surface's, pressed
+        // in by the mean depth along that surface's normal below it — both on their surfaces,
+        // where a mean of the elements' positions would lie inside them (the chord of a
+        // curved patch: 0.3 mm for a ±5 mm patch on a 38 mm condyle).
+        let grid = acc.grid / acc.weight;
+        let (cop_on_surface, surface_normal) = match self.surface.sample(grid.x, grid.y) {
+            Some(s) => (
+                self.surface
+                    .point(&Vector3::new(grid.x, grid.y, s.height_m)),
+                s.normal,
+            ),
+            None => (
+                Point3::from(acc.on_surface / acc.weight),
+                compliant.pose.rotation.inverse() * acc.force.normalize(),
+            ),
+        };
+        let pressed = cop_on_surface - surface_normal * (acc.depth_sum / acc.weight);
+        let cop_on_rigid = rigid.pose.inverse() * (compliant.pose * pressed);
         let cop = Point3::from(acc.world / acc.weight);
         let normal_force = acc.force.norm();
         let normal = acc.force / normal_force;

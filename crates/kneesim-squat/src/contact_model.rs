@@ -7,16 +7,16 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ContactModel {
-    /// Compliant contact: an elastic foundation per femoral surface element on
+    /// Compliant contact, the default: an elastic foundation per femoral surface element on
     /// the insert and the patellar button ([`kneesim_contact::ArticularContact`]), the
-    /// material from the prosthesis's `[contact]` table; its forces enter rapier's bodies each
-    /// step. A femoral cam and tibial post, if any, keep rapier's rigid contact. Not yet the
-    /// default: on the default stand-in it carries the knee to about 87° with the right
-    /// forces, then the femur climbs the posterior rim of the dish (see
-    /// `docs/notes/compliant-contact.md`).
+    /// material from the prosthesis's `[contact]` table; its load enters rapier's bodies each
+    /// step as an implicit spring–damper ([`crate::ContactJoint`]). A femoral cam and tibial
+    /// post, if any, keep rapier's rigid contact. It gives a centre of pressure, contact areas
+    /// and pressure maps, and on the default stand-in costs about 0.3 ms per step against
+    /// rapier's 6–9 ms (`docs/notes/compliant-contact.md`).
+    #[default]
     ElasticFoundation,
     /// Rapier's rigid trimesh–trimesh contact with one-sided normals and Coulomb friction
-    /// ([`crate::ContactHook`]): the default and the reference path.
-    #[default]
+    /// ([`crate::ContactHook`]): the reference path.
     Rapier,
 }

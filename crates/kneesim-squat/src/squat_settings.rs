@@ -500,8 +500,8 @@ mod tests {
             "{} bytes",
             err.len()
         );
-        let ok = parse("contact = \"elastic-foundation\"\n[solver]\ndt_s = 1e-4").unwrap();
+        let ok = parse("contact = \"rapier\"\n[solver]\ndt_s = 1e-4").unwrap();
         assert_eq!(ok.solver.dt_s, 1e-4);
-        assert_eq!(ok.contact, ContactModel::ElasticFoundation);
+        assert_eq!(ok.contact, ContactModel::Rapier);
     }
 }

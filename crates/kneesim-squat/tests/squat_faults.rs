@@ -169,7 +169,9 @@ fn an_absurdly_stiff_quadriceps_at_a_coarse_step_stops_on_energy_growth() {
     let p = coarse();
     let d = SquatSettings::default();
     // 10⁴ N/mm against a 3 kg patella at dt = 5 ms (ω·dt ≈ 9): the explicit spring pumps energy.
+    // (Rigid contact: with the compliant one the layer's depth check stops it first, at 0.14 s.)
     let s = SquatSettings {
+        contact: ContactModel::Rapier,
         quadriceps_stiffness_n_per_mm: 1e4,
         solver: SolverSettings {
             dt_s: 5e-3,
@@ -200,10 +202,13 @@ fn an_absurdly_stiff_quadriceps_at_a_coarse_step_stops_on_energy_growth() {
 #[test]
 fn a_lateral_quadriceps_pull_without_friction_dislocates_the_patella() {
     let mut p = coarse();
-    // The quadriceps origin 20 mm lateral (−x on a right knee) and frictionless contacts.
+    // The quadriceps origin 20 mm lateral (−x on a right knee) and frictionless rigid contacts.
+    // (The compliant dome keeps to its groove under this pull: that run completes to 52° in
+    // its 0.8 s.)
     p.landmarks.femur.quadriceps_origin.x -= 0.02;
     let d = SquatSettings::default();
     let s = SquatSettings {
+        contact: ContactModel::Rapier,
         static_friction: 0.0,
         dynamic_friction: 0.0,
         max_time_s: 0.8,
