@@ -19,18 +19,26 @@ pub struct FemoralShell {
     pub inner_depth: f64,
 }
 
-/// Femoral cam of a posterior-stabilised design: a cylinder along x between the condyles,
-/// embedded in the posterior intercondylar groove so that it protrudes from it.
+/// Femoral cam of a posterior-stabilised design: a cylinder along x spanning the
+/// intercondylar box between the posterior condyles. In flexion its anterior-distal face meets
+/// the posterior face of the tibial post ([`PostDesign`](crate::PostDesign)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CamDesign {
-    /// Normal angle on the J-curve where the cam sits (rad).
+    /// Normal angle on the condyles' J-curve where the cam sits (rad).
     pub angle: f64,
     /// Cylinder radius (m).
     pub radius: f64,
-    /// How far the cam stands out of the groove bottom (m).
-    pub protrusion: f64,
-    /// Half-length of the cylinder along x (m).
+    /// Depth of the cylinder's axis below the condyles' crest line, along the J-curve's
+    /// normal at [`angle`](Self::angle) (m).
+    pub axis_depth: f64,
+    /// Half-length of the cam along x (m): it spans the box between the condyles.
     pub half_length: f64,
+    /// Half-length of the middle part of full [`radius`](Self::radius), the part that meets
+    /// the post (m); outside it the cam narrows over 45° shoulders to
+    /// [`bar_radius`](Self::bar_radius), so the post's vertical edges never meet it.
+    pub contact_half_length: f64,
+    /// Radius of the cam's ends, which join it to the condyles (m).
+    pub bar_radius: f64,
 }
 
 /// A femoral component: one or more swept shells (a total-knee component is one shell across
@@ -83,6 +91,13 @@ impl FemoralDesign {
         Point3::new(0.0, p.x, p.y)
     }
 
+    /// A point of the cam's axis (x = 0), femoral frame (m).
+    pub fn cam_axis_point(&self, cam: &CamDesign) -> Point3<f64> {
+        let s = self.condyles();
+        let p = s.curve.point(&s.curve.centres(), cam.angle, -cam.axis_depth);
+        Point3::new(0.0, p.x, p.y)
+    }
+
     /// Outward unit normal of the sagittal profile at θ, femoral frame.
     pub fn normal(theta: f64) -> Vector3<f64> {
         let n = JCurve::normal(theta);
@@ -113,16 +128,21 @@ impl FemoralDesign {
             })?);
         }
         if let Some(cam) = &self.cam {
-            let n = Self::normal(cam.angle);
-            let groove = self.groove_point(cam.angle);
-            let axis_point = groove + n * (cam.protrusion - cam.radius);
+            let axis_point = self.cam_axis_point(cam);
+            // The middle narrows to the bar over conical shoulders as long as the step.
+            let middle = cam.contact_half_length;
+            let taper = cam.radius - cam.bar_radius;
             let solid = RevolutionSolid {
                 base_centre: axis_point - Vector3::x() * cam.half_length,
                 axis: Vector3::x(),
                 profile: vec![
                     (0.0, 2.0 * cam.half_length),
-                    (cam.radius, 2.0 * cam.half_length),
-                    (cam.radius, 0.0),
+                    (cam.bar_radius, 2.0 * cam.half_length),
+                    (cam.bar_radius, cam.half_length + middle + taper),
+                    (cam.radius, cam.half_length + middle),
+                    (cam.radius, cam.half_length - middle),
+                    (cam.bar_radius, cam.half_length - middle - taper),
+                    (cam.bar_radius, 0.0),
                 ],
             };
             let segments = ((std::f64::consts::TAU * cam.radius / edge).ceil() as usize).max(12);

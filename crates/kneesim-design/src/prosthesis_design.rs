@@ -34,8 +34,8 @@ pub enum Family {
     /// Multi-radius J-curve, conforming cruciate-retaining insert; stands in for prosthesis 2,
     /// Biotech TP Primary.
     MultiRadiusPrimary,
-    /// The primary femur with a cam, on a flatter insert with a post; stands in for
-    /// prosthesis 3, Biotech TP P/S.
+    /// The primary's condyles beside an open intercondylar box with a cam, on a flatter insert
+    /// with a tall post; stands in for prosthesis 3, Biotech TP P/S.
     PosteriorStabilised,
     /// Spherical unicondylar components on congruent bearings; stands in for prosthesis 4,
     /// BioMet Oxford Partial.
@@ -236,34 +236,74 @@ impl ProsthesisDesign {
         }
     }
 
-    /// Family 3 (Biotech TP P/S stand-in): the primary femur with a deeper intercondylar
-    /// groove (R 12 mm) and a 5 mm cam at 105° standing 6.5 mm out of it, on a flatter insert (sagittal R 55 mm) with a
-    /// 14 mm wide post.
+    /// Family 3 (Biotech TP P/S stand-in): the primary's J-curve and condyles (coronal R 36 mm)
+    /// either side of an open intercondylar box 18 mm wide; the trochlea (groove R 12 mm)
+    /// bridges the box from the flange to −15°, so the distal and posterior box is open. A cam
+    /// (R 5 mm over its middle 9 mm, a 3 mm bar to the condyles) spans the box between the
+    /// posterior condyles at 105°, its axis 8.5 mm inside the crest line. The insert is flatter
+    /// (sagittal R 55 mm, coronal R 40 mm) with a post 12 mm wide, 10 mm deep
+    /// (z −10…0 mm) and 16 mm above the dwell level, 3 mm clear of the box walls. Turned about the
+    /// knee centre the cam meets the post's posterior face from about 65°; in the squat, with
+    /// the femur rolling back, from about 85°.
     pub fn posterior_stabilised() -> Self {
         let mut d = Self::multi_radius_primary();
         d.name = "posterior-stabilised".into();
         d.family = Family::PosteriorStabilised;
-        d.description = "Stand-in for thesis prosthesis 3 (Biotech TP P/S): the primary femur with a deeper groove and a femoral cam, flatter insert with a tibial post".into();
-        d.femur.shells[0].profile.groove_radius = 12.0 * MM;
-        d.femur.cam = Some(CamDesign {
-            angle: deg(105.0),
-            radius: 5.0 * MM,
-            protrusion: 6.5 * MM,
-            half_length: 6.0 * MM,
+        d.description = "Stand-in for thesis prosthesis 3 (Biotech TP P/S): the primary's condyles beside an open intercondylar box, a femoral cam across the box meeting the posterior face of a tall tibial post, flatter insert".into();
+        let mut profile = d.femur.shells[0].profile;
+        profile.groove_radius = 12.0 * MM;
+        let curve = d.femur.shells[0].curve.clone();
+        let half_width = 35.0 * MM;
+        let box_half_width = 9.0 * MM;
+        let condyle = |x_range: [f64; 2]| FemoralShell {
+            curve: curve.clone(),
+            profile,
+            x_range,
+            inner_depth: 10.0 * MM,
+        };
+        // The trochlea: the same curve, ending where the box opens.
+        let mut trochlea_curve = curve.clone();
+        let bridge_end = deg(-15.0);
+        trochlea_curve.arcs.retain(|a| a.end_angle < bridge_end);
+        trochlea_curve.arcs.push(JArc {
+            radius: curve.radius_at(bridge_end),
+            end_angle: bridge_end,
         });
+        d.femur = FemoralDesign {
+            condyle_offset: profile.condyle_offset,
+            shells: vec![
+                condyle([box_half_width, half_width]),
+                condyle([-half_width, -box_half_width]),
+                FemoralShell {
+                    curve: trochlea_curve,
+                    profile,
+                    // 10 µm short of the condyles' walls, so the file keeps it a shell of
+                    // its own (coincident walls would weld the three together).
+                    x_range: [-box_half_width + 0.01 * MM, box_half_width - 0.01 * MM],
+                    inner_depth: 10.0 * MM,
+                },
+            ],
+            cam: Some(CamDesign {
+                angle: deg(105.0),
+                radius: 5.0 * MM,
+                axis_depth: 8.5 * MM,
+                half_length: box_half_width + 0.5 * MM,
+                contact_half_length: 4.5 * MM,
+                bar_radius: 3.0 * MM,
+            }),
+        };
         let dish = DishDesign {
             sagittal_radius: 55.0 * MM,
             coronal_radius: 40.0 * MM,
         };
-        let profile = d.femur.shells[0].profile;
         d.tibia = total_insert(
             &profile,
             dish,
             dish,
             Some(PostDesign {
                 half_width: 6.0 * MM,
-                z_range: [-12.0 * MM, 2.0 * MM],
-                height: 4.5 * MM,
+                z_range: [-10.0 * MM, 0.0],
+                height: 16.0 * MM,
             }),
         );
         d

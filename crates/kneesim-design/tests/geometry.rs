@@ -138,42 +138,74 @@ fn tibial_dish_sagittal_radius_fits_back() {
     assert!((fit.centre.y - d.tibia.dwell_z).abs() < 1e-6);
 }
 
-#[test]
-fn posterior_stabilised_cam_clears_the_post_in_early_flexion_and_engages_late() {
-    let d = ProsthesisDesign::posterior_stabilised();
-    let g = d.generate(Resolution::Shipped).unwrap();
-    let cam = to_parry(g.femur.last().unwrap());
-    let post = to_parry(g.tibia.last().unwrap());
+/// The femur of `d` turned by `alpha` (rad of flexion) about its knee centre (the distal arc's
+/// centre, a fixed axis: no rollback), in the assembled model frame.
+fn flexed(d: &ProsthesisDesign, alpha: f64) -> Isometry3<f64> {
     let knee = Point3::from(d.femur_offset());
-    let mut first_contact = None;
-    for step in 0..=26 {
-        let alpha = (5.0 * step as f64).to_radians();
-        let r = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -alpha);
-        let pose: Isometry3<f64> =
-            Translation3::from(knee.coords) * r * Translation3::from(-knee.coords);
-        let dist = parry3d_f64::query::distance(
-            &kneesim_prosthesis::parry_bridge::to_pose(&pose),
-            &cam,
-            &kneesim_prosthesis::parry_bridge::to_pose(&Isometry3::identity()),
-            &post,
-        )
+    let r = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), -alpha);
+    Translation3::from(knee.coords) * r * Translation3::from(-knee.coords)
+}
+
+fn mesh_distance(a: &parry3d_f64::shape::TriMesh, pose: &Isometry3<f64>, b: &parry3d_f64::shape::TriMesh) -> f64 {
+    let identity = kneesim_prosthesis::parry_bridge::to_pose(&Isometry3::identity());
+    parry3d_f64::query::distance(&kneesim_prosthesis::parry_bridge::to_pose(pose), a, &identity, b)
         .unwrap()
-        .distance;
-        println!("{:.0}° cam–post {:.2} mm", alpha.to_degrees(), dist * 1e3);
-        if alpha.to_degrees() < 60.0 {
+        .distance
+}
+
+/// The posterior-stabilised stand-in's tall post stands in the open intercondylar box with
+/// side clearance to the condyles, no femoral part touches it from extension to 50°, and the
+/// cam (turned about the fixed knee axis) first meets the post's posterior face, below its
+/// top, between 55° and 80°.
+#[test]
+fn posterior_stabilised_post_stands_in_the_box_and_the_cam_meets_its_posterior_face() {
+    let d = ProsthesisDesign::posterior_stabilised();
+    assert_eq!(d.family, Family::PosteriorStabilised);
+    let g = d.generate(Resolution::Shipped).unwrap();
+    let post_design = d.tibia.post.unwrap();
+    let post_mesh = g.tibia.last().unwrap();
+    let post_box = post_mesh.aabb().unwrap();
+    // Side clearance: the condyle shells' inner walls are at least 2.5 mm from the post's sides.
+    for condyle in &g.femur[..2] {
+        let b = condyle.aabb().unwrap();
+        let gap = if b.min.x > 0.0 {
+            b.min.x - post_box.max.x
+        } else {
+            post_box.min.x - b.max.x
+        };
+        assert!(gap >= 2.5e-3, "post {:.1} mm from a condyle wall", gap * 1e3);
+    }
+    // A real post: at least 12 mm above the dwell level.
+    assert!(post_box.max.y >= 12e-3, "post top {:.1} mm", post_box.max.y * 1e3);
+    let post = to_parry(post_mesh);
+    let femur: Vec<_> = g.femur.iter().map(to_parry).collect();
+    for step in 0..=10 {
+        let alpha = (5.0 * step as f64).to_radians();
+        for (i, shell) in femur.iter().enumerate() {
+            let dist = mesh_distance(shell, &flexed(&d, alpha), &post);
             assert!(
-                dist > 2e-3,
-                "cam touches the post at {:.0}°: {dist}",
+                dist > 1e-3,
+                "femoral shell {i} {:.2} mm from the post at {:.0}°",
+                dist * 1e3,
                 alpha.to_degrees()
             );
         }
-        if dist < 1e-3 && first_contact.is_none() {
-            first_contact = Some(alpha.to_degrees());
-        }
     }
-    let a = first_contact.expect("cam never reaches the post");
-    assert!((65.0..=110.0).contains(&a), "cam engages at {a}°");
-    let _ = FemoralDesign::normal(0.0);
+    let cam = femur.last().unwrap();
+    let first = (50..=120)
+        .map(|a| a as f64)
+        .find(|a| mesh_distance(cam, &flexed(&d, a.to_radians()), &post) < 0.2e-3)
+        .expect("the cam never reaches the post");
+    assert!((55.0..=80.0).contains(&first), "cam meets the post at {first}°");
+    // Where: on the posterior face (z = post z_min), below the top.
+    let identity = kneesim_prosthesis::parry_bridge::to_pose(&Isometry3::identity());
+    let pose = kneesim_prosthesis::parry_bridge::to_pose(&flexed(&d, (first - 1.0).to_radians()));
+    let p = match parry3d_f64::query::closest_points(&pose, cam, &identity, &post, 5e-3).unwrap() {
+        parry3d_f64::query::ClosestPoints::WithinMargin(_, p) => kneesim_prosthesis::parry_bridge::to_point(p),
+        other => panic!("no closest points a degree before contact: {other:?}"),
+    };
+    assert!((p.z - post_design.z_range[0]).abs() < 0.1e-3, "on the post at z {:.2} mm", p.z * 1e3);
+    assert!(p.y < post_design.height - 2e-3, "{:.1} mm high on a {:.1} mm post", p.y * 1e3, post_design.height * 1e3);
 }
 
 fn to_parry(m: &SurfaceMesh) -> parry3d_f64::shape::TriMesh {

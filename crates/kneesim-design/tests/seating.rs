@@ -106,3 +106,49 @@ fn every_family_seats_at_20_degrees_and_verifies() {
         assert!(check.is_ok(), "{}: {check}", p.name);
     }
 }
+
+/// Area (m²) of the triangles of `m` whose unit normal satisfies `facing`.
+fn area_facing(m: &kneesim_mesh::SurfaceMesh, facing: impl Fn(nalgebra::Vector3<f64>) -> bool) -> f64 {
+    (0..m.triangle_count())
+        .map(|i| m.triangle_area_normal(i))
+        .filter(|an| an.try_normalize(0.0).is_some_and(&facing))
+        .map(|an| 0.5 * an.norm())
+        .sum()
+}
+
+/// The cam's and post's working faces are contact surfaces: the post keeps its posterior face
+/// (the crop keeps only upward tibial faces elsewhere) and no downward face; the cam keeps its
+/// distal face, which meets the post near 90°. A narrow intercondylar shell in front of the knee
+/// centre (the unicondylar pair's trochlea) is cropped as before: no face towards the axis.
+#[test]
+fn cam_and_post_working_faces_are_contact_surfaces() {
+    let ps = ProsthesisDesign::posterior_stabilised();
+    let (p, _dir) = load(&ps, Resolution::Coarse);
+    let s = ContactSurfaces::new(&p, &CropSettings::default());
+    let post = ps.tibia.post.unwrap();
+    let wall = area_facing(&s.tibia_intercondylar, |n| n.z < -0.99);
+    let width = 2.0 * post.half_width;
+    // The whole posterior wall, from the post's base half an insert thickness below the dwell level.
+    let expected = width * (post.height + 0.5 * ps.tibia.thickness);
+    assert!((wall - expected).abs() < 1e-3 * expected, "posterior face {:.1} mm², expected {:.1}", wall * 1e6, expected * 1e6);
+    assert_eq!(area_facing(&s.tibia_intercondylar, |n| n.y < -0.5), 0.0);
+    let cam = ps.femur.cam.unwrap();
+    let distal = area_facing(&s.femur_intercondylar, |n| n.y < -0.9);
+    assert!(
+        distal > 0.5 * 2.0 * cam.contact_half_length * cam.radius * 0.9,
+        "cam's distal face {:.2} mm²",
+        distal * 1e6
+    );
+    let uni = ProsthesisDesign::spherical_unicondylar();
+    let (p, _dir) = load(&uni, Resolution::Coarse);
+    let s = ContactSurfaces::new(&p, &CropSettings::default());
+    assert!(!s.femur_intercondylar.is_empty());
+    let centre = p.landmarks.femur.knee_centre();
+    let m = &s.femur_intercondylar;
+    let inward = (0..m.triangle_count()).any(|i| {
+        let mut radial = m.triangle_centroid(i) - centre;
+        radial.x = 0.0;
+        m.triangle_area_normal(i).normalize().dot(&radial.normalize()) < 0.0
+    });
+    assert!(!inward, "the trochlear shell's bone side is a contact surface");
+}

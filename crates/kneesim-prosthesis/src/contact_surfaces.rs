@@ -1,7 +1,7 @@
 //! [`ContactSurfaces`]: the articular surfaces of a prosthesis, cropped and split into one
 //! mesh per condyle and compartment, ready to become colliders.
 
-use kneesim_mesh::SurfaceMesh;
+use kneesim_mesh::{Aabb, SurfaceMesh};
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -83,7 +83,15 @@ impl ContactSurfaces {
         let patella_keep =
             |_: Point3<f64>, n: Vector3<f64>| !s.crop || n.dot(&dome_axis) >= s.patella_min_cos;
 
-        let split = |shells: &[SurfaceMesh], keep: &dyn Fn(Point3<f64>, Vector3<f64>) -> bool| {
+        // A cam's and a post's working faces look along the tibia's antero-posterior axis, not
+        // away from the flexion axis or upwards, so the crop above would drop them: a post
+        // keeps every triangle not facing down, a cam (an intercondylar femoral part wholly
+        // behind the knee centre) every triangle.
+        let femur_whole = |b: &Aabb, _: Vector3<f64>| b.max.z < axis_point.z;
+        let tibia_whole = |_: &Aabb, n: Vector3<f64>| n.y > -s.tibia_min_up;
+        let split = |shells: &[SurfaceMesh],
+                     keep: &dyn Fn(Point3<f64>, Vector3<f64>) -> bool,
+                     whole: &dyn Fn(&Aabb, Vector3<f64>) -> bool| {
             let width = shells
                 .iter()
                 .filter_map(|m| m.aabb())
@@ -106,7 +114,13 @@ impl ContactSurfaces {
                         .is_some_and(|n| keep(shell.triangle_centroid(i), n))
                 };
                 if straddles && narrow {
-                    inter.append(&shell.filter_triangles(kept));
+                    inter.append(&shell.filter_triangles(|i| {
+                        let whole_kept = shell
+                            .triangle_area_normal(i)
+                            .try_normalize(0.0)
+                            .is_some_and(|n| !s.crop || whole(&b, n));
+                        whole_kept || kept(i)
+                    }));
                     continue;
                 }
                 let medial = |i: usize| p.side.is_medial(shell.triangle_centroid(i).x - mid);
@@ -116,9 +130,9 @@ impl ContactSurfaces {
             (med, lat, inter)
         };
         let (femur_medial, femur_lateral, femur_intercondylar) =
-            split(&p.femur.shells, &femur_keep);
+            split(&p.femur.shells, &femur_keep, &femur_whole);
         let (tibia_medial, tibia_lateral, tibia_intercondylar) =
-            split(&p.tibia.shells, &tibia_keep);
+            split(&p.tibia.shells, &tibia_keep, &tibia_whole);
         let patella = p.patella.mesh.filter_triangles(|i| {
             let an = p.patella.mesh.triangle_area_normal(i);
             an.try_normalize(0.0)
