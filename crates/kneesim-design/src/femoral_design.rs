@@ -94,7 +94,9 @@ impl FemoralDesign {
     /// A point of the cam's axis (x = 0), femoral frame (m).
     pub fn cam_axis_point(&self, cam: &CamDesign) -> Point3<f64> {
         let s = self.condyles();
-        let p = s.curve.point(&s.curve.centres(), cam.angle, -cam.axis_depth);
+        let p = s
+            .curve
+            .point(&s.curve.centres(), cam.angle, -cam.axis_depth);
         Point3::new(0.0, p.x, p.y)
     }
 

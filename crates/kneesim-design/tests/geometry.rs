@@ -1,6 +1,6 @@
 //! Generated solids are closed and outward-oriented, and the intended radii fit back.
 
-use kneesim_design::{Family, FemoralDesign, ProsthesisDesign, Resolution};
+use kneesim_design::{Family, ProsthesisDesign, Resolution};
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::CircleFit;
 use nalgebra::{
@@ -146,11 +146,20 @@ fn flexed(d: &ProsthesisDesign, alpha: f64) -> Isometry3<f64> {
     Translation3::from(knee.coords) * r * Translation3::from(-knee.coords)
 }
 
-fn mesh_distance(a: &parry3d_f64::shape::TriMesh, pose: &Isometry3<f64>, b: &parry3d_f64::shape::TriMesh) -> f64 {
+fn mesh_distance(
+    a: &parry3d_f64::shape::TriMesh,
+    pose: &Isometry3<f64>,
+    b: &parry3d_f64::shape::TriMesh,
+) -> f64 {
     let identity = kneesim_prosthesis::parry_bridge::to_pose(&Isometry3::identity());
-    parry3d_f64::query::distance(&kneesim_prosthesis::parry_bridge::to_pose(pose), a, &identity, b)
-        .unwrap()
-        .distance
+    parry3d_f64::query::distance(
+        &kneesim_prosthesis::parry_bridge::to_pose(pose),
+        a,
+        &identity,
+        b,
+    )
+    .unwrap()
+    .distance
 }
 
 /// The posterior-stabilised stand-in's tall post stands in the open intercondylar box with
@@ -173,10 +182,18 @@ fn posterior_stabilised_post_stands_in_the_box_and_the_cam_meets_its_posterior_f
         } else {
             post_box.min.x - b.max.x
         };
-        assert!(gap >= 2.5e-3, "post {:.1} mm from a condyle wall", gap * 1e3);
+        assert!(
+            gap >= 2.5e-3,
+            "post {:.1} mm from a condyle wall",
+            gap * 1e3
+        );
     }
     // A real post: at least 12 mm above the dwell level.
-    assert!(post_box.max.y >= 12e-3, "post top {:.1} mm", post_box.max.y * 1e3);
+    assert!(
+        post_box.max.y >= 12e-3,
+        "post top {:.1} mm",
+        post_box.max.y * 1e3
+    );
     let post = to_parry(post_mesh);
     let femur: Vec<_> = g.femur.iter().map(to_parry).collect();
     for step in 0..=10 {
@@ -196,16 +213,31 @@ fn posterior_stabilised_post_stands_in_the_box_and_the_cam_meets_its_posterior_f
         .map(|a| a as f64)
         .find(|a| mesh_distance(cam, &flexed(&d, a.to_radians()), &post) < 0.2e-3)
         .expect("the cam never reaches the post");
-    assert!((55.0..=80.0).contains(&first), "cam meets the post at {first}°");
+    println!("the cam meets the post at {first}° about the fixed knee axis");
+    assert!(
+        (55.0..=80.0).contains(&first),
+        "cam meets the post at {first}°"
+    );
     // Where: on the posterior face (z = post z_min), below the top.
     let identity = kneesim_prosthesis::parry_bridge::to_pose(&Isometry3::identity());
     let pose = kneesim_prosthesis::parry_bridge::to_pose(&flexed(&d, (first - 1.0).to_radians()));
     let p = match parry3d_f64::query::closest_points(&pose, cam, &identity, &post, 5e-3).unwrap() {
-        parry3d_f64::query::ClosestPoints::WithinMargin(_, p) => kneesim_prosthesis::parry_bridge::to_point(p),
+        parry3d_f64::query::ClosestPoints::WithinMargin(_, p) => {
+            kneesim_prosthesis::parry_bridge::to_point(p)
+        }
         other => panic!("no closest points a degree before contact: {other:?}"),
     };
-    assert!((p.z - post_design.z_range[0]).abs() < 0.1e-3, "on the post at z {:.2} mm", p.z * 1e3);
-    assert!(p.y < post_design.height - 2e-3, "{:.1} mm high on a {:.1} mm post", p.y * 1e3, post_design.height * 1e3);
+    assert!(
+        (p.z - post_design.z_range[0]).abs() < 0.1e-3,
+        "on the post at z {:.2} mm",
+        p.z * 1e3
+    );
+    assert!(
+        p.y < post_design.height - 2e-3,
+        "{:.1} mm high on a {:.1} mm post",
+        p.y * 1e3,
+        post_design.height * 1e3
+    );
 }
 
 fn to_parry(m: &SurfaceMesh) -> parry3d_f64::shape::TriMesh {

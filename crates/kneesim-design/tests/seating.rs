@@ -108,7 +108,10 @@ fn every_family_seats_at_20_degrees_and_verifies() {
 }
 
 /// Area (m²) of the triangles of `m` whose unit normal satisfies `facing`.
-fn area_facing(m: &kneesim_mesh::SurfaceMesh, facing: impl Fn(nalgebra::Vector3<f64>) -> bool) -> f64 {
+fn area_facing(
+    m: &kneesim_mesh::SurfaceMesh,
+    facing: impl Fn(nalgebra::Vector3<f64>) -> bool,
+) -> f64 {
     (0..m.triangle_count())
         .map(|i| m.triangle_area_normal(i))
         .filter(|an| an.try_normalize(0.0).is_some_and(&facing))
@@ -130,7 +133,12 @@ fn cam_and_post_working_faces_are_contact_surfaces() {
     let width = 2.0 * post.half_width;
     // The whole posterior wall, from the post's base half an insert thickness below the dwell level.
     let expected = width * (post.height + 0.5 * ps.tibia.thickness);
-    assert!((wall - expected).abs() < 1e-3 * expected, "posterior face {:.1} mm², expected {:.1}", wall * 1e6, expected * 1e6);
+    assert!(
+        (wall - expected).abs() < 1e-3 * expected,
+        "posterior face {:.1} mm², expected {:.1}",
+        wall * 1e6,
+        expected * 1e6
+    );
     assert_eq!(area_facing(&s.tibia_intercondylar, |n| n.y < -0.5), 0.0);
     let cam = ps.femur.cam.unwrap();
     let distal = area_facing(&s.femur_intercondylar, |n| n.y < -0.9);
@@ -148,7 +156,13 @@ fn cam_and_post_working_faces_are_contact_surfaces() {
     let inward = (0..m.triangle_count()).any(|i| {
         let mut radial = m.triangle_centroid(i) - centre;
         radial.x = 0.0;
-        m.triangle_area_normal(i).normalize().dot(&radial.normalize()) < 0.0
+        m.triangle_area_normal(i)
+            .normalize()
+            .dot(&radial.normalize())
+            < 0.0
     });
-    assert!(!inward, "the trochlear shell's bone side is a contact surface");
+    assert!(
+        !inward,
+        "the trochlear shell's bone side is a contact surface"
+    );
 }

@@ -5,7 +5,7 @@ use kneesim_mesh::{Aabb, SurfaceMesh};
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::{Compartment, Prosthesis};
+use crate::{Compartment, Prosthesis, Side};
 
 /// How the articular surfaces are cut out of the component meshes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -58,6 +58,55 @@ pub struct ContactSurfaces {
     pub patella: SurfaceMesh,
 }
 
+/// Whether a triangle (centroid, unit normal) is articular.
+type TriangleTest<'a> = dyn Fn(Point3<f64>, Vector3<f64>) -> bool + 'a;
+/// Whether a triangle (unit normal) of an intercondylar shell (bounding box) is kept whatever
+/// [`TriangleTest`] says.
+type ShellTest<'a> = dyn Fn(&Aabb, Vector3<f64>) -> bool + 'a;
+
+/// Splits `shells` at the mid-plane `x = mid` into medial, lateral and intercondylar surfaces:
+/// a shell straddling the mid-plane and narrower than `width_fraction` of all of them is
+/// intercondylar and keeps the triangles `keep` or `whole` accept; the others are split by
+/// triangle centroid and keep the triangles `keep` accepts.
+fn split_shells(
+    shells: &[SurfaceMesh],
+    mid: f64,
+    side: Side,
+    width_fraction: f64,
+    keep: &TriangleTest,
+    whole: &ShellTest,
+) -> (SurfaceMesh, SurfaceMesh, SurfaceMesh) {
+    let (lo, hi) = shells
+        .iter()
+        .filter_map(|m| m.aabb())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |a, b| {
+            (a.0.min(b.min.x), a.1.max(b.max.x))
+        });
+    let width = hi - lo;
+    let (mut med, mut lat, mut inter) = (
+        SurfaceMesh::default(),
+        SurfaceMesh::default(),
+        SurfaceMesh::default(),
+    );
+    for shell in shells {
+        let Some(b) = shell.aabb() else { continue };
+        let straddles = b.min.x < mid && b.max.x > mid;
+        let narrow = b.extent().x < width_fraction * width;
+        let normal = |i: usize| shell.triangle_area_normal(i).try_normalize(0.0);
+        let kept = |i: usize| normal(i).is_some_and(|n| keep(shell.triangle_centroid(i), n));
+        if straddles && narrow {
+            inter.append(
+                &shell.filter_triangles(|i| normal(i).is_some_and(|n| whole(&b, n)) || kept(i)),
+            );
+            continue;
+        }
+        let medial = |i: usize| side.is_medial(shell.triangle_centroid(i).x - mid);
+        med.append(&shell.filter_triangles(|i| kept(i) && medial(i)));
+        lat.append(&shell.filter_triangles(|i| kept(i) && !medial(i)));
+    }
+    (med, lat, inter)
+}
+
 impl ContactSurfaces {
     /// Cuts the surfaces out of a loaded prosthesis.
     pub fn new(p: &Prosthesis, s: &CropSettings) -> Self {
@@ -87,47 +136,17 @@ impl ContactSurfaces {
         // away from the flexion axis or upwards, so the crop above would drop them: a post
         // keeps every triangle not facing down, a cam (an intercondylar femoral part wholly
         // behind the knee centre) every triangle.
-        let femur_whole = |b: &Aabb, _: Vector3<f64>| b.max.z < axis_point.z;
-        let tibia_whole = |_: &Aabb, n: Vector3<f64>| n.y > -s.tibia_min_up;
-        let split = |shells: &[SurfaceMesh],
-                     keep: &dyn Fn(Point3<f64>, Vector3<f64>) -> bool,
-                     whole: &dyn Fn(&Aabb, Vector3<f64>) -> bool| {
-            let width = shells
-                .iter()
-                .filter_map(|m| m.aabb())
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |a, b| {
-                    (a.0.min(b.min.x), a.1.max(b.max.x))
-                });
-            let width = width.1 - width.0;
-            let (mut med, mut lat, mut inter) = (
-                SurfaceMesh::default(),
-                SurfaceMesh::default(),
-                SurfaceMesh::default(),
-            );
-            for shell in shells {
-                let Some(b) = shell.aabb() else { continue };
-                let straddles = b.min.x < mid && b.max.x > mid;
-                let narrow = b.extent().x < s.intercondylar_width_fraction * width;
-                let kept = |i: usize| {
-                    let an = shell.triangle_area_normal(i);
-                    an.try_normalize(0.0)
-                        .is_some_and(|n| keep(shell.triangle_centroid(i), n))
-                };
-                if straddles && narrow {
-                    inter.append(&shell.filter_triangles(|i| {
-                        let whole_kept = shell
-                            .triangle_area_normal(i)
-                            .try_normalize(0.0)
-                            .is_some_and(|n| !s.crop || whole(&b, n));
-                        whole_kept || kept(i)
-                    }));
-                    continue;
-                }
-                let medial = |i: usize| p.side.is_medial(shell.triangle_centroid(i).x - mid);
-                med.append(&shell.filter_triangles(|i| kept(i) && medial(i)));
-                lat.append(&shell.filter_triangles(|i| kept(i) && !medial(i)));
-            }
-            (med, lat, inter)
+        let femur_whole = |b: &Aabb, _: Vector3<f64>| !s.crop || b.max.z < axis_point.z;
+        let tibia_whole = |_: &Aabb, n: Vector3<f64>| !s.crop || n.y > -s.tibia_min_up;
+        let split = |shells: &[SurfaceMesh], keep: &TriangleTest, whole: &ShellTest| {
+            split_shells(
+                shells,
+                mid,
+                p.side,
+                s.intercondylar_width_fraction,
+                keep,
+                whole,
+            )
         };
         let (femur_medial, femur_lateral, femur_intercondylar) =
             split(&p.femur.shells, &femur_keep, &femur_whole);
