@@ -82,6 +82,8 @@ pub struct ArticularContact {
     settings: ElasticFoundationSettings,
     candidates: Vec<u32>,
     culled_at: Option<Isometry3<f64>>,
+    active: Vec<u32>,
+    activated_at: Option<Isometry3<f64>>,
 }
 
 impl ArticularContact {
@@ -121,12 +123,19 @@ impl ArticularContact {
             settings: *settings,
             candidates: Vec::new(),
             culled_at: None,
+            active: Vec::new(),
+            activated_at: None,
         })
     }
 
-    /// Elements currently evaluated every step.
+    /// Elements within the search margin at the last rebuild of the candidate set.
     pub fn candidate_count(&self) -> usize {
         self.candidates.len()
+    }
+
+    /// Elements currently evaluated every step: the candidates within the active margin.
+    pub fn active_count(&self) -> usize {
+        self.active.len()
     }
 
     /// The compliant surface's height field.
@@ -144,16 +153,22 @@ impl ArticularContact {
         Some((depth, c, s))
     }
 
-    /// Rebuilds the candidate set if the bodies have moved enough since the last rebuild.
-    fn refresh_candidates(&mut self, relative: &Isometry3<f64>) {
-        if let Some(at) = &self.culled_at {
-            let centre = self.elements.centre;
-            let shift = (relative * centre - at * centre).norm();
-            let turn = (relative.rotation * at.rotation.inverse()).angle();
-            let moved = shift + turn * self.elements.radius_m;
-            if moved < RECULL_FRACTION * self.settings.search_margin_m {
-                return;
-            }
+    /// An upper bound on how far any element has moved relative to the compliant body between
+    /// the relative poses `at` and `relative` (m).
+    fn moved_since(&self, relative: &Isometry3<f64>, at: &Isometry3<f64>) -> f64 {
+        let centre = self.elements.centre;
+        let shift = (relative * centre - at * centre).norm();
+        let turn = (relative.rotation * at.rotation.inverse()).angle();
+        shift + turn * self.elements.radius_m
+    }
+
+    /// Rebuilds the candidate set if the bodies have moved enough since the last rebuild;
+    /// `true` if it did.
+    fn refresh_candidates(&mut self, relative: &Isometry3<f64>) -> bool {
+        if let Some(at) = &self.culled_at
+            && self.moved_since(relative, at) < RECULL_FRACTION * self.settings.search_margin_m
+        {
+            return false;
         }
         let margin = self.settings.search_margin_m;
         let facing = self.settings.min_facing_cos;
@@ -179,6 +194,46 @@ impl ArticularContact {
             }
         }
         self.culled_at = Some(*relative);
+        true
+    }
+
+    /// Rebuilds the active set — the candidates within the active margin of the surface — if
+    /// the candidate set was rebuilt or the bodies have moved a third of that margin since.
+    /// An element left out was farther from the surface than the margin, so it cannot have
+    /// reached it before the next rebuild: the loads are those of all candidates, element for
+    /// element, at a fraction of the cost (most candidates of a conforming patch hover above
+    /// it).
+    fn refresh_active(&mut self, relative: &Isometry3<f64>, candidates_rebuilt: bool) {
+        let margin = self
+            .settings
+            .active_margin_m
+            .min(self.settings.search_margin_m);
+        if !candidates_rebuilt
+            && let Some(at) = &self.activated_at
+            && self.moved_since(relative, at) < RECULL_FRACTION * margin
+        {
+            return;
+        }
+        self.active.clear();
+        let (to_grid, offset) = self.surface.coordinates_map(relative);
+        for &i in &self.candidates {
+            let e = &self.elements.elements[i as usize];
+            let g = to_grid * e.position.coords + offset;
+            if !self
+                .surface
+                .height_m(g.x, g.y)
+                .is_some_and(|h| h - g.z > -margin)
+            {
+                continue;
+            }
+            if self
+                .depth(&(relative * e.position))
+                .is_some_and(|(depth, _, _)| depth > -margin)
+            {
+                self.active.push(i);
+            }
+        }
+        self.activated_at = Some(*relative);
     }
 
     /// The load of the contact at the bodies' current states; with `field`, every loaded
@@ -190,11 +245,12 @@ impl ArticularContact {
         mut field: Option<&mut Vec<PressureElement>>,
     ) -> ContactLoad {
         let relative = compliant.pose.inverse() * rigid.pose;
-        self.refresh_candidates(&relative);
+        let rebuilt = self.refresh_candidates(&relative);
+        self.refresh_active(&relative, rebuilt);
         let facing = self.settings.min_facing_cos;
         let mut acc = Accumulator::default();
         let (to_grid, offset) = self.surface.coordinates_map(&relative);
-        for &i in &self.candidates {
+        for &i in &self.active {
             let e = &self.elements.elements[i as usize];
             // Cheap rejection of the many candidates above the surface: the height alone.
             let g = to_grid * e.position.coords + offset;

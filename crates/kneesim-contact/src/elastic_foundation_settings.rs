@@ -19,6 +19,9 @@ pub struct ElasticFoundationSettings {
     /// Elements within this gap of the compliant surface are kept as candidates; the set is
     /// rebuilt when the bodies have moved a third of it relative to each other (m).
     pub search_margin_m: f64,
+    /// Of the candidates, only those within this gap are evaluated each step; that set is
+    /// rebuilt when the bodies have moved a third of it (m; at most `search_margin_m`).
+    pub active_margin_m: f64,
     /// Hunt–Crossley damping `β` (s/m): the contact's normal force is `F(δ)·(1 + β·δ̇)`
     /// (linearised: a damper `c = β·F` along the normal, and the same ratio `c/k` about the
     /// tilt axes), so the damping vanishes with the load.
@@ -34,7 +37,8 @@ impl Default for ElasticFoundationSettings {
             law: FoundationLaw::Nonlinear,
             grid_cell_m: 2.5e-4,
             max_element_area_m2: 0.25e-6,
-            search_margin_m: 0.5e-3,
+            search_margin_m: 1.0e-3,
+            active_margin_m: 0.1e-3,
             damping_s_per_m: 30.0,
             min_facing_cos: 0.2,
         }
@@ -48,6 +52,7 @@ impl ElasticFoundationSettings {
             ("grid_cell_m", self.grid_cell_m),
             ("max_element_area_m2", self.max_element_area_m2),
             ("search_margin_m", self.search_margin_m),
+            ("active_margin_m", self.active_margin_m),
         ];
         for (name, value) in positive {
             if !(value.is_finite() && value > 0.0) {

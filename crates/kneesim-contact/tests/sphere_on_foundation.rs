@@ -54,11 +54,23 @@ fn exact_force(k: f64, delta: f64) -> f64 {
 }
 
 fn plate_contact(rings: usize, max_element_area_m2: f64) -> ArticularContact {
+    plate_contact_with(
+        rings,
+        max_element_area_m2,
+        ElasticFoundationSettings::default(),
+    )
+}
+
+fn plate_contact_with(
+    rings: usize,
+    max_element_area_m2: f64,
+    base: ElasticFoundationSettings,
+) -> ArticularContact {
     let foundation = ElasticFoundation::new(463e6, 0.46, 5e-3, FoundationLaw::Linear);
     let settings = ElasticFoundationSettings {
         law: FoundationLaw::Linear,
         max_element_area_m2,
-        ..ElasticFoundationSettings::default()
+        ..base
     };
     let frictionless = CoulombFriction {
         static_coefficient: 0.0,
@@ -168,5 +180,42 @@ fn translational_stiffness_predicts_the_force_change() {
         (nearer.force_n.y / predicted - 1.0).abs() < 0.01,
         "{} vs {predicted}",
         nearer.force_n.y
+    );
+}
+
+#[test]
+fn the_active_set_gives_the_loads_of_all_candidates_element_for_element() {
+    // A sphere rolling and bobbing over the plate for 400 small steps: evaluating only the
+    // candidates within the active margin gives the same loads, bit for bit, as evaluating
+    // every candidate each step (active margin = search margin), while evaluating fewer.
+    let all = ElasticFoundationSettings {
+        active_margin_m: ElasticFoundationSettings::default().search_margin_m,
+        ..ElasticFoundationSettings::default()
+    };
+    let mut reference = plate_contact_with(40, 0.04e-6, all);
+    let mut fast = plate_contact(40, 0.04e-6);
+    let ground = at_rest(Isometry3::identity());
+    let (mut loaded, mut fewer) = (0, 0);
+    for k in 0..400 {
+        let t = k as f64 * 2.5e-4;
+        let angle = 2.0 * t;
+        let pose = Isometry3::new(
+            Vector3::new(0.0, R - 5e-5 + 3e-5 * (40.0 * t).sin(), -R * angle),
+            Vector3::x() * angle,
+        );
+        let a = reference.evaluate(&at_rest(pose), &ground, None);
+        let b = fast.evaluate(&at_rest(pose), &ground, None);
+        assert_eq!(a, b, "step {k}");
+        if a.normal_stiffness_n_per_m > 0.0 {
+            loaded += 1;
+        }
+        if fast.active_count() < reference.active_count() {
+            fewer += 1;
+        }
+    }
+    assert!(loaded > 300, "loaded in {loaded} of 400 steps");
+    assert!(
+        fewer > 300,
+        "fewer elements evaluated in only {fewer} of 400 steps"
     );
 }
