@@ -34,8 +34,12 @@ pub struct PressureMapFigure<'a> {
     pub tibia_mesh: Option<&'a SurfaceMesh>,
     /// Prosthesis name, for the titles.
     pub prosthesis: &'a str,
-    /// Top of the colour scale (MPa), shared by the maps of one squat.
-    pub max_pressure_mpa: f64,
+    /// Top of the tibial maps' colour scale (MPa), shared by the tibial maps of one squat.
+    pub tibia_max_mpa: f64,
+    /// Top of the patellar maps' colour scale (MPa), shared by the patellar maps of one squat
+    /// (the patellofemoral patch carries two to three times the tibial pressures, and one
+    /// scale for both left the tibial patches a single dark colour).
+    pub patella_max_mpa: f64,
 }
 
 /// Viewing axes for the patella: right and up in the plane normal to its articular axis,
@@ -57,26 +61,25 @@ impl PressureMapFigure<'_> {
     }
 
     fn colours(
-        &self,
         elements: &[PressureElement],
+        max_mpa: f64,
         coords: impl Fn(&PressureElement) -> (f64, f64),
     ) -> Vec<(f64, f64, Rgb)> {
         elements
             .iter()
             .map(|e| {
                 let (x, y) = coords(e);
-                let c =
-                    ColorScale::Viridis.at_value(e.pressure_pa * 1e-6, 0.0, self.max_pressure_mpa);
+                let c = ColorScale::Viridis.at_value(e.pressure_pa * 1e-6, 0.0, max_mpa);
                 (x, y, c)
             })
             .collect()
     }
 
-    fn colour_bar(&self) -> Option<ColorBar> {
+    fn colour_bar(max_mpa: f64) -> Option<ColorBar> {
         Some(ColorBar {
             label: "pressure (MPa)".into(),
             lo: 0.0,
-            hi: self.max_pressure_mpa,
+            hi: max_mpa,
             scale: ColorScale::Viridis,
         })
     }
@@ -104,11 +107,14 @@ impl PressureMapFigure<'_> {
         let xz = |e: &PressureElement| (e.on_surface.x * 1e3, e.on_surface.z * 1e3);
         for (name, elements) in [("medial", &self.map.medial), ("lateral", &self.map.lateral)] {
             chart.markers.push(
-                MarkerSeries::new(format!("{name} pressure"), self.colours(elements, xz))
-                    .with_shape(MarkerShape::Square, ELEMENT_MARKER),
+                MarkerSeries::new(
+                    format!("{name} pressure"),
+                    Self::colours(elements, self.tibia_max_mpa, xz),
+                )
+                .with_shape(MarkerShape::Square, ELEMENT_MARKER),
             );
         }
-        chart.color_bar = self.colour_bar();
+        chart.color_bar = Self::colour_bar(self.tibia_max_mpa);
         chart
     }
 
@@ -132,11 +138,11 @@ impl PressureMapFigure<'_> {
         chart.markers.push(
             MarkerSeries::new(
                 "patellofemoral pressure",
-                self.colours(&self.map.patellofemoral, project),
+                Self::colours(&self.map.patellofemoral, self.patella_max_mpa, project),
             )
             .with_shape(MarkerShape::Square, ELEMENT_MARKER),
         );
-        chart.color_bar = self.colour_bar();
+        chart.color_bar = Self::colour_bar(self.patella_max_mpa);
         chart
     }
 

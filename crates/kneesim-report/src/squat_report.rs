@@ -5,7 +5,7 @@ use std::path::Path;
 use kneesim_analytic::{Fekete2013Forces, Fekete2013Squat};
 use kneesim_plot::{LineChart, Rgb, Series, SeriesStyle, write_atomically};
 use kneesim_slideroll::{ChiBin, Settings, SlideRollAnalysis};
-use kneesim_trajectory::{ForceRow, Sample, Trajectory};
+use kneesim_trajectory::{ForceRow, PressureElement, Sample, Trajectory};
 
 use kneesim_mesh::SurfaceMesh;
 
@@ -44,22 +44,15 @@ pub struct WrittenReport {
 /// leave the patch itself one colour.
 const PRESSURE_SCALE_QUANTILE: f64 = 0.99;
 
-/// Writes a [`PressureMapFigure`] for each pressure map of the trajectory (compliant contact).
-fn write_pressure_maps(
-    tr: &Trajectory,
-    analysis: &SlideRollAnalysis,
-    tibia_mesh: Option<&SurfaceMesh>,
-    dir: &Path,
-) -> Result<(), ReportError> {
-    let mut pressures: Vec<f64> = tr
-        .pressure_maps
-        .iter()
-        .flat_map(|m| m.medial.iter().chain(&m.lateral).chain(&m.patellofemoral))
+/// The top of a colour scale for these elements' pressures (MPa): their
+/// [`PRESSURE_SCALE_QUANTILE`], at least 1 MPa.
+fn scale_top<'a>(elements: impl Iterator<Item = &'a PressureElement>) -> f64 {
+    let mut pressures: Vec<f64> = elements
         .map(|e| e.pressure_pa * 1e-6)
         .filter(|p| p.is_finite())
         .collect();
     pressures.sort_by(f64::total_cmp);
-    let top = pressures
+    pressures
         .get(
             ((pressures.len() as f64 - 1.0) * PRESSURE_SCALE_QUANTILE)
                 .round()
@@ -67,14 +60,30 @@ fn write_pressure_maps(
         )
         .copied()
         .unwrap_or(1.0)
-        .max(1.0);
+        .max(1.0)
+}
+
+/// Writes a [`PressureMapFigure`] for each pressure map of the trajectory (compliant contact).
+fn write_pressure_maps(
+    tr: &Trajectory,
+    analysis: &SlideRollAnalysis,
+    tibia_mesh: Option<&SurfaceMesh>,
+    dir: &Path,
+) -> Result<(), ReportError> {
+    let tibia = scale_top(
+        tr.pressure_maps
+            .iter()
+            .flat_map(|m| m.medial.iter().chain(&m.lateral)),
+    );
+    let patella = scale_top(tr.pressure_maps.iter().flat_map(|m| &m.patellofemoral));
     for map in &tr.pressure_maps {
         PressureMapFigure {
             map,
             analysis,
             tibia_mesh,
             prosthesis: &tr.prosthesis,
-            max_pressure_mpa: top,
+            tibia_max_mpa: tibia,
+            patella_max_mpa: patella,
         }
         .write(dir)?;
     }
