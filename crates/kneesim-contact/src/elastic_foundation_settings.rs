@@ -13,8 +13,12 @@ pub struct ElasticFoundationSettings {
     /// Spacing of the height-field grid of the compliant surface (m).
     pub grid_cell_m: f64,
     /// Femoral triangles larger than this are split into smaller query elements (m²), up to
-    /// 8 × 8 per triangle: the contact patch of a conforming knee at 800 N is a few tens of
-    /// square millimetres, so elements of 0.25 mm² resolve its pressure.
+    /// 8 × 8 per triangle. The contact patch of a conforming knee at 800 N is a few tens of
+    /// square millimetres; what sets the size is the ripple of the load as the lattice of
+    /// elements slides through the patch ("cogging"): on the default stand-in (2 mm
+    /// triangles) 0.25 mm² left a forced vibration of the leg at ~33 Hz (centre of pressure
+    /// 0.069 mm rms, unsmoothed χ_path bins differing by a median 0.064), 0.15 mm² takes it to
+    /// 0.021 mm (0.045) for 1.8 × the cost.
     pub max_element_area_m2: f64,
     /// Elements within this gap of the compliant surface are kept as candidates; the set is
     /// rebuilt when the bodies have moved a third of it relative to each other (m).
@@ -36,7 +40,7 @@ impl Default for ElasticFoundationSettings {
         Self {
             law: FoundationLaw::Nonlinear,
             grid_cell_m: 2.5e-4,
-            max_element_area_m2: 0.25e-6,
+            max_element_area_m2: 0.15e-6,
             search_margin_m: 1.0e-3,
             active_margin_m: 0.1e-3,
             damping_s_per_m: 30.0,

@@ -219,3 +219,109 @@ fn the_active_set_gives_the_loads_of_all_candidates_element_for_element() {
         "fewer elements evaluated in only {fewer} of 400 steps"
     );
 }
+
+/// A flat rigid plate of `cell` m squares (two triangles each) at y = 0 facing −y, |x|, |z| ≤
+/// 12 mm.
+fn facing_down_plate(cell: f64) -> SurfaceMesh {
+    let n = (0.024 / cell).round() as usize;
+    let mut vertices = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            vertices.push(Point3::new(
+                -0.012 + cell * i as f64,
+                0.0,
+                -0.012 + cell * j as f64,
+            ));
+        }
+    }
+    let id = |i: usize, j: usize| (j * (n + 1) + i) as u32;
+    let mut triangles = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            triangles.push([id(i, j), id(i + 1, j), id(i, j + 1)]);
+            triangles.push([id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)]);
+        }
+    }
+    SurfaceMesh::new(vertices, triangles)
+}
+
+/// Peak-to-peak force ripple (fraction of the mean) and centre-of-pressure wander (m) of a
+/// flat plate of 2 mm squares slid 4 mm over a compliant dome (R 20 mm, a smooth height field)
+/// at a constant 50 µm depth, with surface elements of at most `max_element_area_m2`.
+fn sliding_ripple(max_element_area_m2: f64) -> (f64, f64) {
+    let mut dome = kneesim_mesh::SphereCap {
+        radius_m: R,
+        polar_angle_max: 0.5,
+        rings: 120,
+    }
+    .mesh();
+    dome.rotate(&nalgebra::Rotation3::from_axis_angle(
+        &Vector3::x_axis(),
+        std::f64::consts::PI,
+    ));
+    let foundation = ElasticFoundation::new(463e6, 0.46, 5e-3, FoundationLaw::Nonlinear);
+    let settings = ElasticFoundationSettings {
+        max_element_area_m2,
+        ..ElasticFoundationSettings::default()
+    };
+    let frictionless = CoulombFriction {
+        static_coefficient: 0.0,
+        dynamic_coefficient: 0.0,
+        stiction_velocity_m_s: 1e-3,
+        transition_velocity_m_s: 2e-3,
+    };
+    let mut contact = ArticularContact::new(
+        "dome",
+        &facing_down_plate(2e-3),
+        &dome,
+        Vector3::y(),
+        foundation,
+        frictionless,
+        &settings,
+    )
+    .unwrap();
+    let ground = at_rest(Isometry3::identity());
+    let (mut forces, mut cop) = (Vec::new(), Vec::new());
+    for k in 0..400 {
+        let z = k as f64 * 1e-5 - 2e-3;
+        let load = contact.evaluate(
+            &at_rest(Isometry3::translation(0.0, R - 5e-5, z)),
+            &ground,
+            None,
+        );
+        forces.push(load.force_n.y);
+        cop.push(load.centre_of_pressure.z);
+    }
+    let span = |v: &[f64]| {
+        v.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+            - v.iter().cloned().fold(f64::INFINITY, f64::min)
+    };
+    let mean = forces.iter().sum::<f64>() / forces.len() as f64;
+    (span(&forces) / mean, span(&cop))
+}
+
+#[test]
+fn a_plate_sliding_over_the_layer_ripples_less_the_finer_its_elements() {
+    // The exact load is constant; the sum over the plate's elements as their lattice slides
+    // through the patch ripples ("cogging"), less the finer the elements (the rest is the
+    // height field's 0.25 mm grid and the plate's own 2 mm triangles). In the squat that
+    // ripple, at the rate the femur's elements pass through the patch, drove a 33 Hz
+    // vibration of the leg at 0.25 mm² (the default is finer).
+    let ripples: Vec<(f64, f64)> = [0.25e-6, 0.15e-6, 0.06e-6]
+        .iter()
+        .map(|&a| sliding_ripple(a))
+        .collect();
+    println!("force ripple / centre-of-pressure wander at 0.25, 0.15, 0.06 mm²: {ripples:?}");
+    assert!(
+        ripples
+            .windows(2)
+            .all(|w| w[1].0 < w[0].0 && w[1].1 < w[0].1),
+        "{ripples:?}"
+    );
+    let default = sliding_ripple(ElasticFoundationSettings::default().max_element_area_m2);
+    assert!(
+        default.0 < 0.8 * ripples[0].0,
+        "{default:?} vs {:?}",
+        ripples[0]
+    );
+}
