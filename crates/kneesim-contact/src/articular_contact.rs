@@ -7,7 +7,7 @@ use nalgebra::{Isometry3, Point3, Vector3};
 
 use crate::{
     ContactError, ContactStiffness, CoulombFriction, ElasticFoundation, ElasticFoundationSettings,
-    HeightField, SurfaceElements,
+    HeightField, SurfaceElement, SurfaceElements,
 };
 
 /// The candidate set is rebuilt once the relative motion since the last rebuild could have
@@ -153,6 +153,30 @@ impl ArticularContact {
         Some((depth, c, s))
     }
 
+    /// The surface sample above element `e` if the element lies within `margin` of the surface
+    /// (perpendicular depth > −margin), the bodies at `relative`; `grid` is the map to grid
+    /// coordinates at that pose. A height-only test rejects most elements first: the
+    /// perpendicular depth is at most the vertical one.
+    #[inline]
+    fn within(
+        &self,
+        e: &SurfaceElement,
+        relative: &Isometry3<f64>,
+        grid: (&nalgebra::Matrix3<f64>, &Vector3<f64>),
+        margin: f64,
+    ) -> Option<crate::SurfaceSample> {
+        let g = grid.0 * e.position.coords + grid.1;
+        if !self
+            .surface
+            .height_m(g.x, g.y)
+            .is_some_and(|h| h - g.z > -margin)
+        {
+            return None;
+        }
+        self.depth(&(relative * e.position))
+            .and_then(|(depth, _, s)| (depth > -margin).then_some(s))
+    }
+
     /// An upper bound on how far any element has moved relative to the compliant body between
     /// the relative poses `at` and `relative` (m).
     fn moved_since(&self, relative: &Isometry3<f64>, at: &Isometry3<f64>) -> f64 {
@@ -176,18 +200,7 @@ impl ArticularContact {
         let (to_grid, offset) = self.surface.coordinates_map(relative);
         let rotation = relative.rotation.to_rotation_matrix();
         for (i, e) in self.elements.elements.iter().enumerate() {
-            let g = to_grid * e.position.coords + offset;
-            // The perpendicular depth is at most the vertical one.
-            if !self
-                .surface
-                .height_m(g.x, g.y)
-                .is_some_and(|h| h - g.z > -margin)
-            {
-                continue;
-            }
-            let p = relative * e.position;
-            if let Some((depth, _, s)) = self.depth(&p)
-                && depth > -margin
+            if let Some(s) = self.within(e, relative, (&to_grid, &offset), margin)
                 && (rotation * e.normal).dot(&s.normal) <= -facing
             {
                 self.candidates.push(i as u32);
@@ -218,17 +231,9 @@ impl ArticularContact {
         let (to_grid, offset) = self.surface.coordinates_map(relative);
         for &i in &self.candidates {
             let e = &self.elements.elements[i as usize];
-            let g = to_grid * e.position.coords + offset;
-            if !self
-                .surface
-                .height_m(g.x, g.y)
-                .is_some_and(|h| h - g.z > -margin)
-            {
-                continue;
-            }
             if self
-                .depth(&(relative * e.position))
-                .is_some_and(|(depth, _, _)| depth > -margin)
+                .within(e, relative, (&to_grid, &offset), margin)
+                .is_some()
             {
                 self.active.push(i);
             }
