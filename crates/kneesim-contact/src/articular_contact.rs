@@ -143,25 +143,23 @@ impl ArticularContact {
         &self.surface
     }
 
-    /// Penetration `δ` (m, > 0 inside) of a point given in the compliant body's frame, with
-    /// the surface sample above it; `None` beyond the rim.
+    /// Penetration `δ` (m, > 0 inside) of a point given in grid coordinates
+    /// ([`HeightField::coordinates`]), with the surface sample above it; `None` beyond the rim.
     #[inline]
-    fn depth(&self, p: &Point3<f64>) -> Option<(f64, Vector3<f64>, crate::SurfaceSample)> {
-        let c = self.surface.coordinates(p);
+    fn depth(&self, c: &Vector3<f64>) -> Option<(f64, crate::SurfaceSample)> {
         let s = self.surface.sample(c.x, c.y)?;
         let depth = (s.height_m - c.z) * s.normal.dot(&self.surface.up());
-        Some((depth, c, s))
+        Some((depth, s))
     }
 
     /// The surface sample above element `e` if the element lies within `margin` of the surface
-    /// (perpendicular depth > −margin), the bodies at `relative`; `grid` is the map to grid
-    /// coordinates at that pose. A height-only test rejects most elements first: the
+    /// (perpendicular depth > −margin); `grid` is the map from the rigid body's frame to grid
+    /// coordinates at the bodies' relative pose. A height-only test rejects most elements first: the
     /// perpendicular depth is at most the vertical one.
     #[inline]
     fn within(
         &self,
         e: &SurfaceElement,
-        relative: &Isometry3<f64>,
         grid: (&nalgebra::Matrix3<f64>, &Vector3<f64>),
         margin: f64,
     ) -> Option<crate::SurfaceSample> {
@@ -173,8 +171,8 @@ impl ArticularContact {
         {
             return None;
         }
-        self.depth(&(relative * e.position))
-            .and_then(|(depth, _, s)| (depth > -margin).then_some(s))
+        self.depth(&g)
+            .and_then(|(depth, s)| (depth > -margin).then_some(s))
     }
 
     /// An upper bound on how far any element has moved relative to the compliant body between
@@ -200,7 +198,7 @@ impl ArticularContact {
         let (to_grid, offset) = self.surface.coordinates_map(relative);
         let rotation = relative.rotation.to_rotation_matrix();
         for (i, e) in self.elements.elements.iter().enumerate() {
-            if let Some(s) = self.within(e, relative, (&to_grid, &offset), margin)
+            if let Some(s) = self.within(e, (&to_grid, &offset), margin)
                 && (rotation * e.normal).dot(&s.normal) <= -facing
             {
                 self.candidates.push(i as u32);
@@ -231,10 +229,7 @@ impl ArticularContact {
         let (to_grid, offset) = self.surface.coordinates_map(relative);
         for &i in &self.candidates {
             let e = &self.elements.elements[i as usize];
-            if self
-                .within(e, relative, (&to_grid, &offset), margin)
-                .is_some()
-            {
+            if self.within(e, (&to_grid, &offset), margin).is_some() {
                 self.active.push(i);
             }
         }
@@ -262,10 +257,10 @@ impl ArticularContact {
             if !self.surface.height_m(g.x, g.y).is_some_and(|h| h > g.z) {
                 continue;
             }
-            let p = relative * e.position;
-            let Some((depth, c, s)) = self.depth(&p) else {
+            let Some((depth, s)) = self.depth(&g) else {
                 continue;
             };
+            let c = g;
             // The element's footprint on the compliant surface carries the pressure.
             let cos = -(relative.rotation * e.normal).dot(&s.normal);
             if !(depth > 0.0) || cos < facing {
