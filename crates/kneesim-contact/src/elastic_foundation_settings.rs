@@ -26,9 +26,11 @@ pub struct ElasticFoundationSettings {
     /// Of the candidates, only those within this gap are evaluated each step; that set is
     /// rebuilt when the bodies have moved a third of it (m; at most `search_margin_m`).
     pub active_margin_m: f64,
-    /// Hunt–Crossley damping `β` (s/m): the contact's normal force is `F(δ)·(1 + β·δ̇)`
-    /// (linearised: a damper `c = β·F` along the normal, and the same ratio `c/k` about the
-    /// tilt axes), so the damping vanishes with the load.
+    /// Hunt–Crossley damping `β` (s/m): each element's pressure is `p(δ)·(1 + β·δ̇)`, so the
+    /// damping vanishes with the load. Linearised for the contact joint as `β·Σ pᵢAᵢ·gᵢgᵢᵀ`
+    /// about its pivot ([`ContactLoad::pressure_tensor`](crate::ContactLoad::pressure_tensor)):
+    /// `≈ β·F` along the normal, and on the tangential and tilt axes what the patch's normals
+    /// make of it.
     pub damping_s_per_m: f64,
     /// An element loads the surface only if its normal opposes the surface's by at least this
     /// cosine, and the surface's triangles count only if they face its axis by this cosine.
