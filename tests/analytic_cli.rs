@@ -7,7 +7,9 @@
 //! analytic_cli` alone builds no examples) the CLI checks are skipped with a message and the
 //! library checks still run.
 
-use std::path::PathBuf;
+mod example_binaries;
+
+use example_binaries::example_binary;
 use std::process::Command;
 
 use kneesim::analytic::{
@@ -46,18 +48,9 @@ fn facade_end_to_end() {
     assert!((t.fekete.fpf_bw - 4.941613).abs() < 1e-6);
 }
 
-fn example_binary() -> Option<PathBuf> {
-    let exe = std::env::current_exe().ok()?;
-    let profile_dir = exe.parent()?.parent()?;
-    let path = profile_dir
-        .join("examples")
-        .join(format!("analytic{}", std::env::consts::EXE_SUFFIX));
-    path.is_file().then_some(path)
-}
-
 #[test]
 fn example_csv_table_and_plots() {
-    let Some(bin) = example_binary() else {
+    let Some(bin) = example_binary("analytic") else {
         eprintln!("examples/analytic not built (run `cargo test` for the whole package); skipped");
         return;
     };

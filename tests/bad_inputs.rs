@@ -9,6 +9,7 @@
 //! test`; see `tests/analytic_cli.rs`); if it has not been built they are skipped with a note.
 
 mod common;
+mod example_binaries;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -485,14 +486,9 @@ fn every_corpus_case_gives_its_typed_error_naming_file_and_fix() {
     assert!(failures.is_empty(), "\n{}", failures.join("\n"));
 }
 
+/// The `squat` example beside this test binary, if `cargo test` built it.
 fn squat_binary() -> Option<PathBuf> {
-    let exe = std::env::current_exe().ok()?;
-    let path = exe
-        .parent()?
-        .parent()?
-        .join("examples")
-        .join(format!("squat{}", std::env::consts::EXE_SUFFIX));
-    path.is_file().then_some(path)
+    example_binaries::example_binary("squat")
 }
 
 /// Runs the CLI on `input` with a fresh `--out`; errors describe what it did wrong.

@@ -7,24 +7,16 @@
 //! test`); without it they are skipped with a note.
 
 mod batch_support;
+mod example_binaries;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use example_binaries::example_binary;
 use kneesim::batch::{
     BatchError, BatchRunner, DEFAULT_MAX_RUNS, RunRecord, Shard, Silent, Study, collect_records,
 };
 use kneesim::design::ProsthesisDesign;
-
-fn example_binary(name: &str) -> Option<PathBuf> {
-    let exe = std::env::current_exe().ok()?;
-    let path = exe
-        .parent()?
-        .parent()?
-        .join("examples")
-        .join(format!("{name}{}", std::env::consts::EXE_SUFFIX));
-    path.is_file().then_some(path)
-}
 
 /// Ten values for each of nine swept keys: 10⁹ runs per prosthesis.
 fn billion_run_sweep() -> String {

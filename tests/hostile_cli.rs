@@ -3,17 +3,14 @@
 //! `target/<profile>/examples/` (built by `cargo test`); without them the checks are skipped
 //! with a note.
 
+mod example_binaries;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// The example `name`, or `None` with a note that these checks are skipped.
 fn example_binary(name: &str) -> Option<PathBuf> {
-    let exe = std::env::current_exe().ok()?;
-    let path = exe
-        .parent()?
-        .parent()?
-        .join("examples")
-        .join(format!("{name}{}", std::env::consts::EXE_SUFFIX));
-    let found = path.is_file().then_some(path);
+    let found = example_binaries::example_binary(name);
     if found.is_none() {
         eprintln!("{name} example not built (run `cargo test` for the workspace): skipped");
     }

@@ -6,6 +6,8 @@
 //! `tests/batch_determinism.rs`.)
 
 use std::collections::BTreeMap;
+mod example_binaries;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -93,14 +95,9 @@ fn two_concurrent_runs_write_identical_files() {
     assert_eq!(prov.settings["squat"]["max_time_s"], 0.25);
 }
 
+/// The `squat` example beside this test binary, if `cargo test` built it.
 fn squat_binary() -> Option<PathBuf> {
-    let exe = std::env::current_exe().ok()?;
-    let path = exe
-        .parent()?
-        .parent()?
-        .join("examples")
-        .join(format!("squat{}", std::env::consts::EXE_SUFFIX));
-    path.is_file().then_some(path)
+    example_binaries::example_binary("squat")
 }
 
 #[test]

@@ -8,9 +8,12 @@
 //! `KNEESIM_REQUIRE_SLURM=1` (set by `.ci/run`, which installs SLURM), when it fails instead.
 
 mod batch_support;
+mod example_binaries;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
+
+use example_binaries::example_binary;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -34,12 +37,6 @@ fn find(tool: &str) -> Option<PathBuf> {
         .chain(["/usr/sbin", "/usr/bin", "/sbin"].map(PathBuf::from))
         .map(|d| d.join(tool))
         .find(|p| p.is_file())
-}
-
-fn example_binary(name: &str) -> Option<PathBuf> {
-    let exe = std::env::current_exe().ok()?;
-    let path = exe.parent()?.parent()?.join("examples").join(name);
-    path.is_file().then_some(path)
 }
 
 /// 90 % of the machine's memory (MB), so the node offers what the script's `--mem-per-cpu`

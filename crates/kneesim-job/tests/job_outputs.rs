@@ -26,15 +26,20 @@ fn names(dir: &std::path::Path) -> Vec<String> {
     n
 }
 
+/// The default squat cut at 0.06 s: the load ramped on and a little of the hold.
+fn short_squat() -> SquatSettings {
+    SquatSettings {
+        max_time_s: 0.06,
+        ..SquatSettings::default()
+    }
+}
+
 #[test]
 fn a_stopped_run_replaces_a_complete_one_as_a_whole() {
     let tmp = tempfile::tempdir().unwrap();
     let p = coarse(tmp.path());
     let out = tmp.path().join("out");
-    let short = SquatSettings {
-        max_time_s: 0.06,
-        ..SquatSettings::default()
-    };
+    let short = short_squat();
     let complete = SquatJob::new(p.clone(), short)
         .run(&out, &mut |_| {})
         .unwrap();
@@ -181,10 +186,7 @@ fn outputs_share_one_mode_and_peaks_leave_out_the_unhealthy_tail() {
     let tmp = tempfile::tempdir().unwrap();
     let p = coarse(tmp.path());
     let out = tmp.path().join("out");
-    let short = SquatSettings {
-        max_time_s: 0.06,
-        ..SquatSettings::default()
-    };
+    let short = short_squat();
     let done = SquatJob::new(p, short).run(&out, &mut |_| {}).unwrap();
     assert_eq!(done.status, JobStatus::Complete);
 
