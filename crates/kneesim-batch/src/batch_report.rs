@@ -105,54 +105,85 @@ fn file_tag(label: &str) -> String {
     format!("-{t}")
 }
 
+/// The figures written so far and those skipped (no data), by file stem.
+struct FigureSink<'a> {
+    dir: &'a Path,
+    figures: Vec<String>,
+    skipped: Vec<String>,
+}
+
+impl FigureSink<'_> {
+    /// Writes `chart` as `<stem>.svg|png`, or records the stem as skipped when there is no chart
+    /// or nothing to draw.
+    fn put(&mut self, chart: Option<LineChart>, stem: String) -> Result<(), BatchError> {
+        let Some(chart) = chart else {
+            self.skipped.push(stem);
+            return Ok(());
+        };
+        match chart.write_both(self.dir, &stem) {
+            Ok(()) => {
+                self.figures.push(stem);
+                Ok(())
+            }
+            Err(PlotError::Empty { .. }) => {
+                self.skipped.push(stem);
+                Ok(())
+            }
+            Err(e) => Err(e.into()),
+        }
+    }
+}
+
 impl BatchReport<'_> {
     /// Writes `summary.csv`, `average.json`, `report.md` and `figures/*.svg|png` into `out`
     /// (every file atomically) and returns the outcome.
     pub fn write(&self, out: &Path) -> Result<BatchOutcome, BatchError> {
-        let plan = self.plan;
-        let records = self.records;
+        let (plan, records) = (self.plan, self.records);
         let figures_dir = out.join("figures");
         std::fs::create_dir_all(&figures_dir).map_err(BatchError::io(&figures_dir))?;
         write_atomically(
             &out.join("summary.csv"),
             summary_csv(plan, records).as_bytes(),
         )?;
-
-        let mut figures = Vec::new();
-        let mut skipped = Vec::new();
-        let mut put = |chart: Option<LineChart>, stem: String| -> Result<(), BatchError> {
-            let Some(chart) = chart else {
-                skipped.push(stem);
-                return Ok(());
-            };
-            match chart.write_both(&figures_dir, &stem) {
-                Ok(()) => {
-                    figures.push(stem);
-                    Ok(())
-                }
-                Err(PlotError::Empty { .. }) => {
-                    skipped.push(stem);
-                    Ok(())
-                }
-                Err(e) => Err(e.into()),
-            }
+        let mut sink = FigureSink {
+            dir: &figures_dir,
+            figures: Vec::new(),
+            skipped: Vec::new(),
         };
+        let averages = self.group_averages(&mut sink)?;
+        self.ligament_figures(&mut sink)?;
+        self.write_average_file(out, &averages)?;
+        let count = |f: fn(&RunStatus) -> bool| records.iter().filter(|r| f(&r.status)).count();
+        let outcome = BatchOutcome {
+            complete: count(|s| matches!(s, RunStatus::Complete)),
+            partial: count(|s| matches!(s, RunStatus::Partial { .. })),
+            failed: count(|s| matches!(s, RunStatus::Failed { .. })),
+            averages,
+            figures: sink.figures,
+        };
+        let md = crate::markdown_report(plan, records, &outcome, &sink.skipped);
+        write_atomically(&out.join("report.md"), md.as_bytes())?;
+        Ok(outcome)
+    }
+
+    /// The averages per group of runs with the same parameters, and their Figs. 4.17–4.19.
+    fn group_averages(&self, sink: &mut FigureSink) -> Result<Vec<GroupAverage>, BatchError> {
         let mut averages = Vec::new();
-        for (label, first, members) in groups(records) {
+        for (label, first, members) in groups(self.records) {
             let tag = file_tag(&label);
             let mut definitions = Vec::new();
             for def in ChiDefinition::ALL {
-                let avg = DefinitionAverage::of(&members, def, &plan.average);
-                put(
+                let avg = DefinitionAverage::of(&members, def, &self.plan.average);
+                sink.put(
                     Some(fig::medial_cubics_chart(&members, def, &avg, &label)),
                     format!("fig4-17-{}{tag}", def.tag()),
                 )?;
-                put(
+                sink.put(
                     fig::average_chart(&avg, &label),
                     format!("fig4-18-{}{tag}", def.tag()),
                 )?;
                 if def == ChiDefinition::ChiPath {
-                    put(
+                    sink.put(
                         fig::literature_chart(&avg, &label),
                         format!("fig4-19-{}{tag}", def.tag()),
                     )?;
@@ -166,7 +197,12 @@ impl BatchReport<'_> {
                 definitions,
             });
         }
-        // Figs. 4.21–4.23: runs that differ only in the ligaments.
+        Ok(averages)
+    }
+
+    /// Figs. 4.21–4.23: runs that differ only in the ligaments.
+    fn ligament_figures(&self, sink: &mut FigureSink) -> Result<(), BatchError> {
+        let records = self.records;
         for without in records.iter().filter(|r| !r.ligaments) {
             let Some(with) = records.iter().find(|r| {
                 r.ligaments && r.stem == without.stem && r.parameters == without.parameters
@@ -174,23 +210,29 @@ impl BatchReport<'_> {
                 continue;
             };
             for def in ChiDefinition::ALL {
-                put(
+                sink.put(
                     Some(fig::ligament_chart(without, with, def)),
                     format!("fig4-21-{}-{}", without.id, def.tag()),
                 )?;
-                put(
+                sink.put(
                     Some(fig::ligament_difference_chart(without, with, def)),
                     format!("ligament-difference-{}-{}", without.id, def.tag()),
                 )?;
             }
         }
+        Ok(())
+    }
 
+    /// `average.json`: the study, the plan's hash, the averaging options, Eq. 4.3 and the
+    /// group averages.
+    fn write_average_file(&self, out: &Path, averages: &[GroupAverage]) -> Result<(), BatchError> {
+        let plan = self.plan;
         let file = AverageFile {
             study: plan.study.clone(),
             plan_hash: plan.hash.clone(),
             options: plan.average.clone(),
             fekete2013_eq_4_3: FEKETE2013_EQ_4_3,
-            groups: averages.clone(),
+            groups: averages.to_vec(),
         };
         let path = out.join("average.json");
         let text = serde_json::to_string_pretty(&file).map_err(|source| BatchError::Json {
@@ -198,17 +240,6 @@ impl BatchReport<'_> {
             source,
         })?;
         write_atomically(&path, text.as_bytes())?;
-
-        let count = |f: fn(&RunStatus) -> bool| records.iter().filter(|r| f(&r.status)).count();
-        let outcome = BatchOutcome {
-            complete: count(|s| matches!(s, RunStatus::Complete)),
-            partial: count(|s| matches!(s, RunStatus::Partial { .. })),
-            failed: count(|s| matches!(s, RunStatus::Failed { .. })),
-            averages,
-            figures,
-        };
-        let md = crate::markdown_report(plan, records, &outcome, &skipped);
-        write_atomically(&out.join("report.md"), md.as_bytes())?;
-        Ok(outcome)
+        Ok(())
     }
 }

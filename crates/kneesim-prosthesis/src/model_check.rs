@@ -46,105 +46,130 @@ impl ModelCheck {
         seated: &SeatedPose,
         tolerance: f64,
     ) -> Result<Self, ProsthesisError> {
-        let connected = |k: ComponentKind| {
-            layout.joints.iter().any(|j| j.body == k)
-                || layout
-                    .force_elements
-                    .iter()
-                    .any(|f| f.body1 == k || f.body2 == k)
-                || layout.contacts.iter().any(|c| c.body1 == k || c.body2 == k)
-        };
-        let unconstrained_bodies = layout
-            .bodies
-            .iter()
-            .map(|b| b.0)
-            .filter(|&k| !connected(k))
-            .collect();
-        let a = &p.anthropometry;
-        let mut massless_bodies = Vec::new();
-        for (k, m) in [
-            (ComponentKind::Femur, &a.femur),
-            (ComponentKind::Tibia, &a.tibia),
-            (ComponentKind::Patella, &a.patella),
-        ] {
-            if !(m.mass > 0.0 && m.inertia.min() > 0.0) {
-                massless_bodies.push(k);
-            }
-        }
-        let pose_of = |k: ComponentKind| match k {
-            ComponentKind::Femur => seated.femur,
-            ComponentKind::Tibia => seated.tibia,
-            ComponentKind::Patella => seated.patella,
-        };
-        let intersects = |a: ComponentKind, b: ComponentKind| -> Result<bool, ProsthesisError> {
-            let ma = to_trimesh(&p.component(a).mesh)?;
-            let mb = to_trimesh(&p.component(b).mesh)?;
-            let (pa, pb) = (to_pose(&pose_of(a)), to_pose(&pose_of(b)));
-            // GJK can report nearly parallel triangles a micrometre apart (conforming open
-            // surfaces of real implants) as intersecting: an intersection counts only where
-            // the contact query confirms a penetration.
-            Ok(
-                query::intersection_test(&pa, &ma, &pb, &mb).is_ok_and(|r| r.intersecting)
-                    && query::contact(&pa, &ma, &pb, &mb, 0.0)
-                        .is_ok_and(|c| c.is_some_and(|c| c.dist <= 0.0)),
-            )
-        };
-        let mut initial_penetrations = Vec::new();
-        for (a, b) in [
-            (ComponentKind::Femur, ComponentKind::Tibia),
-            (ComponentKind::Femur, ComponentKind::Patella),
-        ] {
-            if intersects(a, b)? {
-                initial_penetrations.push(format!("{}–{}", a.name(), b.name()));
-            }
-        }
-        let gap = |m1: &kneesim_mesh::SurfaceMesh,
-                   p1: &Isometry3<f64>,
-                   m2: &kneesim_mesh::SurfaceMesh,
-                   p2: &Isometry3<f64>| {
-            let (a, b) = (to_trimesh(m1)?, to_trimesh(m2)?);
-            Ok::<f64, ProsthesisError>(
-                query::distance(&to_pose(p1), &a, &to_pose(p2), &b)
-                    .map_or(f64::INFINITY, |d| d.distance),
-            )
-        };
-        let mut missing_contacts = Vec::new();
-        for (name, m1, m2, p2) in [
-            (
-                "femur–tibia medial",
-                &surfaces.femur_medial,
-                &surfaces.tibia_medial,
-                seated.tibia,
-            ),
-            (
-                "femur–tibia lateral",
-                &surfaces.femur_lateral,
-                &surfaces.tibia_lateral,
-                seated.tibia,
-            ),
-            (
-                "femur–patella",
-                &surfaces.femur_all(),
-                &surfaces.patella,
-                seated.patella,
-            ),
-        ] {
-            let d = gap(m1, &seated.femur, m2, &p2)?;
-            if !(d <= tolerance) {
-                missing_contacts.push((name.to_string(), d));
-            }
-        }
         let removed_dof = layout.joints.iter().map(|j| j.removed_dof as i64).sum();
         Ok(Self {
             bodies: layout.bodies.len(),
             removed_dof,
             degrees_of_freedom: layout.degrees_of_freedom(),
-            unconstrained_bodies,
-            massless_bodies,
-            initial_penetrations,
-            missing_contacts,
+            unconstrained_bodies: unconstrained_bodies(layout),
+            massless_bodies: massless_bodies(p),
+            initial_penetrations: initial_penetrations(p, seated)?,
+            missing_contacts: missing_contacts(surfaces, seated, tolerance)?,
         })
     }
+}
+
+/// Bodies of the layout that no joint, force element or contact connects.
+fn unconstrained_bodies(layout: &MultibodyLayout) -> Vec<ComponentKind> {
+    let connected = |k: ComponentKind| {
+        layout.joints.iter().any(|j| j.body == k)
+            || layout
+                .force_elements
+                .iter()
+                .any(|f| f.body1 == k || f.body2 == k)
+            || layout.contacts.iter().any(|c| c.body1 == k || c.body2 == k)
+    };
+    layout
+        .bodies
+        .iter()
+        .map(|b| b.0)
+        .filter(|&k| !connected(k))
+        .collect()
+}
+
+/// Bodies without a positive mass and inertia.
+fn massless_bodies(p: &Prosthesis) -> Vec<ComponentKind> {
+    let a = &p.anthropometry;
+    [
+        (ComponentKind::Femur, &a.femur),
+        (ComponentKind::Tibia, &a.tibia),
+        (ComponentKind::Patella, &a.patella),
+    ]
+    .into_iter()
+    .filter(|(_, m)| !(m.mass > 0.0 && m.inertia.min() > 0.0))
+    .map(|(k, _)| k)
+    .collect()
+}
+
+/// The component pairs (femur–tibia, femur–patella) that intersect at the seated pose.
+fn initial_penetrations(
+    p: &Prosthesis,
+    seated: &SeatedPose,
+) -> Result<Vec<String>, ProsthesisError> {
+    let pose_of = |k: ComponentKind| match k {
+        ComponentKind::Femur => seated.femur,
+        ComponentKind::Tibia => seated.tibia,
+        ComponentKind::Patella => seated.patella,
+    };
+    let intersects = |a: ComponentKind, b: ComponentKind| -> Result<bool, ProsthesisError> {
+        let ma = to_trimesh(&p.component(a).mesh)?;
+        let mb = to_trimesh(&p.component(b).mesh)?;
+        let (pa, pb) = (to_pose(&pose_of(a)), to_pose(&pose_of(b)));
+        // GJK can report nearly parallel triangles a micrometre apart (conforming open
+        // surfaces of real implants) as intersecting: an intersection counts only where
+        // the contact query confirms a penetration.
+        Ok(
+            query::intersection_test(&pa, &ma, &pb, &mb).is_ok_and(|r| r.intersecting)
+                && query::contact(&pa, &ma, &pb, &mb, 0.0)
+                    .is_ok_and(|c| c.is_some_and(|c| c.dist <= 0.0)),
+        )
+    };
+    let mut found = Vec::new();
+    for (a, b) in [
+        (ComponentKind::Femur, ComponentKind::Tibia),
+        (ComponentKind::Femur, ComponentKind::Patella),
+    ] {
+        if intersects(a, b)? {
+            found.push(format!("{}–{}", a.name(), b.name()));
+        }
+    }
+    Ok(found)
+}
+
+/// The articular contacts (medial, lateral, patellofemoral) whose surfaces are farther apart
+/// than `tolerance` (m) at the seated pose, with their gaps.
+fn missing_contacts(
+    surfaces: &ContactSurfaces,
+    seated: &SeatedPose,
+    tolerance: f64,
+) -> Result<Vec<(String, f64)>, ProsthesisError> {
+    let gap = |m1: &kneesim_mesh::SurfaceMesh,
+               p1: &Isometry3<f64>,
+               m2: &kneesim_mesh::SurfaceMesh,
+               p2: &Isometry3<f64>| {
+        let (a, b) = (to_trimesh(m1)?, to_trimesh(m2)?);
+        Ok::<f64, ProsthesisError>(
+            query::distance(&to_pose(p1), &a, &to_pose(p2), &b)
+                .map_or(f64::INFINITY, |d| d.distance),
+        )
+    };
+    let mut missing = Vec::new();
+    for (name, m1, m2, p2) in [
+        (
+            "femur–tibia medial",
+            &surfaces.femur_medial,
+            &surfaces.tibia_medial,
+            seated.tibia,
+        ),
+        (
+            "femur–tibia lateral",
+            &surfaces.femur_lateral,
+            &surfaces.tibia_lateral,
+            seated.tibia,
+        ),
+        (
+            "femur–patella",
+            &surfaces.femur_all(),
+            &surfaces.patella,
+            seated.patella,
+        ),
+    ] {
+        let d = gap(m1, &seated.femur, m2, &p2)?;
+        if !(d <= tolerance) {
+            missing.push((name.to_string(), d));
+        }
+    }
+    Ok(missing)
 }
 
 impl std::fmt::Display for ModelCheck {
