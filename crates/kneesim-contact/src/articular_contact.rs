@@ -3,16 +3,14 @@
 
 use kneesim_mesh::SurfaceMesh;
 use kneesim_trajectory::{BodyState, ContactPatch, ContactPoint, ContactSet, PressureElement};
-use nalgebra::{Isometry3, Point3, Vector3};
+use nalgebra::{Point3, Vector3};
 
+use crate::active_set::{ActiveSet, straddle_span};
+use crate::stiffness_sum::StiffnessSum;
 use crate::{
-    ContactError, ContactStiffness, CoulombFriction, ElasticFoundation, ElasticFoundationSettings,
-    HeightField, SurfaceElement, SurfaceElements,
+    ContactError, CoulombFriction, CoveredPart, CullStatistics, ElasticFoundation,
+    ElasticFoundationSettings, HeightField, SurfaceElements,
 };
-
-/// The candidate set is rebuilt once the relative motion since the last rebuild could have
-/// closed this fraction of the search margin.
-const RECULL_FRACTION: f64 = 1.0 / 3.0;
 
 /// The contact's load on the rigid body, its linearisation, and its record.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -35,33 +33,74 @@ pub struct ContactLoad {
     /// rigid body (world). Its translation block's normal part is
     /// [`normal_stiffness_n_per_m`](Self::normal_stiffness_n_per_m) for a flat patch; on a
     /// conforming one its tangential part is what centres the rigid body in the dish.
-    pub stiffness: ContactStiffness,
+    pub stiffness: crate::ContactStiffness,
     /// The same sums weighted by each element's pressure force `pᵢ·Aᵢ` instead of its
     /// stiffness (N, N·m, N·m²; world): per-element Hunt–Crossley damping `pᵢ·(1 + β·δ̇ᵢ)`
     /// resists a relative velocity `[v; ω]` of the rigid body with `β` times this tensor's
     /// `K(o)·[v; ω]`. Its normal part is the pressure resultant's magnitude for a flat patch.
-    pub pressure_tensor: ContactStiffness,
+    pub pressure_tensor: crate::ContactStiffness,
     /// The record: one point at the centre of pressure carrying the whole load, and the patch.
     pub contact: ContactSet,
 }
 
-/// Sums of one evaluation.
+/// Sums of one evaluation, all in the compliant surface's grid frame
+/// ([`HeightField::grid_frame`]); [`ArticularContact::finish`] takes them to the world once.
 #[derive(Default)]
 struct Accumulator {
+    /// `Σ kᵢ` (N/m).
     stiffness: f64,
-    tensor: ContactStiffness,
-    pressure_tensor: ContactStiffness,
+    /// `Σ kᵢ·gᵢ·gᵢᵀ`.
+    tensor: StiffnessSum,
+    /// `Σ pᵢAᵢ·gᵢ·gᵢᵀ`.
+    pressure_tensor: StiffnessSum,
+    /// `Σ pᵢAᵢ·nᵢ` (N).
     force: Vector3<f64>,
+    /// `Σ pᵢAᵢ·(xᵢ × nᵢ)` about the grid origin (N·m).
     moment: Vector3<f64>,
+    /// `Σ pᵢAᵢ` (N).
     weight: f64,
-    world: Vector3<f64>,
+    /// `Σ pᵢAᵢ·xᵢ`: the elements' positions.
+    position: Vector3<f64>,
+    /// `Σ pᵢAᵢ·(uᵢ, vᵢ, hᵢ)`: the points of the compliant surface above them.
     on_surface: Vector3<f64>,
-    grid: nalgebra::Vector2<f64>,
     depth_sum: f64,
     area: f64,
     peak: f64,
     loaded: usize,
     depth: f64,
+}
+
+impl Accumulator {
+    /// Adds a loaded element at `x` (grid frame) under surface normal `n` (grid frame),
+    /// pressed by `depth` over footprint `area` at pressure `pressure`, of stiffness `k`.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn add(
+        &mut self,
+        x: &Vector3<f64>,
+        n: &Vector3<f64>,
+        height_m: f64,
+        depth: f64,
+        area: f64,
+        pressure: f64,
+        k: f64,
+    ) {
+        let w = pressure * area;
+        let m = x.cross(n);
+        self.stiffness += k;
+        self.tensor.add(k, n, &m);
+        self.pressure_tensor.add(w, n, &m);
+        self.force += n * w;
+        self.moment += m * w;
+        self.weight += w;
+        self.position += x * w;
+        self.on_surface += Vector3::new(x.x, x.y, height_m) * w;
+        self.depth_sum += depth * w;
+        self.area += area;
+        self.peak = self.peak.max(pressure);
+        self.loaded += 1;
+        self.depth = self.depth.max(depth);
+    }
 }
 
 /// Elastic-foundation contact of a rigid surface on a compliant layer (Bei & Fregly 2004;
@@ -79,11 +118,9 @@ pub struct ArticularContact {
     surface: HeightField,
     foundation: ElasticFoundation,
     friction: CoulombFriction,
-    settings: ElasticFoundationSettings,
-    candidates: Vec<u32>,
-    culled_at: Option<Isometry3<f64>>,
-    active: Vec<u32>,
-    activated_at: Option<Isometry3<f64>>,
+    min_facing_cos: f64,
+    active: ActiveSet,
+    leaving: Vec<(u32, Option<f64>)>,
 }
 
 impl ArticularContact {
@@ -120,120 +157,30 @@ impl ArticularContact {
             surface,
             foundation,
             friction,
-            settings: *settings,
-            candidates: Vec::new(),
-            culled_at: None,
-            active: Vec::new(),
-            activated_at: None,
+            min_facing_cos: settings.min_facing_cos,
+            active: ActiveSet::new(settings),
+            leaving: Vec::new(),
         })
     }
 
     /// Elements within the search margin at the last rebuild of the candidate set.
     pub fn candidate_count(&self) -> usize {
-        self.candidates.len()
+        self.active.candidate_count()
+    }
+
+    /// The work done since the contact was built.
+    pub fn statistics(&self) -> CullStatistics {
+        self.active.statistics()
     }
 
     /// Elements currently evaluated every step: the candidates within the active margin.
     pub fn active_count(&self) -> usize {
-        self.active.len()
+        self.active.active().len()
     }
 
     /// The compliant surface's height field.
     pub fn surface(&self) -> &HeightField {
         &self.surface
-    }
-
-    /// Penetration `δ` (m, > 0 inside) of a point given in grid coordinates
-    /// ([`HeightField::coordinates`]), with the surface sample above it; `None` beyond the rim.
-    #[inline]
-    fn depth(&self, c: &Vector3<f64>) -> Option<(f64, crate::SurfaceSample)> {
-        let s = self.surface.sample(c.x, c.y)?;
-        let depth = (s.height_m - c.z) * s.normal.dot(&self.surface.up());
-        Some((depth, s))
-    }
-
-    /// The surface sample above element `e` if the element lies within `margin` of the surface
-    /// (perpendicular depth > −margin); `grid` is the map from the rigid body's frame to grid
-    /// coordinates at the bodies' relative pose. A height-only test rejects most elements first: the
-    /// perpendicular depth is at most the vertical one.
-    #[inline]
-    fn within(
-        &self,
-        e: &SurfaceElement,
-        grid: (&nalgebra::Matrix3<f64>, &Vector3<f64>),
-        margin: f64,
-    ) -> Option<crate::SurfaceSample> {
-        let g = grid.0 * e.position.coords + grid.1;
-        if !self
-            .surface
-            .height_m(g.x, g.y)
-            .is_some_and(|h| h - g.z > -margin)
-        {
-            return None;
-        }
-        self.depth(&g)
-            .and_then(|(depth, s)| (depth > -margin).then_some(s))
-    }
-
-    /// An upper bound on how far any element has moved relative to the compliant body between
-    /// the relative poses `at` and `relative` (m).
-    fn moved_since(&self, relative: &Isometry3<f64>, at: &Isometry3<f64>) -> f64 {
-        let centre = self.elements.centre;
-        let shift = (relative * centre - at * centre).norm();
-        let turn = (relative.rotation * at.rotation.inverse()).angle();
-        shift + turn * self.elements.radius_m
-    }
-
-    /// Rebuilds the candidate set if the bodies have moved enough since the last rebuild;
-    /// `true` if it did.
-    fn refresh_candidates(&mut self, relative: &Isometry3<f64>) -> bool {
-        if let Some(at) = &self.culled_at
-            && self.moved_since(relative, at) < RECULL_FRACTION * self.settings.search_margin_m
-        {
-            return false;
-        }
-        let margin = self.settings.search_margin_m;
-        let facing = self.settings.min_facing_cos;
-        self.candidates.clear();
-        let (to_grid, offset) = self.surface.coordinates_map(relative);
-        let rotation = relative.rotation.to_rotation_matrix();
-        for (i, e) in self.elements.elements.iter().enumerate() {
-            if let Some(s) = self.within(e, (&to_grid, &offset), margin)
-                && (rotation * e.normal).dot(&s.normal) <= -facing
-            {
-                self.candidates.push(i as u32);
-            }
-        }
-        self.culled_at = Some(*relative);
-        true
-    }
-
-    /// Rebuilds the active set — the candidates within the active margin of the surface — if
-    /// the candidate set was rebuilt or the bodies have moved a third of that margin since.
-    /// An element left out was farther from the surface than the margin, so it cannot have
-    /// reached it before the next rebuild: the loads are those of all candidates, element for
-    /// element, at a fraction of the cost (most candidates of a conforming patch hover above
-    /// it).
-    fn refresh_active(&mut self, relative: &Isometry3<f64>, candidates_rebuilt: bool) {
-        let margin = self
-            .settings
-            .active_margin_m
-            .min(self.settings.search_margin_m);
-        if !candidates_rebuilt
-            && let Some(at) = &self.activated_at
-            && self.moved_since(relative, at) < RECULL_FRACTION * margin
-        {
-            return;
-        }
-        self.active.clear();
-        let (to_grid, offset) = self.surface.coordinates_map(relative);
-        for &i in &self.candidates {
-            let e = &self.elements.elements[i as usize];
-            if self.within(e, (&to_grid, &offset), margin).is_some() {
-                self.active.push(i);
-            }
-        }
-        self.activated_at = Some(*relative);
     }
 
     /// The load of the contact at the bodies' current states; with `field`, every loaded
@@ -245,59 +192,69 @@ impl ArticularContact {
         mut field: Option<&mut Vec<PressureElement>>,
     ) -> ContactLoad {
         let relative = compliant.pose.inverse() * rigid.pose;
-        let rebuilt = self.refresh_candidates(&relative);
-        self.refresh_active(&relative, rebuilt);
-        let facing = self.settings.min_facing_cos;
-        let mut acc = Accumulator::default();
         let (to_grid, offset) = self.surface.coordinates_map(&relative);
-        for &i in &self.active {
+        self.active.update(
+            &self.elements,
+            &self.surface,
+            &relative,
+            (&to_grid, &offset),
+        );
+        let facing = self.min_facing_cos;
+        let mut acc = Accumulator::default();
+        self.leaving.clear();
+        for &i in self.active.active() {
             let e = &self.elements.elements[i as usize];
-            // Cheap rejection of the many candidates above the surface: the height alone.
-            let g = to_grid * e.position.coords + offset;
-            if !self.surface.height_m(g.x, g.y).is_some_and(|h| h > g.z) {
-                continue;
-            }
-            let Some((depth, s)) = self.depth(&g) else {
+            let x = to_grid * e.position.coords + offset;
+            let Some(s) = self.surface.grid_sample(x.x, x.y) else {
+                self.leaving.push((i, None));
                 continue;
             };
-            let c = g;
-            // The element's footprint on the compliant surface carries the pressure.
-            let cos = -(relative.rotation * e.normal).dot(&s.normal);
-            if !(depth > 0.0) || cos < facing {
+            let n = s.normal();
+            let depth = (s.height_m - x.z) * n.z;
+            let ne = to_grid * e.normal;
+            let span = straddle_span(&s, &ne, e.radius_m);
+            if !(depth > -span) {
+                if self.active.leaves(Some(-depth - span)) {
+                    self.leaving.push((i, Some(-depth - span)));
+                }
                 continue;
             }
-            let area = e.area_m2 * cos;
-            let normal = compliant.pose.rotation * s.normal;
-            let world = rigid.pose * e.position;
-            let elastic = self.foundation.pressure_pa(depth);
+            // The element's footprint on the compliant surface carries the pressure.
+            let cos = -ne.dot(&n);
+            if cos < facing {
+                continue;
+            }
+            let footprint = e.area_m2 * cos;
+            let (fraction, depth, x) = if depth >= span {
+                (1.0, depth, x)
+            } else {
+                // It straddles the patch's edge: the part pressed in, with the depth linear
+                // across it (the surface's tangent plane under the centroid).
+                let corners = e.corners.map(|c| to_grid * c);
+                let vertex_depth =
+                    corners.map(|c| depth + n.z * (s.slope[0] * c.x + s.slope[1] * c.y - c.z));
+                let Some(part) = CoveredPart::of_triangle(corners.map(|c| x + c), vertex_depth)
+                else {
+                    continue;
+                };
+                (part.fraction, part.mean_depth_m, part.centroid)
+            };
+            let area = footprint * fraction;
+            let pressure = self.foundation.pressure_pa(depth);
             let k = self.foundation.pressure_slope_pa_per_m(depth) * area;
-            acc.stiffness += k;
-            acc.tensor.add(k, &world.coords, &normal);
-            let f = normal * (elastic * area);
-            let w = elastic * area;
-            acc.pressure_tensor.add(w, &world.coords, &normal);
-            acc.force += f;
-            acc.moment += world.coords.cross(&f);
-            acc.weight += w;
-            acc.world += world.coords * w;
-            let on_surface = self.surface.point(&Vector3::new(c.x, c.y, s.height_m));
-            acc.on_surface += on_surface.coords * w;
-            acc.grid += nalgebra::Vector2::new(c.x, c.y) * w;
-            acc.depth_sum += depth * w;
-            acc.area += area;
-            acc.peak = acc.peak.max(elastic);
-            acc.loaded += 1;
-            acc.depth = acc.depth.max(depth);
+            acc.add(&x, &n, s.height_m, depth, area, pressure, k);
             if let Some(field) = field.as_deref_mut() {
                 field.push(PressureElement {
-                    on_surface,
-                    pressure_pa: elastic,
+                    on_surface: self.surface.point(&Vector3::new(x.x, x.y, s.height_m)),
+                    pressure_pa: pressure,
                     area_m2: area,
-                    normal: s.normal,
-                    triangle: s.triangle,
+                    normal: self.surface.to_body(&n),
+                    triangle: self.surface.triangle_at(&s),
                 });
             }
         }
+        self.active.count_evaluation(acc.loaded);
+        self.active.retire(&self.leaving);
         self.finish(acc, rigid, compliant)
     }
 
@@ -306,12 +263,18 @@ impl ArticularContact {
         if !(acc.weight > 0.0) {
             return ContactLoad::default();
         }
+        // The grid frame in the world: every sum is taken there once.
+        let grid_in_body = self.surface.grid_frame();
+        let grid_in_world = compliant.pose * grid_in_body;
+        let pressure_force = grid_in_world.rotation * acc.force;
+        let pressure_moment = grid_in_world.rotation * acc.moment
+            + grid_in_world.translation.vector.cross(&pressure_force);
         // The contact point on each surface: the compliant surface's point under the centre of
         // pressure (its grid coordinates pressure-weighted), and the rigid surface's, pressed
         // in by the mean depth along that surface's normal below it — both on their surfaces,
         // where a mean of the elements' positions would lie inside them (the chord of a
         // curved patch: 0.3 mm for a ±5 mm patch on a 38 mm condyle).
-        let grid = acc.grid / acc.weight;
+        let grid = acc.on_surface.xy() / acc.weight;
         let (cop_on_surface, surface_normal) = match self.surface.sample(grid.x, grid.y) {
             Some(s) => (
                 self.surface
@@ -319,15 +282,15 @@ impl ArticularContact {
                 s.normal,
             ),
             None => (
-                Point3::from(acc.on_surface / acc.weight),
-                compliant.pose.rotation.inverse() * acc.force.normalize(),
+                grid_in_body * Point3::from(acc.on_surface / acc.weight),
+                grid_in_body.rotation * acc.force.normalize(),
             ),
         };
         let pressed = cop_on_surface - surface_normal * (acc.depth_sum / acc.weight);
         let cop_on_rigid = rigid.pose.inverse() * (compliant.pose * pressed);
-        let cop = Point3::from(acc.world / acc.weight);
-        let normal_force = acc.force.norm();
-        let normal = acc.force / normal_force;
+        let cop = grid_in_world * Point3::from(acc.position / acc.weight);
+        let normal_force = pressure_force.norm();
+        let normal = pressure_force / normal_force;
         let slip = rigid.velocity_at(&cop) - compliant.velocity_at(&cop);
         let tangential = slip - normal * slip.dot(&normal);
         let speed = tangential.norm();
@@ -338,14 +301,14 @@ impl ArticularContact {
         };
         let world_on_surface = compliant.pose * cop_on_surface;
         ContactLoad {
-            force_n: acc.force + friction,
-            moment_nm: acc.moment + cop.coords.cross(&friction),
-            pressure_force_n: acc.force,
+            force_n: pressure_force + friction,
+            moment_nm: pressure_moment + cop.coords.cross(&friction),
+            pressure_force_n: pressure_force,
             friction_n: friction,
             centre_of_pressure: cop,
             normal_stiffness_n_per_m: acc.stiffness,
-            stiffness: acc.tensor,
-            pressure_tensor: acc.pressure_tensor,
+            stiffness: acc.tensor.stiffness().transformed(&grid_in_world),
+            pressure_tensor: acc.pressure_tensor.stiffness().transformed(&grid_in_world),
             contact: ContactSet {
                 points: vec![ContactPoint {
                     world: nalgebra::center(&(rigid.pose * cop_on_rigid), &world_on_surface),

@@ -1,7 +1,7 @@
 //! [`ContactStiffness`]: the material stiffness of an elastic-foundation load for small rigid
 //! motions of the rigid body, translation and rotation together.
 
-use nalgebra::{Matrix3, Point3, Vector3};
+use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 
 /// The material stiffness of an elastic-foundation contact: how the loaded elements' pressure
 /// forces change when the rigid body moves by a small translation `u` and rotation `θ` about a
@@ -66,6 +66,26 @@ impl ContactStiffness {
             rotation: self.rotation + self.coupling.transpose() * ox
                 - ox * self.coupling
                 - ox * self.translation * ox,
+        }
+    }
+
+    /// The same stiffness in another frame: `self` is given in a frame whose pose in the new
+    /// one is `pose` (positions `x' = R·x + t`, normals `n' = R·n`); the result is about the
+    /// new frame's origin. It is the rotation of every block, then [`about`](Self::about) the
+    /// point `−t`: `gᵢ' = [R·nᵢ; R·(xᵢ × nᵢ) + t × R·nᵢ]`.
+    pub fn transformed(&self, pose: &Isometry3<f64>) -> ContactStiffness {
+        let r = pose.rotation.to_rotation_matrix();
+        let r = r.matrix();
+        let rotated = ContactStiffness {
+            translation: r * self.translation * r.transpose(),
+            coupling: r * self.coupling * r.transpose(),
+            rotation: r * self.rotation * r.transpose(),
+        };
+        let b = rotated.about(&Point3::from(-pose.translation.vector));
+        ContactStiffness {
+            translation: b.translation,
+            coupling: b.coupling,
+            rotation: b.rotation,
         }
     }
 
@@ -147,6 +167,24 @@ mod tests {
         flat.add(1e7, &cop.coords, &n);
         flat.add(1e7, &(cop.coords + Vector3::z() * 1e-3), &n);
         assert_eq!(flat.sagittal_pivot(&cop, &n, &t1, &t2, 0.2), cop);
+    }
+
+    #[test]
+    fn a_transformed_sum_equals_the_sum_of_transformed_elements() {
+        let pose = Isometry3::new(Vector3::new(0.1, -0.4, 0.25), Vector3::new(0.3, -1.1, 0.7));
+        let (mut local, mut world) = (ContactStiffness::default(), ContactStiffness::default());
+        for i in 0..6 {
+            let f = i as f64;
+            let x = Point3::new(0.01 * f, 0.02 - 0.004 * f * f, -0.01 * f);
+            let n = Vector3::new(0.2 * f.cos(), 1.0, -0.1 * f).normalize();
+            local.add(1e7 * (1.0 + f), &x.coords, &n);
+            world.add(1e7 * (1.0 + f), &(pose * x).coords, &(pose * n));
+        }
+        let t = local.transformed(&pose);
+        let scale = world.translation.norm();
+        assert!((t.translation - world.translation).norm() < 1e-12 * scale);
+        assert!((t.coupling - world.coupling).norm() < 1e-12 * scale);
+        assert!((t.rotation - world.rotation).norm() < 1e-12 * scale);
     }
 
     #[test]

@@ -15,16 +15,20 @@ pub struct ElasticFoundationSettings {
     /// Femoral triangles larger than this are split into smaller query elements (m²), up to
     /// 8 × 8 per triangle. The contact patch of a conforming knee at 800 N is a few tens of
     /// square millimetres; what sets the size is the ripple of the load as the lattice of
-    /// elements slides through the patch ("cogging"): on the default stand-in (2 mm
-    /// triangles) 0.25 mm² left a forced vibration of the leg at ~33 Hz (centre of pressure
-    /// 0.069 mm rms, unsmoothed χ_path bins differing by a median 0.064), 0.15 mm² takes it to
-    /// 0.021 mm (0.045) for 1.8 × the cost.
+    /// elements slides through the patch ("cogging"). Elements straddling the patch's edge
+    /// carry only their pressed part ([`CoveredPart`](crate::CoveredPart)), which halves that
+    /// ripple, but the vibration of the leg it drives still grows with the size: on the
+    /// default stand-in (2 mm triangles) the tibial centre of pressure vibrates 0.013 mm rms
+    /// at 0.15 mm² (unsmoothed χ_path bins differing by a median 0.046), 0.020 mm at 0.3 mm²
+    /// (0.066) and 0.044 mm at 0.6 mm² (0.098), for 1, 0.55 and 0.32 × the cost per step.
     pub max_element_area_m2: f64,
     /// Elements within this gap of the compliant surface are kept as candidates; the set is
     /// rebuilt when the bodies have moved a third of it relative to each other (m).
     pub search_margin_m: f64,
-    /// Of the candidates, only those within this gap are evaluated each step; that set is
-    /// rebuilt when the bodies have moved a third of it (m; at most `search_margin_m`).
+    /// Of the candidates, those whose deepest vertex is within this clearance of the surface
+    /// are evaluated every step; any other is tested again once the bodies could have moved it
+    /// half of its clearance (m; at most `search_margin_m`). About two steps' relative motion
+    /// near the contact: on the default squat that motion is 7–12 µm per 0.25 ms step.
     pub active_margin_m: f64,
     /// Hunt–Crossley damping `β` (s/m): each element's pressure is `p(δ)·(1 + β·δ̇)`, so the
     /// damping vanishes with the load. Linearised for the contact joint as `β·Σ pᵢAᵢ·gᵢgᵢᵀ`
@@ -44,7 +48,7 @@ impl Default for ElasticFoundationSettings {
             grid_cell_m: 2.5e-4,
             max_element_area_m2: 0.15e-6,
             search_margin_m: 1.0e-3,
-            active_margin_m: 0.1e-3,
+            active_margin_m: 2e-5,
             damping_s_per_m: 30.0,
             min_facing_cos: 0.2,
         }

@@ -24,6 +24,28 @@ pub struct SurfaceSample {
     pub triangle: u32,
 }
 
+/// The surface above a point of the grid plane in the grid's own frame
+/// ([`HeightField::grid_frame`]): what the elastic foundation's inner loop needs, without the
+/// conversions to the body frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GridSample {
+    /// Height along [`HeightField::up`] (m).
+    pub height_m: f64,
+    /// Slopes `∂h/∂u`, `∂h/∂v` of the bilinear patch (dimensionless).
+    pub slope: [f64; 2],
+    /// The grid node nearest the point (for [`HeightField::triangle_at`]).
+    node: usize,
+}
+
+impl GridSample {
+    /// Outward unit normal in the grid frame: `(−∂h/∂u, −∂h/∂v, 1)` normalised.
+    #[inline]
+    pub fn normal(&self) -> Vector3<f64> {
+        let [du, dv] = self.slope;
+        Vector3::new(-du, -dv, 1.0) / (1.0 + du * du + dv * dv).sqrt()
+    }
+}
+
 /// Heights of the surface triangles that face `up` (normal·up ≥ `min_cos`), rasterised at the
 /// nodes of a square grid of spacing `cell_m` in the plane normal to `up`, highest triangle
 /// per node; between nodes bilinear, with the normal of the bilinear patch. Body frame, metres.
@@ -36,10 +58,12 @@ pub struct HeightField {
     v: Vector3<f64>,
     up: Vector3<f64>,
     cell_m: f64,
+    inverse_cell: f64,
     nu: usize,
     nv: usize,
     heights: Vec<f64>,
     triangles: Vec<u32>,
+    max_height_m: f64,
 }
 
 /// Bilinear interpolation of the corner values (0,0), (1,0), (0,1), (1,1) at (s, t); NaN if
@@ -119,10 +143,12 @@ impl HeightField {
             v,
             up,
             cell_m,
+            inverse_cell: 1.0 / cell_m,
             nu,
             nv,
             heights: vec![f64::NAN; nu * nv],
             triangles: vec![0; nu * nv],
+            max_height_m: hi.z,
         };
         for &i in &facing {
             let [a, b, c] = mesh.triangle(i).map(|p| project(&p));
@@ -179,6 +205,19 @@ impl HeightField {
         self.up
     }
 
+    /// The highest point of the rasterised triangles along [`up`](Self::up) (m).
+    pub fn max_height_m(&self) -> f64 {
+        self.max_height_m
+    }
+
+    /// The grid's extent in the grid plane: coordinates (u, v) run over `[0, u] × [0, v]` (m).
+    pub fn extent_m(&self) -> [f64; 2] {
+        [
+            (self.nu - 1) as f64 * self.cell_m,
+            (self.nv - 1) as f64 * self.cell_m,
+        ]
+    }
+
     /// Grid spacing (m).
     pub fn cell_m(&self) -> f64 {
         self.cell_m
@@ -221,7 +260,7 @@ impl HeightField {
     /// fractions (s, t) across it, if the point is inside the grid.
     #[inline]
     fn cell(&self, u: f64, v: f64) -> Option<(usize, f64, f64)> {
-        let (fu, fv) = (u / self.cell_m, v / self.cell_m);
+        let (fu, fv) = (u * self.inverse_cell, v * self.inverse_cell);
         if !(fu >= 0.0 && fv >= 0.0) {
             return None;
         }
@@ -252,9 +291,10 @@ impl HeightField {
         h.is_finite().then_some(h)
     }
 
-    /// The surface above grid coordinates (u, v) (m), if all four surrounding nodes are on it.
+    /// The surface above grid coordinates (u, v), in the grid frame, if all four surrounding
+    /// nodes are on it.
     #[inline]
-    pub fn sample(&self, u: f64, v: f64) -> Option<SurfaceSample> {
+    pub fn grid_sample(&self, u: f64, v: f64) -> Option<GridSample> {
         let (k, s, t) = self.cell(u, v)?;
         let corners = self.corners(k);
         let height_m = bilinear(corners, s, t);
@@ -262,14 +302,46 @@ impl HeightField {
             return None;
         }
         let [h00, h10, h01, h11] = corners;
-        let du = ((h10 - h00) * (1.0 - t) + (h11 - h01) * t) / self.cell_m;
-        let dv = ((h01 - h00) * (1.0 - s) + (h11 - h10) * s) / self.cell_m;
-        let normal = (self.up - self.u * du - self.v * dv).normalize();
-        let nearest = k + usize::from(t > 0.5) * self.nu + usize::from(s > 0.5);
-        Some(SurfaceSample {
+        let du = ((h10 - h00) * (1.0 - t) + (h11 - h01) * t) * self.inverse_cell;
+        let dv = ((h01 - h00) * (1.0 - s) + (h11 - h10) * s) * self.inverse_cell;
+        Some(GridSample {
             height_m,
-            normal,
-            triangle: self.triangles[nearest],
+            slope: [du, dv],
+            node: k + usize::from(t > 0.5) * self.nu + usize::from(s > 0.5),
+        })
+    }
+
+    /// Index of the source-mesh triangle under a sample.
+    pub fn triangle_at(&self, sample: &GridSample) -> u32 {
+        self.triangles[sample.node]
+    }
+
+    /// A direction given in the grid frame, in the body frame.
+    #[inline]
+    pub fn to_body(&self, d: &Vector3<f64>) -> Vector3<f64> {
+        self.u * d.x + self.v * d.y + self.up * d.z
+    }
+
+    /// The grid frame's pose in the body frame: origin at the grid's origin, axes (u, v, up)
+    /// (right-handed); [`coordinates`](Self::coordinates) are positions in it.
+    pub fn grid_frame(&self) -> nalgebra::Isometry3<f64> {
+        let axes = nalgebra::Rotation3::from_matrix_unchecked(nalgebra::Matrix3::from_columns(&[
+            self.u, self.v, self.up,
+        ]));
+        nalgebra::Isometry3::from_parts(
+            nalgebra::Translation3::from(self.origin.coords),
+            nalgebra::UnitQuaternion::from_rotation_matrix(&axes),
+        )
+    }
+
+    /// The surface above grid coordinates (u, v) (m), if all four surrounding nodes are on it.
+    #[inline]
+    pub fn sample(&self, u: f64, v: f64) -> Option<SurfaceSample> {
+        let g = self.grid_sample(u, v)?;
+        Some(SurfaceSample {
+            height_m: g.height_m,
+            normal: self.to_body(&g.normal()),
+            triangle: self.triangle_at(&g),
         })
     }
 }
@@ -310,6 +382,8 @@ mod tests {
         let s = f.sample(c.x, c.y).unwrap();
         assert!((s.height_m - (0.001 + slope * 0.0031)).abs() < 1e-12);
         assert!((f.height_m(c.x, c.y).unwrap() - s.height_m).abs() < 1e-15);
+        // The grid frame carries the coordinates back to the point.
+        assert!((f.grid_frame() * Point3::from(c) - p).norm() < 1e-15);
         let n = Vector3::new(-slope, 1.0, 0.0).normalize();
         assert!((s.normal - n).norm() < 1e-9, "{:?}", s.normal);
         // The point reconstructed from its coordinates at the surface height lies on the plane.

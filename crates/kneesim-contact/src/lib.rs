@@ -6,14 +6,19 @@
 #![warn(missing_docs)]
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod active_set;
 mod adams_step;
 mod articular_contact;
 mod contact_error;
 mod contact_stiffness;
 mod coulomb_friction;
+mod covered_part;
+mod cull_statistics;
 mod elastic_foundation;
 mod elastic_foundation_settings;
 mod height_field;
+mod recheck_schedule;
+mod stiffness_sum;
 mod surface_elements;
 
 pub use adams_step::AdamsStep;
@@ -21,7 +26,9 @@ pub use articular_contact::{ArticularContact, ContactLoad};
 pub use contact_error::ContactError;
 pub use contact_stiffness::{ContactStiffness, StiffnessBlocks};
 pub use coulomb_friction::CoulombFriction;
+pub use covered_part::CoveredPart;
+pub use cull_statistics::CullStatistics;
 pub use elastic_foundation::{ElasticFoundation, FoundationLaw};
 pub use elastic_foundation_settings::ElasticFoundationSettings;
-pub use height_field::{HeightField, SurfaceSample};
-pub use surface_elements::{SurfaceElement, SurfaceElements};
+pub use height_field::{GridSample, HeightField, SurfaceSample};
+pub use surface_elements::{ElementCluster, SurfaceElement, SurfaceElements};

@@ -7,6 +7,53 @@ use nalgebra::{Point3, Vector3};
 /// Largest subdivision of one triangle (into n² elements).
 const MAX_SUBDIVISION: usize = 8;
 
+/// Elements per [`ElementCluster`].
+const CLUSTER_SIZE: usize = 64;
+
+/// A run of elements that lie close together, with a sphere holding them: culled as one.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ElementCluster {
+    /// Its elements' index range in [`SurfaceElements::elements`].
+    pub range: std::ops::Range<usize>,
+    /// Centre of a sphere holding the elements' centroids (m, body frame).
+    pub centre: Point3<f64>,
+    /// Its radius (m).
+    pub radius_m: f64,
+}
+
+/// The centre of the points' bounding box and the largest distance of a point from it (m).
+fn bounding_sphere<'a>(
+    points: impl Iterator<Item = &'a Point3<f64>> + Clone,
+) -> (Point3<f64>, f64) {
+    let (lo, hi) = points.clone().fold(
+        (
+            Vector3::repeat(f64::INFINITY),
+            Vector3::repeat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), p| (lo.inf(&p.coords), hi.sup(&p.coords)),
+    );
+    if !(lo.x <= hi.x) {
+        return (Point3::origin(), 0.0);
+    }
+    let centre = Point3::from((lo + hi) / 2.0);
+    let radius = points.map(|p| (p - centre).norm()).fold(0.0, f64::max);
+    (centre, radius)
+}
+
+/// Interleaves the low 21 bits of three integers (a Morton code): nearby points get nearby
+/// codes, so sorting by it keeps neighbours together.
+fn morton(x: u64, y: u64, z: u64) -> u64 {
+    let spread = |mut v: u64| {
+        v &= 0x1f_ffff;
+        v = (v | v << 32) & 0x1f00000000ffff;
+        v = (v | v << 16) & 0x1f0000ff0000ff;
+        v = (v | v << 8) & 0x100f00f00f00f00f;
+        v = (v | v << 4) & 0x10c30c30c30c30c3;
+        (v | v << 2) & 0x1249249249249249
+    };
+    spread(x) | spread(y) << 1 | spread(z) << 2
+}
+
 /// One surface element: a point of the surface standing for an area around it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurfaceElement {
@@ -16,6 +63,10 @@ pub struct SurfaceElement {
     pub normal: Vector3<f64>,
     /// Area (m²).
     pub area_m2: f64,
+    /// The sub-triangle's vertices relative to the centroid (m, body frame).
+    pub corners: [Vector3<f64>; 3],
+    /// The largest distance of a vertex from the centroid (m).
+    pub radius_m: f64,
 }
 
 /// The elements of a surface: each triangle split into `n²` congruent sub-triangles, `n` the
@@ -29,6 +80,9 @@ pub struct SurfaceElements {
     pub centre: Point3<f64>,
     /// Radius of that sphere (m).
     pub radius_m: f64,
+    /// The elements in runs of nearby ones ([`CLUSTER_SIZE`] each; the elements are sorted
+    /// along a space-filling curve so that each run is compact).
+    pub clusters: Vec<ElementCluster>,
 }
 
 impl SurfaceElements {
@@ -51,43 +105,63 @@ impl SurfaceElements {
             let (e1, e2) = (b - a, c - a);
             let sub_area = area / (n * n) as f64;
             let nf = n as f64;
-            let mut push = |s: f64, t: f64| {
+            // A sub-triangle by its vertices in lattice coordinates (multiples of e1/n, e2/n).
+            let mut push = |lattice: [(f64, f64); 3]| {
+                let vertices = lattice.map(|(s, t)| a + e1 * (s / nf) + e2 * (t / nf));
+                let position = Point3::from(
+                    (vertices[0].coords + vertices[1].coords + vertices[2].coords) / 3.0,
+                );
+                let corners = vertices.map(|v| v - position);
+                let radius_m = corners.iter().map(|c| c.norm()).fold(0.0, f64::max);
                 elements.push(SurfaceElement {
-                    position: a + e1 * s + e2 * t,
+                    position,
                     normal,
                     area_m2: sub_area,
+                    corners,
+                    radius_m,
                 });
             };
             for i in 0..n {
                 for j in 0..n - i {
                     let (fi, fj) = (i as f64, j as f64);
-                    push((3.0 * fi + 1.0) / (3.0 * nf), (3.0 * fj + 1.0) / (3.0 * nf));
+                    push([(fi, fj), (fi + 1.0, fj), (fi, fj + 1.0)]);
                     if i + j + 2 <= n {
-                        push((3.0 * fi + 2.0) / (3.0 * nf), (3.0 * fj + 2.0) / (3.0 * nf));
+                        push([(fi + 1.0, fj), (fi + 1.0, fj + 1.0), (fi, fj + 1.0)]);
                     }
                 }
             }
         }
-        let centre = if elements.is_empty() {
-            Point3::origin()
-        } else {
-            let (lo, hi) = elements.iter().fold(
-                (
-                    Vector3::repeat(f64::INFINITY),
-                    Vector3::repeat(f64::NEG_INFINITY),
-                ),
-                |(lo, hi), e| (lo.inf(&e.position.coords), hi.sup(&e.position.coords)),
-            );
-            Point3::from((lo + hi) / 2.0)
-        };
-        let radius_m = elements
+        // Along a Morton curve of 0.5 mm cells, so that runs of elements are compact.
+        let lo = elements
             .iter()
-            .map(|e| (e.position - centre).norm())
-            .fold(0.0, f64::max);
+            .fold(Vector3::repeat(f64::INFINITY), |m, e| {
+                m.inf(&e.position.coords)
+            });
+        let cell = 5e-4;
+        let key = |e: &SurfaceElement| {
+            let q = (e.position.coords - lo) / cell;
+            morton(q.x as u64, q.y as u64, q.z as u64)
+        };
+        elements.sort_by_cached_key(key);
+        let clusters = (0..elements.len())
+            .step_by(CLUSTER_SIZE)
+            .map(|start| {
+                let range = start..(start + CLUSTER_SIZE).min(elements.len());
+                let (centre, radius_m) =
+                    bounding_sphere(elements[range.clone()].iter().map(|e| &e.position));
+                ElementCluster {
+                    range,
+                    centre,
+                    radius_m,
+                }
+            })
+            .collect();
+        let (centre, radius_m) = bounding_sphere(elements.iter().map(|e| &e.position));
         Self {
             elements,
             centre,
             radius_m,
+            clusters,
         }
     }
 
@@ -137,6 +211,17 @@ mod tests {
                     .iter()
                     .all(|x| (x.normal - Vector3::y()).norm() < 1e-15)
             );
+            // The corners are the sub-triangle's: they sum to nil about the centroid and
+            // span its area.
+            for x in &e.elements {
+                let sum: Vector3<f64> = x.corners.iter().sum();
+                assert!(sum.norm() < 1e-15);
+                let area = 0.5
+                    * (x.corners[1] - x.corners[0])
+                        .cross(&(x.corners[2] - x.corners[0]))
+                        .norm();
+                assert!((area - x.area_m2).abs() < 1e-15);
+            }
         }
     }
 }

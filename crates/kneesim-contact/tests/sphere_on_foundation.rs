@@ -247,8 +247,9 @@ fn facing_down_plate(cell: f64) -> SurfaceMesh {
 
 /// Peak-to-peak force ripple (fraction of the mean) and centre-of-pressure wander (m) of a
 /// flat plate of 2 mm squares slid 4 mm over a compliant dome (R 20 mm, a smooth height field)
-/// at a constant 50 µm depth, with surface elements of at most `max_element_area_m2`.
-fn sliding_ripple(max_element_area_m2: f64) -> (f64, f64) {
+/// at a constant 50 µm depth, with surface elements of at most `max_element_area_m2` and the
+/// dome's height field on a grid of `grid_cell_m`.
+fn sliding_ripple(max_element_area_m2: f64, grid_cell_m: f64) -> (f64, f64) {
     let mut dome = kneesim_mesh::SphereCap {
         radius_m: R,
         polar_angle_max: 0.5,
@@ -262,6 +263,7 @@ fn sliding_ripple(max_element_area_m2: f64) -> (f64, f64) {
     let foundation = ElasticFoundation::new(463e6, 0.46, 5e-3, FoundationLaw::Nonlinear);
     let settings = ElasticFoundationSettings {
         max_element_area_m2,
+        grid_cell_m,
         ..ElasticFoundationSettings::default()
     };
     let frictionless = CoulombFriction {
@@ -301,27 +303,25 @@ fn sliding_ripple(max_element_area_m2: f64) -> (f64, f64) {
 }
 
 #[test]
-fn a_plate_sliding_over_the_layer_ripples_less_the_finer_its_elements() {
+fn a_plate_sliding_over_the_layer_ripples_little() {
     // The exact load is constant; the sum over the plate's elements as their lattice slides
-    // through the patch ripples ("cogging"), less the finer the elements (the rest is the
-    // height field's 0.25 mm grid and the plate's own 2 mm triangles). In the squat that
-    // ripple, at the rate the femur's elements pass through the patch, drove a 33 Hz
-    // vibration of the leg at 0.25 mm² (the default is finer).
-    let ripples: Vec<(f64, f64)> = [0.25e-6, 0.15e-6, 0.06e-6]
-        .iter()
-        .map(|&a| sliding_ripple(a))
-        .collect();
-    println!("force ripple / centre-of-pressure wander at 0.25, 0.15, 0.06 mm²: {ripples:?}");
-    assert!(
-        ripples
-            .windows(2)
-            .all(|w| w[1].0 < w[0].0 && w[1].1 < w[0].1),
-        "{ripples:?}"
+    // through the patch ripples ("cogging"). With the elements that straddle the patch's edge
+    // carrying only their pressed part, what is left at the default element size is mostly
+    // the height field's grid: measured 0.72 % peak to peak and 2.1 µm of centre-of-pressure
+    // wander on the 0.25 mm grid, 0.10 % and 1.3 µm on a 0.05 mm grid (pressing every
+    // straddling element at its centroid's depth gave 1.21 % and 12.7 µm on the 0.25 mm grid).
+    let default = ElasticFoundationSettings::default();
+    let coarse = sliding_ripple(default.max_element_area_m2, default.grid_cell_m);
+    let fine = sliding_ripple(default.max_element_area_m2, 0.05e-3);
+    println!(
+        "force ripple / centre-of-pressure wander, 0.25 and 0.05 mm grid: {coarse:?} {fine:?}"
     );
-    let default = sliding_ripple(ElasticFoundationSettings::default().max_element_area_m2);
+    assert!(coarse.0 < 0.01 && coarse.1 < 5e-6, "{coarse:?}");
     assert!(
-        default.0 < 0.8 * ripples[0].0,
-        "{default:?} vs {:?}",
-        ripples[0]
+        fine.0 < 0.3 * coarse.0 && fine.1 < 3e-6,
+        "{fine:?} vs {coarse:?}"
     );
+    // And with finer elements still less.
+    let finer = sliding_ripple(0.06e-6, 0.05e-3);
+    assert!(finer.0 < fine.0, "{finer:?} vs {fine:?}");
 }

@@ -2,7 +2,8 @@
 //! patellofemoral) and how their loads enter the rapier bodies.
 
 use kneesim_contact::{
-    ArticularContact, ContactLoad, CoulombFriction, ElasticFoundation, ElasticFoundationSettings,
+    ArticularContact, ContactLoad, CoulombFriction, CullStatistics, ElasticFoundation,
+    ElasticFoundationSettings,
 };
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::{ContactMaterial, ContactSurfaces};
@@ -99,32 +100,55 @@ impl CompliantContacts {
         [&self.medial, &self.lateral, &self.patellofemoral].map(|c| c.candidate_count())
     }
 
+    /// The culling work of the three contacts since they were built, summed.
+    pub fn statistics(&self) -> CullStatistics {
+        let mut total = CullStatistics::default();
+        for c in [&self.medial, &self.lateral, &self.patellofemoral] {
+            total += c.statistics();
+        }
+        total
+    }
+
     /// The three loads on the femur at the bodies' states; with `map`, the loaded elements are
-    /// recorded into it.
+    /// recorded into it. The two tibial contacts and the patellar one are evaluated side by
+    /// side (`rayon::join`); each is independent of the others, so the loads are the same
+    /// whatever the number of threads.
     pub fn evaluate(
         &mut self,
         femur: &BodyState,
         tibia: &BodyState,
         patella: &BodyState,
-        mut map: Option<&mut PressureMap>,
+        map: Option<&mut PressureMap>,
     ) -> CompliantLoads {
-        if let Some(m) = map.as_deref_mut() {
-            m.patella_axis = self.patellofemoral.surface().up();
-        }
+        let (medial_map, lateral_map, patellar_map) = match map {
+            Some(m) => {
+                m.patella_axis = self.patellofemoral.surface().up();
+                (
+                    Some(&mut m.medial),
+                    Some(&mut m.lateral),
+                    Some(&mut m.patellofemoral),
+                )
+            }
+            None => (None, None, None),
+        };
+        let Self {
+            medial,
+            lateral,
+            patellofemoral,
+        } = self;
+        let ((medial, lateral), patellofemoral) = rayon::join(
+            || {
+                (
+                    medial.evaluate(femur, tibia, medial_map),
+                    lateral.evaluate(femur, tibia, lateral_map),
+                )
+            },
+            || patellofemoral.evaluate(femur, patella, patellar_map),
+        );
         CompliantLoads {
-            medial: self
-                .medial
-                .evaluate(femur, tibia, map.as_deref_mut().map(|m| &mut m.medial)),
-            lateral: self.lateral.evaluate(
-                femur,
-                tibia,
-                map.as_deref_mut().map(|m| &mut m.lateral),
-            ),
-            patellofemoral: self.patellofemoral.evaluate(
-                femur,
-                patella,
-                map.map(|m| &mut m.patellofemoral),
-            ),
+            medial,
+            lateral,
+            patellofemoral,
         }
     }
 }

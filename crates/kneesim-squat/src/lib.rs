@@ -26,7 +26,7 @@ pub use contact_model::ContactModel;
 pub use contact_reader::{ContactReference, read_contacts, read_contacts_against};
 pub use descent_controller::DescentController;
 pub use health_monitor::{ENERGY_ALLOWANCE_J, FLEXION_RATE_WINDOW_S, HealthMonitor};
-pub use kneesim_contact::AdamsStep;
+pub use kneesim_contact::{AdamsStep, CullStatistics};
 pub use kneesim_trajectory::HealthProblem;
 pub use squat_error::SquatError;
 pub use squat_settings::{Drive, HealthSettings, SolverSettings, SquatSettings};
