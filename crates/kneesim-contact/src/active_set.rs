@@ -52,15 +52,22 @@ pub(crate) struct ActiveSet {
 /// How much deeper than its centroid an element's deepest vertex can lie (m, perpendicular):
 /// `|∇δ|·r` for the element's radius `r` and the gradient of the depth across its plane, the
 /// surface slope under the centroid less the element's own (`ne`, its normal in the grid
-/// frame). Nil for an element whose plane is vertical in the grid frame.
+/// frame), times the surface normal's `up` component `normal_z`. Nil for an element whose plane
+/// is vertical in the grid frame.
 #[inline]
-pub(crate) fn straddle_span(s: &GridSample, ne: &Vector3<f64>, radius_m: f64) -> f64 {
+pub(crate) fn straddle_span(
+    s: &GridSample,
+    normal_z: f64,
+    ne: &Vector3<f64>,
+    radius_m: f64,
+) -> f64 {
     if !(ne.z < 0.0) {
         return 0.0;
     }
-    let gu = s.slope[0] + ne.x / ne.z;
-    let gv = s.slope[1] + ne.y / ne.z;
-    (gu * gu + gv * gv).sqrt() * s.normal().z * radius_m
+    let inverse = 1.0 / ne.z;
+    let gu = s.slope[0] + ne.x * inverse;
+    let gv = s.slope[1] + ne.y * inverse;
+    (gu * gu + gv * gv).sqrt() * normal_z * radius_m
 }
 
 /// Clearance of an element's deepest vertex above the surface along the surface normal (m,
@@ -73,7 +80,10 @@ fn clearance(
     radius_m: f64,
     s: Option<GridSample>,
 ) -> Option<f64> {
-    s.map(|s| (x.z - s.height_m) * s.normal().z - straddle_span(&s, ne, radius_m))
+    s.map(|s| {
+        let normal_z = s.normal().z;
+        (x.z - s.height_m) * normal_z - straddle_span(&s, normal_z, ne, radius_m)
+    })
 }
 
 /// The bounding sphere of some elements: the centre of their bounding box and the largest

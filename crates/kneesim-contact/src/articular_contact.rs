@@ -212,7 +212,7 @@ impl ArticularContact {
             let n = s.normal();
             let depth = (s.height_m - x.z) * n.z;
             let ne = to_grid * e.normal;
-            let span = straddle_span(&s, &ne, e.radius_m);
+            let span = straddle_span(&s, n.z, &ne, e.radius_m);
             if !(depth > -span) {
                 if self.active.leaves(Some(-depth - span)) {
                     self.leaving.push((i, Some(-depth - span)));

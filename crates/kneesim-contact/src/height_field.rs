@@ -42,7 +42,8 @@ impl GridSample {
     #[inline]
     pub fn normal(&self) -> Vector3<f64> {
         let [du, dv] = self.slope;
-        Vector3::new(-du, -dv, 1.0) / (1.0 + du * du + dv * dv).sqrt()
+        let z = 1.0 / (1.0 + du * du + dv * dv).sqrt();
+        Vector3::new(-du * z, -dv * z, z)
     }
 }
 
