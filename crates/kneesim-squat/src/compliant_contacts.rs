@@ -110,9 +110,9 @@ impl CompliantContacts {
     }
 
     /// The three loads on the femur at the bodies' states; with `map`, the loaded elements are
-    /// recorded into it. The two tibial contacts and the patellar one are evaluated side by
-    /// side (`rayon::join`); each is independent of the others, so the loads are the same
-    /// whatever the number of threads.
+    /// recorded into it. (Evaluating the tibial and patellar contacts side by side with
+    /// `rayon::join` gained nothing: at about 100 µs a contact, the pool's hand-over per step
+    /// cost what the second core saved.)
     pub fn evaluate(
         &mut self,
         femur: &BodyState,
@@ -136,15 +136,9 @@ impl CompliantContacts {
             lateral,
             patellofemoral,
         } = self;
-        let ((medial, lateral), patellofemoral) = rayon::join(
-            || {
-                (
-                    medial.evaluate(femur, tibia, medial_map),
-                    lateral.evaluate(femur, tibia, lateral_map),
-                )
-            },
-            || patellofemoral.evaluate(femur, patella, patellar_map),
-        );
+        let medial = medial.evaluate(femur, tibia, medial_map);
+        let lateral = lateral.evaluate(femur, tibia, lateral_map);
+        let patellofemoral = patellofemoral.evaluate(femur, patella, patellar_map);
         CompliantLoads {
             medial,
             lateral,
