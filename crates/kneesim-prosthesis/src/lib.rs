@@ -18,6 +18,7 @@ mod generated_patella;
 mod landmark_detection;
 mod manifest;
 mod manifest_problem;
+mod mesh_cast;
 mod model_check;
 mod multibody_layout;
 mod numerics;

@@ -3,12 +3,13 @@
 //! the hip above the ankle.
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
-use parry3d_f64::query::{self, ShapeCastOptions};
+use parry3d_f64::query;
 use parry3d_f64::shape::TriMesh;
 use serde::{Deserialize, Serialize};
 
+use crate::mesh_cast::{MeshCast, Touch};
 use crate::numerics::{golden, refine, root, root_near};
-use crate::parry_bridge::{to_glam_vector, to_point, to_pose, to_trimesh, to_vector};
+use crate::parry_bridge::{to_point, to_pose, to_trimesh};
 use crate::{Compartment, ContactSurfaces, PatellaBalance, Prosthesis, ProsthesisError};
 
 /// Settings of the seating search.
@@ -88,103 +89,6 @@ struct Shapes {
 fn rotation_about(point: Point3<f64>, axis: Vector3<f64>, angle: f64) -> Isometry3<f64> {
     let r = UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle);
     Translation3::from(point.coords) * r * Translation3::from(-point.coords)
-}
-
-/// Where a cast touched: travelled distance, and the touching point and outward normal of the
-/// fixed shape (in its frame).
-#[derive(Debug, Clone, Copy)]
-struct Touch {
-    distance: f64,
-    point: Point3<f64>,
-    normal: Vector3<f64>,
-}
-
-/// Where `moving` (at `pose`), travelling along `dir`, first touches `fixed` (at identity),
-/// stopping `gap` short; `None` if it never touches within `max`.
-///
-/// The same as one parry shape cast of the two triangle meshes — the first touch of any pair
-/// of triangles — but faster on large meshes: parry's mesh–mesh cast searches, for every
-/// triangle of the moving mesh, the whole travel `max` through the fixed mesh's tree, because
-/// it bounds each triangle only by the fixed mesh's box. Here the moving triangles are cast
-/// one by one (the call parry makes for each), leading ones first — ordered by the lower bound
-/// on their travel, the distance their leading vertex has to go to reach the fixed mesh's
-/// box — each searching only up to the best touch found so far, and the loop stops at the
-/// first triangle whose lower bound exceeds it. Each triangle's touch is computed by the same
-/// parry call with the same poses, so the first touch is the same.
-fn cast_touch(
-    moving: &TriMesh,
-    pose: &Isometry3<f64>,
-    dir: Vector3<f64>,
-    fixed: &TriMesh,
-    gap: f64,
-    max: f64,
-) -> Option<Touch> {
-    let options = ShapeCastOptions {
-        max_time_of_impact: max,
-        target_distance: gap,
-        stop_at_penetration: true,
-        compute_impact_geometry_on_penetration: false,
-    };
-    let speed = dir.norm();
-    if !(speed > 0.0) {
-        return None;
-    }
-    let unit = dir / speed;
-    let b = fixed.local_aabb();
-    let fixed_near = (0..8)
-        .map(|i| {
-            let c = Vector3::new(
-                if i & 1 == 0 { b.mins.x } else { b.maxs.x },
-                if i & 2 == 0 { b.mins.y } else { b.maxs.y },
-                if i & 4 == 0 { b.mins.z } else { b.maxs.z },
-            );
-            c.dot(&unit)
-        })
-        .fold(f64::INFINITY, f64::min);
-    let vertices = moving.vertices();
-    let mut order: Vec<(f64, u32)> = moving
-        .indices()
-        .iter()
-        .enumerate()
-        .map(|(i, t)| {
-            let lead = t
-                .iter()
-                .map(|&v| (pose * to_point(vertices[v as usize])).coords.dot(&unit))
-                .fold(f64::NEG_INFINITY, f64::max);
-            // Travel (in cast time, |dir| per unit) before the leading vertex can come within
-            // `gap` of the fixed box; a hair less, so rounding cannot skip a touch.
-            ((fixed_near - gap - lead) / speed - 1e-9, i as u32)
-        })
-        .collect();
-    order.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let (pose_g, dir_g) = (to_pose(pose), to_glam_vector(&dir));
-    let (identity, zero) = (
-        to_pose(&Isometry3::identity()),
-        to_glam_vector(&Vector3::zeros()),
-    );
-    let mut best: Option<parry3d_f64::query::ShapeCastHit> = None;
-    for (lower_bound, i) in order {
-        let bound = best.map_or(max, |h| h.time_of_impact);
-        if lower_bound > bound {
-            break;
-        }
-        let triangle = moving.triangle(i);
-        let options = ShapeCastOptions {
-            max_time_of_impact: bound,
-            ..options
-        };
-        if let Ok(Some(hit)) =
-            query::cast_shapes(&pose_g, dir_g, &triangle, &identity, zero, fixed, options)
-            && best.is_none_or(|b| hit.time_of_impact < b.time_of_impact)
-        {
-            best = Some(hit);
-        }
-    }
-    best.map(|h| Touch {
-        distance: h.time_of_impact,
-        point: to_point(h.witness2),
-        normal: to_vector(h.normal2),
-    })
 }
 
 /// Midpoint of the closest points of `a` (at `pose`) and `b` (at identity), if within `max`.
@@ -370,8 +274,10 @@ impl SeatedPose {
             let contact = knee - Vector3::y() * 0.03;
             Translation3::new(0.0, lift, dz) * rotation_about(contact, Vector3::z(), roll) * flex
         };
+        let femur_cast = MeshCast::new(&sh.femur, &sh.tibia, s.contact_gap);
         let drop = |pose: Isometry3<f64>| -> Option<Isometry3<f64>> {
-            let t = cast_touch(&sh.femur, &pose, down, &sh.tibia, s.contact_gap, 0.2)
+            let t = femur_cast
+                .touch(&pose, down, 0.2)
                 .map(|t| t.distance)
                 .filter(|&t| t > 0.0)?;
             Some(Translation3::from(down * t) * pose)
@@ -455,8 +361,7 @@ impl SeatedPose {
         let length = p.anthropometry.patellar_tendon_length;
         let cast = PatellaCast {
             p,
-            sh,
-            s,
+            mesh: MeshCast::new(&sh.patella, &sh.femur, s.contact_gap),
             femur,
             knee_w,
         };
@@ -542,8 +447,7 @@ impl SeatedPose {
 /// cast onto the femur towards the knee centre.
 struct PatellaCast<'a> {
     p: &'a Prosthesis,
-    sh: &'a Shapes,
-    s: &'a SeatingSettings,
+    mesh: MeshCast<'a>,
     femur: Isometry3<f64>,
     knee_w: Point3<f64>,
 }
@@ -562,15 +466,10 @@ impl PatellaCast<'_> {
         let back_w = Translation3::from(-dir_w * PATELLA_BACK_OFF_M) * pose;
         let dir_f = femur.inverse_transform_vector(&dir_w);
         // `cast_touch` holds `fixed` at identity, so the patella is cast in the femur's frame.
-        let touch = cast_touch(
-            &self.sh.patella,
-            &(femur.inverse() * back_w),
-            dir_f,
-            &self.sh.femur,
-            self.s.contact_gap,
-            2.0 * PATELLA_BACK_OFF_M,
-        )
-        .filter(|t| t.distance > 0.0)?;
+        let touch = self
+            .mesh
+            .touch(&(femur.inverse() * back_w), dir_f, 2.0 * PATELLA_BACK_OFF_M)
+            .filter(|t| t.distance > 0.0)?;
         let touch_w = Touch {
             point: femur * touch.point,
             normal: femur * touch.normal,

@@ -1,0 +1,322 @@
+//! [`MeshCast`]: where one triangle mesh, translated along a direction, first touches another —
+//! the seating's shape cast, by a simultaneous traversal of both meshes' bounding-volume trees.
+
+use std::cell::Cell;
+
+use nalgebra::{Isometry3, Point3, Vector3};
+use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::partitioning::BvhNode;
+use parry3d_f64::query::{DefaultQueryDispatcher, QueryDispatcher, ShapeCastOptions};
+use parry3d_f64::shape::TriMesh;
+
+use crate::parry_bridge::{to_glam_vector, to_point, to_pose, to_vector};
+
+/// Where a cast touched: travelled distance (in units of the cast direction's length), and the
+/// touching point and outward normal of the fixed mesh (in its frame).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Touch {
+    pub distance: f64,
+    pub point: Point3<f64>,
+    pub normal: Vector3<f64>,
+}
+
+/// Slack on every lower bound of a triangle pair's travel (cast time): a pair is skipped only
+/// if it cannot touch before the best touch found plus this, so rounding in the bounds or in
+/// parry's GJK (converged to ~1e-14 m) cannot drop the first touch.
+const BOUND_SLACK: f64 = 1e-9;
+
+/// Casts of `moving` onto `fixed` (held at identity), each the first touch of any pair of
+/// their triangles — the same as one parry shape cast of the two meshes
+/// (`query::cast_shapes`), and the same parry call for every pair it tries, so the same
+/// touch, only far fewer pairs tried.
+///
+/// Parry's mesh–mesh cast, and a cast of each moving triangle against the fixed mesh, bound a
+/// triangle only by the other mesh's boxes, so on two conforming surfaces (a condyle in its
+/// plateau, a dome in its groove) thousands of triangles each reach many fixed triangles. Here
+/// both trees are traversed together, a pair of boxes kept only while, swept along the cast,
+/// it can touch before the best touch found so far; each pair of triangles is then bounded by
+/// its planes (a triangle's points must come within the gap of the other triangle's plane)
+/// before parry's triangle–triangle cast is called. The pair that touched last time is tried
+/// first, so on a sequence of nearby casts (the seating's searches) the best touch is known
+/// from the start and almost every pair is pruned.
+pub(crate) struct MeshCast<'a> {
+    moving: &'a TriMesh,
+    fixed: &'a TriMesh,
+    /// Gap left between the touching surfaces (m).
+    gap: f64,
+    /// The (moving, fixed) triangles of the last touch.
+    warm: Cell<Option<(u32, u32)>>,
+}
+
+/// Parry's frame of a triangle–triangle cast: the moving mesh's pose in the fixed mesh's frame
+/// and the cast velocity, computed as parry's `cast_shapes` of a triangle against a mesh
+/// computes them (two inversions), so each pair's cast gives parry's numbers bit for bit.
+struct PairFrame {
+    pose: Pose,
+    velocity: Vector,
+}
+
+impl PairFrame {
+    fn new(pose: &Isometry3<f64>, dir: &Vector3<f64>) -> Self {
+        let (pos1, vel1) = (to_pose(pose), to_glam_vector(dir));
+        let pos2 = to_pose(&Isometry3::identity());
+        let pos12 = pos1.inv_mul(&pos2);
+        let vel12 = pos1.rotation.inverse() * (Vector::ZERO - vel1);
+        Self {
+            pose: pos12.inverse(),
+            velocity: -(pos12.rotation.inverse() * vel12),
+        }
+    }
+}
+
+/// Earliest cast time at which box `a` (moving along `dir`) comes within `gap` of box `b`
+/// (per axis, so a lower bound of the touch of anything inside them); infinite if never.
+fn sweep_entry(a: &Aabb, b: &Aabb, dir: Vector, gap: f64) -> f64 {
+    let lo = b.mins - a.maxs - Vector::splat(gap);
+    let hi = b.maxs - a.mins + Vector::splat(gap);
+    let (mut enter, mut exit) = (0.0f64, f64::INFINITY);
+    for k in 0..3 {
+        let (l, h, d) = (lo[k], hi[k], dir[k]);
+        if d == 0.0 {
+            if l > 0.0 || h < 0.0 {
+                return f64::INFINITY;
+            }
+        } else {
+            let (t0, t1) = if d > 0.0 {
+                (l / d, h / d)
+            } else {
+                (h / d, l / d)
+            };
+            enter = enter.max(t0);
+            exit = exit.min(t1);
+        }
+    }
+    if enter <= exit { enter } else { f64::INFINITY }
+}
+
+/// Earliest cast time at which any of the points `p` (moving along `dir`) comes within `gap`
+/// of the plane through `origin` with normal `n` (any length), or 0 if one already is;
+/// infinite if none ever does.
+fn plane_entry(p: &[Vector; 3], origin: Vector, n: Vector, dir: Vector, gap: f64) -> f64 {
+    let len = n.length();
+    if !(len > 0.0) {
+        return 0.0;
+    }
+    let n = n / len;
+    let h = p.map(|q| n.dot(q - origin));
+    let (h_min, h_max) = (h[0].min(h[1]).min(h[2]), h[0].max(h[1]).max(h[2]));
+    let rate = n.dot(dir);
+    if h_min > gap {
+        if rate < 0.0 {
+            (h_min - gap) / -rate
+        } else {
+            f64::INFINITY
+        }
+    } else if h_max < -gap {
+        if rate > 0.0 {
+            (-h_max - gap) / rate
+        } else {
+            f64::INFINITY
+        }
+    } else {
+        0.0
+    }
+}
+
+impl<'a> MeshCast<'a> {
+    /// Casts of `moving` onto `fixed`, stopping `gap` (m) short of touching.
+    pub fn new(moving: &'a TriMesh, fixed: &'a TriMesh, gap: f64) -> Self {
+        Self {
+            moving,
+            fixed,
+            gap,
+            warm: Cell::new(None),
+        }
+    }
+
+    /// Where `moving` (at `pose` in the fixed mesh's frame), travelling along `dir`, first
+    /// touches `fixed`, stopping the gap short; `None` if it never touches within cast time
+    /// `max` (travel `max·|dir|`).
+    pub fn touch(&self, pose: &Isometry3<f64>, dir: Vector3<f64>, max: f64) -> Option<Touch> {
+        if !(dir.norm() > 0.0) {
+            return None;
+        }
+        let frame = PairFrame::new(pose, &dir);
+        let options = ShapeCastOptions {
+            max_time_of_impact: max,
+            target_distance: self.gap,
+            stop_at_penetration: true,
+            compute_impact_geometry_on_penetration: false,
+        };
+        let dir = to_glam_vector(&dir);
+        let moved: Vec<Vector> = self
+            .moving
+            .vertices()
+            .iter()
+            .map(|&v| frame.pose * v)
+            .collect();
+        let corners = |t: [u32; 3], v: &[Vector]| t.map(|i| v[i as usize]);
+        let moving_triangle = |i: u32| corners(self.moving.indices()[i as usize], &moved);
+        let fixed_triangle =
+            |j: u32| corners(self.fixed.indices()[j as usize], self.fixed.vertices());
+        let leaf_box =
+            |p: [Vector; 3]| Aabb::new(p[0].min(p[1]).min(p[2]), p[0].max(p[1]).max(p[2]));
+        // The lower bound of a pair of triangles' touch: their boxes swept, and each one's
+        // points against the other's plane (the fixed plane moving by −dir relative to them).
+        let pair_bound = |i: u32, j: u32| {
+            let (m, f) = (moving_triangle(i), fixed_triangle(j));
+            let boxes = sweep_entry(&leaf_box(m), &leaf_box(f), dir, self.gap);
+            let normal = |t: &[Vector; 3]| (t[1] - t[0]).cross(t[2] - t[0]);
+            let fixed_plane = plane_entry(&m, f[0], normal(&f), dir, self.gap);
+            let moving_plane = plane_entry(&f, m[0], normal(&m), -dir, self.gap);
+            boxes.max(fixed_plane).max(moving_plane)
+        };
+        let best = Cell::new((max, None::<(u32, u32, parry3d_f64::query::ShapeCastHit)>));
+        let try_pair = |i: u32, j: u32| {
+            let (bound, _) = best.get();
+            if pair_bound(i, j) > bound + BOUND_SLACK {
+                return;
+            }
+            let hit = DefaultQueryDispatcher.cast_shapes(
+                &frame.pose,
+                frame.velocity,
+                &self.fixed.triangle(j),
+                &self.moving.triangle(i),
+                ShapeCastOptions {
+                    max_time_of_impact: bound,
+                    ..options
+                },
+            );
+            if let Ok(Some(hit)) = hit
+                && hit.time_of_impact < bound
+            {
+                best.set((hit.time_of_impact, Some((i, j, hit))));
+            }
+        };
+        let warm = self.warm.get();
+        if let Some((i, j)) = warm {
+            try_pair(i, j);
+        }
+        let node_box = |m: &BvhNode| match m.leaf_data() {
+            Some(i) => leaf_box(moving_triangle(i)),
+            None => m.aabb().transform_by(&frame.pose),
+        };
+        let reachable = |m: &BvhNode, f: &BvhNode| {
+            sweep_entry(&node_box(m), &f.aabb(), dir, self.gap) <= best.get().0 + BOUND_SLACK
+        };
+        for (i, j) in self.moving.bvh().leaf_pairs(self.fixed.bvh(), reachable) {
+            if warm != Some((i, j)) {
+                try_pair(i, j);
+            }
+        }
+        let (_, found) = best.get();
+        let (i, j, hit) = found?;
+        self.warm.set(Some((i, j)));
+        Some(Touch {
+            distance: hit.time_of_impact,
+            point: to_point(hit.witness1),
+            normal: to_vector(hit.normal1),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use parry3d_f64::query;
+
+    /// A grid of `n`×`n` squares (two triangles each) over `[-half, half]²` in x–z, at height
+    /// `y(x, z)`, triangles wound so their normals point up.
+    fn height_field(n: usize, half: f64, y: impl Fn(f64, f64) -> f64) -> TriMesh {
+        let at = |k: usize| -half + 2.0 * half * k as f64 / n as f64;
+        let mut vertices = Vec::new();
+        for i in 0..=n {
+            for k in 0..=n {
+                vertices.push(Vector::new(at(i), y(at(i), at(k)), at(k)));
+            }
+        }
+        let id = |i: usize, k: usize| (i * (n + 1) + k) as u32;
+        let mut triangles = Vec::new();
+        for i in 0..n {
+            for k in 0..n {
+                triangles.push([id(i, k), id(i, k + 1), id(i + 1, k)]);
+                triangles.push([id(i + 1, k), id(i, k + 1), id(i + 1, k + 1)]);
+            }
+        }
+        TriMesh::new(vertices, triangles).expect("a valid grid")
+    }
+
+    /// Parry's own cast of the whole moving mesh against the whole fixed mesh.
+    fn parry_cast(
+        moving: &TriMesh,
+        pose: &Isometry3<f64>,
+        dir: Vector3<f64>,
+        fixed: &TriMesh,
+        gap: f64,
+        max: f64,
+    ) -> Option<f64> {
+        let options = ShapeCastOptions {
+            max_time_of_impact: max,
+            target_distance: gap,
+            stop_at_penetration: true,
+            compute_impact_geometry_on_penetration: false,
+        };
+        let identity = to_pose(&Isometry3::identity());
+        query::cast_shapes(
+            &to_pose(pose),
+            to_glam_vector(&dir),
+            moving,
+            &identity,
+            Vector::ZERO,
+            fixed,
+            options,
+        )
+        .expect("mesh–mesh casts are supported")
+        .map(|h| h.time_of_impact)
+    }
+
+    #[test]
+    fn a_plate_dropped_on_a_plate_stops_the_gap_short() {
+        // Two flat 2 cm plates, the upper 5 mm up, dropped along −y: it travels 5 mm − gap
+        // and touches the lower plate's top face, normal +y.
+        let plate = height_field(4, 0.01, |_, _| 0.0);
+        let cast = MeshCast::new(&plate, &plate, 1e-6);
+        let lifted = Isometry3::translation(0.001, 0.005, -0.002);
+        let t = cast.touch(&lifted, -Vector3::y(), 0.2).expect("it lands");
+        assert!((t.distance - (0.005 - 1e-6)).abs() < 1e-12, "{t:?}");
+        assert!(t.point.y.abs() < 1e-12, "{t:?}");
+        assert!((t.normal - Vector3::y()).norm() < 1e-9, "{t:?}");
+        // Moving away, or sideways past the plate, it never touches.
+        assert!(cast.touch(&lifted, Vector3::y(), 0.2).is_none());
+        assert!(cast.touch(&lifted, Vector3::x(), 0.2).is_none());
+        // Not within the travel allowed.
+        assert!(cast.touch(&lifted, -Vector3::y(), 0.004).is_none());
+    }
+
+    #[test]
+    fn a_cap_in_a_bowl_touches_where_parrys_whole_mesh_cast_does() {
+        // A spherical cap (radius 25 mm) tilted and shifted over a bowl (radius 30 mm), cast
+        // along a sequence of nearby directions (as the seating's searches do, so the warm
+        // start is exercised): the same first touch as parry's cast of mesh against mesh.
+        let cap = height_field(24, 0.012, |x, z| {
+            0.025 - (0.025f64.powi(2) - x * x - z * z).sqrt()
+        });
+        let bowl = height_field(24, 0.015, |x, z| {
+            0.03 - (0.03f64.powi(2) - x * x - z * z).sqrt()
+        });
+        let cast = MeshCast::new(&cap, &bowl, 1e-6);
+        for k in 0..12 {
+            let a = k as f64 * 0.05;
+            let pose = Isometry3::new(
+                Vector3::new(0.002 * a.cos(), 0.01, -0.003 * a),
+                Vector3::new(0.1 * a, 0.3, -0.05),
+            );
+            let dir = Vector3::new(0.2 * a.sin(), -1.0, 0.1).normalize();
+            let ours = cast.touch(&pose, dir, 0.1).map(|t| t.distance);
+            let parry = parry_cast(&cap, &pose, dir, &bowl, 1e-6, 0.1);
+            assert!(ours.is_some(), "case {k}: the cap lands in the bowl");
+            assert_eq!(ours, parry, "case {k}");
+        }
+    }
+}
