@@ -57,6 +57,16 @@ fn cams_loads_seats_and_verifies_with_a_generated_patella() {
     let seated = SeatedPose::seat(&p, &surfaces, &SeatingSettings::default())
         .unwrap_or_else(|e| panic!("{e}"));
     println!("seated in {:.2} s: {seated:?}", t0.elapsed().as_secs_f64());
+    // Dropped until it touches, leaving the contact gap: no compartment nearer than the gap
+    // (by more than rounding) and the nearer one at it — measured, not reported as touching
+    // by GJK on nearly parallel triangles (which had both at 0).
+    let [gm, gl] = seated.compartment_gaps;
+    let gap = SeatingSettings::default().contact_gap;
+    assert!(
+        gm.min(gl) > 0.99 * gap && gm.min(gl) < 1.01 * gap,
+        "gaps {gm} {gl}"
+    );
+    assert!(gm.max(gl) < 1e-5, "gaps {gm} {gl}");
     let layout = MultibodyLayout::thesis(&p.anthropometry, false, false);
     let check = ModelCheck::verify(&p, &layout, &surfaces, &seated, 1e-5).unwrap();
     print!("{check}");

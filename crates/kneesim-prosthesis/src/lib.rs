@@ -19,6 +19,7 @@ mod landmark_detection;
 mod manifest;
 mod manifest_problem;
 mod mesh_cast;
+mod mesh_distance;
 mod model_check;
 mod multibody_layout;
 mod numerics;

@@ -222,13 +222,13 @@ impl<'a> MeshCast<'a> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use parry3d_f64::query;
 
     /// A grid of `n`×`n` squares (two triangles each) over `[-half, half]²` in x–z, at height
     /// `y(x, z)`, triangles wound so their normals point up.
-    fn height_field(n: usize, half: f64, y: impl Fn(f64, f64) -> f64) -> TriMesh {
+    pub(crate) fn height_field(n: usize, half: f64, y: impl Fn(f64, f64) -> f64) -> TriMesh {
         let at = |k: usize| -half + 2.0 * half * k as f64 / n as f64;
         let mut vertices = Vec::new();
         for i in 0..=n {

@@ -3,13 +3,13 @@
 //! the hip above the ankle.
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
-use parry3d_f64::query;
 use parry3d_f64::shape::TriMesh;
 use serde::{Deserialize, Serialize};
 
 use crate::mesh_cast::{MeshCast, Touch};
+use crate::mesh_distance::{Closest, MeshDistance};
 use crate::numerics::{golden, refine, root, root_near};
-use crate::parry_bridge::{to_point, to_pose, to_trimesh};
+use crate::parry_bridge::{to_point, to_trimesh};
 use crate::{Compartment, ContactSurfaces, PatellaBalance, Prosthesis, ProsthesisError};
 
 /// Settings of the seating search.
@@ -91,38 +91,24 @@ fn rotation_about(point: Point3<f64>, axis: Vector3<f64>, angle: f64) -> Isometr
     Translation3::from(point.coords) * r * Translation3::from(-point.coords)
 }
 
-/// Midpoint of the closest points of `a` (at `pose`) and `b` (at identity), if within `max`.
+/// Midpoint of the closest points of the moving mesh of `meshes` (at `pose`) and its fixed
+/// mesh (at identity), if within `max`.
 ///
 /// Where parry's closest-points query reports an intersection, the contact query gives the
 /// points instead: on nearly parallel triangle pairs a micrometre apart (conforming open
 /// surfaces of real implants) GJK can misreport touching as intersecting, while the contact
 /// query (measured on the CAMS insert: 1.000 µm at the seated pose) does not.
-fn closest_midpoint(
-    a: &TriMesh,
-    pose: &Isometry3<f64>,
-    b: &TriMesh,
-    max: f64,
-) -> Option<Point3<f64>> {
-    let identity = to_pose(&Isometry3::identity());
-    match query::closest_points(&to_pose(pose), a, &identity, b, max) {
-        Ok(query::ClosestPoints::WithinMargin(p1, p2)) => {
-            Some(nalgebra::center(&to_point(p1), &to_point(p2)))
-        }
-        Ok(query::ClosestPoints::Intersecting) => {
-            match query::contact(&to_pose(pose), a, &identity, b, max) {
-                Ok(Some(c)) if c.dist > -max => {
-                    Some(nalgebra::center(&to_point(c.point1), &to_point(c.point2)))
-                }
-                _ => None,
+fn closest_midpoint(meshes: &MeshDistance, pose: &Isometry3<f64>, max: f64) -> Option<Point3<f64>> {
+    match meshes.closest_points(pose, max) {
+        Closest::Within(p1, p2) => Some(nalgebra::center(&p1, &p2)),
+        Closest::Intersecting => match meshes.contact(pose, max) {
+            Some(c) if c.dist > -max => {
+                Some(nalgebra::center(&to_point(c.point1), &to_point(c.point2)))
             }
-        }
-        _ => None,
+            _ => None,
+        },
+        Closest::Beyond => None,
     }
-}
-
-fn distance(a: &TriMesh, pose: &Isometry3<f64>, b: &TriMesh) -> f64 {
-    query::distance(&to_pose(pose), a, &to_pose(&Isometry3::identity()), b)
-        .map_or(f64::NAN, |d| d.distance)
 }
 
 /// Bracket width at which the seating's roots are final (rad of rotation, or m): 1 nm at the
@@ -284,14 +270,15 @@ impl SeatedPose {
         };
         let height = |pose: &Isometry3<f64>| (pose * knee).y;
         let mut resting = |dz: f64| drop(raised(dz, 0.0)).map_or(f64::INFINITY, |q| height(&q));
+
         let dz = golden(-s.ap_range, s.ap_range, 28, &mut resting);
         if !resting(dz).is_finite() {
             return Err(err(
                 "the femur does not land on the tibia when dropped: check the frame".into(),
             ));
         }
-        let gaps =
-            |pose: &Isometry3<f64>| [0, 1].map(|c| distance(&sh.femur_c[c], pose, &sh.tibia_c[c]));
+        let compartments = [0, 1].map(|c| MeshDistance::new(&sh.femur_c[c], &sh.tibia_c[c]));
+        let gaps = |pose: &Isometry3<f64>| [0, 1].map(|c| compartments[c].distance(pose));
         let mut roll_residual = |roll: f64| {
             drop(raised(dz, roll)).map_or(f64::NAN, |q| {
                 let g = gaps(&q);
@@ -321,14 +308,12 @@ impl SeatedPose {
         let compartment_gaps = gaps(&femur);
         let mut contacts = [Point3::origin(); 2];
         for (c, contact) in contacts.iter_mut().enumerate() {
-            *contact = closest_midpoint(&sh.femur_c[c], &femur, &sh.tibia_c[c], 1e-3).ok_or_else(
-                || {
-                    err(format!(
-                        "the {} compartment does not touch",
-                        Compartment::BOTH[c].name()
-                    ))
-                },
-            )?;
+            *contact = closest_midpoint(&compartments[c], &femur, 1e-3).ok_or_else(|| {
+                err(format!(
+                    "the {} compartment does not touch",
+                    Compartment::BOTH[c].name()
+                ))
+            })?;
         }
 
         Ok(FemurSeat {
@@ -413,7 +398,8 @@ impl SeatedPose {
             on_tendon(patella_tilt).ok_or_else(|| err("patella lost the trochlea".into()))?;
         let patella_balance = balance(patella_tilt).unwrap_or(untilted);
         let tendon_length = tendon(&patella);
-        let patella_gap = distance(&sh.patella, &(femur.inverse() * patella), &sh.femur);
+        let patella_gap =
+            MeshDistance::new(&sh.patella, &sh.femur).distance(&(femur.inverse() * patella));
         Ok(PatellaSeat {
             pose: patella,
             gap: patella_gap,
