@@ -1,12 +1,12 @@
 //! [`MeshCast`]: where one triangle mesh, translated along a direction, first touches another —
 //! the seating's shape cast, by a simultaneous traversal of both meshes' bounding-volume trees.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector};
-use parry3d_f64::partitioning::BvhNode;
+use parry3d_f64::partitioning::{Bvh, BvhNode};
 use parry3d_f64::query::{DefaultQueryDispatcher, QueryDispatcher, ShapeCastOptions};
 use parry3d_f64::shape::TriMesh;
 
@@ -34,8 +34,9 @@ const BOUND_SLACK: f64 = 1e-9;
 /// Parry's mesh–mesh cast, and a cast of each moving triangle against the fixed mesh, bound a
 /// triangle only by the other mesh's boxes, so on two conforming surfaces (a condyle in its
 /// plateau, a dome in its groove) thousands of triangles each reach many fixed triangles. Here
-/// both trees are traversed together, a pair of boxes kept only while, swept along the cast,
-/// it can touch before the best touch found so far; each pair of triangles is then bounded by
+/// both trees are traversed together — the moving tree refitted at each cast to exact boxes
+/// in the fixed frame (same topology, O(n)) — a pair of boxes kept only while, swept along the
+/// cast, it can touch before the best touch found so far; each pair of triangles is then bounded by
 /// its planes (a triangle's points must come within the gap of the other triangle's plane)
 /// before parry's triangle–triangle cast is called. The pair that touched last time is tried
 /// first, so on a sequence of nearby casts (the seating's searches) the best touch is known
@@ -45,6 +46,13 @@ pub(crate) struct MeshCast<'a> {
     fixed: &'a TriMesh,
     /// Gap left between the touching surfaces (m).
     gap: f64,
+    /// Unit normals of the moving triangles (its frame).
+    moving_normals: Vec<Vector>,
+    /// Unit normals of the fixed triangles and their planes' offsets `n·x` (m).
+    fixed_normals: Vec<Vector>,
+    fixed_offsets: Vec<f64>,
+    /// The moving mesh's tree, refitted to its triangles in the fixed frame at each cast.
+    moved_tree: RefCell<Bvh>,
     /// The (moving, fixed) triangles of the last touch.
     warm: Cell<Option<(u32, u32)>>,
 }
@@ -70,67 +78,115 @@ impl PairFrame {
     }
 }
 
-/// Earliest cast time at which box `a` (moving along `dir`) comes within `gap` of box `b`
-/// (per axis, so a lower bound of the touch of anything inside them); infinite if never.
-fn sweep_entry(a: &Aabb, b: &Aabb, dir: Vector, gap: f64) -> f64 {
-    let lo = b.mins - a.maxs - Vector::splat(gap);
-    let hi = b.maxs - a.mins + Vector::splat(gap);
-    let (mut enter, mut exit) = (0.0f64, f64::INFINITY);
-    for k in 0..3 {
-        let (l, h, d) = (lo[k], hi[k], dir[k]);
-        if d == 0.0 {
-            if l > 0.0 || h < 0.0 {
-                return f64::INFINITY;
-            }
-        } else {
-            let (t0, t1) = if d > 0.0 {
-                (l / d, h / d)
-            } else {
-                (h / d, l / d)
-            };
-            enter = enter.max(t0);
-            exit = exit.min(t1);
-        }
-    }
-    if enter <= exit { enter } else { f64::INFINITY }
+/// A cast direction with its componentwise inverse, for sweeping boxes along it.
+#[derive(Clone, Copy)]
+struct Sweep {
+    dir: Vector,
+    inv: Vector,
+    gap: f64,
 }
 
-/// Earliest cast time at which any of the points `p` (moving along `dir`) comes within `gap`
-/// of the plane through `origin` with normal `n` (any length), or 0 if one already is;
-/// infinite if none ever does.
-fn plane_entry(p: &[Vector; 3], origin: Vector, n: Vector, dir: Vector, gap: f64) -> f64 {
-    let len = n.length();
-    if !(len > 0.0) {
-        return 0.0;
-    }
-    let n = n / len;
-    let h = p.map(|q| n.dot(q - origin));
-    let (h_min, h_max) = (h[0].min(h[1]).min(h[2]), h[0].max(h[1]).max(h[2]));
-    let rate = n.dot(dir);
-    if h_min > gap {
-        if rate < 0.0 {
-            (h_min - gap) / -rate
-        } else {
-            f64::INFINITY
+impl Sweep {
+    fn new(dir: Vector, gap: f64) -> Self {
+        Self {
+            dir,
+            inv: Vector::ONE / dir,
+            gap,
         }
-    } else if h_max < -gap {
-        if rate > 0.0 {
-            (-h_max - gap) / rate
-        } else {
-            f64::INFINITY
-        }
-    } else {
-        0.0
     }
+
+    /// Earliest cast time at which box `a` (moving along the direction) comes within the gap
+    /// of box `b` (per axis, so a lower bound of the touch of anything inside them); infinite
+    /// if never.
+    fn entry(&self, a: &Aabb, b: &Aabb) -> f64 {
+        let lo = b.mins - a.maxs - Vector::splat(self.gap);
+        let hi = b.maxs - a.mins + Vector::splat(self.gap);
+        let (mut enter, mut exit) = (0.0f64, f64::INFINITY);
+        for k in 0..3 {
+            let (l, h, d) = (lo[k], hi[k], self.dir[k]);
+            if d == 0.0 {
+                if l > 0.0 || h < 0.0 {
+                    return f64::INFINITY;
+                }
+            } else {
+                let (t0, t1) = (l * self.inv[k], h * self.inv[k]);
+                enter = enter.max(t0.min(t1));
+                exit = exit.min(t0.max(t1));
+            }
+        }
+        if enter <= exit { enter } else { f64::INFINITY }
+    }
+
+    /// Earliest cast time at which any of the points `p` (moving along `dir`) comes within
+    /// the gap of the plane `n·x = offset` (`n` a unit normal), or 0 if one already is;
+    /// infinite if none ever does.
+    fn plane_entry(&self, p: &[Vector; 3], n: Vector, offset: f64, dir: Vector) -> f64 {
+        let h = p.map(|q| n.dot(q) - offset);
+        let (h_min, h_max) = (h[0].min(h[1]).min(h[2]), h[0].max(h[1]).max(h[2]));
+        let rate = n.dot(dir);
+        if h_min > self.gap {
+            if rate < 0.0 {
+                (h_min - self.gap) / -rate
+            } else {
+                f64::INFINITY
+            }
+        } else if h_max < -self.gap {
+            if rate > 0.0 {
+                (-h_max - self.gap) / rate
+            } else {
+                f64::INFINITY
+            }
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Unit normals of a mesh's triangles (0 for a degenerate one, which bounds nothing).
+fn unit_normals(mesh: &TriMesh) -> Vec<Vector> {
+    let v = mesh.vertices();
+    mesh.indices()
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| v[i as usize]);
+            (b - a).cross(c - a).normalize_or_zero()
+        })
+        .collect()
+}
+
+/// Refits `tree` (a copy of `mesh`'s) to the triangles of `mesh` with the vertices `moved`:
+/// the same tree, with exact boxes in the moved frame.
+pub(crate) fn refit(tree: &mut Bvh, mesh: &TriMesh, moved: &[Vector]) {
+    for (i, t) in mesh.indices().iter().enumerate() {
+        let b = triangle_box(&t.map(|k| moved[k as usize]));
+        tree.update_partially_if_present(b, i as u32, 0.0);
+    }
+    tree.refit_without_opt();
+}
+
+/// The box of three points.
+fn triangle_box(p: &[Vector; 3]) -> Aabb {
+    Aabb::new(p[0].min(p[1]).min(p[2]), p[0].max(p[1]).max(p[2]))
 }
 
 impl<'a> MeshCast<'a> {
     /// Casts of `moving` onto `fixed`, stopping `gap` (m) short of touching.
     pub fn new(moving: &'a TriMesh, fixed: &'a TriMesh, gap: f64) -> Self {
+        let fixed_normals = unit_normals(fixed);
+        let fixed_offsets = fixed
+            .indices()
+            .iter()
+            .zip(&fixed_normals)
+            .map(|(t, n)| n.dot(fixed.vertices()[t[0] as usize]))
+            .collect();
         Self {
             moving,
             fixed,
             gap,
+            moving_normals: unit_normals(moving),
+            fixed_normals,
+            fixed_offsets,
+            moved_tree: RefCell::new(moving.bvh().clone()),
             warm: Cell::new(None),
         }
     }
@@ -149,35 +205,33 @@ impl<'a> MeshCast<'a> {
             stop_at_penetration: true,
             compute_impact_geometry_on_penetration: false,
         };
-        let dir = to_glam_vector(&dir);
+        let sweep = Sweep::new(to_glam_vector(&dir), self.gap);
         let moved: Vec<Vector> = self
             .moving
             .vertices()
             .iter()
             .map(|&v| frame.pose * v)
             .collect();
-        let corners = |t: [u32; 3], v: &[Vector]| t.map(|i| v[i as usize]);
-        let moving_triangle = |i: u32| corners(self.moving.indices()[i as usize], &moved);
+        let moving_triangle = |i: u32| self.moving.indices()[i as usize].map(|k| moved[k as usize]);
         let fixed_triangle =
-            |j: u32| corners(self.fixed.indices()[j as usize], self.fixed.vertices());
-        let leaf_box =
-            |p: [Vector; 3]| Aabb::new(p[0].min(p[1]).min(p[2]), p[0].max(p[1]).max(p[2]));
-        // The lower bound of a pair of triangles' touch: their boxes swept, and each one's
-        // points against the other's plane (the fixed plane moving by −dir relative to them).
-        let pair_bound = |i: u32, j: u32| {
-            let (m, f) = (moving_triangle(i), fixed_triangle(j));
-            let boxes = sweep_entry(&leaf_box(m), &leaf_box(f), dir, self.gap);
-            let normal = |t: &[Vector; 3]| (t[1] - t[0]).cross(t[2] - t[0]);
-            let fixed_plane = plane_entry(&m, f[0], normal(&f), dir, self.gap);
-            let moving_plane = plane_entry(&f, m[0], normal(&m), -dir, self.gap);
-            boxes.max(fixed_plane).max(moving_plane)
+            |j: u32| self.fixed.indices()[j as usize].map(|k| self.fixed.vertices()[k as usize]);
+        // The lower bound of a pair of triangles' touch by their planes: each one's points
+        // against the other's plane (the fixed plane moving by −dir relative to them).
+        let plane_bound = |i: u32, j: u32| {
+            let m = moving_triangle(i);
+            let fixed_plane = sweep.plane_entry(
+                &m,
+                self.fixed_normals[j as usize],
+                self.fixed_offsets[j as usize],
+                sweep.dir,
+            );
+            let n = frame.pose.rotation * self.moving_normals[i as usize];
+            let moving_plane = sweep.plane_entry(&fixed_triangle(j), n, n.dot(m[0]), -sweep.dir);
+            fixed_plane.max(moving_plane)
         };
         let best = Cell::new((max, None::<(u32, u32, parry3d_f64::query::ShapeCastHit)>));
-        let try_pair = |i: u32, j: u32| {
-            let (bound, _) = best.get();
-            if pair_bound(i, j) > bound + BOUND_SLACK {
-                return;
-            }
+        let cast_pair = |i: u32, j: u32| {
+            let bound = best.get().0;
             let hit = DefaultQueryDispatcher.cast_shapes(
                 &frame.pose,
                 frame.velocity,
@@ -196,19 +250,22 @@ impl<'a> MeshCast<'a> {
         };
         let warm = self.warm.get();
         if let Some((i, j)) = warm {
-            try_pair(i, j);
+            cast_pair(i, j);
         }
-        let node_box = |m: &BvhNode| match m.leaf_data() {
-            Some(i) => leaf_box(moving_triangle(i)),
-            None => m.aabb().transform_by(&frame.pose),
-        };
+        let mut tree = self.moved_tree.borrow_mut();
+        refit(&mut tree, self.moving, &moved);
         let reachable = |m: &BvhNode, f: &BvhNode| {
-            sweep_entry(&node_box(m), &f.aabb(), dir, self.gap) <= best.get().0 + BOUND_SLACK
+            sweep.entry(&m.aabb(), &f.aabb()) <= best.get().0 + BOUND_SLACK
         };
-        for (i, j) in self.moving.bvh().leaf_pairs(self.fixed.bvh(), reachable) {
-            if warm != Some((i, j)) {
-                try_pair(i, j);
+        for (i, j) in tree.leaf_pairs(self.fixed.bvh(), reachable) {
+            if warm == Some((i, j)) {
+                continue;
             }
+            let bound = plane_bound(i, j);
+            if bound > best.get().0 + BOUND_SLACK {
+                continue;
+            }
+            cast_pair(i, j);
         }
         let (_, found) = best.get();
         let (i, j, hit) = found?;

@@ -1,15 +1,16 @@
 //! [`MeshDistance`]: the distance and the closest points between two triangle meshes, by a
 //! simultaneous traversal of both meshes' bounding-volume trees.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector};
-use parry3d_f64::partitioning::BvhNode;
+use parry3d_f64::partitioning::{Bvh, BvhNode};
 use parry3d_f64::query::{self, ClosestPoints, DefaultQueryDispatcher, QueryDispatcher};
 use parry3d_f64::shape::TriMesh;
 
+use crate::mesh_cast::refit;
 use crate::parry_bridge::{to_point, to_pose};
 
 /// Slack on the box lower bounds (m): a pair of boxes is skipped only if it is farther apart
@@ -31,6 +32,8 @@ const BOUND_SLACK: f64 = 1e-9;
 pub(crate) struct MeshDistance<'a> {
     moving: &'a TriMesh,
     fixed: &'a TriMesh,
+    /// The moving mesh's tree, refitted to its triangles in the fixed frame at each query.
+    moved_tree: RefCell<Bvh>,
     /// The (moving, fixed) triangles nearest at the last query.
     warm: Cell<Option<(u32, u32)>>,
 }
@@ -82,6 +85,7 @@ impl<'a> MeshDistance<'a> {
         Self {
             moving,
             fixed,
+            moved_tree: RefCell::new(moving.bvh().clone()),
             warm: Cell::new(None),
         }
     }
@@ -100,22 +104,15 @@ impl<'a> MeshDistance<'a> {
         let moving_triangle = |i: u32| self.moving.indices()[i as usize].map(|k| moved[k as usize]);
         let fixed_triangle =
             |j: u32| self.fixed.indices()[j as usize].map(|k| self.fixed.vertices()[k as usize]);
-        let moving_box = |i: u32| {
-            let t = moving_triangle(i);
-            Aabb::new(t[0].min(t[1]).min(t[2]), t[0].max(t[1]).max(t[2]))
-        };
-        let node_box = |m: &BvhNode| match m.leaf_data() {
-            Some(i) => moving_box(i),
-            None => m.aabb().transform_by(pose),
-        };
+        let mut tree = self.moved_tree.borrow_mut();
+        refit(&mut tree, self.moving, &moved);
         let warm = self.warm.get();
         if let Some((i, j)) = warm {
             visit(i, j);
         }
-        let near = |m: &BvhNode, f: &BvhNode| {
-            box_distance(&node_box(m), &f.aabb()) <= bound() + BOUND_SLACK
-        };
-        for (i, j) in self.moving.bvh().leaf_pairs(self.fixed.bvh(), near) {
+        let near =
+            |m: &BvhNode, f: &BvhNode| box_distance(&m.aabb(), &f.aabb()) <= bound() + BOUND_SLACK;
+        for (i, j) in tree.leaf_pairs(self.fixed.bvh(), near) {
             if warm != Some((i, j))
                 && plane_separation(&moving_triangle(i), &fixed_triangle(j))
                     <= bound() + BOUND_SLACK
