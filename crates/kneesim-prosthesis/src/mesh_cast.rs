@@ -22,8 +22,11 @@ pub(crate) struct Touch {
 }
 
 /// Slack on every lower bound of a triangle pair's travel (cast time): a pair is skipped only
-/// if it cannot touch before the best touch found plus this, so rounding in the bounds or in
-/// parry's GJK (converged to ~1e-14 m) cannot drop the first touch.
+/// if it cannot touch before the best touch found plus this, so rounding in the bounds cannot
+/// drop the first touch. The bounds are geometric: a pair that parry's GJK would report
+/// touching earlier than its geometry allows (by more than this) is skipped, not reported —
+/// not seen in the seating's casts (poses bit-identical to parry's mesh–mesh casts on the
+/// stand-ins and CAMS), but seen in distances (see `MeshDistance`).
 const BOUND_SLACK: f64 = 1e-9;
 
 /// Casts of `moving` onto `fixed` (held at identity), each the first touch of any pair of
