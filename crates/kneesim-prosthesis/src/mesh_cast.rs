@@ -7,7 +7,7 @@ use nalgebra::{Isometry3, Point3, Vector3};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::partitioning::{Bvh, BvhNode};
-use parry3d_f64::query::{DefaultQueryDispatcher, QueryDispatcher, ShapeCastOptions};
+use parry3d_f64::query::{DefaultQueryDispatcher, QueryDispatcher, ShapeCastHit, ShapeCastOptions};
 use parry3d_f64::shape::TriMesh;
 
 use crate::parry_bridge::{to_glam_vector, to_point, to_pose, to_vector};
@@ -202,82 +202,101 @@ impl<'a> MeshCast<'a> {
             return None;
         }
         let frame = PairFrame::new(pose, &dir);
-        let options = ShapeCastOptions {
-            max_time_of_impact: max,
-            target_distance: self.gap,
-            stop_at_penetration: true,
-            compute_impact_geometry_on_penetration: false,
-        };
-        let sweep = Sweep::new(to_glam_vector(&dir), self.gap);
-        let moved: Vec<Vector> = self
-            .moving
-            .vertices()
-            .iter()
-            .map(|&v| frame.pose * v)
-            .collect();
-        let moving_triangle = |i: u32| self.moving.indices()[i as usize].map(|k| moved[k as usize]);
-        let fixed_triangle =
-            |j: u32| self.fixed.indices()[j as usize].map(|k| self.fixed.vertices()[k as usize]);
-        // The lower bound of a pair of triangles' touch by their planes: each one's points
-        // against the other's plane (the fixed plane moving by −dir relative to them).
-        let plane_bound = |i: u32, j: u32| {
-            let m = moving_triangle(i);
-            let fixed_plane = sweep.plane_entry(
-                &m,
-                self.fixed_normals[j as usize],
-                self.fixed_offsets[j as usize],
-                sweep.dir,
-            );
-            let n = frame.pose.rotation * self.moving_normals[i as usize];
-            let moving_plane = sweep.plane_entry(&fixed_triangle(j), n, n.dot(m[0]), -sweep.dir);
-            fixed_plane.max(moving_plane)
-        };
-        let best = Cell::new((max, None::<(u32, u32, parry3d_f64::query::ShapeCastHit)>));
-        let cast_pair = |i: u32, j: u32| {
-            let bound = best.get().0;
-            let hit = DefaultQueryDispatcher.cast_shapes(
-                &frame.pose,
-                frame.velocity,
-                &self.fixed.triangle(j),
-                &self.moving.triangle(i),
-                ShapeCastOptions {
-                    max_time_of_impact: bound,
-                    ..options
-                },
-            );
-            if let Ok(Some(hit)) = hit
-                && hit.time_of_impact < bound
-            {
-                best.set((hit.time_of_impact, Some((i, j, hit))));
-            }
+        let cast = Cast {
+            mesh: self,
+            moved: self
+                .moving
+                .vertices()
+                .iter()
+                .map(|&v| frame.pose * v)
+                .collect(),
+            frame,
+            sweep: Sweep::new(to_glam_vector(&dir), self.gap),
+            options: ShapeCastOptions {
+                max_time_of_impact: max,
+                target_distance: self.gap,
+                stop_at_penetration: true,
+                compute_impact_geometry_on_penetration: false,
+            },
+            best: Cell::new((max, None)),
         };
         let warm = self.warm.get();
         if let Some((i, j)) = warm {
-            cast_pair(i, j);
+            cast.try_pair(i, j);
         }
         let mut tree = self.moved_tree.borrow_mut();
-        refit(&mut tree, self.moving, &moved);
+        refit(&mut tree, self.moving, &cast.moved);
         let reachable = |m: &BvhNode, f: &BvhNode| {
-            sweep.entry(&m.aabb(), &f.aabb()) <= best.get().0 + BOUND_SLACK
+            cast.sweep.entry(&m.aabb(), &f.aabb()) <= cast.bound() + BOUND_SLACK
         };
         for (i, j) in tree.leaf_pairs(self.fixed.bvh(), reachable) {
-            if warm == Some((i, j)) {
-                continue;
+            if warm != Some((i, j)) && cast.plane_bound(i, j) <= cast.bound() + BOUND_SLACK {
+                cast.try_pair(i, j);
             }
-            let bound = plane_bound(i, j);
-            if bound > best.get().0 + BOUND_SLACK {
-                continue;
-            }
-            cast_pair(i, j);
         }
-        let (_, found) = best.get();
-        let (i, j, hit) = found?;
+        let (i, j, hit) = cast.best.get().1?;
         self.warm.set(Some((i, j)));
         Some(Touch {
             distance: hit.time_of_impact,
             point: to_point(hit.witness1),
             normal: to_vector(hit.normal1),
         })
+    }
+}
+
+/// The first touch found: cast time, and the (moving, fixed) pair with parry's hit.
+type FirstTouch = (f64, Option<(u32, u32, ShapeCastHit)>);
+
+/// One cast under way: parry's frame, the moving vertices in the fixed frame, and the first
+/// touch found so far (cast time, and the pair with parry's hit).
+struct Cast<'c, 'a> {
+    mesh: &'c MeshCast<'a>,
+    frame: PairFrame,
+    sweep: Sweep,
+    options: ShapeCastOptions,
+    moved: Vec<Vector>,
+    best: Cell<FirstTouch>,
+}
+
+impl Cast<'_, '_> {
+    /// The cast time of the first touch found so far (the cast's `max` before any).
+    fn bound(&self) -> f64 {
+        self.best.get().0
+    }
+
+    /// Lower bound of moving triangle `i`'s touch of fixed triangle `j` by their planes: each
+    /// one's points against the other's plane (the fixed plane moving by −dir relative to
+    /// them).
+    fn plane_bound(&self, i: u32, j: u32) -> f64 {
+        let (mesh, sweep) = (self.mesh, &self.sweep);
+        let m = mesh.moving.indices()[i as usize].map(|k| self.moved[k as usize]);
+        let f = mesh.fixed.indices()[j as usize].map(|k| mesh.fixed.vertices()[k as usize]);
+        let (j, i) = (j as usize, i as usize);
+        let fixed_plane =
+            sweep.plane_entry(&m, mesh.fixed_normals[j], mesh.fixed_offsets[j], sweep.dir);
+        let n = self.frame.pose.rotation * mesh.moving_normals[i];
+        let moving_plane = sweep.plane_entry(&f, n, n.dot(m[0]), -sweep.dir);
+        fixed_plane.max(moving_plane)
+    }
+
+    /// Parry's cast of moving triangle `i` onto fixed triangle `j`, kept if it touches first.
+    fn try_pair(&self, i: u32, j: u32) {
+        let bound = self.bound();
+        let hit = DefaultQueryDispatcher.cast_shapes(
+            &self.frame.pose,
+            self.frame.velocity,
+            &self.mesh.fixed.triangle(j),
+            &self.mesh.moving.triangle(i),
+            ShapeCastOptions {
+                max_time_of_impact: bound,
+                ..self.options
+            },
+        );
+        if let Ok(Some(hit)) = hit
+            && hit.time_of_impact < bound
+        {
+            self.best.set((hit.time_of_impact, Some((i, j, hit))));
+        }
     }
 }
 

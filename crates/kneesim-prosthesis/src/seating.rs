@@ -270,7 +270,6 @@ impl SeatedPose {
         };
         let height = |pose: &Isometry3<f64>| (pose * knee).y;
         let mut resting = |dz: f64| drop(raised(dz, 0.0)).map_or(f64::INFINITY, |q| height(&q));
-
         let dz = golden(-s.ap_range, s.ap_range, 28, &mut resting);
         if !resting(dz).is_finite() {
             return Err(err(
