@@ -41,9 +41,11 @@ const BOUND_SLACK: f64 = 1e-9;
 /// in the fixed frame (same topology, O(n)) — a pair of boxes kept only while, swept along the
 /// cast, it can touch before the best touch found so far; each pair of triangles is then bounded by
 /// its planes (a triangle's points must come within the gap of the other triangle's plane)
-/// before parry's triangle–triangle cast is called. The pair that touched last time is tried
-/// first, so on a sequence of nearby casts (the seating's searches) the best touch is known
-/// from the start and almost every pair is pruned.
+/// before parry's triangle–triangle cast is called. The pairs that touched at the last
+/// [`WARM_PAIRS`] casts are tried first: the seating's searches return to nearby poses (golden
+/// section between two points, root brackets on either side), so the bound is tight from the
+/// start and almost every pair is pruned (on the patella's tilt search, eight pairs rather than
+/// one cut the triangle–triangle casts by 27 % on the stand-in and 39 % on CAMS).
 pub(crate) struct MeshCast<'a> {
     moving: &'a TriMesh,
     fixed: &'a TriMesh,
@@ -56,9 +58,12 @@ pub(crate) struct MeshCast<'a> {
     fixed_offsets: Vec<f64>,
     /// The moving mesh's tree, refitted to its triangles in the fixed frame at each cast.
     moved_tree: RefCell<Bvh>,
-    /// The (moving, fixed) triangles of the last touch.
-    warm: Cell<Option<(u32, u32)>>,
+    /// The (moving, fixed) triangles of the last touches, latest first.
+    warm: Cell<[Option<(u32, u32)>; WARM_PAIRS]>,
 }
+
+/// How many of the last touching pairs [`MeshCast::touch`] tries first.
+const WARM_PAIRS: usize = 8;
 
 /// Parry's frame of a triangle–triangle cast: the moving mesh's pose in the fixed mesh's frame
 /// and the cast velocity, computed as parry's `cast_shapes` of a triangle against a mesh
@@ -190,7 +195,7 @@ impl<'a> MeshCast<'a> {
             fixed_normals,
             fixed_offsets,
             moved_tree: RefCell::new(moving.bvh().clone()),
-            warm: Cell::new(None),
+            warm: Cell::new([None; WARM_PAIRS]),
         }
     }
 
@@ -221,7 +226,7 @@ impl<'a> MeshCast<'a> {
             best: Cell::new((max, None)),
         };
         let warm = self.warm.get();
-        if let Some((i, j)) = warm {
+        for &(i, j) in warm.iter().flatten() {
             cast.try_pair(i, j);
         }
         let mut tree = self.moved_tree.borrow_mut();
@@ -230,12 +235,19 @@ impl<'a> MeshCast<'a> {
             cast.sweep.entry(&m.aabb(), &f.aabb()) <= cast.bound() + BOUND_SLACK
         };
         for (i, j) in tree.leaf_pairs(self.fixed.bvh(), reachable) {
-            if warm != Some((i, j)) && cast.plane_bound(i, j) <= cast.bound() + BOUND_SLACK {
+            if !warm.contains(&Some((i, j))) && cast.plane_bound(i, j) <= cast.bound() + BOUND_SLACK
+            {
                 cast.try_pair(i, j);
             }
         }
         let (i, j, hit) = cast.best.get().1?;
-        self.warm.set(Some((i, j)));
+        let mut latest = [None; WARM_PAIRS];
+        latest[0] = Some((i, j));
+        let older = warm.iter().filter(|&&w| w != Some((i, j)));
+        for (slot, &w) in latest[1..].iter_mut().zip(older) {
+            *slot = w;
+        }
+        self.warm.set(latest);
         Some(Touch {
             distance: hit.time_of_impact,
             point: to_point(hit.witness1),
