@@ -17,18 +17,26 @@ const RETIRE_MARGINS: f64 = 2.0;
 /// Width of the schedule's buckets, in active margins.
 const BUCKET_MARGINS: f64 = 0.25;
 
+/// A scheduled element is tested again once the bodies could have moved it this fraction of
+/// its clearance. The clearance is measured to the surface's tangent plane under the element;
+/// over a dish of radius `R` curving up towards it the true distance is shorter, by about
+/// `c·(1 − n_z²)/(2R·n_z)` of itself (`n_z` the normal's up component): under 8 % for
+/// `c ≤ 1 mm`, `R ≥ 10 mm` and a normal within 60° of up, so 0.75 leaves room.
+const RECHECK_FRACTION: f64 = 0.75;
+
 /// Two levels of culling of the rigid surface's elements against the compliant height field:
 ///
 /// 1. **Candidates:** the elements within the search margin of the surface (height gap and
-///    perpendicular gap) whose normals face it, found by testing every element; rebuilt when
+///    perpendicular gap) whose normals face it, found by testing the elements of every cluster
+///    that could reach the surface ([`HeightField::max_height_over`]); rebuilt when
 ///    the bodies could have moved a third of the margin relative to each other since (the
 ///    motion bound of the whole element set's bounding sphere: the shift of its centre plus
 ///    the turn times its radius).
 /// 2. **Active elements:** the candidates within the active margin, evaluated every step. A
-///    candidate beyond it is tested again only when the bodies could have moved it half of its
-///    clearance beyond the margin (the motion bound of the candidates' bounding sphere, summed
+///    candidate beyond it is tested again only when the bodies could have moved it three
+///    quarters of its clearance (the motion bound of the candidates' bounding sphere, summed
 ///    step by step: [`RecheckSchedule`]); an active element found more than twice the margin
-///    clear leaves. An element reaches the surface only after the bodies have moved at least
+///    clear leaves. The clearance is that of the element's deepest vertex. An element reaches the surface only after the bodies have moved at least
 ///    its clearance, so every loaded element is active: the loads are those of all
 ///    candidates, element for element and in the same order.
 #[derive(Debug, Clone)]
@@ -197,14 +205,14 @@ impl ActiveSet {
         self.candidates.clear();
         self.active.clear();
         self.schedule.clear();
-        let [u_max, v_max] = surface.extent_m();
-        let top = surface.max_height_m() + self.search_margin_m;
         for cluster in &elements.clusters {
-            // A cluster wholly beside the grid or above the surface's highest point holds no
-            // candidate.
+            // A cluster wholly beside the grid or above the surface's highest point beneath it
+            // holds no candidate.
             let c = a * cluster.centre.coords + b;
             let r = cluster.radius_m;
-            if c.x + r < 0.0 || c.y + r < 0.0 || c.x - r > u_max || c.y - r > v_max || c.z - r > top
+            if surface
+                .max_height_over(c.x - r..=c.x + r, c.y - r..=c.y + r)
+                .is_none_or(|top| c.z - r > top + self.search_margin_m)
             {
                 continue;
             }
@@ -241,7 +249,7 @@ impl ActiveSet {
         match clearance {
             Some(c) if c <= a => Some(element),
             Some(c) => {
-                self.schedule.schedule(element, 0.5 * c);
+                self.schedule.schedule(element, RECHECK_FRACTION * c);
                 None
             }
             // Off the grid: look again soon.

@@ -27,7 +27,7 @@ pub struct ElasticFoundationSettings {
     pub search_margin_m: f64,
     /// Of the candidates, those whose deepest vertex is within this clearance of the surface
     /// are evaluated every step; any other is tested again once the bodies could have moved it
-    /// half of its clearance (m; at most `search_margin_m`). About two steps' relative motion
+    /// three quarters of its clearance (m; at most `search_margin_m`). About two steps' relative motion
     /// near the contact: on the default squat that motion is 7–12 µm per 0.25 ms step.
     pub active_margin_m: f64,
     /// Hunt–Crossley damping `β` (s/m): each element's pressure is `p(δ)·(1 + β·δ̇)`, so the

@@ -9,6 +9,9 @@ use crate::ContactError;
 /// Largest number of grid nodes of one height field (about 128 MB).
 const MAX_NODES: usize = 16_000_000;
 
+/// Grid cells per side of a tile of [`HeightField::max_height_over`].
+const TILE_CELLS: usize = 16;
+
 /// Barycentric slack when deciding whether a grid node lies in a triangle, so that nodes on a
 /// shared edge are not lost to rounding.
 const INSIDE_TOLERANCE: f64 = 1e-9;
@@ -65,6 +68,10 @@ pub struct HeightField {
     heights: Vec<f64>,
     triangles: Vec<u32>,
     max_height_m: f64,
+    /// The highest node of every tile of `TILE_CELLS` × `TILE_CELLS` cells, NaN for a tile
+    /// without one; a tile's nodes include those on its far edges.
+    tile_max: Vec<f64>,
+    tiles_u: usize,
 }
 
 /// Bilinear interpolation of the corner values (0,0), (1,0), (0,1), (1,1) at (s, t); NaN if
@@ -150,6 +157,8 @@ impl HeightField {
             heights: vec![f64::NAN; nu * nv],
             triangles: vec![0; nu * nv],
             max_height_m: hi.z,
+            tile_max: Vec::new(),
+            tiles_u: 0,
         };
         for &i in &facing {
             let [a, b, c] = mesh.triangle(i).map(|p| project(&p));
@@ -162,7 +171,63 @@ impl HeightField {
                 ],
             );
         }
+        field.build_tiles();
         Ok(field)
+    }
+
+    /// The tile maxima of [`max_height_over`](Self::max_height_over).
+    fn build_tiles(&mut self) {
+        let tiles = |n: usize| (n - 1).div_ceil(TILE_CELLS);
+        let (tu, tv) = (tiles(self.nu), tiles(self.nv));
+        self.tiles_u = tu;
+        self.tile_max = vec![f64::NAN; tu * tv];
+        for j in 0..self.nv {
+            for i in 0..self.nu {
+                let h = self.heights[j * self.nu + i];
+                if !h.is_finite() {
+                    continue;
+                }
+                // A node on a tile boundary belongs to the tiles on both sides.
+                let ti = [i.saturating_sub(1) / TILE_CELLS, (i / TILE_CELLS).min(tu - 1)];
+                let tj = [j.saturating_sub(1) / TILE_CELLS, (j / TILE_CELLS).min(tv - 1)];
+                for &b in &tj {
+                    for &a in &ti {
+                        let m = &mut self.tile_max[b * tu + a];
+                        if !(*m >= h) {
+                            *m = h;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The highest the surface rises over the rectangle `u × v` of grid coordinates (m, an
+    /// upper bound: the highest node of the tiles it touches), or `None` if the rectangle
+    /// misses the surface.
+    pub fn max_height_over(
+        &self,
+        u: std::ops::RangeInclusive<f64>,
+        v: std::ops::RangeInclusive<f64>,
+    ) -> Option<f64> {
+        let [u_max, v_max] = self.extent_m();
+        if *u.end() < 0.0 || *v.end() < 0.0 || *u.start() > u_max || *v.start() > v_max {
+            return None;
+        }
+        let tile_m = TILE_CELLS as f64 * self.cell_m;
+        let tv = self.tile_max.len() / self.tiles_u;
+        let index = |x: f64, n: usize| ((x.max(0.0) / tile_m) as usize).min(n - 1);
+        let (i0, i1) = (index(*u.start(), self.tiles_u), index(*u.end(), self.tiles_u));
+        let (j0, j1) = (index(*v.start(), tv), index(*v.end(), tv));
+        let mut top = f64::NEG_INFINITY;
+        for j in j0..=j1 {
+            for &m in &self.tile_max[j * self.tiles_u + i0..=j * self.tiles_u + i1] {
+                if m > top {
+                    top = m;
+                }
+            }
+        }
+        top.is_finite().then_some(top)
     }
 
     /// Writes a triangle given in grid-plane coordinates (u, v relative to the origin; height)
@@ -390,6 +455,26 @@ mod tests {
         // The point reconstructed from its coordinates at the surface height lies on the plane.
         let on = f.point(&Vector3::new(c.x, c.y, s.height_m));
         assert!((on.y - (0.001 + slope * on.x)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_tile_maxima_bound_the_surface_from_above() {
+        // A tilted plate, 40 mm across on a 0.25 mm grid: 10 × 10 tiles of 4 mm.
+        let mesh = plate(0.02, 20, |x, z| 0.001 + 0.1 * x - 0.05 * z);
+        let f = HeightField::new("plate", &mesh, Vector3::y(), 0.2, 2.5e-4).unwrap();
+        for (x, z, half) in [(0.0, 0.0, 1e-3), (0.013, -0.017, 3e-3), (-0.0199, 0.0199, 1e-4)] {
+            let c = f.coordinates(&Point3::new(x, 0.0, z));
+            let top = f
+                .max_height_over(c.x - half..=c.x + half, c.y - half..=c.y + half)
+                .unwrap();
+            // The highest point of the square, clipped to the plate, is below the bound, and
+            // the bound is at most a tile (4 mm) and the square away from it.
+            let corner = 0.001 + 0.1 * (x + half).min(0.02) - 0.05 * (z - half).max(-0.02);
+            assert!(top >= corner - 1e-12, "{top} < {corner}");
+            assert!(top <= corner + 0.15 * (4e-3 + 2.0 * half) + 1e-12, "{top} ≫ {corner}");
+        }
+        // Beside the grid there is nothing.
+        assert!(f.max_height_over(-0.01..=-0.005, 0.0..=0.01).is_none());
     }
 
     #[test]
