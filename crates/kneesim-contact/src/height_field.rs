@@ -188,8 +188,14 @@ impl HeightField {
                     continue;
                 }
                 // A node on a tile boundary belongs to the tiles on both sides.
-                let ti = [i.saturating_sub(1) / TILE_CELLS, (i / TILE_CELLS).min(tu - 1)];
-                let tj = [j.saturating_sub(1) / TILE_CELLS, (j / TILE_CELLS).min(tv - 1)];
+                let ti = [
+                    i.saturating_sub(1) / TILE_CELLS,
+                    (i / TILE_CELLS).min(tu - 1),
+                ];
+                let tj = [
+                    j.saturating_sub(1) / TILE_CELLS,
+                    (j / TILE_CELLS).min(tv - 1),
+                ];
                 for &b in &tj {
                     for &a in &ti {
                         let m = &mut self.tile_max[b * tu + a];
@@ -217,7 +223,10 @@ impl HeightField {
         let tile_m = TILE_CELLS as f64 * self.cell_m;
         let tv = self.tile_max.len() / self.tiles_u;
         let index = |x: f64, n: usize| ((x.max(0.0) / tile_m) as usize).min(n - 1);
-        let (i0, i1) = (index(*u.start(), self.tiles_u), index(*u.end(), self.tiles_u));
+        let (i0, i1) = (
+            index(*u.start(), self.tiles_u),
+            index(*u.end(), self.tiles_u),
+        );
         let (j0, j1) = (index(*v.start(), tv), index(*v.end(), tv));
         let mut top = f64::NEG_INFINITY;
         for j in j0..=j1 {
@@ -462,7 +471,11 @@ mod tests {
         // A tilted plate, 40 mm across on a 0.25 mm grid: 10 × 10 tiles of 4 mm.
         let mesh = plate(0.02, 20, |x, z| 0.001 + 0.1 * x - 0.05 * z);
         let f = HeightField::new("plate", &mesh, Vector3::y(), 0.2, 2.5e-4).unwrap();
-        for (x, z, half) in [(0.0, 0.0, 1e-3), (0.013, -0.017, 3e-3), (-0.0199, 0.0199, 1e-4)] {
+        for (x, z, half) in [
+            (0.0, 0.0, 1e-3),
+            (0.013, -0.017, 3e-3),
+            (-0.0199, 0.0199, 1e-4),
+        ] {
             let c = f.coordinates(&Point3::new(x, 0.0, z));
             let top = f
                 .max_height_over(c.x - half..=c.x + half, c.y - half..=c.y + half)
@@ -471,7 +484,10 @@ mod tests {
             // the bound is at most a tile (4 mm) and the square away from it.
             let corner = 0.001 + 0.1 * (x + half).min(0.02) - 0.05 * (z - half).max(-0.02);
             assert!(top >= corner - 1e-12, "{top} < {corner}");
-            assert!(top <= corner + 0.15 * (4e-3 + 2.0 * half) + 1e-12, "{top} ≫ {corner}");
+            assert!(
+                top <= corner + 0.15 * (4e-3 + 2.0 * half) + 1e-12,
+                "{top} ≫ {corner}"
+            );
         }
         // Beside the grid there is nothing.
         assert!(f.max_height_over(-0.01..=-0.005, 0.0..=0.01).is_none());

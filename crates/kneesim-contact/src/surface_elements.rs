@@ -85,51 +85,57 @@ pub struct SurfaceElements {
     pub clusters: Vec<ElementCluster>,
 }
 
+/// Splits triangle `i` of `mesh` into `n²` congruent sub-triangles, `n` the smallest (at most
+/// [`MAX_SUBDIVISION`]) that makes each at most `max_area_m2`, and appends them; nothing for a
+/// degenerate triangle.
+fn subdivide(mesh: &SurfaceMesh, i: usize, max_area_m2: f64, elements: &mut Vec<SurfaceElement>) {
+    let an = mesh.triangle_area_normal(i);
+    let area = 0.5 * an.norm();
+    let Some(normal) = an.try_normalize(0.0) else {
+        return;
+    };
+    let n = if max_area_m2 > 0.0 {
+        ((area / max_area_m2).sqrt().ceil() as usize).clamp(1, MAX_SUBDIVISION)
+    } else {
+        1
+    };
+    let [a, b, c] = mesh.triangle(i);
+    let (e1, e2) = (b - a, c - a);
+    let sub_area = area / (n * n) as f64;
+    let nf = n as f64;
+    // A sub-triangle by its vertices in lattice coordinates (multiples of e1/n, e2/n).
+    let mut push = |lattice: [(f64, f64); 3]| {
+        let vertices = lattice.map(|(s, t)| a + e1 * (s / nf) + e2 * (t / nf));
+        let position =
+            Point3::from((vertices[0].coords + vertices[1].coords + vertices[2].coords) / 3.0);
+        let corners = vertices.map(|v| v - position);
+        let radius_m = corners.iter().map(|c| c.norm()).fold(0.0, f64::max);
+        elements.push(SurfaceElement {
+            position,
+            normal,
+            area_m2: sub_area,
+            corners,
+            radius_m,
+        });
+    };
+    for i in 0..n {
+        for j in 0..n - i {
+            let (fi, fj) = (i as f64, j as f64);
+            push([(fi, fj), (fi + 1.0, fj), (fi, fj + 1.0)]);
+            if i + j + 2 <= n {
+                push([(fi + 1.0, fj), (fi + 1.0, fj + 1.0), (fi, fj + 1.0)]);
+            }
+        }
+    }
+}
+
 impl SurfaceElements {
     /// Elements of `mesh` (body frame, m) no larger than `max_area_m2` where the subdivision
     /// limit allows.
     pub fn new(mesh: &SurfaceMesh, max_area_m2: f64) -> Self {
         let mut elements = Vec::with_capacity(mesh.triangle_count());
         for i in 0..mesh.triangle_count() {
-            let an = mesh.triangle_area_normal(i);
-            let area = 0.5 * an.norm();
-            let Some(normal) = an.try_normalize(0.0) else {
-                continue;
-            };
-            let n = if max_area_m2 > 0.0 {
-                ((area / max_area_m2).sqrt().ceil() as usize).clamp(1, MAX_SUBDIVISION)
-            } else {
-                1
-            };
-            let [a, b, c] = mesh.triangle(i);
-            let (e1, e2) = (b - a, c - a);
-            let sub_area = area / (n * n) as f64;
-            let nf = n as f64;
-            // A sub-triangle by its vertices in lattice coordinates (multiples of e1/n, e2/n).
-            let mut push = |lattice: [(f64, f64); 3]| {
-                let vertices = lattice.map(|(s, t)| a + e1 * (s / nf) + e2 * (t / nf));
-                let position = Point3::from(
-                    (vertices[0].coords + vertices[1].coords + vertices[2].coords) / 3.0,
-                );
-                let corners = vertices.map(|v| v - position);
-                let radius_m = corners.iter().map(|c| c.norm()).fold(0.0, f64::max);
-                elements.push(SurfaceElement {
-                    position,
-                    normal,
-                    area_m2: sub_area,
-                    corners,
-                    radius_m,
-                });
-            };
-            for i in 0..n {
-                for j in 0..n - i {
-                    let (fi, fj) = (i as f64, j as f64);
-                    push([(fi, fj), (fi + 1.0, fj), (fi, fj + 1.0)]);
-                    if i + j + 2 <= n {
-                        push([(fi + 1.0, fj), (fi + 1.0, fj + 1.0), (fi, fj + 1.0)]);
-                    }
-                }
-            }
+            subdivide(mesh, i, max_area_m2, &mut elements);
         }
         // Along a Morton curve of 0.5 mm cells, so that runs of elements are compact.
         let lo = elements
