@@ -22,6 +22,12 @@ pub struct ElasticFoundationSettings {
     /// at 0.15 mm² (unsmoothed χ_path bins differing by a median 0.046), 0.020 mm at 0.3 mm²
     /// (0.066) and 0.044 mm at 0.6 mm² (0.098), for 1, 0.55 and 0.32 × the cost per step.
     pub max_element_area_m2: f64,
+    /// The same for the femoral elements against the patellar button (m²). χ is measured on
+    /// the tibial contacts only, and the patellofemoral patch (60–190 mm² on the default) is
+    /// large against its elements: at 0.6 mm² the default squat's forces stay within 0.1 % of
+    /// 0.15 mm² at 30/60/90/120° and its unsmoothed χ_path within run-to-run noise, with
+    /// about a quarter of the patellar elements to evaluate.
+    pub patellar_max_element_area_m2: f64,
     /// Elements within this gap of the compliant surface are kept as candidates; the set is
     /// rebuilt when the bodies have moved a third of it relative to each other (m).
     pub search_margin_m: f64,
@@ -47,6 +53,7 @@ impl Default for ElasticFoundationSettings {
             law: FoundationLaw::Nonlinear,
             grid_cell_m: 2.5e-4,
             max_element_area_m2: 0.15e-6,
+            patellar_max_element_area_m2: 0.6e-6,
             search_margin_m: 1.0e-3,
             active_margin_m: 2e-5,
             damping_s_per_m: 30.0,
@@ -61,6 +68,10 @@ impl ElasticFoundationSettings {
         let positive = [
             ("grid_cell_m", self.grid_cell_m),
             ("max_element_area_m2", self.max_element_area_m2),
+            (
+                "patellar_max_element_area_m2",
+                self.patellar_max_element_area_m2,
+            ),
             ("search_margin_m", self.search_margin_m),
             ("active_margin_m", self.active_margin_m),
         ];

@@ -4,9 +4,7 @@
 use std::path::Path;
 
 use kneesim_mesh::SurfaceMesh;
-use kneesim_plot::{
-    ColorBar, ColorScale, MarkerSeries, MarkerShape, PlanChart, Rgb, Series, SeriesStyle,
-};
+use kneesim_plot::{ColorBar, ColorScale, PlanChart, Rgb, Series, SeriesStyle, ShadedPolygon};
 use kneesim_slideroll::SlideRollAnalysis;
 use kneesim_trajectory::{PressureElement, PressureMap};
 use nalgebra::Vector3;
@@ -14,13 +12,11 @@ use nalgebra::Vector3;
 use crate::contact_path_figure::{insert_top, path};
 use crate::{ReportError, VtpPolyData};
 
-/// Marker size of one surface element (pixels).
-const ELEMENT_MARKER: u32 = 2;
-
 /// The pressure fields of one [`PressureMap`]: `pressure_tibia_<α>deg` — the tibial insert
 /// from above in the tibia frame (x medio-lateral, z anterior, mm; the component shaded
-/// beneath, as in the contact-path figure) with every loaded surface element coloured by its
-/// pressure (MPa, colour bar) and the medial and lateral contact paths of the whole descent
+/// beneath, as in the contact-path figure) with every loaded surface element drawn as a square
+/// of its footprint's area coloured by its pressure (MPa, colour bar), and the medial and
+/// lateral contact paths of the whole descent
 /// overlaid — and `pressure_patella_<α>deg` — the patellar button seen from the femur along
 /// its articular axis (mm) — as SVG and PNG, and both fields as VTK PolyData
 /// (`.vtp`: one quadrilateral per loaded element, its footprint in the surface's tangent
@@ -60,17 +56,27 @@ impl PressureMapFigure<'_> {
         format!("pressure_{body}_{:.0}deg", self.map.flexion_deg)
     }
 
-    fn colours(
+    /// Every element as a square of its footprint's area (mm²) at its point `coords` (mm),
+    /// coloured by its pressure: area-true whatever the element size.
+    fn squares(
         elements: &[PressureElement],
         max_mpa: f64,
         coords: impl Fn(&PressureElement) -> (f64, f64),
-    ) -> Vec<(f64, f64, Rgb)> {
+    ) -> Vec<ShadedPolygon> {
         elements
             .iter()
             .map(|e| {
                 let (x, y) = coords(e);
-                let c = ColorScale::Viridis.at_value(e.pressure_pa * 1e-6, 0.0, max_mpa);
-                (x, y, c)
+                let h = 0.5 * e.area_m2.max(0.0).sqrt() * 1e3;
+                ShadedPolygon {
+                    points: vec![
+                        (x - h, y - h),
+                        (x + h, y - h),
+                        (x + h, y + h),
+                        (x - h, y + h),
+                    ],
+                    color: ColorScale::Viridis.at_value(e.pressure_pa * 1e-6, 0.0, max_mpa),
+                }
             })
             .collect()
     }
@@ -105,14 +111,10 @@ impl PressureMapFigure<'_> {
             chart.series.push(Series::new("", pts).with_style(line));
         }
         let xz = |e: &PressureElement| (e.on_surface.x * 1e3, e.on_surface.z * 1e3);
-        for (name, elements) in [("medial", &self.map.medial), ("lateral", &self.map.lateral)] {
-            chart.markers.push(
-                MarkerSeries::new(
-                    format!("{name} pressure"),
-                    Self::colours(elements, self.tibia_max_mpa, xz),
-                )
-                .with_shape(MarkerShape::Square, ELEMENT_MARKER),
-            );
+        for elements in [&self.map.medial, &self.map.lateral] {
+            chart
+                .polygons
+                .extend(Self::squares(elements, self.tibia_max_mpa, xz));
         }
         chart.color_bar = Self::colour_bar(self.tibia_max_mpa);
         chart
@@ -135,13 +137,7 @@ impl PressureMapFigure<'_> {
                 e.on_surface.coords.dot(&up) * 1e3,
             )
         };
-        chart.markers.push(
-            MarkerSeries::new(
-                "patellofemoral pressure",
-                Self::colours(&self.map.patellofemoral, self.patella_max_mpa, project),
-            )
-            .with_shape(MarkerShape::Square, ELEMENT_MARKER),
-        );
+        chart.polygons = Self::squares(&self.map.patellofemoral, self.patella_max_mpa, project);
         chart.color_bar = Self::colour_bar(self.patella_max_mpa);
         chart
     }

@@ -67,12 +67,19 @@ impl CompliantContacts {
             stiction_velocity_m_s: settings.stiction_velocity_m_s,
             transition_velocity_m_s: 2.0 * settings.stiction_velocity_m_s,
         };
-        let contact = |name: &str, rigid: &SurfaceMesh, compliant: &SurfaceMesh| {
+        let contact = |name: &str,
+                       rigid: &SurfaceMesh,
+                       compliant: &SurfaceMesh,
+                       settings: &ElasticFoundationSettings| {
             let up = mean_normal(compliant).ok_or_else(|| {
                 SquatError::Build(format!("the {name} articular surface is empty"))
             })?;
-            ArticularContact::new(name, rigid, compliant, up, foundation, friction, ef)
+            ArticularContact::new(name, rigid, compliant, up, foundation, friction, settings)
                 .map_err(|e| SquatError::Build(e.to_string()))
+        };
+        let patellar = ElasticFoundationSettings {
+            max_element_area_m2: ef.patellar_max_element_area_m2,
+            ..*ef
         };
         // The patella meets the whole femoral component, including a narrow intercondylar shell
         // (the separate trochlear shell of a unicondylar pair; a cam it never reaches).
@@ -84,13 +91,15 @@ impl CompliantContacts {
                 "medial tibial",
                 &surfaces.femur_medial,
                 &surfaces.tibia_medial,
+                ef,
             )?,
             lateral: contact(
                 "lateral tibial",
                 &surfaces.femur_lateral,
                 &surfaces.tibia_lateral,
+                ef,
             )?,
-            patellofemoral: contact("patellar", &femur, &surfaces.patella)?,
+            patellofemoral: contact("patellar", &femur, &surfaces.patella, &patellar)?,
         })
     }
 
