@@ -252,6 +252,9 @@ impl<'a> AsciiStlParser<'a> {
     }
 
     /// Parses facets up to and including `endsolid` (or the end of the file).
+    ///
+    /// Stages per facet: [`Self::facet_corners`] reads it, [`Self::weld_facet`] welds its
+    /// corners and fan-triangulates it; [`Self::close_solid`] reads the `endsolid` line.
     fn parse_solid(&mut self, index: usize, name: Option<&str>) -> Result<SurfaceMesh, MeshError> {
         let mut welder = VertexWelder::new(0.0, 0);
         let mut triangles: Vec<[u32; 3]> = Vec::new();
@@ -259,90 +262,119 @@ impl<'a> AsciiStlParser<'a> {
         loop {
             let tok = self.need("a solid (no `endsolid`)")?;
             if tok.is("endsolid") {
-                let end = self.name_on_line(NameOf::EndSolid);
-                let end = String::from_utf8_lossy(end);
-                if let Some(n) = name
-                    && !end.is_empty()
-                    && end != n
-                {
-                    self.warn(format!(
-                        "line {}: `endsolid {end}` closes `solid {n}`",
-                        tok.line
-                    ));
-                }
+                self.close_solid(tok.line, name);
                 break;
             }
             if !tok.is("facet") {
                 return Err(self.syntax(tok.line, "`facet` or `endsolid`", Some(tok)));
             }
-            let facet_line = tok.line;
-            corners.clear();
-            let mut tok = self.need("a facet")?;
-            if tok.is("normal") {
-                for _ in 0..3 {
-                    self.number("a number (facet normal component)")?;
-                }
-                tok = self.need("a facet")?;
-            }
-            if tok.is("outer") {
-                let t = self.need("a facet")?;
-                if !t.is("loop") {
-                    return Err(self.syntax(t.line, "`loop` after `outer`", Some(t)));
-                }
-                tok = self.need("a facet")?;
-            }
-            while tok.is("vertex") {
-                let mut c = [0.0; 3];
-                for v in &mut c {
-                    let (x, line) = self.number("a number (vertex coordinate)")?;
-                    if !x.is_finite() {
-                        return Err(MeshError::NonFiniteCoordinate {
-                            origin: self.origin.to_owned(),
-                            solid: index,
-                            triangle: triangles.len(),
-                            line: Some(line),
-                        });
-                    }
-                    *v = x;
-                }
-                corners.push(Point3::from(c));
-                tok = self.need("a facet")?;
-            }
-            if tok.is("endloop") {
-                tok = self.need("a facet")?;
-            }
-            if !tok.is("endfacet") {
-                return Err(self.syntax(tok.line, "`vertex`, `endloop` or `endfacet`", Some(tok)));
-            }
-            if corners.len() < 3 {
-                return Err(MeshError::AsciiSyntax {
-                    origin: self.origin.to_owned(),
-                    line: facet_line,
-                    expected: "a facet with 3 vertices".to_owned(),
-                    found: format!("{} vertices", corners.len()),
-                });
-            }
-            if corners.len() > 3 {
-                self.warn(format!(
-                    "line {facet_line}: facet with {} vertices fan-triangulated",
-                    corners.len()
-                ));
-            }
-            let mut ids = Vec::with_capacity(corners.len());
-            for p in &corners {
-                let id = welder
-                    .insert(*p)
-                    .ok_or_else(|| MeshError::TooManyVertices {
-                        origin: self.origin.to_owned(),
-                    })?;
-                ids.push(id);
-            }
-            if let Some((&first, rest)) = ids.split_first() {
-                for w in rest.windows(2) {
-                    triangles.push([first, w[0], w[1]]);
-                }
-            }
+            self.facet_corners(tok.line, index, triangles.len(), &mut corners)?;
+            self.weld_facet(&corners, &mut welder, &mut triangles)?;
         }
         Ok(SurfaceMesh::new(welder.into_points(), triangles))
+    }
+
+    /// Reads the name after `endsolid` (on line `line`) and warns when it is not the name the
+    /// solid was opened with.
+    fn close_solid(&mut self, line: usize, name: Option<&str>) {
+        let end = self.name_on_line(NameOf::EndSolid);
+        let end = String::from_utf8_lossy(end);
+        if let Some(n) = name
+            && !end.is_empty()
+            && end != n
+        {
+            self.warn(format!("line {line}: `endsolid {end}` closes `solid {n}`"));
+        }
+    }
+
+    /// Reads one facet after its `facet` keyword (on line `facet_line`) up to and including
+    /// `endfacet` into `corners` (file units): the optional normal (ignored), optional
+    /// `outer loop`/`endloop`, and at least three finite vertices (more are warned about).
+    /// `solid` and `triangle` (triangles so far) locate a non-finite coordinate in the error.
+    fn facet_corners(
+        &mut self,
+        facet_line: usize,
+        solid: usize,
+        triangle: usize,
+        corners: &mut Vec<Point3<f64>>,
+    ) -> Result<(), MeshError> {
+        corners.clear();
+        let mut tok = self.need("a facet")?;
+        if tok.is("normal") {
+            for _ in 0..3 {
+                self.number("a number (facet normal component)")?;
+            }
+            tok = self.need("a facet")?;
+        }
+        if tok.is("outer") {
+            let t = self.need("a facet")?;
+            if !t.is("loop") {
+                return Err(self.syntax(t.line, "`loop` after `outer`", Some(t)));
+            }
+            tok = self.need("a facet")?;
+        }
+        while tok.is("vertex") {
+            let mut c = [0.0; 3];
+            for v in &mut c {
+                let (x, line) = self.number("a number (vertex coordinate)")?;
+                if !x.is_finite() {
+                    return Err(MeshError::NonFiniteCoordinate {
+                        origin: self.origin.to_owned(),
+                        solid,
+                        triangle,
+                        line: Some(line),
+                    });
+                }
+                *v = x;
+            }
+            corners.push(Point3::from(c));
+            tok = self.need("a facet")?;
+        }
+        if tok.is("endloop") {
+            tok = self.need("a facet")?;
+        }
+        if !tok.is("endfacet") {
+            return Err(self.syntax(tok.line, "`vertex`, `endloop` or `endfacet`", Some(tok)));
+        }
+        if corners.len() < 3 {
+            return Err(MeshError::AsciiSyntax {
+                origin: self.origin.to_owned(),
+                line: facet_line,
+                expected: "a facet with 3 vertices".to_owned(),
+                found: format!("{} vertices", corners.len()),
+            });
+        }
+        if corners.len() > 3 {
+            self.warn(format!(
+                "line {facet_line}: facet with {} vertices fan-triangulated",
+                corners.len()
+            ));
+        }
+        Ok(())
+    }
+
+    /// Welds a facet's corners (exact positions) and adds its triangles, fanned from the
+    /// first corner.
+    fn weld_facet(
+        &self,
+        corners: &[Point3<f64>],
+        welder: &mut VertexWelder,
+        triangles: &mut Vec<[u32; 3]>,
+    ) -> Result<(), MeshError> {
+        let mut ids = Vec::with_capacity(corners.len());
+        for p in corners {
+            let id = welder
+                .insert(*p)
+                .ok_or_else(|| MeshError::TooManyVertices {
+                    origin: self.origin.to_owned(),
+                })?;
+            ids.push(id);
+        }
+        if let Some((&first, rest)) = ids.split_first() {
+            for w in rest.windows(2) {
+                triangles.push([first, w[0], w[1]]);
+            }
+        }
+        Ok(())
     }
 }
