@@ -85,12 +85,6 @@ pub struct OsimModel {
     pub meshes_in_contact: Vec<String>,
 }
 
-/// Reads a `Vec3` property (text, what for errors, default when absent).
-type Vec3Reader<'a> = dyn Fn(Option<&str>, &str, [f64; 3]) -> Result<[f64; 3], OsimError> + 'a;
-/// Reads a pose from a node's translation and orientation properties (names given).
-type PoseReader<'a> =
-    dyn Fn(roxmltree::Node, &str, &str, &str) -> Result<Isometry3<f64>, OsimError> + 'a;
-
 fn child<'a>(n: roxmltree::Node<'a, 'a>, tag: &str) -> Option<roxmltree::Node<'a, 'a>> {
     n.children().find(|c| c.has_tag_name(tag))
 }
@@ -143,232 +137,39 @@ impl OsimModel {
     }
 
     /// Parses the XML text of a model; `path` names the file in errors.
+    ///
+    /// Stages: the XML is parsed, the `<Model>` found, and every element below it read by
+    /// [`ModelParser::element`] in document order.
     pub fn parse(xml: &str, path: &Path) -> Result<Self, OsimError> {
         let doc = roxmltree::Document::parse(xml).map_err(|e| OsimError::Xml {
             path: path.to_path_buf(),
             source: e,
         })?;
-        let err = |message: String| OsimError::Model {
-            path: path.to_path_buf(),
-            message,
+        let mut parser = ModelParser {
+            path,
+            model: Self {
+                path: path.to_path_buf(),
+                name: String::new(),
+                frames: HashMap::new(),
+                bodies: Vec::new(),
+                joints: Vec::new(),
+                contact_meshes: Vec::new(),
+                meshes_in_contact: Vec::new(),
+            },
         };
         let model = doc
             .descendants()
             .find(|n| n.has_tag_name("Model"))
-            .ok_or_else(|| err("no <Model> element: not an OpenSim model file".into()))?;
-        let number = |s: &str, what: &str| -> Result<f64, OsimError> {
-            s.trim()
-                .parse::<f64>()
-                .map_err(|_| err(format!("{what} is `{s}`, not a number")))
-        };
-        let vec3 =
-            |s: Option<&str>, what: &str, default: [f64; 3]| -> Result<[f64; 3], OsimError> {
-                let Some(s) = s else { return Ok(default) };
-                let v: Vec<f64> = s
-                    .split_whitespace()
-                    .map(|t| number(t, what))
-                    .collect::<Result<_, _>>()?;
-                <[f64; 3]>::try_from(v)
-                    .map_err(|_| err(format!("{what} is `{s}`, not three numbers")))
-            };
-        let pose = |n: roxmltree::Node,
-                    t: &str,
-                    r: &str,
-                    what: &str|
-         -> Result<Isometry3<f64>, OsimError> {
-            let t = vec3(text(n, t), what, [0.0; 3])?;
-            let r = vec3(text(n, r), what, [0.0; 3])?;
-            Ok(Isometry3::from_parts(
-                Translation3::from(Vector3::from(t)),
-                UnitQuaternion::from_rotation_matrix(&xyz_body_fixed(r)),
-            ))
-        };
-        let mut out = Self {
-            path: path.to_path_buf(),
-            name: model.attribute("name").unwrap_or("model").to_string(),
-            frames: HashMap::new(),
-            bodies: Vec::new(),
-            joints: Vec::new(),
-            contact_meshes: Vec::new(),
-            meshes_in_contact: Vec::new(),
-        };
-        out.frames.insert("/ground".into(), FrameKind::Ground);
+            .ok_or_else(|| parser.err("no <Model> element: not an OpenSim model file".into()))?;
+        parser.model.name = model.attribute("name").unwrap_or("model").to_string();
+        parser
+            .model
+            .frames
+            .insert("/ground".into(), FrameKind::Ground);
         for n in model.descendants().filter(|n| n.is_element()) {
-            let tag = n.tag_name().name();
-            let here = component_path(n);
-            match tag {
-                "Body" => {
-                    out.frames.insert(here.clone(), FrameKind::Body);
-                    out.bodies
-                        .push(n.attribute("name").unwrap_or_default().to_string());
-                }
-                "PhysicalOffsetFrame" => {
-                    let parent = text(n, "socket_parent").ok_or_else(|| {
-                        err(format!(
-                            "{here}: PhysicalOffsetFrame without <socket_parent>"
-                        ))
-                    })?;
-                    out.frames.insert(
-                        here.clone(),
-                        FrameKind::Offset {
-                            parent: resolve(&here, parent),
-                            offset: pose(n, "translation", "orientation", &here)?,
-                        },
-                    );
-                }
-                "Smith2018ContactMesh" => {
-                    let mesh = Self::contact_mesh(n, &here, &number, &vec3, &pose, &err)?;
-                    out.contact_meshes.push(mesh);
-                }
-                t if t.ends_with("ContactForce") => {
-                    for s in ["socket_target_mesh", "socket_casting_mesh"] {
-                        if let Some(p) = text(n, s) {
-                            out.meshes_in_contact.push(resolve(&here, p));
-                        }
-                    }
-                }
-                t if t.ends_with("Joint")
-                    && n.parent().is_some_and(|p| p.has_tag_name("objects")) =>
-                {
-                    out.joints.push(Self::joint(n, &here, &number, &err)?);
-                }
-                _ => {}
-            }
+            parser.element(n)?;
         }
-        Ok(out)
-    }
-
-    /// One `Smith2018ContactMesh` element at component path `here`.
-    fn contact_mesh(
-        n: roxmltree::Node,
-        here: &str,
-        number: &dyn Fn(&str, &str) -> Result<f64, OsimError>,
-        vec3: &Vec3Reader,
-        pose: &PoseReader,
-        err: &dyn Fn(String) -> OsimError,
-    ) -> Result<ContactMesh, OsimError> {
-        let frame = text(n, "socket_frame")
-            .ok_or_else(|| err(format!("{here}: contact mesh without <socket_frame>")))?;
-        let opt = |tag: &str| -> Result<Option<f64>, OsimError> {
-            text(n, tag)
-                .map(|s| number(s, &format!("{here} <{tag}>")))
-                .transpose()
-        };
-        Ok(ContactMesh {
-            name: n.attribute("name").unwrap_or_default().to_string(),
-            path: here.to_string(),
-            frame: resolve(here, frame),
-            offset: pose(n, "location", "orientation", here)?,
-            mesh_file: text(n, "mesh_file")
-                .filter(|s| !s.is_empty())
-                .ok_or_else(|| err(format!("{here}: contact mesh without <mesh_file>")))?
-                .to_string(),
-            elastic_modulus_pa: opt("elastic_modulus")?,
-            poissons_ratio: opt("poissons_ratio")?,
-            thickness_m: opt("thickness")?,
-            scale_factors: vec3(text(n, "scale_factors"), here, [1.0; 3])?,
-        })
-    }
-
-    fn joint(
-        n: roxmltree::Node,
-        here: &str,
-        number: &dyn Fn(&str, &str) -> Result<f64, OsimError>,
-        err: &dyn Fn(String) -> OsimError,
-    ) -> Result<Joint, OsimError> {
-        let socket = |tag: &str| {
-            text(n, tag)
-                .map(|s| resolve(here, s))
-                .ok_or_else(|| err(format!("{here}: joint without <{tag}>")))
-        };
-        let mut coordinates = Vec::new();
-        if let Some(cs) = child(n, "coordinates") {
-            for c in cs.children().filter(|c| c.has_tag_name("Coordinate")) {
-                let name = c.attribute("name").unwrap_or_default().to_string();
-                let value = text(c, "default_value")
-                    .map(|s| number(s, &format!("{here} coordinate {name} <default_value>")))
-                    .transpose()?
-                    .unwrap_or(0.0);
-                coordinates.push((name, value));
-            }
-        }
-        let kind = n.tag_name().name().to_string();
-        let transform = match kind.as_str() {
-            "CustomJoint" => {
-                let st = child(n, "SpatialTransform").ok_or_else(|| {
-                    err(format!("{here}: CustomJoint without <SpatialTransform>"))
-                })?;
-                let mut axes = Vec::new();
-                for ta in st.children().filter(|c| c.has_tag_name("TransformAxis")) {
-                    axes.push(Self::transform_axis(ta, here, number, err)?);
-                }
-                SpatialTransform::custom(axes).map_err(|m| err(format!("{here}: {m}")))?
-            }
-            "WeldJoint" => {
-                SpatialTransform::custom(Vec::new()).map_err(|m| err(format!("{here}: {m}")))?
-            }
-            "PinJoint" => SpatialTransform::pin(coordinates.first().map(|c| c.0.clone())),
-            other => {
-                return Err(err(format!(
-                    "{here}: joint type {other} is not supported by the import (CustomJoint, WeldJoint and PinJoint are)"
-                )));
-            }
-        };
-        Ok(Joint {
-            name: n.attribute("name").unwrap_or_default().to_string(),
-            kind,
-            parent_frame: socket("socket_parent_frame")?,
-            child_frame: socket("socket_child_frame")?,
-            coordinates,
-            transform,
-        })
-    }
-
-    fn transform_axis(
-        ta: roxmltree::Node,
-        here: &str,
-        number: &dyn Fn(&str, &str) -> Result<f64, OsimError>,
-        err: &dyn Fn(String) -> OsimError,
-    ) -> Result<TransformAxis, OsimError> {
-        let name = ta.attribute("name").unwrap_or_default().to_string();
-        let what = format!("{here} TransformAxis {name}");
-        let nums = |s: &str| -> Result<Vec<f64>, OsimError> {
-            s.split_whitespace().map(|t| number(t, &what)).collect()
-        };
-        let axis = nums(text(ta, "axis").unwrap_or("0 0 0"))?;
-        let axis = <[f64; 3]>::try_from(axis)
-            .map_err(|_| err(format!("{what}: <axis> is not three numbers")))?;
-        let coordinate = text(ta, "coordinates")
-            .and_then(|s| s.split_whitespace().next())
-            .map(str::to_string);
-        let function = ta
-            .children()
-            .filter(|c| c.is_element() && !matches!(c.tag_name().name(), "coordinates" | "axis"))
-            .find_map(|f| Self::function(f, &nums).transpose())
-            .transpose()?;
-        let function = match function {
-            Some(f) => f,
-            None => {
-                let listed: Vec<_> = ta
-                    .children()
-                    .filter(|c| c.is_element())
-                    .map(|c| c.tag_name().name().to_string())
-                    .collect();
-                if listed.iter().all(|t| t == "coordinates" || t == "axis") {
-                    TransformFunction::Constant(0.0)
-                } else {
-                    return Err(err(format!(
-                        "{what}: function {listed:?} is not supported (LinearFunction, Constant, PiecewiseLinearFunction, SimmSpline, NaturalCubicSpline, PolynomialFunction, MultiplierFunction are)"
-                    )));
-                }
-            }
-        };
-        Ok(TransformAxis {
-            name,
-            coordinate,
-            axis: Vector3::from(axis),
-            function,
-        })
+        Ok(parser.model)
     }
 
     /// One OpenSim function element; `None` for an element that is not a known function.
@@ -416,6 +217,230 @@ impl OsimModel {
             }
             _ => return Ok(None),
         }))
+    }
+}
+
+/// Reads the elements of one model file into the [`OsimModel`] it builds; `path` names the
+/// file in errors.
+struct ModelParser<'p> {
+    path: &'p Path,
+    model: OsimModel,
+}
+
+impl ModelParser<'_> {
+    /// A model error naming the file.
+    fn err(&self, message: String) -> OsimError {
+        OsimError::Model {
+            path: self.path.to_path_buf(),
+            message,
+        }
+    }
+
+    /// A number property; `what` names it in the error.
+    fn number(&self, s: &str, what: &str) -> Result<f64, OsimError> {
+        s.trim()
+            .parse::<f64>()
+            .map_err(|_| self.err(format!("{what} is `{s}`, not a number")))
+    }
+
+    /// A `Vec3` property (three numbers), `default` when absent; `what` names it in errors.
+    fn vec3(&self, s: Option<&str>, what: &str, default: [f64; 3]) -> Result<[f64; 3], OsimError> {
+        let Some(s) = s else { return Ok(default) };
+        let v: Vec<f64> = s
+            .split_whitespace()
+            .map(|t| self.number(t, what))
+            .collect::<Result<_, _>>()?;
+        <[f64; 3]>::try_from(v).map_err(|_| self.err(format!("{what} is `{s}`, not three numbers")))
+    }
+
+    /// A pose in the parent frame from node `n`'s translation property `t` (m) and orientation
+    /// property `r` (body-fixed XYZ angles, rad); both zero when absent.
+    fn pose(
+        &self,
+        n: roxmltree::Node,
+        t: &str,
+        r: &str,
+        what: &str,
+    ) -> Result<Isometry3<f64>, OsimError> {
+        let t = self.vec3(text(n, t), what, [0.0; 3])?;
+        let r = self.vec3(text(n, r), what, [0.0; 3])?;
+        Ok(Isometry3::from_parts(
+            Translation3::from(Vector3::from(t)),
+            UnitQuaternion::from_rotation_matrix(&xyz_body_fixed(r)),
+        ))
+    }
+
+    /// Reads one element into the model by its kind: a `Body`, a `PhysicalOffsetFrame`, a
+    /// `Smith2018ContactMesh`, a `…ContactForce`'s meshes, or a joint of a set; others are
+    /// skipped.
+    fn element(&mut self, n: roxmltree::Node) -> Result<(), OsimError> {
+        let tag = n.tag_name().name();
+        let here = component_path(n);
+        match tag {
+            "Body" => {
+                self.model.frames.insert(here.clone(), FrameKind::Body);
+                self.model
+                    .bodies
+                    .push(n.attribute("name").unwrap_or_default().to_string());
+            }
+            "PhysicalOffsetFrame" => {
+                let frame = self.offset_frame(n, &here)?;
+                self.model.frames.insert(here, frame);
+            }
+            "Smith2018ContactMesh" => {
+                let mesh = self.contact_mesh(n, &here)?;
+                self.model.contact_meshes.push(mesh);
+            }
+            t if t.ends_with("ContactForce") => {
+                for s in ["socket_target_mesh", "socket_casting_mesh"] {
+                    if let Some(p) = text(n, s) {
+                        self.model.meshes_in_contact.push(resolve(&here, p));
+                    }
+                }
+            }
+            t if t.ends_with("Joint") && n.parent().is_some_and(|p| p.has_tag_name("objects")) => {
+                let joint = self.joint(n, &here)?;
+                self.model.joints.push(joint);
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// One `PhysicalOffsetFrame` element at component path `here`: its parent and its pose
+    /// there (m, rad).
+    fn offset_frame(&self, n: roxmltree::Node, here: &str) -> Result<FrameKind, OsimError> {
+        let parent = text(n, "socket_parent").ok_or_else(|| {
+            self.err(format!(
+                "{here}: PhysicalOffsetFrame without <socket_parent>"
+            ))
+        })?;
+        Ok(FrameKind::Offset {
+            parent: resolve(here, parent),
+            offset: self.pose(n, "translation", "orientation", here)?,
+        })
+    }
+
+    /// One `Smith2018ContactMesh` element at component path `here`.
+    fn contact_mesh(&self, n: roxmltree::Node, here: &str) -> Result<ContactMesh, OsimError> {
+        let frame = text(n, "socket_frame")
+            .ok_or_else(|| self.err(format!("{here}: contact mesh without <socket_frame>")))?;
+        let opt = |tag: &str| -> Result<Option<f64>, OsimError> {
+            text(n, tag)
+                .map(|s| self.number(s, &format!("{here} <{tag}>")))
+                .transpose()
+        };
+        Ok(ContactMesh {
+            name: n.attribute("name").unwrap_or_default().to_string(),
+            path: here.to_string(),
+            frame: resolve(here, frame),
+            offset: self.pose(n, "location", "orientation", here)?,
+            mesh_file: text(n, "mesh_file")
+                .filter(|s| !s.is_empty())
+                .ok_or_else(|| self.err(format!("{here}: contact mesh without <mesh_file>")))?
+                .to_string(),
+            elastic_modulus_pa: opt("elastic_modulus")?,
+            poissons_ratio: opt("poissons_ratio")?,
+            thickness_m: opt("thickness")?,
+            scale_factors: self.vec3(text(n, "scale_factors"), here, [1.0; 3])?,
+        })
+    }
+
+    /// One joint element of a set at component path `here`: its frames, its coordinates at
+    /// their default values and its `SpatialTransform` (`CustomJoint`, `WeldJoint`,
+    /// `PinJoint`).
+    fn joint(&self, n: roxmltree::Node, here: &str) -> Result<Joint, OsimError> {
+        let socket = |tag: &str| {
+            text(n, tag)
+                .map(|s| resolve(here, s))
+                .ok_or_else(|| self.err(format!("{here}: joint without <{tag}>")))
+        };
+        let mut coordinates = Vec::new();
+        if let Some(cs) = child(n, "coordinates") {
+            for c in cs.children().filter(|c| c.has_tag_name("Coordinate")) {
+                let name = c.attribute("name").unwrap_or_default().to_string();
+                let value = text(c, "default_value")
+                    .map(|s| self.number(s, &format!("{here} coordinate {name} <default_value>")))
+                    .transpose()?
+                    .unwrap_or(0.0);
+                coordinates.push((name, value));
+            }
+        }
+        let kind = n.tag_name().name().to_string();
+        let transform = match kind.as_str() {
+            "CustomJoint" => {
+                let st = child(n, "SpatialTransform").ok_or_else(|| {
+                    self.err(format!("{here}: CustomJoint without <SpatialTransform>"))
+                })?;
+                let mut axes = Vec::new();
+                for ta in st.children().filter(|c| c.has_tag_name("TransformAxis")) {
+                    axes.push(self.transform_axis(ta, here)?);
+                }
+                SpatialTransform::custom(axes).map_err(|m| self.err(format!("{here}: {m}")))?
+            }
+            "WeldJoint" => SpatialTransform::custom(Vec::new())
+                .map_err(|m| self.err(format!("{here}: {m}")))?,
+            "PinJoint" => SpatialTransform::pin(coordinates.first().map(|c| c.0.clone())),
+            other => {
+                return Err(self.err(format!(
+                    "{here}: joint type {other} is not supported by the import (CustomJoint, WeldJoint and PinJoint are)"
+                )));
+            }
+        };
+        Ok(Joint {
+            name: n.attribute("name").unwrap_or_default().to_string(),
+            kind,
+            parent_frame: socket("socket_parent_frame")?,
+            child_frame: socket("socket_child_frame")?,
+            coordinates,
+            transform,
+        })
+    }
+
+    /// One `TransformAxis` of the `CustomJoint` at component path `here`: its axis, its
+    /// coordinate and its function (a constant 0 when it lists none).
+    fn transform_axis(&self, ta: roxmltree::Node, here: &str) -> Result<TransformAxis, OsimError> {
+        let name = ta.attribute("name").unwrap_or_default().to_string();
+        let what = format!("{here} TransformAxis {name}");
+        let nums = |s: &str| -> Result<Vec<f64>, OsimError> {
+            s.split_whitespace()
+                .map(|t| self.number(t, &what))
+                .collect()
+        };
+        let axis = nums(text(ta, "axis").unwrap_or("0 0 0"))?;
+        let axis = <[f64; 3]>::try_from(axis)
+            .map_err(|_| self.err(format!("{what}: <axis> is not three numbers")))?;
+        let coordinate = text(ta, "coordinates")
+            .and_then(|s| s.split_whitespace().next())
+            .map(str::to_string);
+        let function = ta
+            .children()
+            .filter(|c| c.is_element() && !matches!(c.tag_name().name(), "coordinates" | "axis"))
+            .find_map(|f| OsimModel::function(f, &nums).transpose())
+            .transpose()?;
+        let function = match function {
+            Some(f) => f,
+            None => {
+                let listed: Vec<_> = ta
+                    .children()
+                    .filter(|c| c.is_element())
+                    .map(|c| c.tag_name().name().to_string())
+                    .collect();
+                if listed.iter().all(|t| t == "coordinates" || t == "axis") {
+                    TransformFunction::Constant(0.0)
+                } else {
+                    return Err(self.err(format!(
+                        "{what}: function {listed:?} is not supported (LinearFunction, Constant, PiecewiseLinearFunction, SimmSpline, NaturalCubicSpline, PolynomialFunction, MultiplierFunction are)"
+                    )));
+                }
+            }
+        };
+        Ok(TransformAxis {
+            name,
+            coordinate,
+            axis: Vector3::from(axis),
+            function,
+        })
     }
 }
 
