@@ -114,11 +114,13 @@ impl Prosthesis {
 
     /// Builds a prosthesis from a parsed manifest; relative paths are resolved against `base`.
     ///
-    /// Stages: the component meshes are read, placed (`[placement.…]`, file units and frame),
-    /// repaired, checked for units, converted to metres in the project frame; the assembly is
-    /// checked (assembled, femur above tibia, patella in front); the tibia's and the femur's
-    /// landmarks are resolved; the patella is read or generated on the trochlea, and its
-    /// landmarks resolved.
+    /// Stages: the manifest's frame and placements are read ([`ManifestContext::new`]); the
+    /// component meshes are read, placed (`[placement.…]`, file units and frame), repaired,
+    /// checked for units, converted to metres in the project frame
+    /// ([`ManifestContext::components`]); the assembly is checked (assembled, femur above
+    /// tibia, patella in front); the segments and the contact material are checked; the
+    /// tibia's and the femur's landmarks are resolved, the patella is read or generated on the
+    /// trochlea, and its landmarks resolved ([`ManifestContext::landmarks`]).
     pub fn from_manifest(
         manifest: Manifest,
         manifest_path: &Path,
@@ -126,39 +128,9 @@ impl Prosthesis {
         default_name: &str,
         source: &Path,
     ) -> Result<Self, ProsthesisError> {
-        let rotation = manifest
-            .frame
-            .rotation()
-            .map_err(|e| ProsthesisError::Frame {
-                path: manifest_path.to_path_buf(),
-                source: e,
-            })?;
-        let placements =
-            manifest
-                .placement
-                .isometries()
-                .map_err(|(kind, e)| ProsthesisError::Placement {
-                    path: manifest_path.to_path_buf(),
-                    component: kind.name(),
-                    source: e,
-                })?;
+        let context = ManifestContext::new(&manifest, manifest_path, source)?;
         let generated = generated_patella(&manifest, manifest_path)?;
-        let raw = Self::read_raw(&manifest, manifest_path, base, &rotation)?;
-        let build = |kind: ComponentKind| {
-            build_component(
-                kind,
-                &raw,
-                &placements[kind as usize],
-                (manifest.units, &rotation),
-                manifest_path,
-            )
-        };
-        let femur = build(ComponentKind::Femur)?;
-        let tibia = build(ComponentKind::Tibia)?;
-        let patella_file = match generated {
-            Some(_) => None,
-            None => Some(build(ComponentKind::Patella)?),
-        };
+        let (femur, tibia, patella_file) = context.components(base, generated.is_some())?;
         check_assembled(&femur, &tibia, patella_file.as_ref(), source)?;
         check_plausible(&femur, &tibia, patella_file.as_ref(), source, &manifest)?;
         let anthropometry = Anthropometry::from_overrides(&manifest.segments, manifest_path)?;
@@ -168,29 +140,8 @@ impl Prosthesis {
                 problem,
             });
         }
-        let scale = manifest.units.to_metres();
-        let to_model = |kind: ComponentKind, p: [f64; 3]| {
-            let placed = placements[kind as usize] * Point3::from(p);
-            Point3::from(rotation * (placed.coords * scale))
-        };
-        let inputs = LandmarkInputs {
-            side: manifest.side,
-            anthropometry: &anthropometry,
-            overrides: &manifest.landmarks,
-            to_model: &to_model,
-            path: source,
-            tibia_up: tibia_superior(&placements[ComponentKind::Tibia as usize], &rotation),
-        };
-        let tibia_lm = inputs.tibia(&tibia.mesh)?;
-        let femur_lm = inputs.femur(&femur.mesh, inputs.mid_plane(&tibia.mesh)?)?;
-        let (patella, patella_lm) = match (patella_file, generated) {
-            (Some(p), _) => {
-                let lm = inputs.patella(&p.mesh)?;
-                (p, lm)
-            }
-            (None, Some(g)) => generate_patella(&g, &femur_lm, manifest_path)?,
-            (None, None) => return Err(unreachable_err(source)),
-        };
+        let (patella, landmarks) =
+            context.landmarks(&anthropometry, &femur, &tibia, patella_file, generated)?;
         Ok(Self {
             name: manifest
                 .name
@@ -202,11 +153,7 @@ impl Prosthesis {
             femur,
             tibia,
             patella,
-            landmarks: Landmarks {
-                femur: femur_lm,
-                tibia: tibia_lm,
-                patella: patella_lm,
-            },
+            landmarks,
             anthropometry,
             contact_material: manifest.contact,
             squat_settings: manifest.squat.clone(),
@@ -388,6 +335,127 @@ impl Prosthesis {
             (ComponentKind::Tibia, &self.tibia.repair),
             (ComponentKind::Patella, &self.patella.repair),
         ]
+    }
+}
+
+/// What the stages of [`Prosthesis::from_manifest`] share: the manifest, the files named in
+/// errors, and the manifest's frame and placements.
+struct ManifestContext<'m> {
+    manifest: &'m Manifest,
+    /// The manifest file (named in manifest errors).
+    manifest_path: &'m Path,
+    /// The file the user gave (named in mesh and landmark errors).
+    source: &'m Path,
+    /// The manifest's `frame`: file axes → project axes.
+    rotation: Rotation3<f64>,
+    /// Each component's `[placement.…]` pose (file units and frame), by `ComponentKind`.
+    placements: [Isometry3<f64>; 3],
+}
+
+impl<'m> ManifestContext<'m> {
+    /// Reads the manifest's `frame` rotation and its `[placement.…]` poses.
+    fn new(
+        manifest: &'m Manifest,
+        manifest_path: &'m Path,
+        source: &'m Path,
+    ) -> Result<Self, ProsthesisError> {
+        let rotation = manifest
+            .frame
+            .rotation()
+            .map_err(|e| ProsthesisError::Frame {
+                path: manifest_path.to_path_buf(),
+                source: e,
+            })?;
+        let placements =
+            manifest
+                .placement
+                .isometries()
+                .map_err(|(kind, e)| ProsthesisError::Placement {
+                    path: manifest_path.to_path_buf(),
+                    component: kind.name(),
+                    source: e,
+                })?;
+        Ok(Self {
+            manifest,
+            manifest_path,
+            source,
+            rotation,
+            placements,
+        })
+    }
+
+    /// Reads the femur, the tibia and (unless `patella_generated`) the patella file, each
+    /// placed, repaired, checked and converted to metres in the project frame; relative paths
+    /// are resolved against `base`.
+    fn components(
+        &self,
+        base: &Path,
+        patella_generated: bool,
+    ) -> Result<(Component, Component, Option<Component>), ProsthesisError> {
+        let raw = Prosthesis::read_raw(self.manifest, self.manifest_path, base, &self.rotation)?;
+        let build = |kind: ComponentKind| {
+            build_component(
+                kind,
+                &raw,
+                &self.placements[kind as usize],
+                (self.manifest.units, &self.rotation),
+                self.manifest_path,
+            )
+        };
+        let femur = build(ComponentKind::Femur)?;
+        let tibia = build(ComponentKind::Tibia)?;
+        let patella_file = if patella_generated {
+            None
+        } else {
+            Some(build(ComponentKind::Patella)?)
+        };
+        Ok((femur, tibia, patella_file))
+    }
+
+    /// Resolves the tibia's and the femur's landmarks (detected, or the manifest's converted
+    /// to metres in the model frame), then the patella: the file's with its landmarks, or the
+    /// dome `generated` on the femur's trochlea with its exact ones.
+    fn landmarks(
+        &self,
+        anthropometry: &Anthropometry,
+        femur: &Component,
+        tibia: &Component,
+        patella_file: Option<Component>,
+        generated: Option<GeneratedPatella>,
+    ) -> Result<(Component, Landmarks), ProsthesisError> {
+        let manifest = self.manifest;
+        let scale = manifest.units.to_metres();
+        let to_model = |kind: ComponentKind, p: [f64; 3]| {
+            let placed = self.placements[kind as usize] * Point3::from(p);
+            Point3::from(self.rotation * (placed.coords * scale))
+        };
+        let inputs = LandmarkInputs {
+            side: manifest.side,
+            anthropometry,
+            overrides: &manifest.landmarks,
+            to_model: &to_model,
+            path: self.source,
+            tibia_up: tibia_superior(
+                &self.placements[ComponentKind::Tibia as usize],
+                &self.rotation,
+            ),
+        };
+        let tibia_lm = inputs.tibia(&tibia.mesh)?;
+        let femur_lm = inputs.femur(&femur.mesh, inputs.mid_plane(&tibia.mesh)?)?;
+        let (patella, patella_lm) = match (patella_file, generated) {
+            (Some(p), _) => {
+                let lm = inputs.patella(&p.mesh)?;
+                (p, lm)
+            }
+            (None, Some(g)) => generate_patella(&g, &femur_lm, self.manifest_path)?,
+            (None, None) => return Err(unreachable_err(self.source)),
+        };
+        let landmarks = Landmarks {
+            femur: femur_lm,
+            tibia: tibia_lm,
+            patella: patella_lm,
+        };
+        Ok((patella, landmarks))
     }
 }
 
