@@ -253,8 +253,9 @@ impl<'a> AsciiStlParser<'a> {
 
     /// Parses facets up to and including `endsolid` (or the end of the file).
     ///
-    /// Stages per facet: [`Self::facet_corners`] reads it, [`Self::weld_facet`] welds its
-    /// corners and fan-triangulates it; [`Self::close_solid`] reads the `endsolid` line.
+    /// Stages per facet: [`Self::facet_corners`] reads it (its vertices with
+    /// [`Self::vertices`]), [`Self::weld_facet`] welds its corners and fan-triangulates it;
+    /// [`Self::close_solid`] reads the `endsolid` line.
     fn parse_solid(&mut self, index: usize, name: Option<&str>) -> Result<SurfaceMesh, MeshError> {
         let mut welder = VertexWelder::new(0.0, 0);
         let mut triangles: Vec<[u32; 3]> = Vec::new();
@@ -289,8 +290,9 @@ impl<'a> AsciiStlParser<'a> {
 
     /// Reads one facet after its `facet` keyword (on line `facet_line`) up to and including
     /// `endfacet` into `corners` (file units): the optional normal (ignored), optional
-    /// `outer loop`/`endloop`, and at least three finite vertices (more are warned about).
-    /// `solid` and `triangle` (triangles so far) locate a non-finite coordinate in the error.
+    /// `outer loop`/`endloop`, and at least three finite vertices ([`Self::vertices`]; more
+    /// than three are warned about). `solid` and `triangle` (triangles so far) locate a
+    /// non-finite coordinate in the error.
     fn facet_corners(
         &mut self,
         facet_line: usize,
@@ -313,23 +315,7 @@ impl<'a> AsciiStlParser<'a> {
             }
             tok = self.need("a facet")?;
         }
-        while tok.is("vertex") {
-            let mut c = [0.0; 3];
-            for v in &mut c {
-                let (x, line) = self.number("a number (vertex coordinate)")?;
-                if !x.is_finite() {
-                    return Err(MeshError::NonFiniteCoordinate {
-                        origin: self.origin.to_owned(),
-                        solid,
-                        triangle,
-                        line: Some(line),
-                    });
-                }
-                *v = x;
-            }
-            corners.push(Point3::from(c));
-            tok = self.need("a facet")?;
-        }
+        tok = self.vertices(tok, solid, triangle, corners)?;
         if tok.is("endloop") {
             tok = self.need("a facet")?;
         }
@@ -351,6 +337,35 @@ impl<'a> AsciiStlParser<'a> {
             ));
         }
         Ok(())
+    }
+
+    /// Reads `vertex x y z` lines, starting at token `tok`, into `corners` (file units, each
+    /// coordinate finite) and returns the first token that is not `vertex`.
+    fn vertices(
+        &mut self,
+        mut tok: Token<'a>,
+        solid: usize,
+        triangle: usize,
+        corners: &mut Vec<Point3<f64>>,
+    ) -> Result<Token<'a>, MeshError> {
+        while tok.is("vertex") {
+            let mut c = [0.0; 3];
+            for v in &mut c {
+                let (x, line) = self.number("a number (vertex coordinate)")?;
+                if !x.is_finite() {
+                    return Err(MeshError::NonFiniteCoordinate {
+                        origin: self.origin.to_owned(),
+                        solid,
+                        triangle,
+                        line: Some(line),
+                    });
+                }
+                *v = x;
+            }
+            corners.push(Point3::from(c));
+            tok = self.need("a facet")?;
+        }
+        Ok(tok)
     }
 
     /// Welds a facet's corners (exact positions) and adds its triangles, fanned from the
