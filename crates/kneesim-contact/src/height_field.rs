@@ -67,7 +67,6 @@ pub struct HeightField {
     nv: usize,
     heights: Vec<f64>,
     triangles: Vec<u32>,
-    max_height_m: f64,
     /// The highest node of every tile of `TILE_CELLS` × `TILE_CELLS` cells, NaN for a tile
     /// without one; a tile's nodes include those on its far edges.
     tile_max: Vec<f64>,
@@ -156,7 +155,6 @@ impl HeightField {
             nv,
             heights: vec![f64::NAN; nu * nv],
             triangles: vec![0; nu * nv],
-            max_height_m: hi.z,
             tile_max: Vec::new(),
             tiles_u: 0,
         };
@@ -278,11 +276,6 @@ impl HeightField {
     /// The unit direction the surface faces (body frame).
     pub fn up(&self) -> Vector3<f64> {
         self.up
-    }
-
-    /// The highest point of the rasterised triangles along [`up`](Self::up) (m).
-    pub fn max_height_m(&self) -> f64 {
-        self.max_height_m
     }
 
     /// The grid's extent in the grid plane: coordinates (u, v) run over `[0, u] × [0, v]` (m).
