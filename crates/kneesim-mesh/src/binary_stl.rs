@@ -46,33 +46,8 @@ pub(crate) fn parse_binary(bytes: &[u8], origin: &str) -> Result<StlDocument, Me
         });
     };
     let body = bytes.get(HEADER_LEN..).unwrap_or_default();
-    let complete = body.len() / RECORD_LEN;
     let mut warnings = Vec::new();
-
-    let count = if declared == 0 && complete > 0 && body.len() % RECORD_LEN == 0 {
-        warnings.push(format!(
-            "header declares 0 triangles but the file holds exactly {complete} triangle \
-             records; read them all"
-        ));
-        complete
-    } else if (declared as usize) <= complete {
-        declared as usize
-    } else if body.len() % RECORD_LEN == 0 && complete > 0 {
-        return Err(MeshError::BinaryCountTooLarge {
-            origin: origin.to_owned(),
-            declared_triangles: declared,
-            complete_triangles: complete as u64,
-            actual_bytes,
-        });
-    } else {
-        return Err(MeshError::BinaryTruncated {
-            origin: origin.to_owned(),
-            declared_triangles: declared,
-            expected_bytes: expected_len(declared),
-            actual_bytes,
-            complete_triangles: complete as u64,
-        });
-    };
+    let count = record_count(declared, body, origin, actual_bytes, &mut warnings)?;
     let used = count * RECORD_LEN;
     if body.len() > used {
         warnings.push(format!(
@@ -86,11 +61,61 @@ pub(crate) fn parse_binary(bytes: &[u8], origin: &str) -> Result<StlDocument, Me
             format: "binary",
         });
     }
+    let mesh = read_records(body.get(..used).unwrap_or_default(), count, origin)?;
+    let header = String::from_utf8_lossy(header_bytes)
+        .trim_end_matches(|c: char| c == '\0' || c.is_whitespace())
+        .to_owned();
+    Ok(StlDocument {
+        format: StlFormat::Binary,
+        solids: vec![NamedSolid { name: None, mesh }],
+        header,
+        warnings,
+    })
+}
 
+/// How many triangle records to read: the header's count if the body (the bytes after the
+/// header) holds that many, every complete record when the header says 0 and the body is
+/// whole records (with a warning); otherwise the error naming the mismatch.
+fn record_count(
+    declared: u32,
+    body: &[u8],
+    origin: &str,
+    actual_bytes: u64,
+    warnings: &mut Vec<String>,
+) -> Result<usize, MeshError> {
+    let complete = body.len() / RECORD_LEN;
+    if declared == 0 && complete > 0 && body.len() % RECORD_LEN == 0 {
+        warnings.push(format!(
+            "header declares 0 triangles but the file holds exactly {complete} triangle \
+             records; read them all"
+        ));
+        Ok(complete)
+    } else if (declared as usize) <= complete {
+        Ok(declared as usize)
+    } else if body.len() % RECORD_LEN == 0 && complete > 0 {
+        Err(MeshError::BinaryCountTooLarge {
+            origin: origin.to_owned(),
+            declared_triangles: declared,
+            complete_triangles: complete as u64,
+            actual_bytes,
+        })
+    } else {
+        Err(MeshError::BinaryTruncated {
+            origin: origin.to_owned(),
+            declared_triangles: declared,
+            expected_bytes: expected_len(declared),
+            actual_bytes,
+            complete_triangles: complete as u64,
+        })
+    }
+}
+
+/// The mesh of `count` triangle records (file units, bit-identical vertices shared); an
+/// error for a non-finite coordinate or too many vertices.
+fn read_records(records: &[u8], count: usize, origin: &str) -> Result<SurfaceMesh, MeshError> {
     // `count` is bounded by the file length, so these allocations are too.
     let mut welder = VertexWelder::new(0.0, count / 2 + 3);
     let mut triangles = Vec::with_capacity(count);
-    let records = body.get(..used).unwrap_or_default();
     for (i, rec) in records.chunks_exact(RECORD_LEN).enumerate() {
         let mut tri = [0u32; 3];
         for (k, slot) in tri.iter_mut().enumerate() {
@@ -111,19 +136,7 @@ pub(crate) fn parse_binary(bytes: &[u8], origin: &str) -> Result<StlDocument, Me
         }
         triangles.push(tri);
     }
-
-    let header = String::from_utf8_lossy(header_bytes)
-        .trim_end_matches(|c: char| c == '\0' || c.is_whitespace())
-        .to_owned();
-    Ok(StlDocument {
-        format: StlFormat::Binary,
-        solids: vec![NamedSolid {
-            name: None,
-            mesh: SurfaceMesh::new(welder.into_points(), triangles),
-        }],
-        header,
-        warnings,
-    })
+    Ok(SurfaceMesh::new(welder.into_points(), triangles))
 }
 
 /// Writes `mesh` as binary STL.
