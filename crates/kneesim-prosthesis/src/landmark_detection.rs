@@ -129,63 +129,24 @@ impl LandmarkInputs<'_> {
         let ms = self.side.medial_sign();
         let o = &self.overrides.femur;
         let pick = |v| self.pick(ComponentKind::Femur, v);
-        let condyle = |s: f64, given: Option<[f64; 3]>, name: &'static str| {
-            pick(given)
-                .or_else(|| {
-                    extreme_patch(
-                        &ff,
-                        |c, n| n.y < -0.9 && (c.x - mid) * s > 0.0,
-                        |c| c.y,
-                        3e-4,
-                    )
-                })
-                .ok_or_else(|| {
-                    self.err(
-                        "femur",
-                        name,
-                        "no downward-facing facet on that side of the tibial mid-plane",
-                    )
-                })
-        };
-        let medial_condyle = condyle(ms, o.medial_condyle, "medial_condyle")?;
-        let lateral_condyle = condyle(-ms, o.lateral_condyle, "lateral_condyle")?;
-        let centre = |p: Point3<f64>, given: Option<[f64; 3]>, name: &'static str| match pick(given)
-        {
-            Some(c) => Ok(c),
-            None => condyle_centre(&ff, p).ok_or_else(|| {
-                self.err(
-                    "femur",
-                    name,
-                    "too few distal facets to fit the sagittal condyle circle",
-                )
-            }),
-        };
-        let medial_condyle_centre = centre(
+        let medial_condyle =
+            self.femoral_condyle(&ff, mid, ms, o.medial_condyle, "medial_condyle")?;
+        let lateral_condyle =
+            self.femoral_condyle(&ff, mid, -ms, o.lateral_condyle, "lateral_condyle")?;
+        let medial_condyle_centre = self.condyle_centre_of(
+            &ff,
             medial_condyle,
             o.medial_condyle_centre,
             "medial_condyle_centre",
         )?;
-        let lateral_condyle_centre = centre(
+        let lateral_condyle_centre = self.condyle_centre_of(
+            &ff,
             lateral_condyle,
             o.lateral_condyle_centre,
             "lateral_condyle_centre",
         )?;
         let knee = nalgebra::center(&medial_condyle_centre, &lateral_condyle_centre);
-        let trochlear_groove = match pick(o.trochlear_groove) {
-            Some(p) => p,
-            None => ff
-                .iter()
-                .filter(|(c, n, _)| (c.x - mid).abs() < 2e-3 && n.z > 0.9)
-                .max_by(|a, b| a.1.z.total_cmp(&b.1.z))
-                .map(|(c, _, _)| *c)
-                .ok_or_else(|| {
-                    self.err(
-                        "femur",
-                        "trochlear_groove",
-                        "no anterior-facing facet near the mid-plane",
-                    )
-                })?,
-        };
+        let trochlear_groove = self.trochlear_groove(&ff, mid, o.trochlear_groove)?;
         let epicondyle = |s: f64, c: Point3<f64>| {
             Point3::new(if s > 0.0 { fbox.max.x } else { fbox.min.x }, c.y, c.z)
         };
@@ -206,6 +167,81 @@ impl LandmarkInputs<'_> {
                 .unwrap_or(epicondyle(-ms, lateral_condyle_centre)),
             hip: pick(o.hip).unwrap_or(knee + Vector3::y() * self.anthropometry.femur_length),
         })
+    }
+
+    /// The distal point of the femoral condyle on side `s` of the tibial mid-plane `x = mid`
+    /// (`s` > 0 towards +x; m, model frame): the manifest's point, or the lowest patch of
+    /// downward-facing facets there.
+    fn femoral_condyle(
+        &self,
+        ff: &[(Point3<f64>, Vector3<f64>, f64)],
+        mid: f64,
+        s: f64,
+        given: Option<[f64; 3]>,
+        name: &'static str,
+    ) -> Result<Point3<f64>, ProsthesisError> {
+        self.pick(ComponentKind::Femur, given)
+            .or_else(|| {
+                extreme_patch(
+                    ff,
+                    |c, n| n.y < -0.9 && (c.x - mid) * s > 0.0,
+                    |c| c.y,
+                    3e-4,
+                )
+            })
+            .ok_or_else(|| {
+                self.err(
+                    "femur",
+                    name,
+                    "no downward-facing facet on that side of the tibial mid-plane",
+                )
+            })
+    }
+
+    /// The centre of the sagittal circle of the condyle through its distal point `p` (m,
+    /// model frame): the manifest's point, or [`condyle_centre`] fitted to the distal facets.
+    fn condyle_centre_of(
+        &self,
+        ff: &[(Point3<f64>, Vector3<f64>, f64)],
+        p: Point3<f64>,
+        given: Option<[f64; 3]>,
+        name: &'static str,
+    ) -> Result<Point3<f64>, ProsthesisError> {
+        match self.pick(ComponentKind::Femur, given) {
+            Some(c) => Ok(c),
+            None => condyle_centre(ff, p).ok_or_else(|| {
+                self.err(
+                    "femur",
+                    name,
+                    "too few distal facets to fit the sagittal condyle circle",
+                )
+            }),
+        }
+    }
+
+    /// The deepest point of the trochlear groove (m, model frame): the manifest's point, or
+    /// the most anterior-facing facet within 2 mm of the mid-plane `x = mid`.
+    fn trochlear_groove(
+        &self,
+        ff: &[(Point3<f64>, Vector3<f64>, f64)],
+        mid: f64,
+        given: Option<[f64; 3]>,
+    ) -> Result<Point3<f64>, ProsthesisError> {
+        match self.pick(ComponentKind::Femur, given) {
+            Some(p) => Ok(p),
+            None => ff
+                .iter()
+                .filter(|(c, n, _)| (c.x - mid).abs() < 2e-3 && n.z > 0.9)
+                .max_by(|a, b| a.1.z.total_cmp(&b.1.z))
+                .map(|(c, _, _)| *c)
+                .ok_or_else(|| {
+                    self.err(
+                        "femur",
+                        "trochlear_groove",
+                        "no anterior-facing facet near the mid-plane",
+                    )
+                }),
+        }
     }
 
     /// The quadriceps wrap cylinder (m, model frame): the manifest's
