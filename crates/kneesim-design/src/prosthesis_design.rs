@@ -452,10 +452,7 @@ impl ProsthesisDesign {
         base: Point3<f64>,
         n: Vector3<f64>,
     ) -> Manifest {
-        let mm = |p: Point3<f64>| {
-            let r = |v: f64| (v / MM * 1e6).round() / 1e6;
-            Some([r(p.x), r(p.y), r(p.z)])
-        };
+        let mm = manifest_mm;
         let ms = self.side.medial_sign();
         let d = self.femur.condyle_offset;
         let hw = self.femur.half_width();
@@ -477,11 +474,30 @@ impl ProsthesisDesign {
             lateral_epicondyle: mm(Point3::new(-ms * hw, 0.0, 0.0) + f),
             hip: None,
         };
+        Manifest {
+            name: Some(self.name.clone()),
+            description: Some(self.description.clone()),
+            units: Units::Mm,
+            side: self.side,
+            stl: Some(format!("{}.stl", self.name).into()),
+            landmarks: LandmarkOverrides {
+                femur: fem,
+                tibia: self.tibia_landmarks(),
+                patella: self.patella_landmarks(apex, base, n),
+            },
+            ..Manifest::default()
+        }
+    }
+
+    /// The tibia's landmarks for the manifest (mm): the dwell points and the same offsets
+    /// for the tuberosity and ligament insertions as kneesim-prosthesis's landmark detection.
+    fn tibia_landmarks(&self) -> TibiaLandmarkOverrides {
+        let mm = manifest_mm;
+        let ms = self.side.medial_sign();
         let t = &self.tibia;
         let (thw, [z0, z1]) = t.footprint();
         let zc = 0.5 * (z0 + z1);
-        // The same offsets as kneesim-prosthesis's landmark detection.
-        let tib = TibiaLandmarkOverrides {
+        TibiaLandmarkOverrides {
             medial_dwell: mm(t.dwell(ms)),
             lateral_dwell: mm(t.dwell(-ms)),
             tuberosity: mm(Point3::new(
@@ -500,32 +516,36 @@ impl ProsthesisDesign {
                 zc - 12.0 * MM,
             )),
             ankle: None,
-        };
+        }
+    }
+
+    /// The patella's landmarks for the manifest (mm), from the dome's apex, its base centre
+    /// and its axis `n` (m, model frame).
+    fn patella_landmarks(
+        &self,
+        apex: Point3<f64>,
+        base: Point3<f64>,
+        n: Vector3<f64>,
+    ) -> PatellaLandmarkOverrides {
+        let mm = manifest_mm;
         // Superior direction of the patella: the J-curve tangent pointing up the trochlea.
         let th = self.patella_angle;
         let sup = Vector3::new(0.0, -th.sin(), th.cos());
         let centre = base + n * PATELLA_CENTRE_DEPTH;
-        let pat = PatellaLandmarkOverrides {
+        PatellaLandmarkOverrides {
             superior_pole: mm(centre + sup * PATELLA_POLE_DISTANCE),
             inferior_pole: mm(centre - sup * PATELLA_POLE_DISTANCE),
             quadriceps_attachment: mm(centre + sup * PATELLA_POLE_DISTANCE),
             tendon_attachment: mm(centre - sup * PATELLA_POLE_DISTANCE),
             dome_apex: mm(apex),
-        };
-        Manifest {
-            name: Some(self.name.clone()),
-            description: Some(self.description.clone()),
-            units: Units::Mm,
-            side: self.side,
-            stl: Some(format!("{}.stl", self.name).into()),
-            landmarks: LandmarkOverrides {
-                femur: fem,
-                tibia: tib,
-                patella: pat,
-            },
-            ..Manifest::default()
         }
     }
+}
+
+/// A point (m) as the manifest writes it: millimetres rounded to 1e-6 mm.
+fn manifest_mm(p: Point3<f64>) -> Option<[f64; 3]> {
+    let r = |v: f64| (v / MM * 1e6).round() / 1e6;
+    Some([r(p.x), r(p.y), r(p.z)])
 }
 
 impl GeneratedProsthesis {

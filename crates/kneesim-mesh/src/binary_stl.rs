@@ -84,7 +84,7 @@ fn record_count(
     warnings: &mut Vec<String>,
 ) -> Result<usize, MeshError> {
     let complete = body.len() / RECORD_LEN;
-    if declared == 0 && complete > 0 && body.len() % RECORD_LEN == 0 {
+    if declared == 0 && complete > 0 && body.len().is_multiple_of(RECORD_LEN) {
         warnings.push(format!(
             "header declares 0 triangles but the file holds exactly {complete} triangle \
              records; read them all"
@@ -92,7 +92,7 @@ fn record_count(
         Ok(complete)
     } else if (declared as usize) <= complete {
         Ok(declared as usize)
-    } else if body.len() % RECORD_LEN == 0 && complete > 0 {
+    } else if body.len().is_multiple_of(RECORD_LEN) && complete > 0 {
         Err(MeshError::BinaryCountTooLarge {
             origin: origin.to_owned(),
             declared_triangles: declared,
