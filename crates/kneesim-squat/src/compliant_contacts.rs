@@ -140,18 +140,10 @@ impl CompliantContacts {
             }
             None => (None, None, None),
         };
-        let Self {
-            medial,
-            lateral,
-            patellofemoral,
-        } = self;
-        let medial = medial.evaluate(femur, tibia, medial_map);
-        let lateral = lateral.evaluate(femur, tibia, lateral_map);
-        let patellofemoral = patellofemoral.evaluate(femur, patella, patellar_map);
         CompliantLoads {
-            medial,
-            lateral,
-            patellofemoral,
+            medial: self.medial.evaluate(femur, tibia, medial_map),
+            lateral: self.lateral.evaluate(femur, tibia, lateral_map),
+            patellofemoral: self.patellofemoral.evaluate(femur, patella, patellar_map),
         }
     }
 }
