@@ -4,10 +4,11 @@
 //! knee moves, apart from the rest of the physics step (`contact_step` keeps the knee still, so
 //! it never rebuilds a candidate set).
 //!
-//! Setup runs the default squat once (about 6 s) and keeps its trajectory (every step is a
-//! sample). One bench iteration is one recorded step: the three contacts evaluated at its
-//! femur, tibia and patella states; the replay walks the squat from 20° to 120° and starts
-//! over with fresh contacts at its end. Bench id `contact_replay/multi-radius-primary/20-120deg`
+//! Setup runs the default squat once (about 2 s) and keeps its trajectory (every step is a
+//! sample). One bench iteration is one contact update of the squat (every
+//! `solver.contact_update_steps()`-th recorded step, as the squat evaluates them): the three
+//! contacts evaluated at its femur, tibia and patella states; the replay walks the squat from
+//! 20° to 120° and starts over with fresh contacts at its end. Bench id `contact_replay/multi-radius-primary/20-120deg`
 //! (wall time) or `contact_replay/cpu/…` with `KNEESIM_BENCH_CLOCK=cpu`.
 
 mod support;
@@ -28,13 +29,14 @@ fn contact_replay(c: &mut Criterion) {
         .trajectory
         .samples
         .iter()
+        .step_by(settings.solver.contact_update_steps())
         .map(|s| (s.femur, s.tibia, s.patella))
         .collect();
     let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
     let fresh = CompliantContacts::new(&surfaces, &p.contact_material, &settings)
         .expect("the default stand-in's contacts");
     eprintln!(
-        "contact_replay: {} recorded steps, flexion {:.1}° → {:.1}°",
+        "contact_replay: {} contact updates, flexion {:.1}° → {:.1}°",
         states.len(),
         run.summary.flexion_range_deg[0],
         run.summary.flexion_range_deg[1]
@@ -66,7 +68,7 @@ fn contact_replay(c: &mut Criterion) {
         })
     });
     group.finish();
-    // The culling work of one whole replay, per recorded step.
+    // The culling work of one whole replay, per contact update.
     let mut contacts = fresh.clone();
     for (femur, tibia, patella) in &states {
         std::hint::black_box(contacts.evaluate(femur, tibia, patella, None));
@@ -74,7 +76,7 @@ fn contact_replay(c: &mut Criterion) {
     let s = contacts.statistics();
     let per_step = |n: usize| n as f64 / states.len() as f64;
     eprintln!(
-        "contact_replay: per step (three contacts): {:.3} candidate rebuilds testing {:.0} elements, {:.0} candidates rechecked, {:.0} active elements evaluated, {:.0} loaded",
+        "contact_replay: per update (three contacts): {:.3} candidate rebuilds testing {:.0} elements, {:.0} candidates rechecked, {:.0} active elements evaluated, {:.0} loaded",
         per_step(s.candidate_rebuilds),
         per_step(s.candidate_tests),
         per_step(s.rechecks),

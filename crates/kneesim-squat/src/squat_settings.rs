@@ -100,6 +100,16 @@ pub struct SolverSettings {
     pub contact_natural_frequency_hz: f64,
     /// Solver iterations per step.
     pub solver_iterations: usize,
+    /// How often the elastic-foundation contacts are evaluated and linearised afresh (s),
+    /// rounded to a whole number of steps (at least one). Between two evaluations each
+    /// contact joint carries the linearisation of the last one (`F = F₀ + k·Δδ + c·δ̇` with
+    /// its tangential and tilt springs, [`ContactJoint`](crate::ContactJoint)) and friction
+    /// stays as it was; the recorded contact points and patches are those of the last
+    /// evaluation (at most `interval − dt` old), the normal forces those of the step. At the
+    /// default 1 ms (4 steps of 0.25 ms) the default squat's forces stay within 0.01 BW of
+    /// evaluating every step and its unsmoothed χ bins within ±0.05
+    /// (`docs/notes/compliant-contact.md`). Rapier's rigid contact ignores it.
+    pub contact_update_interval_s: f64,
     /// Merge contacts within a normal cone into at most four per manifold (faster, fewer
     /// points).
     pub contact_clustering: bool,
@@ -117,6 +127,15 @@ pub struct SolverSettings {
     pub patella_angular_damping_per_s: f64,
 }
 
+impl SolverSettings {
+    /// Steps from one evaluation of the compliant contacts to the next: the update interval in
+    /// whole steps, at least one.
+    pub fn contact_update_steps(&self) -> usize {
+        let steps = (self.contact_update_interval_s / self.dt_s).round();
+        if steps >= 1.0 { steps as usize } else { 1 }
+    }
+}
+
 impl Default for SolverSettings {
     fn default() -> Self {
         Self {
@@ -126,6 +145,7 @@ impl Default for SolverSettings {
             max_corrective_velocity_m_s: 0.05,
             contact_natural_frequency_hz: 600.0,
             solver_iterations: 24,
+            contact_update_interval_s: 1e-3,
             contact_clustering: true,
             patella_min_mass_kg: 3.0,
             patella_angular_damping_per_s: 0.0,
@@ -366,6 +386,12 @@ impl SquatSettings {
         let (s, h) = (&self.solver, &self.health);
         vec![
             ("solver.dt_s", s.dt_s, 1e-6, 1e-2),
+            (
+                "solver.contact_update_interval_s",
+                s.contact_update_interval_s,
+                0.0,
+                0.1,
+            ),
             (
                 "solver.prediction_distance_m",
                 s.prediction_distance_m,

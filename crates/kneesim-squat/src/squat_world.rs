@@ -63,6 +63,10 @@ pub struct SquatWorld {
     damping_s_per_m: f64,
     compliant_readings: Option<CompliantLoads>,
     capture_pressure: bool,
+    /// Steps between two evaluations of the compliant contacts.
+    contact_update_steps: usize,
+    /// Steps since the last evaluation of the compliant contacts.
+    steps_since_contact_update: usize,
     pressure_map: Option<PressureMap>,
     quadriceps: ImpulseJointHandle,
     tendon: ImpulseJointHandle,
@@ -420,6 +424,8 @@ impl SquatWorld {
             damping_s_per_m: settings.elastic_foundation.damping_s_per_m,
             compliant_readings: None,
             capture_pressure: false,
+            contact_update_steps: settings.solver.contact_update_steps(),
+            steps_since_contact_update: usize::MAX,
             pressure_map: None,
             quadriceps: elements.quadriceps,
             tendon: elements.tendon,
@@ -526,32 +532,48 @@ impl SquatWorld {
     }
 
     /// Evaluates the elastic-foundation contacts at the current state (if that is the contact
-    /// model) and hands their linearised loads to the contact joints, which rapier integrates
-    /// implicitly during the step (see [`ContactJoint`]); friction is applied explicitly at
-    /// each centre of pressure (on the femur, its opposite on the tibia or patella).
+    /// model and an update is due: every `contact_update_steps`, or when a pressure map is
+    /// asked for) and hands their linearised loads to the contact joints, which rapier
+    /// integrates implicitly during the step (see [`ContactJoint`]); between updates the joints
+    /// keep the last linearisation. Friction is applied explicitly at each centre of pressure
+    /// (on the femur, its opposite on the tibia or patella), every step.
     fn apply_compliant_contact(&mut self) {
-        let (femur, tibia, patella) = (
-            self.body_state(self.femur),
-            self.body_state(self.tibia),
-            self.body_state(self.patella),
-        );
         let (Some(contacts), Some(joints)) = (self.compliant.as_mut(), self.contact_joints) else {
             return;
         };
-        let mut map = self.capture_pressure.then(PressureMap::default);
-        let loads = contacts.evaluate(&femur, &tibia, &patella, map.as_mut());
-        self.capture_pressure = false;
-        if map.is_some() {
-            self.pressure_map = map;
+        self.steps_since_contact_update = self.steps_since_contact_update.saturating_add(1);
+        if self.capture_pressure || self.steps_since_contact_update >= self.contact_update_steps {
+            self.steps_since_contact_update = 0;
+            let states = [self.femur, self.tibia, self.patella].map(|h| body_state(&self.world, h));
+            let mut map = self.capture_pressure.then(PressureMap::default);
+            let loads = contacts.evaluate(&states[0], &states[1], &states[2], map.as_mut());
+            self.capture_pressure = false;
+            if map.is_some() {
+                self.pressure_map = map;
+            }
+            for (load, joint) in [&loads.medial, &loads.lateral, &loads.patellofemoral]
+                .into_iter()
+                .zip(joints)
+            {
+                joint.carry(&mut self.world, load, self.damping_s_per_m);
+            }
+            self.compliant_readings = Some(loads);
         }
-        let beta = self.damping_s_per_m;
+        self.apply_contact_friction();
+    }
+
+    /// Applies the last evaluation's friction forces at their centres of pressure: on the
+    /// femur, and their opposites on the tibia and the patella.
+    fn apply_contact_friction(&mut self) {
+        let Some(loads) = &self.compliant_readings else {
+            return;
+        };
         let pairs = [
             (&loads.medial, self.tibia),
             (&loads.lateral, self.tibia),
             (&loads.patellofemoral, self.patella),
         ];
-        for ((load, other), joint) in pairs.into_iter().zip(joints) {
-            joint.carry(&mut self.world, load, beta);
+        for (load, other) in pairs {
             let at = to_glam_point(&load.centre_of_pressure);
             let friction = vec(&load.friction_n);
             if let Some(f) = self.world.bodies.get_mut(self.femur) {
@@ -561,7 +583,6 @@ impl SquatWorld {
                 o.add_force_at_point(-friction, at, true);
             }
         }
-        self.compliant_readings = Some(loads);
     }
 
     /// Records the pressure field of the compliant contacts during the next step (see
@@ -578,20 +599,7 @@ impl SquatWorld {
 
     /// State of a body.
     pub fn body_state(&self, h: RigidBodyHandle) -> BodyState {
-        match self.world.bodies.get(h) {
-            Some(b) => BodyState {
-                pose: to_isometry(b.position()),
-                linvel: to_vector(b.linvel()),
-                angvel: to_vector(b.angvel()),
-                com: to_point(b.center_of_mass()),
-            },
-            None => BodyState {
-                pose: nalgebra::Isometry3::identity(),
-                linvel: Vector3::zeros(),
-                angvel: Vector3::zeros(),
-                com: Point3::origin(),
-            },
-        }
+        body_state(&self.world, h)
     }
 
     fn force_element(
@@ -714,5 +722,23 @@ impl SquatWorld {
     pub fn flexion(&self) -> f64 {
         self.body_state(self.femur)
             .flexion_relative_to(&self.body_state(self.tibia))
+    }
+}
+
+/// State of a body of `world` (the identity at rest if the handle is gone).
+fn body_state(world: &PhysicsWorld, h: RigidBodyHandle) -> BodyState {
+    match world.bodies.get(h) {
+        Some(b) => BodyState {
+            pose: to_isometry(b.position()),
+            linvel: to_vector(b.linvel()),
+            angvel: to_vector(b.angvel()),
+            com: to_point(b.center_of_mass()),
+        },
+        None => BodyState {
+            pose: nalgebra::Isometry3::identity(),
+            linvel: Vector3::zeros(),
+            angvel: Vector3::zeros(),
+            com: Point3::origin(),
+        },
     }
 }
