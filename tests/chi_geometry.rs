@@ -219,13 +219,16 @@ fn lengths(
             tibia.dish_minus_x
         };
         // The recorded solver contact points lie on the meshes: within the penetration plus the
-        // sagitta of a 4 mm chord on a 36 mm radius (0.06 mm). (Their force-weighted centroid,
+        // sagitta of a 4 mm chord on a 36 mm radius (0.06 mm); `off_femur` is the femoral
+        // point's distance beyond its sample's penetration (the femoral point is the insert's
+        // point pressed in by the patch's mean depth, not by the depth under it). (Their force-weighted centroid,
         // the contact point the post-processor tracks, lies up to ~0.4 mm inside the surfaces:
         // the points spread over the patch across the curved coronal profile.)
         let (mut off_femur, mut off_tibia) = (0.0f64, 0.0f64);
         for &i in a.descent.indices.iter().step_by(25) {
             for p in &trajectory.samples[i].compartment(c).points {
-                off_femur = off_femur.max(distance_to_mesh(&prosthesis.femur.mesh, p.on_femur));
+                let beyond = distance_to_mesh(&prosthesis.femur.mesh, p.on_femur) - p.penetration;
+                off_femur = off_femur.max(beyond);
                 off_tibia = off_tibia.max(distance_to_mesh(&prosthesis.tibia.mesh, p.on_other));
             }
         }
@@ -284,7 +287,7 @@ fn lengths(
 
 fn report(c: Compartment, l: &Lengths) {
     println!(
-        "{c:?}: solver contact points on the meshes within {:.3} mm (femur) and {:.3} mm (tibia); femoral path {:.3} mm, J-curve between the same points {:.3} mm ({:+.2} %), J-curve over flexion + dish slope {:.3} mm ({:+.2} %); tibial path {:.3} mm, dish circle {:.3} mm (difference {:.3} mm)",
+        "{c:?}: solver contact points on the meshes within the penetration + {:.3} mm (femur) and within {:.3} mm (tibia); femoral path {:.3} mm, J-curve between the same points {:.3} mm ({:+.2} %), J-curve over flexion + dish slope {:.3} mm ({:+.2} %); tibial path {:.3} mm, dish circle {:.3} mm (difference {:.3} mm)",
         l.off_femur * 1e3,
         l.off_tibia * 1e3,
         l.path_femur * 1e3,
@@ -306,7 +309,7 @@ fn arc_lengths_equal_the_design_curves_between_the_same_points() {
         report(c, &l);
         let (pf, jf, pt, jt) = (l.path_femur, l.j_curve, l.path_tibia, l.dish);
         assert!(
-            l.off_femur < 1e-4 && l.off_tibia < 1e-4,
+            l.off_femur < 6e-5 && l.off_tibia < 1e-4,
             "{c:?} points off the surface"
         );
         assert!(

@@ -532,8 +532,8 @@ impl SquatWorld {
     }
 
     /// Evaluates the elastic-foundation contacts at the current state (if that is the contact
-    /// model and an update is due: every `contact_update_steps`, or when a pressure map is
-    /// asked for) and hands their linearised loads to the contact joints, which rapier
+    /// model and an update is due: every `contact_update_steps`, and in the step a pressure map
+    /// is asked for) and hands their linearised loads to the contact joints, which rapier
     /// integrates implicitly during the step (see [`ContactJoint`]); between updates the joints
     /// keep the last linearisation. Friction is applied explicitly at each centre of pressure
     /// (on the femur, its opposite on the tibia or patella), every step.
@@ -542,8 +542,12 @@ impl SquatWorld {
             return;
         };
         self.steps_since_contact_update = self.steps_since_contact_update.saturating_add(1);
-        if self.capture_pressure || self.steps_since_contact_update >= self.contact_update_steps {
+        let due = self.steps_since_contact_update >= self.contact_update_steps;
+        if due {
             self.steps_since_contact_update = 0;
+        }
+        // A pressure map is taken at an extra evaluation, off the regular updates.
+        if due || self.capture_pressure {
             let states = [self.femur, self.tibia, self.patella].map(|h| body_state(&self.world, h));
             let mut map = self.capture_pressure.then(PressureMap::default);
             let loads = contacts.evaluate(&states[0], &states[1], &states[2], map.as_mut());
