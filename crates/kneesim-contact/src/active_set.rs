@@ -32,7 +32,7 @@ const RECHECK_FRACTION: f64 = 0.75;
 ///    the bodies could have moved a third of the margin relative to each other since (the
 ///    motion bound of the whole element set's bounding sphere: the shift of its centre plus
 ///    the turn times its radius).
-/// 2. **Active elements:** the candidates within the active margin, evaluated every step. A
+/// 2. **Active elements:** the candidates within the active margin, evaluated every time. A
 ///    candidate beyond it is tested again only when the bodies could have moved it three
 ///    quarters of its clearance (the motion bound of the candidates' bounding sphere, summed
 ///    step by step: [`RecheckSchedule`]); an active element found more than twice the margin

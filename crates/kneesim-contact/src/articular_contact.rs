@@ -111,7 +111,7 @@ impl Accumulator {
 /// ([`CoulombFriction`]) acts at the centre of pressure against the slip velocity there. The
 /// load comes with its linearisation (the normal stiffness and the material
 /// [`ContactStiffness`] for translations and rotations), so that a caller can integrate it implicitly. Only elements within the search
-/// margin are evaluated each step.
+/// margin are evaluated at each evaluation.
 #[derive(Debug, Clone)]
 pub struct ArticularContact {
     elements: SurfaceElements,
@@ -173,7 +173,7 @@ impl ArticularContact {
         self.active.statistics()
     }
 
-    /// Elements currently evaluated every step: the candidates within the active margin.
+    /// Elements currently evaluated at every evaluation: the candidates within the active margin.
     pub fn active_count(&self) -> usize {
         self.active.active().len()
     }

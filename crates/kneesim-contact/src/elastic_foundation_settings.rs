@@ -32,9 +32,10 @@ pub struct ElasticFoundationSettings {
     /// rebuilt when the bodies have moved a third of it relative to each other (m).
     pub search_margin_m: f64,
     /// Of the candidates, those whose deepest vertex is within this clearance of the surface
-    /// are evaluated every step; any other is tested again once the bodies could have moved it
-    /// three quarters of its clearance (m; at most `search_margin_m`). About two steps' relative motion
-    /// near the contact: on the default squat that motion is 7–12 µm per 0.25 ms step.
+    /// are evaluated at every evaluation; any other is tested again once the bodies could have
+    /// moved it three quarters of its clearance (m; at most `search_margin_m`). On the default
+    /// squat the relative motion near the contact is 7–12 µm per 0.25 ms step, 30–50 µm between
+    /// two contact updates 1 ms apart.
     pub active_margin_m: f64,
     /// Hunt–Crossley damping `β` (s/m): each element's pressure is `p(δ)·(1 + β·δ̇)`, so the
     /// damping vanishes with the load. Linearised for the contact joint as `β·Σ pᵢAᵢ·gᵢgᵢᵀ`

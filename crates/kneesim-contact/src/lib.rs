@@ -1,8 +1,9 @@
 //! Compliant articular contact for the squat, without a physics engine: an elastic foundation
 //! between a rigid surface (the CoCr femoral component) and a compliant layer (the UHMWPE
 //! insert, the patellar button), with Coulomb friction and stiction. The simulation crate
-//! evaluates an [`ArticularContact`] per compartment from the bodies' states each step and
-//! applies the [`ContactLoad`] to its bodies.
+//! evaluates an [`ArticularContact`] per compartment from the bodies' states at every contact
+//! update (every millisecond by default) and hands the [`ContactLoad`] and its linearisation
+//! to its bodies.
 #![warn(missing_docs)]
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 

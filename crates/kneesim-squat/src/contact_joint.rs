@@ -23,8 +23,9 @@ const CARRYING_AXES: [JointAxis; 5] = [
 const MAX_PIVOT_OFFSET_M: f64 = 0.2;
 
 /// One compliant contact's load as an implicit spring–damper between the compliant body and
-/// the femur. Each step the elastic-foundation load is evaluated at the current state and
-/// linearised about it; this joint — free in all six directions, with force-based motors on
+/// the femur. At each contact update (every `solver.contact_update_interval_s`, 1 ms by
+/// default) the elastic-foundation load is evaluated at the current state and linearised about
+/// it; until the next update this joint — free in all six directions, with force-based motors on
 /// the normal (`LinX`), the two tangents (`LinY`, `LinZ`) and the two tilts about the tangent
 /// axes (`AngY`, `AngZ`), x along the contact normal `n` — then applies
 ///
