@@ -210,10 +210,13 @@ impl ActiveSet {
             // holds no candidate.
             let c = a * cluster.centre.coords + b;
             let r = cluster.radius_m;
-            if surface
-                .max_height_over(c.x - r..=c.x + r, c.y - r..=c.y + r)
-                .is_none_or(|top| c.z - r > top + self.search_margin_m)
-            {
+            let Some(top) = surface.max_height_over(c.x - r..=c.x + r, c.y - r..=c.y + r) else {
+                continue;
+            };
+            // No element higher than this can be within the margin: the surface under the
+            // cluster rises nowhere above `top`.
+            let ceiling = top + self.search_margin_m;
+            if c.z - r > ceiling {
                 continue;
             }
             self.statistics.candidate_tests += cluster.range.len();
@@ -223,6 +226,9 @@ impl ActiveSet {
                 .map(|(k, e)| (k + cluster.range.start, e))
             {
                 let x = a * e.position.coords + b;
+                if x.z > ceiling {
+                    continue;
+                }
                 let Some(s) = surface.grid_sample(x.x, x.y) else {
                     continue;
                 };

@@ -332,7 +332,8 @@ impl HeightField {
         if !(fu >= 0.0 && fv >= 0.0) {
             return None;
         }
-        let (i, j) = (fu as usize, fv as usize);
+        // Through i64: one truncating conversion each (a huge value saturates and fails below).
+        let (i, j) = (fu as i64 as usize, fv as i64 as usize);
         if i + 1 >= self.nu || j + 1 >= self.nv {
             return None;
         }

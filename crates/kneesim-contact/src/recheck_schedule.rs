@@ -58,7 +58,8 @@ impl RecheckSchedule {
         let due = self.travelled_m + after_m.clamp(0.0, self.horizon_m);
         // The bucket before the one holding `due`: released when the motion reaches its start,
         // at least one bucket before `due`.
-        let bucket = ((due * self.per_bucket) as u64).saturating_sub(1);
+        // Through i64: one truncating conversion (`due` is never negative).
+        let bucket = ((due * self.per_bucket) as i64 as u64).saturating_sub(1);
         if bucket < self.first_pending {
             self.next.push(element);
         } else {

@@ -1,0 +1,83 @@
+//! Replays the compliant contacts along a recorded squat, without rapier: the three
+//! `CompliantContacts` evaluated at the recorded femur, tibia and patella states of every
+//! `solver.contact_update_steps()`-th sample, as the squat evaluates them, with the run's own
+//! settings. Prints the culling work (`CullStatistics`) and the time per update.
+//!
+//! `cargo run --release --example replay_contacts -- RUN_DIR [--prosthesis P] [--updates N]`
+//!
+//! The work is deterministic, so on a machine whose timings are noisy it can be counted instead
+//! of timed: `valgrind --tool=callgrind --cache-sim=yes --toggle-collect='*replay_updates*'
+//! target/release/examples/replay_contacts RUN_DIR --updates 300` gives the instructions and
+//! the simulated cache misses of the replay alone (`BENCHMARKS.md`).
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::Context;
+use clap::Parser;
+use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis};
+use kneesim::squat::{CompliantContacts, SquatSettings};
+use kneesim::trajectory::{BodyState, Trajectory};
+
+#[derive(Parser)]
+#[command(about = "Replay a recorded squat's compliant contacts without rapier")]
+struct Args {
+    /// Directory of a finished run (its `trajectory.json`).
+    run: PathBuf,
+    /// The prosthesis the run simulated (STL or manifest; default: the shipped default).
+    #[arg(long)]
+    prosthesis: Option<PathBuf>,
+    /// Replay at most this many contact updates (default: the whole squat).
+    #[arg(long)]
+    updates: Option<usize>,
+}
+
+/// Evaluates the contacts at each of `states`; the time spent (s).
+#[inline(never)]
+fn replay_updates(contacts: &mut CompliantContacts, states: &[[BodyState; 3]]) -> f64 {
+    let start = Instant::now();
+    for [femur, tibia, patella] in states {
+        std::hint::black_box(contacts.evaluate(femur, tibia, patella, None));
+    }
+    start.elapsed().as_secs_f64()
+}
+
+fn main() -> anyhow::Result<()> {
+    let args = Args::parse();
+    let path = args.run.join("trajectory.json");
+    let trajectory = Trajectory::read_json(&path)
+        .with_context(|| format!("reading the recorded squat {}", path.display()))?;
+    let settings: SquatSettings = serde_json::from_value(trajectory.settings.clone())
+        .with_context(|| format!("the squat settings recorded in {}", path.display()))?;
+    let input = args.prosthesis.unwrap_or_else(|| {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl")
+    });
+    let p = Prosthesis::load(&input)
+        .with_context(|| format!("loading the prosthesis {}", input.display()))?;
+    let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
+    let mut contacts = CompliantContacts::new(&surfaces, &p.contact_material, &settings)
+        .context("building the compliant contacts")?;
+    let states: Vec<[BodyState; 3]> = trajectory
+        .samples
+        .iter()
+        .step_by(settings.solver.contact_update_steps())
+        .take(args.updates.unwrap_or(usize::MAX))
+        .map(|s| [s.femur, s.tibia, s.patella])
+        .collect();
+    anyhow::ensure!(!states.is_empty(), "{} holds no samples", path.display());
+    let seconds = replay_updates(&mut contacts, &states);
+    let s = contacts.statistics();
+    let per = |n: usize| n as f64 / states.len() as f64;
+    println!(
+        "{} contact updates of {}: {:.0} µs per update; per update {:.3} candidate rebuilds testing {:.0} elements, {:.0} rechecks, {:.0} active elements evaluated, {:.0} loaded",
+        states.len(),
+        trajectory.prosthesis,
+        seconds * 1e6 / states.len() as f64,
+        per(s.candidate_rebuilds),
+        per(s.candidate_tests),
+        per(s.rechecks),
+        per(s.evaluated),
+        per(s.loaded)
+    );
+    Ok(())
+}
