@@ -233,14 +233,15 @@ impl ActiveSet {
                     continue;
                 };
                 let gap = s.height_m - x.z;
+                if !(gap > -self.search_margin_m) {
+                    continue;
+                }
                 let n = s.normal();
-                if gap > -self.search_margin_m
-                    && gap * n.z > -self.search_margin_m
-                    && (a * e.normal).dot(&n) <= -self.min_facing_cos
-                {
+                let ne = a * e.normal;
+                if gap * n.z > -self.search_margin_m && ne.dot(&n) <= -self.min_facing_cos {
                     self.candidates.push(i as u32);
-                    let c = clearance(&x, &(a * e.normal), e.radius_m, Some(s));
-                    if let Some(i) = self.classify(i as u32, c) {
+                    let c = (x.z - s.height_m) * n.z - straddle_span(&s, n.z, &ne, e.radius_m);
+                    if let Some(i) = self.classify(i as u32, Some(c)) {
                         self.active.push(i);
                     }
                 }
