@@ -319,6 +319,18 @@ pub(crate) mod tests {
 
     /// A grid of `n`×`n` squares (two triangles each) over `[-half, half]²` in x–z, at height
     /// `y(x, z)`, triangles wound so their normals point up.
+    /// A spherical cap (radius 25 mm, 24 mm across) and a bowl (radius 30 mm, 30 mm across),
+    /// both opening upwards (+y), as n × n height fields.
+    pub(crate) fn cap_and_bowl() -> (TriMesh, TriMesh) {
+        let cap = height_field(24, 0.012, |x, z| {
+            0.025 - (0.025f64.powi(2) - x * x - z * z).sqrt()
+        });
+        let bowl = height_field(24, 0.015, |x, z| {
+            0.03 - (0.03f64.powi(2) - x * x - z * z).sqrt()
+        });
+        (cap, bowl)
+    }
+
     pub(crate) fn height_field(n: usize, half: f64, y: impl Fn(f64, f64) -> f64) -> TriMesh {
         let at = |k: usize| -half + 2.0 * half * k as f64 / n as f64;
         let mut vertices = Vec::new();
@@ -390,12 +402,7 @@ pub(crate) mod tests {
         // A spherical cap (radius 25 mm) tilted and shifted over a bowl (radius 30 mm), cast
         // along a sequence of nearby directions (as the seating's searches do, so the warm
         // start is exercised): the same first touch as parry's cast of mesh against mesh.
-        let cap = height_field(24, 0.012, |x, z| {
-            0.025 - (0.025f64.powi(2) - x * x - z * z).sqrt()
-        });
-        let bowl = height_field(24, 0.015, |x, z| {
-            0.03 - (0.03f64.powi(2) - x * x - z * z).sqrt()
-        });
+        let (cap, bowl) = cap_and_bowl();
         let cast = MeshCast::new(&cap, &bowl, 1e-6);
         for k in 0..12 {
             let a = k as f64 * 0.05;

@@ -219,7 +219,7 @@ impl<'a> MeshDistance<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh_cast::tests::height_field;
+    use crate::mesh_cast::tests::{cap_and_bowl, height_field};
     use nalgebra::Vector3;
 
     #[test]
@@ -245,12 +245,7 @@ mod tests {
         // A spherical cap (radius 25 mm) held at a sequence of nearby poses over a bowl
         // (radius 30 mm), tilted so the nearest points are off-centre: parry's mesh–mesh
         // distance and closest points, to the bit.
-        let cap = height_field(24, 0.012, |x, z| {
-            0.025 - (0.025f64.powi(2) - x * x - z * z).sqrt()
-        });
-        let bowl = height_field(24, 0.015, |x, z| {
-            0.03 - (0.03f64.powi(2) - x * x - z * z).sqrt()
-        });
+        let (cap, bowl) = cap_and_bowl();
         let d = MeshDistance::new(&cap, &bowl);
         let identity = to_pose(&Isometry3::identity());
         for k in 0..12 {
