@@ -3,9 +3,11 @@
 
 use kneesim_mesh::SurfaceMesh;
 use kneesim_trajectory::{BodyState, ContactPatch, ContactPoint, ContactSet, PressureElement};
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Point3, Vector3, Vector6};
 
+use crate::CentreOfPressureMotion;
 use crate::active_set::{ActiveSet, straddle_span};
+use crate::centre_of_pressure_motion::CentreSums;
 use crate::stiffness_sum::StiffnessSum;
 use crate::{
     ContactError, CoulombFriction, CoveredPart, CullStatistics, ElasticFoundation,
@@ -41,6 +43,9 @@ pub struct ContactLoad {
     pub pressure_tensor: crate::ContactStiffness,
     /// The record: one point at the centre of pressure carrying the whole load, and the patch.
     pub contact: ContactSet,
+    /// The sums that carry the centre of pressure to a nearby pose of the rigid body
+    /// ([`ArticularContact::carried_point`]).
+    pub centre_of_pressure_motion: CentreOfPressureMotion,
 }
 
 /// Sums of one evaluation, all in the compliant surface's grid frame
@@ -53,6 +58,8 @@ struct Accumulator {
     tensor: StiffnessSum,
     /// `Σ pᵢAᵢ·gᵢ·gᵢᵀ`.
     pressure_tensor: StiffnessSum,
+    /// `Σ kᵢ·gᵢ` and `Σ kᵢ·xᵢ·gᵢᵀ`.
+    centre: CentreSums,
     /// `Σ pᵢAᵢ·nᵢ` (N).
     force: Vector3<f64>,
     /// `Σ pᵢAᵢ·(xᵢ × nᵢ)` about the grid origin (N·m).
@@ -90,6 +97,7 @@ impl Accumulator {
         self.stiffness += k;
         self.tensor.add(k, n, &m);
         self.pressure_tensor.add(w, n, &m);
+        self.centre.add(k, depth, x, n, &m);
         self.force += n * w;
         self.moment += m * w;
         self.weight += w;
@@ -300,6 +308,25 @@ impl ArticularContact {
             Vector3::zeros()
         };
         let world_on_surface = compliant.pose * cop_on_surface;
+        let (stiffness_sum, stiffness_depth_sum, stiffness_first_moment) = acc.centre.finish();
+        let centre_of_pressure_motion = CentreOfPressureMotion {
+            rigid_in_grid: grid_in_body.inverse() * (compliant.pose.inverse() * rigid.pose),
+            weight_n: acc.weight,
+            first_moment: acc.position,
+            mean_depth_m: acc.depth_sum / acc.weight,
+            normal: acc.force.normalize(),
+            pressure_sum: Vector6::new(
+                acc.force.x,
+                acc.force.y,
+                acc.force.z,
+                acc.moment.x,
+                acc.moment.y,
+                acc.moment.z,
+            ),
+            stiffness_depth_sum,
+            stiffness_sum,
+            stiffness_first_moment,
+        };
         ContactLoad {
             force_n: pressure_force + friction,
             moment_nm: pressure_moment + cop.coords.cross(&friction),
@@ -326,6 +353,43 @@ impl ArticularContact {
                     loaded_elements: acc.loaded,
                 }),
             },
+            centre_of_pressure_motion,
         }
+    }
+
+    /// The contact point of `load` (this contact's last evaluation) carried to the bodies'
+    /// current states without visiting the elements: the centre of pressure moved to first
+    /// order ([`CentreOfPressureMotion`]), the compliant surface's point under it, and the
+    /// rigid surface's pressed in by the carried mean depth, and the penetration changed by
+    /// the approach there (body frames as in [`ContactPoint`]). At the evaluation's own states it is the recorded point. The normal
+    /// force and friction are the evaluation's. `None` for an unloaded evaluation or a
+    /// centre carried off the surface.
+    pub fn carried_point(
+        &self,
+        load: &ContactLoad,
+        rigid: &BodyState,
+        compliant: &BodyState,
+    ) -> Option<ContactPoint> {
+        let recorded = load.contact.points.first()?;
+        let motion = &load.centre_of_pressure_motion;
+        let grid_in_body = self.surface.grid_frame();
+        let rigid_in_grid = grid_in_body.inverse() * (compliant.pose.inverse() * rigid.pose);
+        let carried = motion.carried(&rigid_in_grid)?;
+        let c = carried.centre;
+        let s = self.surface.sample(c.x, c.y)?;
+        let on_surface = self.surface.point(&Vector3::new(c.x, c.y, s.height_m));
+        let pressed = on_surface - s.normal * carried.mean_depth_m;
+        // The deepest element follows the approach there (moving along the normal relieves).
+        let travel = grid_in_body.rotation * (carried.motion * c - c);
+        let (world_pressed, world_on_surface) =
+            (compliant.pose * pressed, compliant.pose * on_surface);
+        Some(ContactPoint {
+            world: nalgebra::center(&world_pressed, &world_on_surface),
+            on_femur: rigid.pose.inverse() * world_pressed,
+            on_other: on_surface,
+            normal: compliant.pose.rotation * (grid_in_body.rotation * motion.normal),
+            penetration: recorded.penetration - s.normal.dot(&travel),
+            ..*recorded
+        })
     }
 }

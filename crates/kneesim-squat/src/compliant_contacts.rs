@@ -7,7 +7,7 @@ use kneesim_contact::{
 };
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::{ContactMaterial, ContactSurfaces};
-use kneesim_trajectory::{BodyState, PressureMap};
+use kneesim_trajectory::{BodyState, ContactPoint, PressureMap};
 use nalgebra::Vector3;
 
 use crate::{SquatError, SquatSettings};
@@ -145,5 +145,22 @@ impl CompliantContacts {
             lateral: self.lateral.evaluate(femur, tibia, lateral_map),
             patellofemoral: self.patellofemoral.evaluate(femur, patella, patellar_map),
         }
+    }
+
+    /// The three loads' contact points carried to the bodies' current states (see
+    /// [`ArticularContact::carried_point`]); `None` where a point cannot be carried.
+    pub fn carried_points(
+        &self,
+        loads: &CompliantLoads,
+        femur: &BodyState,
+        tibia: &BodyState,
+        patella: &BodyState,
+    ) -> [Option<ContactPoint>; 3] {
+        [
+            self.medial.carried_point(&loads.medial, femur, tibia),
+            self.lateral.carried_point(&loads.lateral, femur, tibia),
+            self.patellofemoral
+                .carried_point(&loads.patellofemoral, femur, patella),
+        ]
     }
 }

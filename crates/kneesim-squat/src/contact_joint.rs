@@ -4,9 +4,21 @@
 use kneesim_contact::ContactLoad;
 #[cfg(doc)]
 use kneesim_contact::ContactStiffness;
-use kneesim_prosthesis::parry_bridge::to_pose;
-use nalgebra::{Isometry3, Matrix3, Translation3, UnitQuaternion, Vector3};
+use kneesim_prosthesis::parry_bridge::{to_glam_point, to_glam_vector, to_isometry, to_pose};
+use nalgebra::Point3;
 use rapier3d_f64::prelude::*;
+
+use crate::ContactLinearisation;
+
+/// The joint axes in joint-coordinate order (`LinX` the normal … `AngZ`).
+const AXES: [JointAxis; 6] = [
+    JointAxis::LinX,
+    JointAxis::LinY,
+    JointAxis::LinZ,
+    JointAxis::AngX,
+    JointAxis::AngY,
+    JointAxis::AngZ,
+];
 
 /// The joint axes that carry the contact: the approach along the normal, the two tangential
 /// translations and the two tilts.
@@ -18,10 +30,6 @@ const CARRYING_AXES: [JointAxis; 5] = [
     JointAxis::AngZ,
 ];
 
-/// The joint's frame moves at most this far from the centre of pressure along the normal
-/// (m): beyond it a patch is flat enough that the coupling does not matter.
-const MAX_PIVOT_OFFSET_M: f64 = 0.2;
-
 /// One compliant contact's load as an implicit spring–damper between the compliant body and
 /// the femur. At each contact update (every `solver.contact_update_interval_s`, 1 ms by
 /// default) the elastic-foundation load is evaluated at the current state and linearised about
@@ -32,7 +40,10 @@ const MAX_PIVOT_OFFSET_M: f64 = 0.2;
 /// `F = F₀ + k·Δδ + c·δ̇` along the normal, `F_t = −k_t·Δu_t − c_t·u̇_t` along each tangent,
 /// `M = −k_θ·Δθ − c_θ·θ̇` about each tangent axis,
 ///
-/// solved by rapier inside its step. `F₀` is the pressure resultant, `k` the normal stiffness;
+/// solved by rapier inside its step, and at each step between two updates
+/// [`predict`](Self::predict) adds the coupling between the axes that these independent
+/// springs leave out, explicitly: the joint then carries the whole linear prediction
+/// `Q₀ − K·q` of the load. `F₀` is the pressure resultant, `k` the normal stiffness;
 /// `k_t`, `k_θ` are the diagonal of the material [`ContactStiffness`] `K = Σ kᵢ·gᵢ·gᵢᵀ` and
 /// `c`, `c_t`, `c_θ` that of the per-element Hunt–Crossley damping `β·Σ pᵢAᵢ·gᵢ·gᵢᵀ`
 /// (`gᵢ = [nᵢ; (xᵢ − o) × nᵢ]`), both about the joint's origin `o`.
@@ -58,18 +69,7 @@ pub struct ContactJoint {
     handle: ImpulseJointHandle,
     compliant: RigidBodyHandle,
     femur: RigidBodyHandle,
-}
-
-/// Unit tangent axes completing the normal `n` to a right-handed frame `(n, t1, t2)`, `t1` as
-/// close to the medio-lateral x axis as the normal allows.
-fn tangent_axes(n: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    let seed = if n.x.abs() < 0.9 {
-        Vector3::x()
-    } else {
-        Vector3::z()
-    };
-    let t1 = (seed - n * n.dot(&seed)).normalize();
-    (t1, n.cross(&t1))
+    linearisation: Option<ContactLinearisation>,
 }
 
 /// Sets `axis`'s force-based motor to the spring–damper `k`, `c` about `target`. A motor with
@@ -98,12 +98,15 @@ impl ContactJoint {
             handle,
             compliant,
             femur,
+            linearisation: None,
         }
     }
 
-    /// Sets the joint to carry `load` (evaluated at the bodies' current poses) during the
-    /// next step, with Hunt–Crossley damping `beta` (s/m); an unloaded contact makes it inert.
-    pub fn carry(&self, world: &mut PhysicsWorld, load: &ContactLoad, beta: f64) {
+    /// Sets the joint to carry `load` (evaluated at the bodies' current poses) from the next
+    /// step on ([`ContactLinearisation`]), with Hunt–Crossley damping `beta` (s/m); an
+    /// unloaded contact makes it inert.
+    pub fn carry(&mut self, world: &mut PhysicsWorld, load: &ContactLoad, beta: f64) {
+        self.linearisation = None;
         let poses = (
             world.bodies.get(self.compliant).map(|b| *b.position()),
             world.bodies.get(self.femur).map(|b| *b.position()),
@@ -114,71 +117,90 @@ impl ContactJoint {
         let Some(joint) = world.impulse_joints.get_mut(self.handle, false) else {
             return;
         };
-        let force = load.pressure_force_n.norm();
-        let k = load.normal_stiffness_n_per_m;
-        if !(force > 0.0 && k > 0.0) {
+        let lin = ContactLinearisation::new(
+            load,
+            beta,
+            &to_isometry(&compliant_pose),
+            &to_isometry(&femur_pose),
+        );
+        let Some(lin) = lin else {
             for axis in CARRYING_AXES {
                 set_spring(&mut joint.data, axis, 0.0, 0.0, 0.0);
             }
             return;
-        }
-        let n = load.pressure_force_n / force;
-        let (t1, t2) = tangent_axes(&n);
-        // The frame sits on the normal through the centre of pressure, at the point about which
-        // the antero-posterior translation and the flexion tilt do not couple (the centre of
-        // the sagittal curvature the patch conforms to): the coupling the joint's independent
-        // axes cannot carry is then nil there, and rolling about that centre presses nothing.
-        let pivot = load.stiffness.sagittal_pivot(
-            &load.centre_of_pressure,
-            &n,
-            &t1,
-            &t2,
-            MAX_PIVOT_OFFSET_M,
-        );
-        let rotation = UnitQuaternion::from_matrix(&Matrix3::from_columns(&[n, t1, t2]));
-        let frame = to_pose(&Isometry3::from_parts(
-            Translation3::from(pivot.coords),
-            rotation,
-        ));
+        };
         joint
             .data
-            .set_local_frame1(compliant_pose.inverse() * frame);
-        joint.data.set_local_frame2(femur_pose.inverse() * frame);
-        let k_blocks = load.stiffness.about(&pivot);
-        // Per-element Hunt–Crossley damping, linearised about the same point: β·Σ pᵢAᵢ·gᵢgᵢᵀ.
-        let c_blocks = load.pressure_tensor.about(&pivot);
-        let along = |m: &Matrix3<f64>, a: &Vector3<f64>| a.dot(&(m * a)).max(0.0);
-        let (kt, kr) = (&k_blocks.translation, &k_blocks.rotation);
-        let (ct, cr) = (&c_blocks.translation, &c_blocks.rotation);
-        set_spring(
-            &mut joint.data,
-            JointAxis::LinX,
-            force / k,
-            k,
-            beta * along(ct, &n),
+            .set_local_frame1(to_pose(&lin.frame_on_compliant));
+        joint.data.set_local_frame2(to_pose(&lin.frame_on_femur));
+        // The resultant as the normal spring's offset; the tangents and tilts restore the
+        // evaluation's pose, implicit within each step (the resultant already holds the
+        // current tangential load). About the origin, turning about the flexion axis presses a
+        // conforming patch hardly at all, so that tilt's stiffness and damping are small and do
+        // not brake the flexion.
+        for (i, axis) in AXES.into_iter().enumerate() {
+            if CARRYING_AXES.contains(&axis) {
+                let target = if i == 0 {
+                    lin.resultant_n / lin.springs[0]
+                } else {
+                    0.0
+                };
+                set_spring(
+                    &mut joint.data,
+                    axis,
+                    target,
+                    lin.springs[i],
+                    lin.dampers[i],
+                );
+            }
+        }
+        self.linearisation = Some(lin);
+    }
+
+    /// Between two evaluations: the part of the full linear prediction `Q = Q₀ − K·q` of the
+    /// load that the joint's independent axes do not carry, applied as a force and torque on
+    /// the femur at the joint's origin and their opposites on the compliant body. `q` is the
+    /// bodies' relative displacement since the last evaluation; each carrying axis keeps its
+    /// own spring implicit, and the coupling `−Σⱼ≠ᵢ Kᵢⱼ·qⱼ` enters explicitly, one step
+    /// behind — as it does, through the resultant, when the contact is evaluated at every
+    /// step. The twist about the normal stays uncarried, as in an evaluation.
+    pub fn predict(&self, world: &mut PhysicsWorld) {
+        let Some(lin) = &self.linearisation else {
+            return;
+        };
+        let poses = (
+            world
+                .bodies
+                .get(self.compliant)
+                .map(|b| to_isometry(b.position())),
+            world
+                .bodies
+                .get(self.femur)
+                .map(|b| to_isometry(b.position())),
         );
-        // The tangential restoring force of a conforming patch, implicit within the step (the
-        // resultant F₀ already holds the current one).
-        for (axis, t) in [(JointAxis::LinY, &t1), (JointAxis::LinZ, &t2)] {
-            set_spring(
-                &mut joint.data,
-                axis,
-                0.0,
-                along(kt, t),
-                beta * along(ct, t),
-            );
+        let (Some(compliant), Some(femur)) = poses else {
+            return;
+        };
+        let coupling = lin.coupling(&lin.displacement(&compliant, &femur));
+        let axes = (compliant * lin.frame_on_compliant).rotation;
+        let force = axes * coupling.fixed_rows::<3>(0);
+        let torque = axes * coupling.fixed_rows::<3>(3);
+        let at = to_glam_point(&Point3::from(
+            (femur * lin.frame_on_femur).translation.vector,
+        ));
+        if let Some(f) = world.bodies.get_mut(self.femur) {
+            f.add_force_at_point(to_glam_vector(&force), at, true);
+            f.add_torque(to_glam_vector(&torque), true);
         }
-        // About the pivot, turning about the flexion axis t1 presses a conforming patch hardly
-        // at all, so its stiffness and damping there are small and do not brake the flexion.
-        for (axis, t) in [(JointAxis::AngY, &t1), (JointAxis::AngZ, &t2)] {
-            set_spring(
-                &mut joint.data,
-                axis,
-                0.0,
-                along(kr, t),
-                beta * along(cr, t),
-            );
+        if let Some(c) = world.bodies.get_mut(self.compliant) {
+            c.add_force_at_point(to_glam_vector(&-force), at, true);
+            c.add_torque(to_glam_vector(&-torque), true);
         }
+    }
+
+    /// The linearisation the joint carries, if the contact was loaded at its last evaluation.
+    pub fn linearisation(&self) -> Option<&ContactLinearisation> {
+        self.linearisation.as_ref()
     }
 
     /// The normal force the joint applied on the femur during the last step (N, a push

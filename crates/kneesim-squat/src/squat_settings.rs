@@ -102,10 +102,12 @@ pub struct SolverSettings {
     pub solver_iterations: usize,
     /// How often the elastic-foundation contacts are evaluated and linearised afresh (s),
     /// rounded to a whole number of steps (at least one). Between two evaluations each
-    /// contact joint carries the linearisation of the last one (`F = F₀ + k·Δδ + c·δ̇` with
-    /// its tangential and tilt springs, [`ContactJoint`](crate::ContactJoint)) and friction
-    /// stays as it was; the recorded contact points and patches are those of the last
-    /// evaluation (at most `interval − dt` old), the normal forces those of the step. At the
+    /// contact joint carries the linearisation of the last one (`Q₀ − K·q`: its springs
+    /// and dampers, with their coupling added, [`ContactJoint`](crate::ContactJoint)) and
+    /// friction stays as it was; the recorded patches are those of the last evaluation (at
+    /// most `interval − dt` old), its contact points are carried to the step's poses
+    /// ([`kneesim_contact::ArticularContact::carried_point`]), the normal forces are the
+    /// step's. At the
     /// default 1 ms (4 steps of 0.25 ms) the default squat's forces stay within 0.01 BW of
     /// evaluating every step and its unsmoothed χ bins within ±0.05
     /// (`docs/notes/compliant-contact.md`). Rapier's rigid contact ignores it.

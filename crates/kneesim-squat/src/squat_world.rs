@@ -538,7 +538,9 @@ impl SquatWorld {
     /// keep the last linearisation. Friction is applied explicitly at each centre of pressure
     /// (on the femur, its opposite on the tibia or patella), every step.
     fn apply_compliant_contact(&mut self) {
-        let (Some(contacts), Some(joints)) = (self.compliant.as_mut(), self.contact_joints) else {
+        let (Some(contacts), Some(joints)) =
+            (self.compliant.as_mut(), self.contact_joints.as_mut())
+        else {
             return;
         };
         self.steps_since_contact_update = self.steps_since_contact_update.saturating_add(1);
@@ -557,11 +559,15 @@ impl SquatWorld {
             }
             for (load, joint) in [&loads.medial, &loads.lateral, &loads.patellofemoral]
                 .into_iter()
-                .zip(joints)
+                .zip(joints.iter_mut())
             {
                 joint.carry(&mut self.world, load, self.damping_s_per_m);
             }
             self.compliant_readings = Some(loads);
+        } else {
+            for joint in joints.iter() {
+                joint.predict(&mut self.world);
+            }
         }
         self.apply_contact_friction();
     }
@@ -685,21 +691,35 @@ impl SquatWorld {
         let c = &self.colliders;
         let read = |other: ColliderHandle| read_contacts(&self.world, &c.femur, other);
         let cam_post = c.tibia_intercondylar.map(read).unwrap_or_default();
-        if let (Some(loads), Some(joints)) = (&self.compliant_readings, &self.contact_joints) {
-            // The normal force is what the contact joint applied during the step.
-            let carried = |load: &kneesim_contact::ContactLoad, joint: &ContactJoint| {
-                let mut set = load.contact.clone();
-                for p in &mut set.points {
-                    p.normal_force = joint.normal_force(&self.world);
-                }
-                set
-            };
+        if let (Some(loads), Some(joints), Some(contacts)) = (
+            &self.compliant_readings,
+            &self.contact_joints,
+            &self.compliant,
+        ) {
+            // The contact point is the last evaluation's carried to the current poses; the
+            // normal force is what the contact joint applied during the step.
+            let states = [self.femur, self.tibia, self.patella].map(|h| self.body_state(h));
+            let carried = contacts.carried_points(loads, &states[0], &states[1], &states[2]);
+            let record =
+                |load: &kneesim_contact::ContactLoad,
+                 joint: &ContactJoint,
+                 point: Option<kneesim_trajectory::ContactPoint>| {
+                    let mut set = load.contact.clone();
+                    for p in &mut set.points {
+                        if let Some(point) = point {
+                            *p = point;
+                        }
+                        p.normal_force = joint.normal_force(&self.world);
+                    }
+                    set
+                };
             let [medial, lateral, patellofemoral] = joints;
+            let [m, l, pf] = carried;
             return ContactReadings {
-                medial: carried(&loads.medial, medial),
-                lateral: carried(&loads.lateral, lateral),
+                medial: record(&loads.medial, medial, m),
+                lateral: record(&loads.lateral, lateral, l),
                 cam_post,
-                patellofemoral: carried(&loads.patellofemoral, patellofemoral),
+                patellofemoral: record(&loads.patellofemoral, patellofemoral, pf),
             };
         }
         ContactReadings {

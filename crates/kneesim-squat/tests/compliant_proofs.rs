@@ -3,7 +3,10 @@
 //! - a cylinder on a plane pressed 50 µm into the foundation, moved kinematically: rolling
 //!   gives χ_path = 0, a prescribed slip 0.5, a pure spin 1 — in every 5° bin, unsmoothed;
 //! - a frictionless, undamped sphere dropped onto the foundation through [`ContactJoint`]
-//!   gains no energy.
+//!   gains no energy;
+//! - a ball in a conforming dish: spun about its centre it keeps its spin; its load's
+//!   [`ContactLinearisation`] predicts a further press, reads its own evaluation as `Q₀`, and
+//!   the joint adds between evaluations exactly the coupling its springs leave out.
 
 mod common;
 
@@ -12,7 +15,7 @@ use kneesim_contact::{
     ArticularContact, CoulombFriction, ElasticFoundation, ElasticFoundationSettings, FoundationLaw,
 };
 use kneesim_mesh::SurfaceMesh;
-use kneesim_squat::ContactJoint;
+use kneesim_squat::{ContactJoint, ContactLinearisation};
 use kneesim_trajectory::BodyState;
 use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use rapier3d_f64::prelude::*;
@@ -172,7 +175,7 @@ fn a_frictionless_undamped_drop_gains_no_energy() {
             ))
             .can_sleep(false),
     );
-    let joint = ContactJoint::insert(&mut world, ground, ball);
+    let mut joint = ContactJoint::insert(&mut world, ground, ball);
     let settings = ElasticFoundationSettings {
         damping_s_per_m: 0.0,
         ..ElasticFoundationSettings::default()
@@ -231,6 +234,29 @@ fn a_frictionless_undamped_drop_gains_no_energy() {
     assert!(highest_after > r, "no rebound: {highest_after}");
 }
 
+/// The contact of a ball of radius `r` about its frame's origin in a compliant spherical dish
+/// of radius `dish_r` whose lowest point is at the origin (its centre at y = `dish_r`).
+fn ball_in_dish(r: f64, dish_r: f64) -> ArticularContact {
+    let mut dish = kneesim_mesh::SphereCap {
+        radius_m: dish_r,
+        polar_angle_max: 0.7,
+        rings: 40,
+    }
+    .mesh();
+    dish.flip();
+    dish.transform(&Isometry3::translation(0.0, dish_r, 0.0));
+    ArticularContact::new(
+        "dish",
+        &hemisphere(r, 64),
+        &dish,
+        Vector3::y(),
+        uhmwpe(),
+        frictionless(),
+        &ElasticFoundationSettings::default(),
+    )
+    .unwrap()
+}
+
 /// A ball of radius 20 mm in a compliant spherical dish of 20.5 mm (conformity 0.976), 10 kg
 /// on it under gravity, frictionless: spun about its own centre (sliding in place, χ = 1) it
 /// keeps its spin, because the contact joint's origin sits at the dish's centre of curvature
@@ -255,26 +281,9 @@ fn a_ball_spinning_in_a_conforming_dish_keeps_its_spin() {
             ))
             .can_sleep(false),
     );
-    let joint = ContactJoint::insert(&mut world, ground, ball);
+    let mut joint = ContactJoint::insert(&mut world, ground, ball);
     let settings = ElasticFoundationSettings::default();
-    let mut dish = kneesim_mesh::SphereCap {
-        radius_m: dish_r,
-        polar_angle_max: 0.7,
-        rings: 40,
-    }
-    .mesh();
-    dish.flip();
-    dish.transform(&Isometry3::translation(0.0, dish_r, 0.0));
-    let mut contact = ArticularContact::new(
-        "dish",
-        &hemisphere(r, 64),
-        &dish,
-        Vector3::y(),
-        uhmwpe(),
-        frictionless(),
-        &settings,
-    )
-    .unwrap();
+    let mut contact = ball_in_dish(r, dish_r);
     let mut run = |world: &mut PhysicsWorld, steps: usize| {
         for _ in 0..steps {
             let (b, o) = (state(world, ball), state(world, ground));
@@ -307,5 +316,137 @@ fn a_ball_spinning_in_a_conforming_dish_keeps_its_spin() {
         after.com.z.abs() < 5e-4,
         "the ball wandered to z = {}",
         after.com.z
+    );
+}
+
+fn resting(pose: Isometry3<f64>) -> BodyState {
+    BodyState {
+        pose,
+        linvel: Vector3::zeros(),
+        angvel: Vector3::zeros(),
+        com: Point3::from(pose.translation.vector),
+    }
+}
+
+/// A ball of 20 mm in a dish of 20.5 mm, pressed 40 µm near the dish's rim, so that its
+/// patch is cut there and its stiffness couples the axes.
+fn pressed_ball() -> (ArticularContact, Isometry3<f64>) {
+    let (r, dish_r) = (0.02, 0.0205);
+    let mut contact = ball_in_dish(r, dish_r);
+    // The ball's centre 40 µm beyond the dish's surface along a direction 20° off the
+    // vertical through the dish's centre: the patch (about 23° across its radius at this
+    // conformity) reaches the dish's rim at 40° and is cut there.
+    let tilt = 20f64.to_radians();
+    let down = Vector3::new(0.45 * tilt.sin(), -tilt.cos(), 0.89 * tilt.sin()).normalize();
+    let centre = Vector3::y() * dish_r + down * (dish_r - r + 4e-5);
+    let pose = Isometry3::translation(centre.x, centre.y, centre.z);
+    let _ = contact.evaluate(&resting(pose), &resting(Isometry3::identity()), None);
+    (contact, pose)
+}
+
+#[test]
+fn the_linearisation_reads_its_own_evaluation_and_predicts_a_further_press() {
+    let (mut contact, pose) = pressed_ball();
+    let dish = Isometry3::identity();
+    let load = contact.evaluate(&resting(pose), &resting(dish), None);
+    let lin = ContactLinearisation::new(&load, 30.0, &dish, &pose).unwrap();
+    let f0 = load.pressure_force_n.norm();
+    assert!(f0 > 50.0, "the ball carries {f0} N");
+    // At the evaluation: no displacement, and the load is the resultant along the normal
+    // through the origin (no tangential force, no moment about it).
+    assert!(lin.displacement(&dish, &pose).norm() < 1e-12);
+    let own = lin.generalised(&load, &dish, &pose);
+    assert!((own[0] - f0).abs() < 1e-9 * f0);
+    assert!(own.rows(1, 5).norm() < 1e-9 * f0, "{own:?}");
+    // The origin is off the centre of pressure (the dish's curvature), and the stiffness
+    // couples the normal with a tangent (the patch is off-centre).
+    let k = lin.stiffness;
+    assert!(k[(0, 2)].abs() > 1e-3 * k[(0, 0)] || k[(0, 1)].abs() > 1e-3 * k[(0, 0)]);
+    // Pressed 0.5 µm further along the normal, then shifted 2 µm along each tangent: the
+    // linear prediction with its coupling lands on a fresh evaluation within 2 % of the
+    // change, the springs alone do worse on the normal.
+    let axes = lin.frame.rotation;
+    for (name, along) in [
+        ("pressed", Vector3::new(-0.5e-6, 0.0, 0.0)),
+        ("pressed and shifted", Vector3::new(-0.5e-6, 2e-6, 2e-6)),
+    ] {
+        let moved = Isometry3::from_parts(
+            (pose.translation.vector + axes * along).into(),
+            pose.rotation,
+        );
+        let q = lin.displacement(&dish, &moved);
+        assert!((q.rows(0, 3) - along).norm() < 1e-12 && q.rows(3, 3).norm() < 1e-12);
+        let fresh = contact.evaluate(&resting(moved), &resting(dish), None);
+        let truth = lin.generalised(&fresh, &dish, &moved);
+        let springs = lin.carried_by_springs(&q);
+        let coupled = springs + lin.coupling(&q);
+        let change = truth[0] - f0;
+        println!(
+            "{name}: normal load {f0:.3} → {:.3} N; predicted {:.3} with coupling, {:.3} by springs",
+            truth[0], coupled[0], springs[0]
+        );
+        assert!(
+            change > 0.0,
+            "{name}: pressed further, the load fell by {change} N"
+        );
+        assert!(
+            (coupled[0] - truth[0]).abs() < 0.02 * change,
+            "{name}: predicted {} N, evaluated {} N",
+            coupled[0],
+            truth[0]
+        );
+    }
+}
+
+#[test]
+fn between_evaluations_the_joint_adds_the_coupling_its_springs_leave_out() {
+    let (mut contact, pose) = pressed_ball();
+    let mut world = PhysicsWorld::new();
+    let dish = world.bodies.insert(RigidBodyBuilder::fixed());
+    let ball = world.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .pose(kneesim_prosthesis::parry_bridge::to_pose(&pose))
+            .additional_mass_properties(MassProperties::new(
+                Vector::ZERO,
+                1.0,
+                Vector::splat(1e-4),
+            )),
+    );
+    let mut joint = ContactJoint::insert(&mut world, dish, ball);
+    let load = contact.evaluate(&resting(pose), &resting(Isometry3::identity()), None);
+    joint.carry(&mut world, &load, 30.0);
+    let lin = *joint.linearisation().unwrap();
+    let o = Point3::from(lin.frame.translation.vector);
+    let k = load.stiffness.about(&o);
+    let (n, t1, t2) = (
+        lin.frame.rotation * Vector3::x(),
+        lin.frame.rotation * Vector3::y(),
+        lin.frame.rotation * Vector3::z(),
+    );
+    // The ball shifted by u and turned by θ about the joint's origin (world).
+    let u = Vector3::new(1e-6, -2e-6, 3e-6);
+    let theta = Vector3::new(2e-4, -1e-4, 3e-4);
+    let turn = UnitQuaternion::from_scaled_axis(theta);
+    let moved = Isometry3::from_parts(
+        (o.coords + u + turn * (pose.translation.vector - o.coords)).into(),
+        turn * pose.rotation,
+    );
+    world.bodies[ball].set_position(kneesim_prosthesis::parry_bridge::to_pose(&moved), false);
+    joint.predict(&mut world);
+    // The force: −(K_uu·u + K_uθ·θ) less what each translational axis's own spring carries,
+    // (aᵀ·K_uu·a)(a·u)·a; computed here in the world frame.
+    let mut expected = -(k.translation * u + k.coupling * theta);
+    for a in [n, t1, t2] {
+        expected += a * (a.dot(&(k.translation * a)) * a.dot(&u));
+    }
+    let applied = kneesim_prosthesis::parry_bridge::to_vector(world.bodies[ball].user_force());
+    println!("coupling force {applied:?} N, expected {expected:?} N");
+    assert!(
+        expected.norm() > 1e-3,
+        "the case couples nothing: {expected:?}"
+    );
+    assert!(
+        (applied - expected).norm() < 1e-3 * expected.norm(),
+        "applied {applied:?} N, expected {expected:?} N"
     );
 }

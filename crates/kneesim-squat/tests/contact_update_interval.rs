@@ -1,7 +1,7 @@
 //! The compliant contacts evaluated every millisecond (`solver.contact_update_interval_s`, four
 //! steps of 0.25 ms) give the squat of evaluating them at every step: between two updates the
-//! contact joints carry the last linearisation, and that is what the recorded contact points
-//! show (refreshed at the updates only).
+//! contact joints carry the last linearisation, the recorded patches are the last
+//! evaluation's, and the recorded contact points are carried with the bodies.
 
 mod common;
 
@@ -69,35 +69,49 @@ fn contacts_updated_every_millisecond_give_the_squat_of_every_step() {
             "{name}: {y} updating every millisecond against {x} every step"
         );
     }
-    // The recorded contact point moves only at the updates (the first step and every fourth
-    // after it) and at the extra evaluation of a pressure map, while the femur moves at every
-    // step.
+    // The recorded patch is refreshed only at the updates (the first step and every fourth
+    // after it) and at the extra evaluation of a pressure map; the contact point is carried
+    // with the bodies in between, so it moves at every step, and its step at an update (where
+    // the fresh evaluation replaces the carried point) is about its step in between.
     let dt = SolverSettings::default().dt_s;
     let map_samples: Vec<usize> = default
         .pressure_maps
         .iter()
         .map(|m| (m.time / dt).round() as usize - 1)
         .collect();
-    let point = |s: &Sample| s.medial.points.first().map(|p| p.world);
-    let mut moved_between_updates = 0;
-    let mut moved_at_updates = 0;
+    let patch = |s: &Sample| s.medial.patch.map(|p| (p.area_m2, p.loaded_elements));
+    let point = |s: &Sample| s.medial.points.first().map(|p| p.on_other);
+    let mut patch_changed_between_updates = 0;
+    let (mut at_updates, mut between) = (Vec::new(), Vec::new());
     for (k, pair) in default.samples.windows(2).enumerate() {
+        let step = k + 1; // the index of the later sample's step, from 0
+        if map_samples.contains(&step) || map_samples.contains(&(step - 1)) {
+            continue;
+        }
         let (Some(before), Some(after)) = (point(&pair[0]), point(&pair[1])) else {
             continue;
         };
-        let step = k + 1; // the index of the later sample's step, from 0
-        if before != after {
-            if step % 4 == 0 {
-                moved_at_updates += 1;
-            } else if !map_samples.contains(&step) && !map_samples.contains(&(step - 1)) {
-                moved_between_updates += 1;
+        let moved = (after - before).norm();
+        if step % 4 == 0 {
+            at_updates.push(moved);
+        } else {
+            between.push(moved);
+            if patch(&pair[0]) != patch(&pair[1]) {
+                patch_changed_between_updates += 1;
             }
         }
     }
-    assert_eq!(moved_between_updates, 0);
+    assert_eq!(patch_changed_between_updates, 0);
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let (update_step, carried_step) = (mean(&at_updates), mean(&between));
+    println!(
+        "medial tibial contact point: {:.3} µm per step between updates, {:.3} µm at updates",
+        carried_step * 1e6,
+        update_step * 1e6
+    );
     assert!(
-        moved_at_updates > default.samples.len() / 5,
-        "the contact point moved at {moved_at_updates} of {} updates",
-        default.samples.len() / 4
+        carried_step > 0.0 && update_step < 2.0 * carried_step,
+        "the contact point moved {carried_step} m per step between updates and {update_step} m \
+         at the updates"
     );
 }

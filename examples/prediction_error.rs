@@ -1,0 +1,154 @@
+//! How well a contact's linearisation predicts its load a few steps on: along a recorded squat
+//! (best one evaluated at every step), the three compliant contacts are evaluated and
+//! linearised ([`ContactLinearisation`]) every `--steps` samples, and evaluated afresh
+//! `--steps` samples later. Prints, per contact and joint axis, the rms of the load's change
+//! over the interval and of the error left by holding the evaluation, by the joint's
+//! independent springs, and by the springs with the coupling (`Q₀ − K·q`).
+//!
+//! `cargo run --release --example prediction_error -- RUN_DIR [--prosthesis P] [--steps N]`
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::Parser;
+use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis};
+use kneesim::squat::{CompliantContacts, CompliantLoads, ContactLinearisation, SquatSettings};
+use kneesim::trajectory::{BodyState, Trajectory};
+use nalgebra::Vector6;
+
+#[derive(Parser)]
+#[command(about = "Compare a contact's linear prediction with evaluations a few steps on")]
+struct Args {
+    /// Directory of a finished run (its `trajectory.json`).
+    run: PathBuf,
+    /// The prosthesis the run simulated (STL or manifest; default: the shipped default).
+    #[arg(long)]
+    prosthesis: Option<PathBuf>,
+    /// Samples from an evaluation to the one it is compared with.
+    #[arg(long, default_value_t = 8)]
+    steps: usize,
+    /// Only samples after this time (s): the load ramp is left out by default.
+    #[arg(long, default_value_t = 0.2)]
+    from_s: f64,
+}
+
+/// Sums of squares per joint axis: the change of the load and the three predictions' errors.
+#[derive(Default)]
+struct Errors {
+    held: Vector6<f64>,
+    springs: Vector6<f64>,
+    coupled: Vector6<f64>,
+    /// `Σ Δ·p` and `Σ p·p` of the change `Δ` against the coupled prediction's change `p`.
+    fit: (Vector6<f64>, Vector6<f64>),
+    count: usize,
+}
+
+impl Errors {
+    fn add(&mut self, lin: &ContactLinearisation, truth: Vector6<f64>, q: &Vector6<f64>) {
+        let start = lin.carried_by_springs(&Vector6::zeros());
+        let springs = lin.carried_by_springs(q);
+        let coupled = springs + lin.coupling(q);
+        let sq = |v: Vector6<f64>| v.component_mul(&v);
+        self.held += sq(truth - start);
+        self.springs += sq(truth - springs);
+        self.coupled += sq(truth - coupled);
+        self.fit.0 += (truth - start).component_mul(&(coupled - start));
+        self.fit.1 += sq(coupled - start);
+        self.count += 1;
+    }
+
+    fn print(&self, name: &str) {
+        let rms = |v: &Vector6<f64>| {
+            let r = (v / self.count.max(1) as f64).map(f64::sqrt);
+            // Forces in N, moments in N·mm.
+            format!(
+                "{:8.3} {:8.3} {:8.3} | {:8.2} {:8.2} {:8.2}",
+                r[0],
+                r[1],
+                r[2],
+                r[3] * 1e3,
+                r[4] * 1e3,
+                r[5] * 1e3
+            )
+        };
+        println!(
+            "{name} ({} intervals), rms per axis: n t1 t2 (N) | twist tilt1 tilt2 (N·mm)",
+            self.count
+        );
+        println!("  held:             {}", rms(&self.held));
+        println!("  springs:          {}", rms(&self.springs));
+        println!("  springs+coupling: {}", rms(&self.coupled));
+        let slope = self
+            .fit
+            .0
+            .component_div(&self.fit.1.map(|x| x.max(f64::MIN_POSITIVE)));
+        println!(
+            "  change / coupled prediction (least squares): {:.2} {:.2} {:.2} | {:.2} {:.2} {:.2}",
+            slope[0], slope[1], slope[2], slope[3], slope[4], slope[5]
+        );
+    }
+}
+
+fn loads(contacts: &mut CompliantContacts, s: &[BodyState; 3]) -> CompliantLoads {
+    contacts.evaluate(&s[0], &s[1], &s[2], None)
+}
+
+fn main() -> anyhow::Result<()> {
+    let args = Args::parse();
+    let path = args.run.join("trajectory.json");
+    let trajectory = Trajectory::read_json(&path)
+        .with_context(|| format!("reading the recorded squat {}", path.display()))?;
+    let settings: SquatSettings = serde_json::from_value(trajectory.settings.clone())
+        .with_context(|| format!("the squat settings recorded in {}", path.display()))?;
+    let input = args.prosthesis.unwrap_or_else(|| {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl")
+    });
+    let p = Prosthesis::load(&input)
+        .with_context(|| format!("loading the prosthesis {}", input.display()))?;
+    let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
+    let build = || CompliantContacts::new(&surfaces, &p.contact_material, &settings);
+    let (mut at_start, mut at_end) = (build()?, build()?);
+    let states: Vec<[BodyState; 3]> = trajectory
+        .samples
+        .iter()
+        .filter(|s| s.time >= args.from_s)
+        .map(|s| [s.femur, s.tibia, s.patella])
+        .collect();
+    anyhow::ensure!(
+        states.len() > args.steps,
+        "{} holds too few samples",
+        path.display()
+    );
+    let beta = settings.elastic_foundation.damping_s_per_m;
+    let mut errors: [Errors; 3] = Default::default();
+    for k in (0..states.len() - args.steps).step_by(args.steps) {
+        let (s0, s1) = (&states[k], &states[k + args.steps]);
+        let (l0, l1) = (loads(&mut at_start, s0), loads(&mut at_end, s1));
+        let pairs = [
+            (&l0.medial, &l1.medial, 1),
+            (&l0.lateral, &l1.lateral, 1),
+            (&l0.patellofemoral, &l1.patellofemoral, 2),
+        ];
+        for ((start, end, body), e) in pairs.into_iter().zip(&mut errors) {
+            let Some(lin) = ContactLinearisation::new(start, beta, &s0[body].pose, &s0[0].pose)
+            else {
+                continue;
+            };
+            if end.pressure_force_n.norm() == 0.0 {
+                continue;
+            }
+            let q = lin.displacement(&s1[body].pose, &s1[0].pose);
+            e.add(&lin, lin.generalised(end, &s1[body].pose, &s1[0].pose), &q);
+        }
+    }
+    println!(
+        "{}: evaluations {} samples apart ({:.2} ms)",
+        trajectory.prosthesis,
+        args.steps,
+        args.steps as f64 * settings.solver.dt_s * 1e3
+    );
+    for (e, name) in errors.iter().zip(["medial", "lateral", "patellofemoral"]) {
+        e.print(name);
+    }
+    Ok(())
+}
