@@ -7,13 +7,13 @@
 //!
 //! `cargo run --release --example prediction_error -- RUN_DIR [--prosthesis P] [--steps N]`
 
+mod recorded;
+
 use std::path::PathBuf;
 
-use anyhow::Context;
 use clap::Parser;
-use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis};
-use kneesim::squat::{CompliantContacts, CompliantLoads, ContactLinearisation, SquatSettings};
-use kneesim::trajectory::{BodyState, Trajectory};
+use kneesim::squat::{CompliantContacts, CompliantLoads, ContactLinearisation};
+use kneesim::trajectory::BodyState;
 use nalgebra::Vector6;
 
 #[derive(Parser)]
@@ -95,31 +95,19 @@ fn loads(contacts: &mut CompliantContacts, s: &[BodyState; 3]) -> CompliantLoads
 
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
-    let path = args.run.join("trajectory.json");
-    let trajectory = Trajectory::read_json(&path)
-        .with_context(|| format!("reading the recorded squat {}", path.display()))?;
-    let settings: SquatSettings = serde_json::from_value(trajectory.settings.clone())
-        .with_context(|| format!("the squat settings recorded in {}", path.display()))?;
-    let input = args.prosthesis.unwrap_or_else(|| {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl")
-    });
-    let p = Prosthesis::load(&input)
-        .with_context(|| format!("loading the prosthesis {}", input.display()))?;
-    let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
-    let build = || CompliantContacts::new(&surfaces, &p.contact_material, &settings);
-    let (mut at_start, mut at_end) = (build()?, build()?);
-    let states: Vec<[BodyState; 3]> = trajectory
-        .samples
-        .iter()
-        .filter(|s| s.time >= args.from_s)
-        .map(|s| [s.femur, s.tibia, s.patella])
+    let run = recorded::load(&args.run, args.prosthesis)?;
+    let (mut at_start, mut at_end) = (run.contacts()?, run.contacts()?);
+    let states: Vec<[BodyState; 3]> = run
+        .states()
+        .filter(|(t, _)| *t >= args.from_s)
+        .map(|(_, s)| s)
         .collect();
     anyhow::ensure!(
         states.len() > args.steps,
         "{} holds too few samples",
-        path.display()
+        args.run.display()
     );
-    let beta = settings.elastic_foundation.damping_s_per_m;
+    let beta = run.settings.elastic_foundation.damping_s_per_m;
     let mut errors: [Errors; 3] = Default::default();
     for k in (0..states.len() - args.steps).step_by(args.steps) {
         let (s0, s1) = (&states[k], &states[k + args.steps]);
@@ -143,9 +131,9 @@ fn main() -> anyhow::Result<()> {
     }
     println!(
         "{}: evaluations {} samples apart ({:.2} ms)",
-        trajectory.prosthesis,
+        run.trajectory.prosthesis,
         args.steps,
-        args.steps as f64 * settings.solver.dt_s * 1e3
+        args.steps as f64 * run.settings.solver.dt_s * 1e3
     );
     for (e, name) in errors.iter().zip(["medial", "lateral", "patellofemoral"]) {
         e.print(name);

@@ -10,14 +10,14 @@
 //! target/release/examples/replay_contacts RUN_DIR --updates 300` gives the instructions and
 //! the simulated cache misses of the replay alone (`BENCHMARKS.md`).
 
+mod recorded;
+
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::Context;
 use clap::Parser;
-use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis};
-use kneesim::squat::{CompliantContacts, SquatSettings};
-use kneesim::trajectory::{BodyState, Trajectory};
+use kneesim::squat::CompliantContacts;
+use kneesim::trajectory::BodyState;
 
 #[derive(Parser)]
 #[command(about = "Replay a recorded squat's compliant contacts without rapier")]
@@ -44,34 +44,26 @@ fn replay_updates(contacts: &mut CompliantContacts, states: &[[BodyState; 3]]) -
 
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
-    let path = args.run.join("trajectory.json");
-    let trajectory = Trajectory::read_json(&path)
-        .with_context(|| format!("reading the recorded squat {}", path.display()))?;
-    let settings: SquatSettings = serde_json::from_value(trajectory.settings.clone())
-        .with_context(|| format!("the squat settings recorded in {}", path.display()))?;
-    let input = args.prosthesis.unwrap_or_else(|| {
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/multi-radius-primary.stl")
-    });
-    let p = Prosthesis::load(&input)
-        .with_context(|| format!("loading the prosthesis {}", input.display()))?;
-    let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
-    let mut contacts = CompliantContacts::new(&surfaces, &p.contact_material, &settings)
-        .context("building the compliant contacts")?;
-    let states: Vec<[BodyState; 3]> = trajectory
-        .samples
-        .iter()
-        .step_by(settings.solver.contact_update_steps())
+    let run = recorded::load(&args.run, args.prosthesis)?;
+    let mut contacts = run.contacts()?;
+    let states: Vec<[BodyState; 3]> = run
+        .states()
+        .step_by(run.settings.solver.contact_update_steps())
         .take(args.updates.unwrap_or(usize::MAX))
-        .map(|s| [s.femur, s.tibia, s.patella])
+        .map(|(_, s)| s)
         .collect();
-    anyhow::ensure!(!states.is_empty(), "{} holds no samples", path.display());
+    anyhow::ensure!(
+        !states.is_empty(),
+        "{} holds no samples",
+        args.run.display()
+    );
     let seconds = replay_updates(&mut contacts, &states);
     let s = contacts.statistics();
     let per = |n: usize| n as f64 / states.len() as f64;
     println!(
         "{} contact updates of {}: {:.0} µs per update; per update {:.3} candidate rebuilds testing {:.0} elements, {:.0} rechecks, {:.0} active elements evaluated, {:.0} loaded",
         states.len(),
-        trajectory.prosthesis,
+        run.trajectory.prosthesis,
         seconds * 1e6 / states.len() as f64,
         per(s.candidate_rebuilds),
         per(s.candidate_tests),

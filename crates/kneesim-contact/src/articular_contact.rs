@@ -3,7 +3,7 @@
 
 use kneesim_mesh::SurfaceMesh;
 use kneesim_trajectory::{BodyState, ContactPatch, ContactPoint, ContactSet, PressureElement};
-use nalgebra::{Point3, Vector3, Vector6};
+use nalgebra::{Isometry3, Point3, Vector3, Vector6};
 
 use crate::CentreOfPressureMotion;
 use crate::active_set::{ActiveSet, straddle_span};
@@ -108,6 +108,24 @@ impl Accumulator {
         self.peak = self.peak.max(pressure);
         self.loaded += 1;
         self.depth = self.depth.max(depth);
+    }
+
+    /// The sums that carry the centre of pressure, with the rigid body at `rigid_in_grid`
+    /// (its pose in the grid frame at this evaluation).
+    fn centre_of_pressure_motion(&self, rigid_in_grid: Isometry3<f64>) -> CentreOfPressureMotion {
+        let (stiffness_sum, stiffness_depth_sum, stiffness_first_moment) = self.centre.finish();
+        let (f, m) = (self.force, self.moment);
+        CentreOfPressureMotion {
+            rigid_in_grid,
+            weight_n: self.weight,
+            first_moment: self.position,
+            mean_depth_m: self.depth_sum / self.weight,
+            normal: f.normalize(),
+            pressure_sum: Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z),
+            stiffness_depth_sum,
+            stiffness_sum,
+            stiffness_first_moment,
+        }
     }
 }
 
@@ -308,25 +326,9 @@ impl ArticularContact {
             Vector3::zeros()
         };
         let world_on_surface = compliant.pose * cop_on_surface;
-        let (stiffness_sum, stiffness_depth_sum, stiffness_first_moment) = acc.centre.finish();
-        let centre_of_pressure_motion = CentreOfPressureMotion {
-            rigid_in_grid: grid_in_body.inverse() * (compliant.pose.inverse() * rigid.pose),
-            weight_n: acc.weight,
-            first_moment: acc.position,
-            mean_depth_m: acc.depth_sum / acc.weight,
-            normal: acc.force.normalize(),
-            pressure_sum: Vector6::new(
-                acc.force.x,
-                acc.force.y,
-                acc.force.z,
-                acc.moment.x,
-                acc.moment.y,
-                acc.moment.z,
-            ),
-            stiffness_depth_sum,
-            stiffness_sum,
-            stiffness_first_moment,
-        };
+        let centre_of_pressure_motion = acc.centre_of_pressure_motion(
+            grid_in_body.inverse() * (compliant.pose.inverse() * rigid.pose),
+        );
         ContactLoad {
             force_n: pressure_force + friction,
             moment_nm: pressure_moment + cop.coords.cross(&friction),

@@ -2,12 +2,16 @@
 //! ([`ArticularContact::carried_point`], first order in the motion) against fresh evaluations
 //! there: a sphere pressed into a flat layer, rolled, slid and pressed further.
 
+mod common;
+
+use common::at_rest;
+
 use kneesim_contact::{
     ArticularContact, ContactLoad, CoulombFriction, ElasticFoundation, ElasticFoundationSettings,
     FoundationLaw,
 };
 use kneesim_mesh::SurfaceMesh;
-use kneesim_trajectory::{BodyState, ContactPoint};
+use kneesim_trajectory::ContactPoint;
 use nalgebra::{Isometry3, Point3, Vector3};
 
 const R: f64 = 0.02;
@@ -36,15 +40,6 @@ fn layer() -> SurfaceMesh {
         }
     }
     SurfaceMesh::new(vertices, triangles)
-}
-
-fn at_rest(pose: Isometry3<f64>) -> BodyState {
-    BodyState {
-        pose,
-        linvel: Vector3::zeros(),
-        angvel: Vector3::zeros(),
-        com: Point3::from(pose.translation.vector),
-    }
 }
 
 fn contact(law: FoundationLaw) -> ArticularContact {

@@ -2,11 +2,14 @@
 //! by δ into a linear foundation of stiffness K carries F = π·K·R·δ² (paraboloid limit; the
 //! exact sphere integral is used for the tight check), centred under the sphere.
 
+mod common;
+
+use common::at_rest;
+
 use kneesim_contact::{
     ArticularContact, CoulombFriction, ElasticFoundation, ElasticFoundationSettings, FoundationLaw,
 };
 use kneesim_mesh::SurfaceMesh;
-use kneesim_trajectory::BodyState;
 use nalgebra::{Isometry3, Point3, Vector3};
 
 const R: f64 = 0.02;
@@ -34,15 +37,6 @@ fn plate() -> SurfaceMesh {
         ],
         vec![[0, 2, 1], [0, 3, 2]],
     )
-}
-
-fn at_rest(pose: Isometry3<f64>) -> BodyState {
-    BodyState {
-        pose,
-        linvel: Vector3::zeros(),
-        angvel: Vector3::zeros(),
-        com: Point3::from(pose.translation.vector),
-    }
 }
 
 /// ∫ K·(δ − R + √(R² − r²))·2πr dr over the contact circle.
