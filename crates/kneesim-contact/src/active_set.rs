@@ -38,7 +38,12 @@ const RECHECK_FRACTION: f64 = 0.75;
 ///    step by step: [`RecheckSchedule`]); an active element found more than twice the margin
 ///    clear leaves. The clearance is that of the element's deepest vertex. An element reaches the surface only after the bodies have moved at least
 ///    its clearance, so every loaded element is active: the loads are those of all
-///    candidates, element for element and in the same order.
+///    candidates, element for element and in the same order. The exception: the deepest
+///    vertex is extrapolated from the tangent plane of the height-field cell under the
+///    centroid, so the clearance jumps where that cell's slope jumps (a facet edge of the
+///    rasterised mesh), faster than the motion; an element that switches on there can be seen
+///    a step late (once in the coarse test squat: a covered fraction of 1.4·10⁻⁵, 4·10⁻⁷ N;
+///    `culling_exactness`).
 #[derive(Debug, Clone)]
 pub(crate) struct ActiveSet {
     search_margin_m: f64,

@@ -97,7 +97,7 @@ impl SquatJob {
     /// let job = kneesim_job::SquatJob::load(&tmp.path().join("slow-descent.toml"))?;
     /// assert!(job.settings.ligaments);
     /// assert_eq!(job.settings.solver.dt_s, 5e-4);
-    /// assert_eq!(job.settings.solver.solver_iterations, 24, "a default kept");
+    /// assert_eq!(job.settings.solver.solver_iterations, 8, "a default kept");
     /// assert!(matches!(
     ///     job.settings.drive,
     ///     kneesim_squat::Drive::Controlled { final_flexion_deg: 90.0, .. }

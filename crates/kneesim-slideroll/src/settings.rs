@@ -16,6 +16,13 @@ pub struct Settings {
     /// Smallest |Δs| (m) of a bin's denominator (Δs_tibia for the thesis χ, Δs_femur for
     /// χ_path) for which a ratio is reported; below it the bin's χ is `None`.
     pub min_arc_length: f64,
+    /// Smallest part of a bin's width (0–1) that the flexion travelled in it (between
+    /// consecutive record samples, as its increments are summed) must reach for χ to be
+    /// reported in it. A squat that ends 0.03° into a bin (six samples) otherwise
+    /// reports a ratio of two 20 µm arcs there (χ_path 4.8 on the default squat with 12 solver
+    /// substeps). Default 0.5: a run's first and last bins count if they hold at least half
+    /// a bin of motion.
+    pub min_bin_coverage: f64,
     /// Chord length (m) over which the tangent e_C of the contact path in the absolute frame is
     /// taken: the chord runs from the last earlier to the first later sample at least half this
     /// distance from the current contact point (within the same contact run). This smooths the
@@ -43,6 +50,7 @@ impl Default for Settings {
         Self {
             bin_width_deg: 5.0,
             min_arc_length: 1e-6,
+            min_bin_coverage: 0.5,
             tangent_chord: 0.5e-3,
             tangent_max_half_window: 200,
             smoothing_half_window: 200,
@@ -71,6 +79,7 @@ impl Settings {
     pub fn validate(&self) -> Result<(), SlideRollError> {
         check_bin_width(self.bin_width_deg)?;
         check_range("min_arc_length", self.min_arc_length, 0.0, f64::INFINITY)?;
+        check_range("min_bin_coverage", self.min_bin_coverage, 0.0, 1.0)?;
         check_range("tangent_chord", self.tangent_chord, 0.0, f64::INFINITY)
     }
 }

@@ -172,8 +172,10 @@ impl SlideRollAnalysis {
             self.add_increments(&mut table, &grid, &alpha_deg, c);
         }
         let means = self.add_samples(&mut table, &grid, &alpha_deg);
+        let spans = self.flexion_spans(&grid, &alpha_deg);
         let min = self.settings.min_arc_length;
-        for (bin, m) in table.bins.iter_mut().zip(means) {
+        let min_span = self.settings.min_bin_coverage * bin_width_deg;
+        for ((bin, m), span) in table.bins.iter_mut().zip(means).zip(spans) {
             bin.ftf_medial_bw = m[0].get();
             bin.ftf_lateral_bw = m[1].get();
             bin.ftf_bw = m[2].get();
@@ -186,8 +188,28 @@ impl SlideRollAnalysis {
             bin.contact_area_mm2 = [m[9].get(), m[10].get(), m[11].get()];
             bin.medial.finish(min);
             bin.lateral.finish(min);
+            // A bin the motion only touches carries a ratio of two tiny arcs.
+            if span < min_span {
+                for c in [&mut bin.medial, &mut bin.lateral] {
+                    c.chi = None;
+                    c.chi_path = None;
+                }
+            }
         }
         Ok(table)
+    }
+
+    /// The flexion (°) travelled in each bin: the sum of the steps between consecutive record
+    /// samples whose mid-flexion lies in it (the steps whose increments the bin sums).
+    fn flexion_spans(&self, grid: &BinGrid, alpha_deg: &[f64]) -> Vec<f64> {
+        let mut spans = vec![0.0; grid.count];
+        for pair in self.descent.indices.windows(2) {
+            let (a, b) = (alpha_deg[pair[0]], alpha_deg[pair[1]]);
+            if let Some(k) = grid.bin_of(0.5 * (a + b)) {
+                spans[k] += (b - a).abs();
+            }
+        }
+        spans
     }
 
     /// Adds compartment `c`'s arc-length increments between consecutive records that have the

@@ -88,8 +88,12 @@ fn non_monotonic_excursion_and_ascent_are_ignored() {
                 "{m:?} {e:?}"
             );
             assert!((m.ds_path_tibia - e.ds_path_tibia).abs() < 1e-12);
-            // Counting |Δp| instead would add the excursion's 2·60 mrad of travel.
-            assert!((m.chi_path.unwrap() - e.chi_path.unwrap()).abs() < 1e-9);
+            // Counting |Δp| instead would add the excursion's 2·60 mrad of travel. (The last
+            // bin, entered by 0.1°, reports no χ in either.)
+            match (m.chi_path, e.chi_path) {
+                (Some(a), Some(b)) => assert!((a - b).abs() < 1e-9, "{a} {b}"),
+                (a, b) => assert_eq!(a, b),
+            }
         }
     }
     // χ_path follows 0.2 + 0.6·(α − α0) at the bin centres: the bin's χ is that of the span of
@@ -103,6 +107,49 @@ fn non_monotonic_excursion_and_ascent_are_ignored() {
             b.flexion_deg
         );
     }
+}
+
+/// A circle rolling with slip 0.5 from 20° at 1 rad/s, sampled every millisecond for `n`
+/// samples; its χ_path bins (5°, unsmoothed).
+fn partial_last_bin(n: usize) -> Vec<Option<f64>> {
+    let settings = Settings {
+        bin_width_deg: 5.0,
+        ..Settings::unsmoothed()
+    };
+    let a = SlideRollAnalysis::run(
+        &trajectory(&circle_on_plane(0.025, 1.0, 0.5), n, 1e-3),
+        &settings,
+    )
+    .unwrap();
+    a.table.bins.iter().map(|b| b.medial.chi_path).collect()
+}
+
+#[test]
+fn a_bin_the_motion_only_enters_reports_no_chi() {
+    // 178 samples end at 20° + 177 mrad = 30.14°: the third bin [30°, 35°) is entered by
+    // 0.14°, less than half its width, and reports nothing; 220 samples reach 32.5°.
+    let short = partial_last_bin(178);
+    assert_eq!(short.len(), 3);
+    assert!(
+        short[..2].iter().all(|c| (c.unwrap() - 0.5).abs() < 1e-6),
+        "{short:?}"
+    );
+    assert_eq!(short[2], None);
+    let half = partial_last_bin(220);
+    assert_eq!(half.len(), 3);
+    assert!((half[2].unwrap() - 0.5).abs() < 1e-6, "{half:?}");
+    // With no coverage asked, the touched bin reports its (here exact) ratio.
+    let settings = Settings {
+        bin_width_deg: 5.0,
+        min_bin_coverage: 0.0,
+        ..Settings::unsmoothed()
+    };
+    let a = SlideRollAnalysis::run(
+        &trajectory(&circle_on_plane(0.025, 1.0, 0.5), 178, 1e-3),
+        &settings,
+    )
+    .unwrap();
+    assert!(a.table.bins[2].medial.chi_path.is_some());
 }
 
 #[test]

@@ -98,8 +98,16 @@ pub struct SolverSettings {
     pub max_corrective_velocity_m_s: f64,
     /// Natural frequency of the contact constraint softness (Hz).
     pub contact_natural_frequency_hz: f64,
-    /// Solver iterations per step.
+    /// Solver substeps per step (rapier's `num_solver_iterations`: the constraints are
+    /// rebuilt and the bodies integrated at each).
     pub solver_iterations: usize,
+    /// Projected Gauss–Seidel sweeps per substep (rapier's `num_internal_pgs_iterations`).
+    /// Eight substeps of three sweeps (the default) solve the squat's joints closer to the
+    /// fine-time-step answer than 24 substeps of one, for 54 % of rapier's instructions: on
+    /// the default squat Fq at 120° reads 14.40 BW against 14.46 with 24 × 1 and 14.41 at a
+    /// quarter of the time step, and the unsmoothed χ bins lie 0.009/0.007 rms from that
+    /// fine run against 0.020/0.013 (`docs/notes/compliant-contact.md`, session 8).
+    pub pgs_iterations: usize,
     /// How often the elastic-foundation contacts are evaluated and linearised afresh (s),
     /// rounded to a whole number of steps (at least one). Between two evaluations each
     /// contact joint carries the linearisation of the last one (`Q₀ − K·q`: its springs
@@ -152,7 +160,8 @@ impl Default for SolverSettings {
             allowed_linear_error_m: 1e-5,
             max_corrective_velocity_m_s: 0.05,
             contact_natural_frequency_hz: 600.0,
-            solver_iterations: 24,
+            solver_iterations: 8,
+            pgs_iterations: 3,
             contact_update_interval_s: 1e-3,
             contact_clustering: true,
             patella_min_mass_kg: 3.0,
@@ -334,6 +343,11 @@ impl SquatSettings {
         if self.solver.solver_iterations == 0 {
             return Err(SquatError::SettingZero {
                 name: "solver.solver_iterations",
+            });
+        }
+        if self.solver.pgs_iterations == 0 {
+            return Err(SquatError::SettingZero {
+                name: "solver.pgs_iterations",
             });
         }
         Ok(())

@@ -143,6 +143,7 @@ fn physics_world(settings: &SquatSettings) -> PhysicsWorld {
     ip.contact_softness.natural_frequency = s.contact_natural_frequency_hz;
     ip.static_contact_softness.natural_frequency = 2.0 * s.contact_natural_frequency_hz;
     ip.num_solver_iterations = s.solver_iterations;
+    ip.num_internal_pgs_iterations = s.pgs_iterations;
     ip.contact_recycling = false;
     ip.contact_clustering = s.contact_clustering;
     ip.friction_model = FrictionModel::Coulomb;

@@ -34,8 +34,15 @@ fn analyse(tr: &Trajectory, bin_width_deg: f64) -> SlideRollAnalysis {
     .unwrap()
 }
 
+/// The whole run as one bin (which it fills only partly, so no coverage is asked of it).
 fn whole_run(tr: &Trajectory) -> CompartmentBin {
-    analyse(tr, 360.0).table.bins[0].medial
+    let settings = Settings {
+        bin_width_deg: 360.0,
+        tangent_chord: 5e-3,
+        min_bin_coverage: 0.0,
+        ..Settings::unsmoothed()
+    };
+    SlideRollAnalysis::run(tr, &settings).unwrap().table.bins[0].medial
 }
 
 /// The thesis χ expected for sliding velocity `u` and frame velocity `w` (contact normal +y,

@@ -352,7 +352,13 @@ pub fn analyse(tr: &Trajectory, bin_width_deg: f64) -> SlideRollAnalysis {
 
 /// The medial compartment's sums over the whole run (one bin spanning every flexion).
 pub fn whole_run(tr: &Trajectory) -> kneesim_slideroll::CompartmentBin {
-    let a = analyse(tr, 360.0);
+    // The run fills only part of the one bin, so no coverage is asked of it.
+    let settings = Settings {
+        bin_width_deg: 360.0,
+        min_bin_coverage: 0.0,
+        ..Settings::unsmoothed()
+    };
+    let a = SlideRollAnalysis::run(tr, &settings).unwrap();
     assert_eq!(a.table.bins.len(), 1);
     a.table.bins[0].medial
 }
