@@ -1,9 +1,12 @@
 //! How well a contact's linearisation predicts its load a few steps on: along a recorded squat
 //! (best one evaluated at every step), the three compliant contacts are evaluated and
-//! linearised ([`ContactLinearisation`]) every `--steps` samples, and evaluated afresh
-//! `--steps` samples later. Prints, per contact and joint axis, the rms of the load's change
-//! over the interval and of the error left by holding the evaluation, by the joint's
-//! independent springs, and by the springs with the coupling (`Q₀ − K·q`).
+//! linearised ([`ContactLinearisation`]) every `--steps` samples, and each linearisation is
+//! compared with the next evaluation. Prints, per contact and joint axis, the rms error left by
+//! holding the evaluation, by the joint's independent springs, and by the springs with the
+//! coupling (`Q₀ − K·q`), and the least-squares slope of the load's change against the coupled
+//! prediction's. The tilt rows of `K` predict the change of the whole pressure moment, while
+//! the evaluation is compared as its resultant through the centre of pressure (what the joint
+//! carries), so the tilt figures mix in that difference.
 //!
 //! `cargo run --release --example prediction_error -- RUN_DIR [--prosthesis P] [--steps N]`
 
@@ -25,8 +28,8 @@ struct Args {
     #[arg(long)]
     prosthesis: Option<PathBuf>,
     /// Samples from an evaluation to the one it is compared with.
-    #[arg(long, default_value_t = 8)]
-    steps: usize,
+    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u64).range(1..))]
+    steps: u64,
     /// Only samples after this time (s): the load ramp is left out by default.
     #[arg(long, default_value_t = 0.2)]
     from_s: f64,
@@ -96,44 +99,48 @@ fn loads(contacts: &mut CompliantContacts, s: &[BodyState; 3]) -> CompliantLoads
 fn main() -> anyhow::Result<()> {
     let args = Args::parse();
     let run = recorded::load(&args.run, args.prosthesis)?;
-    let (mut at_start, mut at_end) = (run.contacts()?, run.contacts()?);
-    let states: Vec<[BodyState; 3]> = run
+    let mut contacts = run.contacts()?;
+    let steps = args.steps as usize;
+    // Every `steps`-th sample: each is the end of one interval and the start of the next.
+    let (times, states): (Vec<f64>, Vec<[BodyState; 3]>) = run
         .states()
         .filter(|(t, _)| *t >= args.from_s)
-        .map(|(_, s)| s)
-        .collect();
+        .step_by(steps)
+        .unzip();
     anyhow::ensure!(
-        states.len() > args.steps,
+        states.len() > 1,
         "{} holds too few samples",
         args.run.display()
     );
     let beta = run.settings.elastic_foundation.damping_s_per_m;
     let mut errors: [Errors; 3] = Default::default();
-    for k in (0..states.len() - args.steps).step_by(args.steps) {
-        let (s0, s1) = (&states[k], &states[k + args.steps]);
-        let (l0, l1) = (loads(&mut at_start, s0), loads(&mut at_end, s1));
-        let pairs = [
-            (&l0.medial, &l1.medial, 1),
-            (&l0.lateral, &l1.lateral, 1),
-            (&l0.patellofemoral, &l1.patellofemoral, 2),
+    let mut start = loads(&mut contacts, &states[0]);
+    for pair in states.windows(2) {
+        let (s0, s1) = (&pair[0], &pair[1]);
+        let end = loads(&mut contacts, s1);
+        let compartments = [
+            (&start.medial, &end.medial, 1),
+            (&start.lateral, &end.lateral, 1),
+            (&start.patellofemoral, &end.patellofemoral, 2),
         ];
-        for ((start, end, body), e) in pairs.into_iter().zip(&mut errors) {
-            let Some(lin) = ContactLinearisation::new(start, beta, &s0[body].pose, &s0[0].pose)
-            else {
+        for ((l0, l1, body), e) in compartments.into_iter().zip(&mut errors) {
+            let Some(lin) = ContactLinearisation::new(l0, beta, &s0[body].pose, &s0[0].pose) else {
                 continue;
             };
-            if end.pressure_force_n.norm() == 0.0 {
+            if l1.pressure_force_n.norm() == 0.0 {
                 continue;
             }
             let q = lin.displacement(&s1[body].pose, &s1[0].pose);
-            e.add(&lin, lin.generalised(end, &s1[body].pose, &s1[0].pose), &q);
+            e.add(&lin, lin.generalised(l1, &s1[body].pose, &s1[0].pose), &q);
         }
+        start = end;
     }
+    let interval_s = (times[times.len() - 1] - times[0]) / (times.len() - 1) as f64;
     println!(
         "{}: evaluations {} samples apart ({:.2} ms)",
         run.trajectory.prosthesis,
         args.steps,
-        args.steps as f64 * run.settings.solver.dt_s * 1e3
+        interval_s * 1e3
     );
     for (e, name) in errors.iter().zip(["medial", "lateral", "patellofemoral"]) {
         e.print(name);

@@ -14,7 +14,8 @@ pub const CHI_CSV_HEADER: &str = "flexion_deg,chi_medial,chi_lateral,chi_path_me
 /// monotonic descent.
 ///
 /// **Bin width.** A bin's χ is a ratio of sums, so the χ of a bin made of several narrower ones
-/// is the Δs_tibia-weighted mean of theirs (χ_path: Δs_femur-weighted). Widening the bins
+/// is the Δs_tibia-weighted mean of theirs (χ_path: Δs_femur-weighted; at a run's ends a narrow
+/// bin the motion covers for less than `min_bin_coverage` reports none). Widening the bins
 /// therefore only averages — it does not bias — while narrowing them shows more of the
 /// facet-to-facet noise and leaves more bins empty where Δs falls below `min_arc_length`. See
 /// [`SlideRollAnalysis::bin_width_study`](crate::SlideRollAnalysis::bin_width_study).

@@ -79,7 +79,8 @@ impl Settings {
     pub fn validate(&self) -> Result<(), SlideRollError> {
         check_bin_width(self.bin_width_deg)?;
         check_range("min_arc_length", self.min_arc_length, 0.0, f64::INFINITY)?;
-        check_range("min_bin_coverage", self.min_bin_coverage, 0.0, 1.0)?;
+        // Up to 0.9: an interior bin's travel is its width give or take one sample step.
+        check_range("min_bin_coverage", self.min_bin_coverage, 0.0, 0.9)?;
         check_range("tangent_chord", self.tangent_chord, 0.0, f64::INFINITY)
     }
 }

@@ -176,7 +176,11 @@ fn wide_bins_are_weighted_means_of_narrow_ones() {
         let t: f64 = parts.iter().map(|b| b.medial.ds_path_tibia).sum();
         assert!((w.medial.ds_path_femur - f).abs() < 1e-14);
         assert!((w.medial.ds_path_tibia - t).abs() < 1e-14);
-        if let Some(chi) = w.medial.chi_path {
+        // (A part at the run's ends may report none: too little of it was covered.)
+        if let (Some(chi), true) = (
+            w.medial.chi_path,
+            parts.iter().all(|b| b.medial.chi_path.is_some()),
+        ) {
             let mean: f64 = parts
                 .iter()
                 .map(|b| b.medial.chi_path.unwrap() * b.medial.ds_path_femur)

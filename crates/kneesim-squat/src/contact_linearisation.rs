@@ -23,8 +23,9 @@ const TWIST: usize = 3;
 /// The load at `q` is predicted as `Q(q) = Q₀ − K·q`, with `Q₀ = [F₀, 0, 0, 0, 0, 0]` (the
 /// resultant passes through `o`) and `K` the material [`ContactStiffness`] about `o` in these
 /// axes. [`springs`](Self::springs) is the part a joint carries implicitly, axis by axis: the
-/// normal stiffness `Σ(dp/dδ)·A` on `n`, the diagonal of `K` on the two tangents and the two
-/// tilts, nothing on the twist. [`coupling`](Self::coupling) is the rest of `K·q`, the
+/// diagonal of `K` on the normal (`K_nn = Σ kᵢ·(nᵢ·n)²`: an element whose normal leans from
+/// the resultant's is pressed less by an approach along `n` and pushes less along it), the
+/// two tangents and the two tilts, nothing on the twist. [`coupling`](Self::coupling) is the rest of `K·q`, the
 /// coupling between the axes.
 ///
 /// **The origin** is on the normal through the centre of pressure, where the
@@ -116,6 +117,10 @@ impl ContactLinearisation {
         for i in (0..6).filter(|&i| i != TWIST) {
             springs[i] = stiffness[(i, i)].max(0.0);
             dampers[i] = beta * damping[(i, i)].max(0.0);
+        }
+        // The normal spring carries the resultant as its offset, so it must not vanish.
+        if springs[0] <= 0.0 {
+            springs[0] = k;
         }
         Some(Self {
             frame,

@@ -128,12 +128,15 @@ pub struct SolverSettings {
     /// patella between the 40 N/mm quadriceps and the rigid tendon has a natural frequency
     /// near 1/dt and is not resolved at dt = 1 ms; at quasi-static speeds the patella's
     /// inertial force (m·a ≈ 3 kg × 0.05 m/s²) is negligible next to its kN loads. What a
-    /// lighter patella changes is a time-step error: on the default squat Fq at 120° reads
-    /// 14.46 / 14.67 / 15.48 BW for 3 / 1 / 0.3 kg at dt = 0.25 ms, and the spread halves with
-    /// each halving of dt (14.41 / 14.47 / 14.64 at 62.5 µs); extrapolated to dt → 0 the three
-    /// agree within 0.3 % (14.37–14.41), and the squat's mean χ_path within 0.13 %
-    /// (`docs/notes/compliant-contact.md`, session 8). The 0.05 kg patella still stops
-    /// (37.6° at 0.25 ms, 58.1° at 62.5 µs).
+    /// lighter patella changes is a time-step error. With 24 solver substeps of one sweep, on
+    /// the default squat Fq at 120° reads 14.46 / 14.67 / 15.48 BW for 3 / 1 / 0.3 kg at
+    /// dt = 0.25 ms, and the spread halves with each halving of dt (14.41 / 14.47 / 14.64 at
+    /// 62.5 µs); extrapolated to dt → 0 the three agree within 0.3 % (14.37–14.41), and the
+    /// squat's mean χ_path within 0.13 %. With the default 8 × 3 at 0.25 ms, 1 kg gives the
+    /// forces of 3 kg within 0.1 % (Fq 14.41 against 14.40), but 0.3 kg is not resolved (Ftf
+    /// 10.5 against 8.8 BW at 120°) and 0.1 kg stops at 119.7° (`docs/notes/compliant-contact.md`,
+    /// session 8). The 0.05 kg patella stops in every setting tried (37.6° at 0.25 ms, 58.1° at
+    /// 62.5 µs, 43.2° with 8 × 3).
     pub patella_min_mass_kg: f64,
     /// Angular velocity damping of the patella (1/s; rapier's `angular_damping`). A dome
     /// touching the groove at one point can rock about it; on the posterior-stabilised
