@@ -326,6 +326,13 @@ fn cases() -> Vec<Case> {
             "at least 1",
         ),
         c(
+            "zero-solver-sweeps.toml",
+            settings!(SquatError::SettingZero {
+                name: "solver.pgs_iterations"
+            }),
+            "at least 1",
+        ),
+        c(
             "unknown-squat-key.toml",
             settings!(SquatError::Settings(_)),
             "quad_stiffness",

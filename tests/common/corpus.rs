@@ -250,6 +250,10 @@ pub fn files() -> Vec<(String, Vec<u8>)> {
     );
     add("infinite-duration.toml", squat("max_time_s = inf\n"));
     add("zero-record-interval.toml", squat("record_every = 0\n"));
+    add(
+        "zero-solver-sweeps.toml",
+        squat("[squat.solver]\npgs_iterations = 0\n"),
+    );
     add("unknown-squat-key.toml", squat("quad_stiffness = 40.0\n"));
 
     // --- Round two (issue 16): careless input ---
