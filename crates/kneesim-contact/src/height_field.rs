@@ -71,6 +71,8 @@ pub struct HeightField {
     /// without one; a tile's nodes include those on its far edges.
     tile_max: Vec<f64>,
     tiles_u: usize,
+    /// [`grid_frame`](Self::grid_frame), built once.
+    frame: nalgebra::Isometry3<f64>,
 }
 
 /// Bilinear interpolation of the corner values (0,0), (1,0), (0,1), (1,1) at (s, t); NaN if
@@ -157,6 +159,7 @@ impl HeightField {
             triangles: vec![0; nu * nv],
             tile_max: Vec::new(),
             tiles_u: 0,
+            frame: nalgebra::Isometry3::identity(),
         };
         for &i in &facing {
             let [a, b, c] = mesh.triangle(i).map(|p| project(&p));
@@ -170,6 +173,7 @@ impl HeightField {
             );
         }
         field.build_tiles();
+        field.frame = field.build_frame();
         Ok(field)
     }
 
@@ -394,6 +398,11 @@ impl HeightField {
     /// The grid frame's pose in the body frame: origin at the grid's origin, axes (u, v, up)
     /// (right-handed); [`coordinates`](Self::coordinates) are positions in it.
     pub fn grid_frame(&self) -> nalgebra::Isometry3<f64> {
+        self.frame
+    }
+
+    /// The grid frame from the origin and axes (see [`grid_frame`](Self::grid_frame)).
+    fn build_frame(&self) -> nalgebra::Isometry3<f64> {
         let axes = nalgebra::Rotation3::from_matrix_unchecked(nalgebra::Matrix3::from_columns(&[
             self.u, self.v, self.up,
         ]));
