@@ -92,7 +92,10 @@ impl Blankevoort1991Ligament {
 
     /// The slack length that gives strain `reference_strain` at length `reference_length_m`
     /// (m): `l0 = l_ref/(1 + ε_ref)`, OpenSim's `setSlackLengthFromReferenceStrain`.
-    pub fn slack_length_from_reference_strain(reference_length_m: f64, reference_strain: f64) -> f64 {
+    pub fn slack_length_from_reference_strain(
+        reference_length_m: f64,
+        reference_strain: f64,
+    ) -> f64 {
         reference_length_m / (1.0 + reference_strain)
     }
 
@@ -116,7 +119,9 @@ impl Blankevoort1991Ligament {
         let strain_rate = lengthening_speed_m_s / l0;
         let spring_n = self.spring_force(strain);
         let damping_n = if strain > 0.0 && strain_rate > 0.0 {
-            self.damping_coefficient_ns * strain_rate * smooth_step(strain / DAMPING_PHASE_IN_STRAIN)
+            self.damping_coefficient_ns
+                * strain_rate
+                * smooth_step(strain / DAMPING_PHASE_IN_STRAIN)
         } else {
             0.0
         };
@@ -135,7 +140,11 @@ impl Blankevoort1991Ligament {
 
     /// Elastic energy stored (J) at strain `strain` (OpenSim's `computePotentialEnergy`).
     pub fn potential_energy_j(&self, strain: f64) -> f64 {
-        let (k, et, l0) = (self.linear_stiffness_n, self.transition_strain, self.slack_length_m);
+        let (k, et, l0) = (
+            self.linear_stiffness_n,
+            self.transition_strain,
+            self.slack_length_m,
+        );
         if strain <= 0.0 {
             0.0
         } else if strain < et {
@@ -216,7 +225,9 @@ mod tests {
         let (a, b) = (0.1, 0.115);
         let h = (b - a) / n as f64;
         let f = |l: f64| lig.spring_force(l / 0.1 - 1.0);
-        let integral: f64 = (0..n).map(|i| 0.5 * h * (f(a + i as f64 * h) + f(a + (i + 1) as f64 * h))).sum();
+        let integral: f64 = (0..n)
+            .map(|i| 0.5 * h * (f(a + i as f64 * h) + f(a + (i + 1) as f64 * h)))
+            .sum();
         assert!((integral - lig.potential_energy_j(0.15)).abs() < 1e-7);
     }
 

@@ -43,7 +43,11 @@ impl KneeKinematics {
     /// The three bodies at the given poses (body → world), at rest.
     pub fn at_rest(femur: Isometry3<f64>, tibia: Isometry3<f64>, patella: Isometry3<f64>) -> Self {
         Self {
-            bodies: [BodyMotion::at_rest(femur), BodyMotion::at_rest(tibia), BodyMotion::at_rest(patella)],
+            bodies: [
+                BodyMotion::at_rest(femur),
+                BodyMotion::at_rest(tibia),
+                BodyMotion::at_rest(patella),
+            ],
         }
     }
 

@@ -31,8 +31,12 @@ mod blankevoort1991_ligament;
 mod knee_body;
 mod knee_kinematics;
 mod ligament_bundle;
+mod ligament_error;
+mod ligament_model;
 mod ligament_set;
+mod ligaments_table;
 mod path_point;
+mod slack_length;
 mod wrap_section;
 mod wrap_surface;
 
@@ -43,6 +47,10 @@ pub use blankevoort1991_ligament::{
 pub use knee_body::KneeBody;
 pub use knee_kinematics::{BodyMotion, KneeKinematics};
 pub use ligament_bundle::{BundleState, LigamentBundle, PointLoad};
+pub use ligament_error::LigamentError;
+pub use ligament_model::{BundleModel, LigamentModel};
 pub use ligament_set::{LigamentSet, LigamentSetState};
+pub use ligaments_table::{BundleEntry, LigamentsTable, PointEntry, WrapEntry, WrapShapeName};
 pub use path_point::PathPoint;
+pub use slack_length::SlackLength;
 pub use wrap_surface::{WrapQuadrant, WrapShape, WrapSurface, Wrapping};

@@ -3,7 +3,9 @@
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::{Blankevoort1991Ligament, KneeBody, KneeKinematics, LigamentTension, PathPoint, WrapSurface};
+use crate::{
+    Blankevoort1991Ligament, KneeBody, KneeKinematics, LigamentTension, PathPoint, WrapSurface,
+};
 
 /// One bundle: a [`Blankevoort1991Ligament`] along an ordered path of points, each fixed in
 /// one body, optionally over wrap surfaces (OpenSim's `Blankevoort1991Ligament` with its
@@ -64,15 +66,31 @@ impl LigamentBundle {
         let mut out = Vec::with_capacity(self.path.len() + 2);
         for (i, point) in self.path.iter().enumerate() {
             let at = point.world(knee);
-            out.push(Vertex { body: point.body, at, arc_to_next: None });
-            let Some(next) = self.path.get(i + 1) else { break };
-            let next_at = next.world(knee);
-            let wrapping = self.wraps.iter().filter_map(|&w| surfaces.get(w)).find_map(|surface| {
-                surface.wrap(&at, &next_at, knee).map(|w| (surface.body, w))
+            out.push(Vertex {
+                body: point.body,
+                at,
+                arc_to_next: None,
             });
+            let Some(next) = self.path.get(i + 1) else {
+                break;
+            };
+            let next_at = next.world(knee);
+            let wrapping = self
+                .wraps
+                .iter()
+                .filter_map(|&w| surfaces.get(w))
+                .find_map(|surface| surface.wrap(&at, &next_at, knee).map(|w| (surface.body, w)));
             if let Some((body, w)) = wrapping {
-                out.push(Vertex { body, at: w.tangent_in, arc_to_next: Some(w.arc_length_m) });
-                out.push(Vertex { body, at: w.tangent_out, arc_to_next: None });
+                out.push(Vertex {
+                    body,
+                    at: w.tangent_in,
+                    arc_to_next: Some(w.arc_length_m),
+                });
+                out.push(Vertex {
+                    body,
+                    at: w.tangent_out,
+                    arc_to_next: None,
+                });
             }
         }
         out
@@ -82,7 +100,10 @@ impl LigamentBundle {
     pub fn length_m(&self, surfaces: &[WrapSurface], knee: &KneeKinematics) -> f64 {
         let v = self.vertices(surfaces, knee);
         v.windows(2)
-            .map(|w| w[0].arc_to_next.unwrap_or_else(|| (w[1].at - w[0].at).norm()))
+            .map(|w| {
+                w[0].arc_to_next
+                    .unwrap_or_else(|| (w[1].at - w[0].at).norm())
+            })
             .sum()
     }
 
@@ -94,7 +115,12 @@ impl LigamentBundle {
     /// unit directions, v the material velocities of their end points, tangent points moving
     /// with their surface's body): for a path that is locally shortest, the sliding of the
     /// tangent points over the surface changes the length only to second order.
-    pub fn evaluate(&self, surfaces: &[WrapSurface], knee: &KneeKinematics, loads: &mut Vec<PointLoad>) -> BundleState {
+    pub fn evaluate(
+        &self,
+        surfaces: &[WrapSurface],
+        knee: &KneeKinematics,
+        loads: &mut Vec<PointLoad>,
+    ) -> BundleState {
         let v = self.vertices(surfaces, knee);
         let (mut length, mut speed, mut wrapped) = (0.0, 0.0, 0.0);
         let mut segments: Vec<(usize, Vector3<f64>)> = Vec::with_capacity(v.len());
@@ -120,8 +146,16 @@ impl LigamentBundle {
         if tension.total_n > 0.0 {
             for (k, u) in segments {
                 let f = u * tension.total_n;
-                loads.push(PointLoad { body: v[k].body, point_m: v[k].at, force_n: f });
-                loads.push(PointLoad { body: v[k + 1].body, point_m: v[k + 1].at, force_n: -f });
+                loads.push(PointLoad {
+                    body: v[k].body,
+                    point_m: v[k].at,
+                    force_n: f,
+                });
+                loads.push(PointLoad {
+                    body: v[k + 1].body,
+                    point_m: v[k + 1].at,
+                    force_n: -f,
+                });
             }
         }
         BundleState {

@@ -51,10 +51,15 @@ pub(crate) fn around_circle(p: &Vector2<f64>, s: &Vector2<f64>, r: f64, side: f6
         let d = q.norm();
         let beta = (r / d).clamp(-1.0, 1.0).acos();
         let u = q / d;
-        let rot = |a: f64| Vector2::new(u.x * a.cos() - u.y * a.sin(), u.x * a.sin() + u.y * a.cos());
+        let rot =
+            |a: f64| Vector2::new(u.x * a.cos() - u.y * a.sin(), u.x * a.sin() + u.y * a.cos());
         let (a, b) = (rot(beta) * r, rot(-beta) * r);
         // The centre (origin) lies to the right of q→t when cross(t − q, −q) < 0.
-        if (cross2(&(a - q), &(-q)) < 0.0) == (circle_right > 0.0) { a } else { b }
+        if (cross2(&(a - q), &(-q)) < 0.0) == (circle_right > 0.0) {
+            a
+        } else {
+            b
+        }
     };
     let t1 = tangent(p, side);
     // Leaving t2 towards s keeps the circle on the same side: seen from s back to t2, on the
@@ -79,7 +84,12 @@ pub(crate) fn around_circle(p: &Vector2<f64>, s: &Vector2<f64>, r: f64, side: f6
 
 /// The path around the convex polygon `poly` (counter-clockwise vertices) on side `side` (as
 /// [`around_circle`]). Both ends must lie outside it.
-pub(crate) fn around_polygon(p: &Vector2<f64>, s: &Vector2<f64>, poly: &[Vector2<f64>], side: f64) -> SectionPath {
+pub(crate) fn around_polygon(
+    p: &Vector2<f64>,
+    s: &Vector2<f64>,
+    poly: &[Vector2<f64>],
+    side: f64,
+) -> SectionPath {
     let n = poly.len();
     // The tangent vertex from q with the polygon on the right (+1) of q→vertex: the one
     // extreme to the left as seen from q, i.e. all vertices lie right of (or on) that line.
@@ -97,7 +107,13 @@ pub(crate) fn around_polygon(p: &Vector2<f64>, s: &Vector2<f64>, poly: &[Vector2
     let i1 = tangent(p, side);
     let i2 = tangent(s, -side);
     // Polygon on the right of travel: walk clockwise (decreasing index).
-    let step = |i: usize| if side > 0.0 { (i + n - 1) % n } else { (i + 1) % n };
+    let step = |i: usize| {
+        if side > 0.0 {
+            (i + n - 1) % n
+        } else {
+            (i + 1) % n
+        }
+    };
     let mut arc = 0.0;
     let mut walk = vec![i1];
     let mut i = i1;

@@ -131,9 +131,17 @@ impl WrapSurface {
     /// How the segment from `p` to `s` (m, world) goes round this surface with the bodies
     /// where `knee` has them; `None` when the straight line does not enter it, or an end
     /// lies inside it.
-    pub fn wrap(&self, p: &Point3<f64>, s: &Point3<f64>, knee: &KneeKinematics) -> Option<Wrapping> {
+    pub fn wrap(
+        &self,
+        p: &Point3<f64>,
+        s: &Point3<f64>,
+        knee: &KneeKinematics,
+    ) -> Option<Wrapping> {
         let to_world = knee.body(self.body).pose * self.frame;
-        let (pl, sl) = (to_world.inverse_transform_point(p), to_world.inverse_transform_point(s));
+        let (pl, sl) = (
+            to_world.inverse_transform_point(p),
+            to_world.inverse_transform_point(s),
+        );
         let (t1, t2, arc) = match self.shape {
             WrapShape::Cylinder { radius_m } => self.around_cylinder(&pl, &sl, radius_m)?,
             WrapShape::Ellipsoid { radii_m } => self.around_ellipsoid(&pl, &sl, radii_m)?,
@@ -161,7 +169,11 @@ impl WrapSurface {
         if ok_a != ok_b {
             return if ok_a { a } else { b };
         }
-        if a.length(p, s) <= b.length(p, s) { a } else { b }
+        if a.length(p, s) <= b.length(p, s) {
+            a
+        } else {
+            b
+        }
     }
 
     fn around_cylinder(
@@ -178,7 +190,10 @@ impl WrapSurface {
         let path = self.choose(
             &p,
             &s,
-            [around_circle(&p, &s, r, 1.0), around_circle(&p, &s, r, -1.0)],
+            [
+                around_circle(&p, &s, r, 1.0),
+                around_circle(&p, &s, r, -1.0),
+            ],
             |m| Vector3::new(m.x, m.y, z_mid),
         );
         let projected = path.length(&p, &s);
@@ -232,10 +247,17 @@ impl WrapSurface {
         let path = self.choose(
             &p,
             &s,
-            [around_polygon(&p, &s, &polygon, 1.0), around_polygon(&p, &s, &polygon, -1.0)],
+            [
+                around_polygon(&p, &s, &polygon, 1.0),
+                around_polygon(&p, &s, &polygon, -1.0),
+            ],
             lift,
         );
-        Some((Point3::from(lift(&path.t1)), Point3::from(lift(&path.t2)), path.arc))
+        Some((
+            Point3::from(lift(&path.t1)),
+            Point3::from(lift(&path.t2)),
+            path.arc,
+        ))
     }
 }
 

@@ -12,19 +12,33 @@ fn bundle(path: Vec<PathPoint>, wraps: Vec<usize>, l0: f64, k: f64) -> LigamentB
         group: "G".into(),
         path,
         wraps,
-        law: Blankevoort1991Ligament { damping_coefficient_ns: 0.0, ..Blankevoort1991Ligament::new(l0, k) },
+        law: Blankevoort1991Ligament {
+            damping_coefficient_ns: 0.0,
+            ..Blankevoort1991Ligament::new(l0, k)
+        },
     }
 }
 
 fn identity_knee() -> KneeKinematics {
-    KneeKinematics::at_rest(Isometry3::identity(), Isometry3::identity(), Isometry3::identity())
+    KneeKinematics::at_rest(
+        Isometry3::identity(),
+        Isometry3::identity(),
+        Isometry3::identity(),
+    )
 }
 
 /// Resultant force and moment about `about` (world) of the loads on `body`.
-fn wrench(loads: &[PointLoad], body: KneeBody, about: &Point3<f64>) -> (Vector3<f64>, Vector3<f64>) {
-    loads.iter().filter(|l| l.body == body).fold((Vector3::zeros(), Vector3::zeros()), |(f, m), l| {
-        (f + l.force_n, m + (l.point_m - about).cross(&l.force_n))
-    })
+fn wrench(
+    loads: &[PointLoad],
+    body: KneeBody,
+    about: &Point3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    loads
+        .iter()
+        .filter(|l| l.body == body)
+        .fold((Vector3::zeros(), Vector3::zeros()), |(f, m), l| {
+            (f + l.force_n, m + (l.point_m - about).cross(&l.force_n))
+        })
 }
 
 #[test]
@@ -41,7 +55,10 @@ fn a_straight_bundle_pulls_both_bodies_together_along_its_line() {
     let length = (bw - aw).norm();
     // Slack 10 % below the length: ε = 1/0.9 − 1 = 0.111 > ε_t, f = k(ε − 0.03).
     let l0 = 0.9 * length;
-    let set = LigamentSet { bundles: vec![bundle(vec![a, b], vec![], l0, 1500.0)], wrap_surfaces: vec![] };
+    let set = LigamentSet {
+        bundles: vec![bundle(vec![a, b], vec![], l0, 1500.0)],
+        wrap_surfaces: vec![],
+    };
     let state = set.evaluate(&knee);
     let f = 1500.0 * (length / l0 - 1.0 - 0.03);
     assert!((state.bundles[0].tension.total_n - f).abs() < 1e-9);
@@ -55,7 +72,10 @@ fn a_straight_bundle_pulls_both_bodies_together_along_its_line() {
     assert!((ft + u * f).norm() < 1e-9);
     // Moment about a joint point by hand: r × F with r from the joint to the attachment.
     assert!((mf - (aw - joint).cross(&(u * f))).norm() < 1e-9);
-    assert!((mf + mt).norm() < 1e-9, "a line force: the moments cancel too");
+    assert!(
+        (mf + mt).norm() < 1e-9,
+        "a line force: the moments cancel too"
+    );
     // Nothing on the patella.
     assert!(state.loads.iter().all(|l| l.body != KneeBody::Patella));
 }
@@ -64,7 +84,10 @@ fn a_straight_bundle_pulls_both_bodies_together_along_its_line() {
 fn a_slack_bundle_pulls_nothing() {
     let a = PathPoint::new(KneeBody::Femur, Point3::new(0.0, 0.0, 0.0));
     let b = PathPoint::new(KneeBody::Tibia, Point3::new(0.0, -0.03, 0.0));
-    let set = LigamentSet { bundles: vec![bundle(vec![a, b], vec![], 0.031, 1500.0)], wrap_surfaces: vec![] };
+    let set = LigamentSet {
+        bundles: vec![bundle(vec![a, b], vec![], 0.031, 1500.0)],
+        wrap_surfaces: vec![],
+    };
     let state = set.evaluate(&identity_knee());
     assert_eq!(state.bundles[0].tension.total_n, 0.0);
     assert!(state.loads.is_empty());
@@ -96,7 +119,10 @@ fn over_a_cylinder_the_length_is_the_quadriceps_wraps() {
     let p = Point3::new(0.0, -0.1, 0.0);
     let beta = (r / 0.1f64).acos();
     let hand = 0.1 + r * (std::f64::consts::FRAC_PI_2 - beta) + (0.01f64 - r * r).sqrt();
-    let path = vec![PathPoint::new(KneeBody::Femur, o), PathPoint::new(KneeBody::Patella, p)];
+    let path = vec![
+        PathPoint::new(KneeBody::Femur, o),
+        PathPoint::new(KneeBody::Patella, p),
+    ];
     let b = bundle(path.clone(), vec![0], 0.2, 1000.0);
     let surfaces = [x_cylinder(r)];
     let knee = identity_knee();
@@ -104,7 +130,12 @@ fn over_a_cylinder_the_length_is_the_quadriceps_wraps() {
     // The same as the quadriceps' own WrapCylinder, also with a medio-lateral offset.
     let cylinder = WrapCylinder::new(Point3::origin(), r);
     let p_off = Point3::new(0.015, -0.1, -0.01);
-    let b_off = bundle(vec![path[0], PathPoint::new(KneeBody::Patella, p_off)], vec![0], 0.2, 1000.0);
+    let b_off = bundle(
+        vec![path[0], PathPoint::new(KneeBody::Patella, p_off)],
+        vec![0],
+        0.2,
+        1000.0,
+    );
     let quadriceps = cylinder.path(&o, &p_off);
     assert!((b_off.length_m(&surfaces, &knee) - quadriceps.length_m).abs() < 1e-12);
     // Loads: the patella is pulled towards the departure point, and the femur takes the
@@ -112,7 +143,13 @@ fn over_a_cylinder_the_length_is_the_quadriceps_wraps() {
     let mut loads = Vec::new();
     let state = b_off.evaluate(&surfaces, &knee, &mut loads);
     assert!((state.length_m - quadriceps.length_m).abs() < 1e-12);
-    assert!((state.wrapped_length_m - r * quadriceps.wrap_angle * (state.length_m / (state.length_m.powi(2) - 0.015f64.powi(2)).sqrt())).abs() < 1e-9);
+    assert!(
+        (state.wrapped_length_m
+            - r * quadriceps.wrap_angle
+                * (state.length_m / (state.length_m.powi(2) - 0.015f64.powi(2)).sqrt()))
+        .abs()
+            < 1e-9
+    );
     let (fp, _) = wrench(&loads, KneeBody::Patella, &Point3::origin());
     let pull = (quadriceps.departure - p_off).normalize() * state.tension.total_n;
     assert!((fp - pull).norm() < 1e-9, "{fp} vs {pull}");
@@ -133,12 +170,28 @@ fn a_line_that_misses_the_cylinder_or_the_wrong_quadrant_stays_straight_or_goes_
     let r = 0.02;
     let o = Point3::new(0.0, 0.1, 0.03);
     let p = Point3::new(0.0, -0.1, 0.03);
-    let b = bundle(vec![PathPoint::new(KneeBody::Femur, o), PathPoint::new(KneeBody::Tibia, p)], vec![0], 0.2, 1.0);
+    let b = bundle(
+        vec![
+            PathPoint::new(KneeBody::Femur, o),
+            PathPoint::new(KneeBody::Tibia, p),
+        ],
+        vec![0],
+        0.2,
+        1.0,
+    );
     assert!((b.length_m(&[x_cylinder(r)], &identity_knee()) - 0.2).abs() < 1e-15);
     // Straight through the axis: both ways round are as long; a quadrant picks the side.
     let o = Point3::new(0.0, 0.1, 0.0);
     let p = Point3::new(0.0, -0.1, 0.0);
-    let b = bundle(vec![PathPoint::new(KneeBody::Femur, o), PathPoint::new(KneeBody::Tibia, p)], vec![0], 0.2, 1.0);
+    let b = bundle(
+        vec![
+            PathPoint::new(KneeBody::Femur, o),
+            PathPoint::new(KneeBody::Tibia, p),
+        ],
+        vec![0],
+        0.2,
+        1.0,
+    );
     let beta = (r / 0.1f64).acos();
     let hand = 2.0 * (0.01f64 - r * r).sqrt() + r * (std::f64::consts::PI - 2.0 * beta);
     for (quadrant, side) in [(WrapQuadrant::PlusX, 1.0), (WrapQuadrant::MinusX, -1.0)] {
@@ -152,7 +205,10 @@ fn a_line_that_misses_the_cylinder_or_the_wrong_quadrant_stays_straight_or_goes_
         // The tangent points (where the femur's loads act besides the origin) lie on the
         // quadrant's side.
         let local_x = |q: &Point3<f64>| s.frame.inverse_transform_point(q).x;
-        let tangent = loads.iter().find(|l| l.body == KneeBody::Femur && (l.point_m - o).norm() > 1e-9).unwrap();
+        let tangent = loads
+            .iter()
+            .find(|l| l.body == KneeBody::Femur && (l.point_m - o).norm() > 1e-9)
+            .unwrap();
         assert_eq!(local_x(&tangent.point_m).signum(), side);
     }
 }
@@ -172,7 +228,10 @@ fn over_a_sphere_the_ellipsoid_path_is_the_great_circle_path() {
     };
     let c = Point3::new(0.01, -0.02, 0.0);
     let dir = Vector3::new(0.3, 0.9, -0.2).normalize();
-    let path = vec![PathPoint::new(KneeBody::Femur, c + dir * 0.1), PathPoint::new(KneeBody::Tibia, c - dir * 0.1)];
+    let path = vec![
+        PathPoint::new(KneeBody::Femur, c + dir * 0.1),
+        PathPoint::new(KneeBody::Tibia, c - dir * 0.1),
+    ];
     let b = bundle(path, vec![0], 0.2, 1.0);
     let beta = (r / 0.1f64).acos();
     let hand = 2.0 * (0.01f64 - r * r).sqrt() + r * (std::f64::consts::PI - 2.0 * beta);
@@ -182,7 +241,9 @@ fn over_a_sphere_the_ellipsoid_path_is_the_great_circle_path() {
     assert!(l < hand + 1e-12 && hand - l < 2e-5 * arc, "{l} vs {hand}");
     // A stretched ellipsoid makes the path longer than the sphere inscribed in it.
     let mut long = sphere.clone();
-    long.shape = WrapShape::Ellipsoid { radii_m: [1.5 * r, 1.5 * r, 1.5 * r] };
+    long.shape = WrapShape::Ellipsoid {
+        radii_m: [1.5 * r, 1.5 * r, 1.5 * r],
+    };
     assert!(b.length_m(std::slice::from_ref(&long), &identity_knee()) > l);
 }
 
@@ -201,8 +262,14 @@ fn the_lengthening_speed_is_the_rate_of_change_of_the_length() {
     let b = bundle(path, vec![0], 0.1, 1.0);
     let motion = |t: f64| {
         let pose = |w: Vector3<f64>, v: Vector3<f64>| Isometry3::new(v * t, w * t);
-        let (wf, vf) = (Vector3::new(0.8, 0.1, -0.2), Vector3::new(0.01, -0.02, 0.005));
-        let (wt, vt) = (Vector3::new(-0.3, 0.2, 0.1), Vector3::new(-0.004, 0.01, 0.02));
+        let (wf, vf) = (
+            Vector3::new(0.8, 0.1, -0.2),
+            Vector3::new(0.01, -0.02, 0.005),
+        );
+        let (wt, vt) = (
+            Vector3::new(-0.3, 0.2, 0.1),
+            Vector3::new(-0.004, 0.01, 0.02),
+        );
         let (wp, vp) = (Vector3::new(0.1, -0.5, 0.3), Vector3::new(0.0, 0.03, -0.01));
         let body = |w: Vector3<f64>, v: Vector3<f64>| BodyMotion {
             pose: pose(w, v),
@@ -210,12 +277,18 @@ fn the_lengthening_speed_is_the_rate_of_change_of_the_length() {
             linear_velocity_m_s: v,
             angular_velocity_rad_s: w,
         };
-        KneeKinematics { bodies: [body(wf, vf), body(wt, vt), body(wp, vp)] }
+        KneeKinematics {
+            bodies: [body(wf, vf), body(wt, vt), body(wp, vp)],
+        }
     };
     let h = 1e-6;
     let fd = (b.length_m(&surfaces, &motion(h)) - b.length_m(&surfaces, &motion(-h))) / (2.0 * h);
     let mut loads = Vec::new();
     let st = b.evaluate(&surfaces, &motion(0.0), &mut loads);
     assert!(st.wrapped_length_m > 0.0, "the test path must wrap");
-    assert!((st.lengthening_speed_m_s - fd).abs() < 1e-7, "{} vs {fd}", st.lengthening_speed_m_s);
+    assert!(
+        (st.lengthening_speed_m_s - fd).abs() < 1e-7,
+        "{} vs {fd}",
+        st.lengthening_speed_m_s
+    );
 }
