@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use kneesim_ligament::LigamentsTable;
 use serde::{Deserialize, Serialize};
 
 use crate::{
@@ -181,6 +182,11 @@ pub struct Manifest {
     pub contact: ContactMaterial,
     /// Settings for the squat simulation, kept as raw TOML for that stage to parse.
     pub squat: Option<toml::Table>,
+    /// Ligament bundles and their wrap surfaces (`[[ligaments.bundle]]`,
+    /// `[[ligaments.wrap]]`; file units and frame, like the landmarks): see
+    /// [`kneesim_ligament::LigamentsTable`].
+    #[serde(skip_serializing_if = "LigamentsTable::is_empty")]
+    pub ligaments: LigamentsTable,
 }
 
 impl Manifest {
