@@ -6,18 +6,28 @@
 #![warn(missing_docs)]
 
 mod blankevoort1991_ligament;
+mod body_reading;
+mod compliant_contact_state;
 mod compliant_contacts;
 mod contact_hook;
 mod contact_joint;
 mod contact_linearisation;
 mod contact_model;
 mod contact_reader;
+mod contact_readings;
 mod descent_controller;
 mod health_monitor;
+mod knee_bodies;
+mod ligament;
+mod ligament_forces;
+mod patellar_tendon;
+mod quadriceps;
 mod squat_error;
+mod squat_scene_builder;
 mod squat_settings;
 mod squat_simulation;
 mod squat_world;
+mod surface_colliders;
 
 pub use blankevoort1991_ligament::Blankevoort1991Ligament;
 pub use compliant_contacts::{CompliantContacts, CompliantLoads};
@@ -26,6 +36,7 @@ pub use contact_joint::ContactJoint;
 pub use contact_linearisation::ContactLinearisation;
 pub use contact_model::ContactModel;
 pub use contact_reader::{ContactReference, read_contacts, read_contacts_against};
+pub use contact_readings::ContactReadings;
 pub use descent_controller::DescentController;
 pub use health_monitor::{ENERGY_ALLOWANCE_J, FLEXION_RATE_WINDOW_S, HealthMonitor};
 pub use kneesim_contact::{AdamsStep, CullStatistics};
@@ -35,4 +46,4 @@ pub use squat_settings::{Drive, HealthSettings, SolverSettings, SquatSettings};
 pub use squat_simulation::{
     PRESSURE_MAP_FLEXIONS_DEG, Progress, RunSummary, SquatRun, SquatSimulation,
 };
-pub use squat_world::{ContactReadings, SquatWorld};
+pub use squat_world::SquatWorld;
