@@ -57,7 +57,7 @@ fn study_expands_into_runs_with_their_settings() {
         let ratio = r.parameters[0].value.as_float().unwrap();
         assert_eq!(s.quadriceps_stiffness_n_per_mm, want_k);
         assert_eq!(s.dynamic_friction, 0.003 / ratio);
-        assert_eq!(s.ligaments, r.ligaments.unwrap());
+        assert_eq!(s.ligaments.any(), r.ligaments.unwrap());
     }
     // Segment lengths reach the model: the hip lies one femur length above the knee.
     let short = ProsthesisSource::new(&plan.runs[0].prosthesis)

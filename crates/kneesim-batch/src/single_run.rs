@@ -130,7 +130,7 @@ fn record(
         prosthesis: job.prosthesis.name.clone(),
         stem: spec.stem.clone(),
         parameters: spec.parameters.clone(),
-        ligaments: job.settings.ligaments,
+        ligaments: job.settings.ligaments.any(),
         input_sha256: Some(sha),
         status,
         flexion_range_deg: Some(summary.flexion_range_deg),

@@ -95,7 +95,7 @@ impl SquatJob {
     /// "#;
     /// std::fs::write(tmp.path().join("slow-descent.toml"), manifest)?;
     /// let job = kneesim_job::SquatJob::load(&tmp.path().join("slow-descent.toml"))?;
-    /// assert!(job.settings.ligaments);
+    /// assert!(job.settings.ligaments.any());
     /// assert_eq!(job.settings.solver.dt_s, 5e-4);
     /// assert_eq!(job.settings.solver.solver_iterations, 8, "a default kept");
     /// assert!(matches!(

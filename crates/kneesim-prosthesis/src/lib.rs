@@ -16,6 +16,7 @@ mod contact_surfaces;
 mod frame;
 mod generated_patella;
 mod landmark_detection;
+mod ligament_placement;
 mod manifest;
 mod manifest_problem;
 mod mesh_cast;

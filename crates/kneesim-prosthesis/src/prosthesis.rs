@@ -42,6 +42,9 @@ pub struct Prosthesis {
     pub contact_material: ContactMaterial,
     /// Raw `[squat]` table of the manifest, for the simulation settings.
     pub squat_settings: Option<toml::Table>,
+    /// Ligament bundles of the manifest's `[ligaments]` (m, the bodies' model frames; empty
+    /// without one). The squat models them with `[squat] ligaments = "full"`.
+    pub ligaments: kneesim_ligament::LigamentModel,
 }
 
 /// Meshes of one or more files in file units, before conversion.
@@ -142,6 +145,12 @@ impl Prosthesis {
         }
         let (patella, landmarks) =
             context.landmarks(&anthropometry, &femur, &tibia, patella_file, generated)?;
+        let ligaments = crate::ligament_placement::ligament_model(
+            &manifest,
+            manifest_path,
+            &context.rotation,
+            &context.placements,
+        )?;
         Ok(Self {
             name: manifest
                 .name
@@ -157,6 +166,7 @@ impl Prosthesis {
             anthropometry,
             contact_material: manifest.contact,
             squat_settings: manifest.squat.clone(),
+            ligaments,
         })
     }
 

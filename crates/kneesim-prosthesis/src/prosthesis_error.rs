@@ -10,6 +10,14 @@ use crate::{FrameError, ManifestProblem, PlacementError};
 /// (where there is one) and says how to fix the input.
 #[derive(Debug, thiserror::Error)]
 pub enum ProsthesisError {
+    /// The manifest's `[ligaments]` cannot be used.
+    #[error("{}: [ligaments]: {source}", path.display())]
+    Ligaments {
+        /// The manifest.
+        path: PathBuf,
+        /// What is wrong, naming the bundle or wrap surface.
+        source: kneesim_ligament::LigamentError,
+    },
     /// The file could not be read.
     #[error("{}: cannot read: {source}", path.display())]
     Io {

@@ -5,7 +5,6 @@
 //! This is the only crate that touches rapier; [`SquatWorld`] is the seam.
 #![warn(missing_docs)]
 
-mod blankevoort1991_ligament;
 mod body_reading;
 mod compliant_contact_state;
 mod compliant_contacts;
@@ -18,7 +17,7 @@ mod contact_readings;
 mod descent_controller;
 mod health_monitor;
 mod knee_bodies;
-mod ligament;
+mod ligament_choice;
 mod ligament_forces;
 mod patellar_tendon;
 mod quadriceps;
@@ -29,7 +28,6 @@ mod squat_simulation;
 mod squat_world;
 mod surface_colliders;
 
-pub use blankevoort1991_ligament::Blankevoort1991Ligament;
 pub use compliant_contacts::{CompliantContacts, CompliantLoads};
 pub use contact_hook::ContactHook;
 pub use contact_joint::ContactJoint;
@@ -40,7 +38,9 @@ pub use contact_readings::ContactReadings;
 pub use descent_controller::DescentController;
 pub use health_monitor::{ENERGY_ALLOWANCE_J, FLEXION_RATE_WINDOW_S, HealthMonitor};
 pub use kneesim_contact::{AdamsStep, CullStatistics};
+pub use kneesim_ligament::Blankevoort1991Ligament;
 pub use kneesim_trajectory::HealthProblem;
+pub use ligament_choice::LigamentChoice;
 pub use squat_error::SquatError;
 pub use squat_settings::{Drive, HealthSettings, SolverSettings, SquatSettings};
 pub use squat_simulation::{

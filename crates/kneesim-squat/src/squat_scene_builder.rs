@@ -73,7 +73,7 @@ impl SquatSceneBuilder<'_> {
             &p.landmarks,
             p.anthropometry.patellar_tendon_length,
         );
-        let ligaments = LigamentForces::collaterals(&p.landmarks, self.seated, settings);
+        let ligaments = LigamentForces::new(p, self.seated, settings);
         let compliant = match settings.contact {
             ContactModel::ElasticFoundation => Some(CompliantContactState::insert(
                 &mut world,

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use kneesim_contact::ElasticFoundationSettings;
 
-use crate::{ContactModel, SquatError};
+use crate::{ContactModel, LigamentChoice, SquatError};
 
 /// How the knee is driven through the squat.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -230,8 +230,9 @@ pub struct SquatSettings {
     pub quadriceps_stiffness_n_per_mm: f64,
     /// Damping of all tendons and ligaments (N·s/mm); thesis 0.15.
     pub tendon_damping_ns_per_mm: f64,
-    /// Model the collateral ligaments (thesis 4.2.2.1).
-    pub ligaments: bool,
+    /// Which ligaments to model: `"none"` (the thesis's model), `"collaterals"` (thesis
+    /// 4.2.2.1) or `"full"` (the prosthesis's `[ligaments]` bundles) (default: `"none"`).
+    pub ligaments: LigamentChoice,
     /// Medial collateral ligament stiffness (N/mm); thesis 134.
     pub mcl_stiffness_n_per_mm: f64,
     /// Lateral collateral ligament stiffness (N/mm); thesis 114.
@@ -267,7 +268,7 @@ impl Default for SquatSettings {
             load_ramp_s: 0.03,
             quadriceps_stiffness_n_per_mm: 40.0,
             tendon_damping_ns_per_mm: 0.15,
-            ligaments: false,
+            ligaments: LigamentChoice::None,
             mcl_stiffness_n_per_mm: 134.0,
             lcl_stiffness_n_per_mm: 114.0,
             static_friction: 0.003,

@@ -3,13 +3,17 @@
 
 use std::time::Instant;
 
+use kneesim_ligament::KneeBody;
 use kneesim_prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
-use kneesim_trajectory::{BodyMasses, ForceRow, Sample, TRAJECTORY_FORMAT, Trajectory};
+use kneesim_trajectory::{
+    BodyMasses, ForceRow, LigamentBundleInfo, Sample, TRAJECTORY_FORMAT, Trajectory,
+};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    AdamsStep, DescentController, Drive, HealthMonitor, SquatError, SquatSettings, SquatWorld,
+    AdamsStep, DescentController, Drive, HealthMonitor, LigamentChoice, SquatError, SquatSettings,
+    SquatWorld,
 };
 
 /// Progress report, passed to the caller's callback about every 0.05 s of simulated time.
@@ -135,7 +139,20 @@ impl SquatSimulation {
             settings,
             start.quadriceps_length_m,
         )?;
-        let trajectory = new_trajectory(&p, settings, &start.seated, world.dt());
+        let mut trajectory = new_trajectory(&p, settings, &start.seated, world.dt());
+        if world.ligament_choice() == LigamentChoice::Full {
+            trajectory.ligament_bundles = world
+                .ligament_set()
+                .bundles
+                .iter()
+                .map(|b| LigamentBundleInfo {
+                    name: b.name.clone(),
+                    group: b.group.clone(),
+                    slack_length_m: b.law.slack_length_m,
+                    linear_stiffness_n: b.law.linear_stiffness_n,
+                })
+                .collect();
+        }
         let mut descent = Descent::new(&p, settings, &start, trajectory);
         let wall = Instant::now();
         while descent.t < descent.duration_s {
@@ -240,6 +257,7 @@ fn new_trajectory(
         samples: Vec::new(),
         aborted: None,
         pressure_maps: Vec::new(),
+        ligament_bundles: Vec::new(),
     }
 }
 
@@ -375,15 +393,15 @@ impl Descent {
         let quadriceps = world.quadriceps();
         let patellar_tendon = world.patellar_tendon();
         let ligs = world.ligaments();
+        let collaterals = world.ligament_choice() == LigamentChoice::Collaterals;
         let applied_load = Vector3::new(0.0, -load, 0.0);
         let acc = |v: Vector3<f64>, v0: Vector3<f64>| (v - v0) / dt;
         let quad_on_femur = (quadriceps.to - quadriceps.from).normalize() * quadriceps.force;
         let tendon_on_tibia =
             (patellar_tendon.to - patellar_tendon.from).normalize() * patellar_tendon.force;
-        let lig_on_femur: Vector3<f64> = ligs
-            .iter()
-            .map(|l| (l.to - l.from).normalize() * l.force)
-            .sum();
+        let lig_on_femur = world.ligament_net_force(KneeBody::Femur);
+        // 0 − F (not −F) so that no ligament gives +0, as the sum over none did.
+        let tibia_pull_on_ligaments = Vector3::zeros() - world.ligament_net_force(KneeBody::Tibia);
         let tf = c.medial.total_force() + c.lateral.total_force() + c.cam_post.total_force();
         let pf = c.patellofemoral.total_force();
         let [v_femur, v_tibia, _] = self.prev_velocities;
@@ -393,8 +411,8 @@ impl Descent {
             - pf
             - quad_on_femur
             - lig_on_femur;
-        let ankle_reaction =
-            a.tibia.mass * (acc(tibia.linvel, v_tibia) - g) + tf - tendon_on_tibia + lig_on_femur;
+        let ankle_reaction = a.tibia.mass * (acc(tibia.linvel, v_tibia) - g) + tf - tendon_on_tibia
+            + tibia_pull_on_ligaments;
         self.prev_velocities = [femur.linvel, tibia.linvel, patella.linvel];
         Sample {
             time: self.t,
@@ -407,8 +425,13 @@ impl Descent {
             patellofemoral: c.patellofemoral,
             quadriceps,
             patellar_tendon,
-            mcl: ligs.first().copied(),
-            lcl: ligs.get(1).copied(),
+            mcl: collaterals.then(|| ligs.first().copied()).flatten(),
+            lcl: collaterals.then(|| ligs.get(1).copied()).flatten(),
+            ligaments: if collaterals {
+                Vec::new()
+            } else {
+                ligs.to_vec()
+            },
             applied_load,
             hip_reaction,
             ankle_reaction,

@@ -108,8 +108,10 @@ impl SquatWorld {
             (bodies.femur, bodies.patella),
         );
         self.apply_load(load);
-        self.ligaments
-            .apply(&mut self.world, (bodies.femur, bodies.tibia));
+        self.ligaments.apply(
+            &mut self.world,
+            [bodies.femur, bodies.tibia, bodies.patella],
+        );
         if let Some(compliant) = self.compliant.as_mut() {
             compliant.apply(&mut self.world, &bodies);
         }
@@ -166,9 +168,25 @@ impl SquatWorld {
             .state(&self.world, &self.landmarks, (self.tibia, self.patella))
     }
 
-    /// Ligament states of the last step (empty without ligaments).
+    /// Ligament bundle states of the last step, in the order of
+    /// [`ligament_set`](Self::ligament_set)'s bundles (empty without ligaments).
     pub fn ligaments(&self) -> &[ForceElementState] {
         self.ligaments.states()
+    }
+
+    /// The ligament bundles modelled (`[squat] ligaments`), slack lengths resolved.
+    pub fn ligament_set(&self) -> &kneesim_ligament::LigamentSet {
+        self.ligaments.set()
+    }
+
+    /// Which ligaments are modelled.
+    pub fn ligament_choice(&self) -> crate::LigamentChoice {
+        self.ligaments.choice()
+    }
+
+    /// Net force of all ligament bundles on `body` in the last step (N, world).
+    pub fn ligament_net_force(&self, body: kneesim_ligament::KneeBody) -> nalgebra::Vector3<f64> {
+        self.ligaments.net_force_n(body)
     }
 
     /// Contact forces and points of the last step, as forces on the femur: the compliant

@@ -22,5 +22,7 @@ pub use force_table::ForceRow;
 pub use health_problem::HealthProblem;
 pub use pressure_map::{PressureElement, PressureMap};
 pub use sample::Sample;
-pub use trajectory::{BodyMasses, MAX_TRAJECTORY_BYTES, TRAJECTORY_FORMAT, Trajectory};
+pub use trajectory::{
+    BodyMasses, LigamentBundleInfo, MAX_TRAJECTORY_BYTES, TRAJECTORY_FORMAT, Trajectory,
+};
 pub use trajectory_error::TrajectoryError;

@@ -33,6 +33,12 @@ pub struct Sample {
     pub mcl: Option<ForceElementState>,
     /// Lateral collateral ligament, when modelled.
     pub lcl: Option<ForceElementState>,
+    /// The ligament bundles (`[squat] ligaments = "full"`), in the order of
+    /// [`Trajectory::ligament_bundles`](crate::Trajectory::ligament_bundles): `from` the
+    /// first path point and `to` the last (world, m), the path's length (m), lengthening
+    /// speed (m/s), slack length (m) and tension (N). Strain is `length/rest_length − 1`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ligaments: Vec<ForceElementState>,
     /// Applied body-weight load at the hip (N, world).
     pub applied_load: Vector3<f64>,
     /// Force of the hip line constraint on the femur (N, world).

@@ -57,6 +57,37 @@ pub struct Trajectory {
     /// Contact pressure fields at chosen flexions (compliant contact only).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub pressure_maps: Vec<PressureMap>,
+    /// The ligament bundles each sample's `ligaments` lists, in that order (empty unless
+    /// `[squat] ligaments = "full"`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ligament_bundles: Vec<LigamentBundleInfo>,
+}
+
+/// A recorded ligament bundle's identity and slack length.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LigamentBundleInfo {
+    /// Bundle name (`"PCLal"`).
+    pub name: String,
+    /// Structure it belongs to (`"PCL"`); forces are summed per group in reports.
+    pub group: String,
+    /// Slack length (m).
+    pub slack_length_m: f64,
+    /// Linear stiffness (N per unit strain).
+    pub linear_stiffness_n: f64,
+}
+
+impl Trajectory {
+    /// The ligament groups in order of first appearance, with the indices of their bundles.
+    pub fn ligament_groups(&self) -> Vec<(String, Vec<usize>)> {
+        let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
+        for (i, b) in self.ligament_bundles.iter().enumerate() {
+            match groups.iter_mut().find(|(g, _)| *g == b.group) {
+                Some((_, v)) => v.push(i),
+                None => groups.push((b.group.clone(), vec![i])),
+            }
+        }
+        groups
+    }
 }
 
 /// Contact-loss window used when the recorded settings do not say (s): the squat's default

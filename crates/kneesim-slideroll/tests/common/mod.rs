@@ -149,6 +149,7 @@ pub fn trajectory_at(scene: &Scene, times: &[f64]) -> Trajectory {
                 patellar_tendon: element(),
                 mcl: None,
                 lcl: None,
+                ligaments: Vec::new(),
                 applied_load: Vector3::zeros(),
                 hip_reaction: Vector3::zeros(),
                 ankle_reaction: Vector3::zeros(),
@@ -172,6 +173,7 @@ pub fn trajectory_at(scene: &Scene, times: &[f64]) -> Trajectory {
         samples,
         aborted: None,
         pressure_maps: Vec::new(),
+        ligament_bundles: Vec::new(),
     }
 }
 

@@ -172,6 +172,7 @@ pub fn sample(time: f64, femur: BodyState, tibia: BodyState, medial: ContactSet)
         patellar_tendon: none,
         mcl: None,
         lcl: None,
+        ligaments: Vec::new(),
         applied_load: Vector3::zeros(),
         hip_reaction: Vector3::zeros(),
         ankle_reaction: Vector3::zeros(),
@@ -197,6 +198,7 @@ pub fn trajectory(name: &str, r: f64, samples: Vec<Sample>) -> Trajectory {
         samples,
         aborted: None,
         pressure_maps: Vec::new(),
+        ligament_bundles: Vec::new(),
     }
 }
 
