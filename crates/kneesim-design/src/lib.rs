@@ -16,6 +16,7 @@ mod j_curve;
 mod patellar_design;
 mod prosthesis_design;
 mod resolution;
+mod stand_in_ligaments;
 mod swept_solid;
 mod tibial_design;
 

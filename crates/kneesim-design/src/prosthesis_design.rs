@@ -13,6 +13,7 @@ use kneesim_prosthesis::{
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::stand_in_ligaments::{Attachments, stand_in_ligaments};
 use crate::{
     CamDesign, CoronalProfile, DesignError, DishDesign, FemoralClearance, FemoralDesign,
     FemoralShell, InsertLayout, JArc, JCurve, PatellarDesign, PostDesign, Resolution, TibialDesign,
@@ -474,6 +475,8 @@ impl ProsthesisDesign {
             lateral_epicondyle: mm(Point3::new(-ms * hw, 0.0, 0.0) + f),
             hip: None,
         };
+        let tibia = self.tibia_landmarks();
+        let ligaments = self.ligaments(&fem, &tibia);
         Manifest {
             name: Some(self.name.clone()),
             description: Some(self.description.clone()),
@@ -482,11 +485,50 @@ impl ProsthesisDesign {
             stl: Some(format!("{}.stl", self.name).into()),
             landmarks: LandmarkOverrides {
                 femur: fem,
-                tibia: self.tibia_landmarks(),
+                tibia,
                 patella: self.patella_landmarks(apex, base, n),
             },
+            ligaments,
             ..Manifest::default()
         }
+    }
+
+    /// The condyles' centre of curvature at 90° of flexion, x midway (mm, file frame).
+    fn flexion_facet_centre_mm(&self) -> [f64; 3] {
+        let c = self.femur.crest_centre(0.0, deg(90.0)) + self.femur_offset();
+        manifest_mm(c).unwrap_or_default()
+    }
+
+    /// The stand-in's ligament bundles (mm): [`stand_in_ligaments`] at this design's dwell
+    /// points, epicondyles and collateral insertions.
+    fn ligaments(
+        &self,
+        fem: &FemurLandmarkOverrides,
+        tibia: &TibiaLandmarkOverrides,
+    ) -> kneesim_ligament::LigamentsTable {
+        let (Some(m), Some(l)) = (tibia.medial_dwell, tibia.lateral_dwell) else {
+            return Default::default();
+        };
+        let points = (
+            fem.medial_epicondyle,
+            fem.lateral_epicondyle,
+            tibia.mcl_insertion,
+            tibia.lcl_insertion,
+        );
+        let (Some(me), Some(le), Some(mi), Some(li)) = points else {
+            return Default::default();
+        };
+        let at = Attachments {
+            joint_centre: [
+                0.5 * (m[0] + l[0]),
+                0.5 * (m[1] + l[1]),
+                0.5 * (m[2] + l[2]),
+            ],
+            flexion_facet_centre: self.flexion_facet_centre_mm(),
+            epicondyles: [me, le],
+            collateral_insertions: [mi, li],
+        };
+        stand_in_ligaments(self.side, &at, self.family == Family::PosteriorStabilised)
     }
 
     /// The tibia's landmarks for the manifest (mm): the dwell points and the same offsets
