@@ -424,7 +424,7 @@ fn library_error(path: &Path, expect: &Expect) -> Result<String, String> {
         (Expect::Load(_), Ok(_)) => Err("loaded".into()),
         (Expect::Settings(_), Err(e)) => Err(format!("did not load: {e}")),
         (Expect::Settings(ok), Ok(p)) => {
-            let table = p.squat_settings.clone().unwrap_or_default();
+            let table = p.squat_settings.clone().unwrap_or_default().into_table();
             match SquatSettings::from_toml_table(&table).and_then(|s| s.validate()) {
                 Err(e) if ok(&e) => Ok(e.to_string()),
                 Err(e) => Err(format!("wrong error: {e:?}")),

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use kneesim_prosthesis::{Manifest, Prosthesis, ProsthesisError, SegmentOverrides};
+use kneesim_prosthesis::{Manifest, ManifestInput, Prosthesis, ProsthesisError, SegmentOverrides};
 use sha2::{Digest, Sha256};
 
 /// A prosthesis input (`.stl`, with its optional sidecar `name.toml`, or a `.toml` manifest).
@@ -83,7 +83,13 @@ impl ProsthesisSource {
         let (mut manifest, manifest_path) = self.manifest()?;
         overlay(&mut manifest.segments, segments);
         let base = self.path.parent().unwrap_or(Path::new("."));
-        Prosthesis::from_manifest(manifest, &manifest_path, base, &self.stem(), &self.path)
+        Prosthesis::from_manifest(ManifestInput {
+            manifest,
+            manifest_path: &manifest_path,
+            base,
+            default_name: &self.stem(),
+            source: &self.path,
+        })
     }
 
     /// SHA-256 (hex) over the bytes of every file the prosthesis was read from: the input,

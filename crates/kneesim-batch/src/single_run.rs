@@ -63,7 +63,7 @@ fn prepare(plan: &Plan, spec: &RunSpec) -> Result<(SquatJob, String), String> {
         .load(&spec.segments)
         .map_err(|e| format!("loading {}: {}", spec.prosthesis.display(), error_chain(&e)))?;
     let settings = spec
-        .settings(prosthesis.squat_settings.as_ref())
+        .settings(prosthesis.squat_settings.as_ref().map(|t| t.as_table()))
         .map_err(|e| format!("settings of {}: {e}", spec.prosthesis.display()))?;
     let sha = source
         .sha256(&prosthesis)

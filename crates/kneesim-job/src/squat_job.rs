@@ -115,7 +115,9 @@ impl SquatJob {
             source: Box::new(source),
         };
         let settings = match &prosthesis.squat_settings {
-            Some(table) => SquatSettings::from_toml_table(table).map_err(settings_error)?,
+            Some(table) => {
+                SquatSettings::from_toml_table(table.as_table()).map_err(settings_error)?
+            }
             None => SquatSettings::default(),
         };
         settings.validate().map_err(settings_error)?;

@@ -17,6 +17,8 @@ mod frame;
 mod generated_patella;
 mod landmark_detection;
 mod manifest;
+mod manifest_context;
+mod manifest_input;
 mod manifest_problem;
 mod mesh_cast;
 mod mesh_distance;
@@ -26,8 +28,11 @@ mod numerics;
 pub mod parry_bridge;
 mod patella_balance;
 mod placement;
+mod plausibility_checks;
 mod prosthesis;
 mod prosthesis_error;
+mod raw_components;
+mod raw_squat_table;
 mod seating;
 mod shell_classifier;
 mod units;
@@ -52,6 +57,7 @@ pub use manifest::{
     ComponentFiles, FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides,
     PatellaSource, SegmentOverrides, TibiaLandmarkOverrides,
 };
+pub use manifest_input::ManifestInput;
 pub use manifest_problem::ManifestProblem;
 pub use model_check::ModelCheck;
 pub use multibody_layout::{ContactSpec, ForceElementSpec, JointSpec, MultibodyLayout};
@@ -59,6 +65,7 @@ pub use patella_balance::PatellaBalance;
 pub use placement::{Placement, PlacementError, Placements, xyz_body_fixed};
 pub use prosthesis::Prosthesis;
 pub use prosthesis_error::ProsthesisError;
+pub use raw_squat_table::RawSquatTable;
 pub use seating::{SeatedPose, SeatingSettings};
 pub use shell_classifier::{ClassifiedShells, STRAY_SHELL_GAP_RELATIVE, classify_shells};
 pub use units::Units;
