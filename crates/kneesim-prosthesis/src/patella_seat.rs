@@ -1,0 +1,232 @@
+//! [`PatellaSeat`]: stage 2 of the seating — the patella on the femoral trochlea with the
+//! patellar tendon at its length, at the tilt where quadriceps, tendon and contact balance.
+
+use std::cell::Cell;
+
+use nalgebra::{Isometry3, Point3, Translation3, Vector3};
+
+use crate::mesh_cast::{MeshCast, Touch};
+use crate::mesh_distance::MeshDistance;
+use crate::numerics::{refine, root, root_near};
+use crate::seating::{ROOT_TOLERANCE, SeatingShapes, rotation_about};
+use crate::{Landmarks, PatellaBalance, Prosthesis, ProsthesisError, SeatingSettings};
+
+/// How far the patella is backed off the femur before it is cast onto it (m); the cast
+/// reaches twice as far.
+const PATELLA_BACK_OFF_M: f64 = 0.03;
+
+/// Bracket width at which the patella's equilibrium tilt is final (rad, 0.0001°).
+const TILT_TOLERANCE: f64 = 2e-6;
+
+/// Equal intervals of the tilt range sampled for a restoring zero of the patella's moment.
+const TILT_SCAN_STEPS: usize = 12;
+
+/// Equal intervals of the range along the trochlea scanned for the untilted patella's tendon
+/// length (10° each over the default ±90°).
+const TROCHLEA_SCAN_TILT_SCAN_STEPS: usize = 18;
+
+/// Step (degrees) of the search for the tendon's length near the last rotation found, once the
+/// patella is tilted.
+const TROCHLEA_NEAR_STEP_DEG: f64 = 2.0;
+
+/// The patella seated on the femoral trochlea.
+pub(crate) struct PatellaSeat {
+    /// Patella pose.
+    pub pose: Isometry3<f64>,
+    /// Femur–patella distance (m).
+    pub gap: f64,
+    /// Patellar tendon length at this pose (m).
+    pub tendon_length: f64,
+    /// Equilibrium tilt about the dome apex (rad), 0 if none was found.
+    pub tilt: f64,
+    /// The patella's sagittal statics at this pose.
+    pub balance: PatellaBalance,
+}
+
+/// The tilt in `[-range, range]` nearest 0 where the patella's moment vanishes with the
+/// moment restoring (falling through zero as the tilt grows) and both the tendon and the
+/// contact pushing/pulling the right way; `None` if there is none.
+fn stable_balance(range: f64, balance: &dyn Fn(f64) -> Option<PatellaBalance>) -> Option<f64> {
+    let mut moment = |tilt: f64| {
+        balance(tilt)
+            .filter(PatellaBalance::is_physical)
+            .map_or(f64::NAN, |b| b.moment_arm)
+    };
+    let xs: Vec<f64> = (0..=TILT_SCAN_STEPS)
+        .map(|i| -range + 2.0 * range * i as f64 / TILT_SCAN_STEPS as f64)
+        .collect();
+    let ms: Vec<f64> = xs.iter().map(|&x| moment(x)).collect();
+    let mut best: Option<f64> = None;
+    for i in 0..TILT_SCAN_STEPS {
+        let (m0, m1) = (ms[i], ms[i + 1]);
+        if m0.is_finite() && m1.is_finite() && m0 >= 0.0 && m1 < 0.0 {
+            let x = refine(xs[i], m0, xs[i + 1], m1, TILT_TOLERANCE, &mut moment);
+            if best.is_none_or(|b| x.abs() < b.abs()) {
+                best = Some(x);
+            }
+        }
+    }
+    best
+}
+
+/// The patella placed on the femur: carried with it, rotated about the femoral flexion axis
+/// through the knee centre by `beta`, tilted about its dome apex by `tilt`, and cast onto the
+/// femur towards the knee centre.
+struct PatellaCast<'a> {
+    p: &'a Prosthesis,
+    mesh: MeshCast<'a>,
+    femur: Isometry3<f64>,
+    knee_w: Point3<f64>,
+}
+
+impl PatellaCast<'_> {
+    /// The patella's pose touching the femur and the touch (world), if it touches.
+    fn place(&self, beta: f64, tilt: f64) -> Option<(Isometry3<f64>, Touch)> {
+        let lm = &self.p.landmarks;
+        let (femur, knee_w) = (self.femur, self.knee_w);
+        let carried = rotation_about(knee_w, Vector3::x(), beta) * femur;
+        let pose = rotation_about(carried * lm.patella.dome_apex, Vector3::x(), tilt) * carried;
+        let apex = pose * lm.patella.dome_apex;
+        let dir_w = (knee_w - apex).try_normalize(1e-12)?;
+        // Backed off far enough to clear the femur whatever the tilt (the dome's rim moves
+        // by at most its radius).
+        let back_w = Translation3::from(-dir_w * PATELLA_BACK_OFF_M) * pose;
+        let dir_f = femur.inverse_transform_vector(&dir_w);
+        // `cast_touch` holds `fixed` at identity, so the patella is cast in the femur's frame.
+        let touch = self
+            .mesh
+            .touch(&(femur.inverse() * back_w), dir_f, 2.0 * PATELLA_BACK_OFF_M)
+            .filter(|t| t.distance > 0.0)?;
+        let touch_w = Touch {
+            point: femur * touch.point,
+            normal: femur * touch.normal,
+            ..touch
+        };
+        Some((Translation3::from(dir_w * touch.distance) * back_w, touch_w))
+    }
+}
+
+/// The patella kept at the tendon's length: for each tilt, the rotation along the trochlea at
+/// which the tendon (patellar attachment to tibial tuberosity) has its length, searched near
+/// the last one found (a small change of tilt moves the attachment by millimetres).
+struct TendonSearch<'a> {
+    cast: PatellaCast<'a>,
+    landmarks: &'a Landmarks,
+    /// The tendon's length (m).
+    length: f64,
+    /// Search range along the trochlea, ± (rad).
+    range: f64,
+    /// The last rotation along the trochlea found (rad); `None` if the untilted search failed.
+    last_beta: Cell<Option<f64>>,
+}
+
+impl<'a> TendonSearch<'a> {
+    /// The search, started from the untilted patella's rotation.
+    fn new(cast: PatellaCast<'a>, landmarks: &'a Landmarks, length: f64, range: f64) -> Self {
+        let search = Self {
+            cast,
+            landmarks,
+            length,
+            range,
+            last_beta: Cell::new(None),
+        };
+        let untilted = root(
+            -range,
+            range,
+            TROCHLEA_SCAN_TILT_SCAN_STEPS,
+            ROOT_TOLERANCE,
+            &mut |beta| search.residual(beta, 0.0),
+        );
+        search.last_beta.set(untilted);
+        search
+    }
+
+    /// Tendon length (m) with the patella at `q`.
+    fn tendon(&self, q: &Isometry3<f64>) -> f64 {
+        let lm = self.landmarks;
+        (q * lm.patella.tendon_attachment - lm.tibia.tuberosity).norm()
+    }
+
+    /// Tendon length less its length (m) with the patella placed at `beta`, `tilt`; NaN if it
+    /// does not touch.
+    fn residual(&self, beta: f64, tilt: f64) -> f64 {
+        self.cast
+            .place(beta, tilt)
+            .map_or(f64::NAN, |(q, _)| self.tendon(&q) - self.length)
+    }
+
+    /// The patella at `tilt` on the trochlea with the tendon at its length, and its touch.
+    fn on_tendon(&self, tilt: f64) -> Option<(Isometry3<f64>, Touch)> {
+        let beta = root_near(
+            self.last_beta.get()?,
+            (TROCHLEA_NEAR_STEP_DEG.to_radians(), ROOT_TOLERANCE),
+            -self.range,
+            self.range,
+            &mut |beta| self.residual(beta, tilt),
+        )?;
+        self.last_beta.set(Some(beta));
+        self.cast.place(beta, tilt)
+    }
+
+    /// The patella's statics at `tilt` on the tendon; the quadriceps pulls towards where its
+    /// path leaves the femur.
+    fn balance(&self, tilt: f64) -> Option<PatellaBalance> {
+        let (lm, femur) = (self.landmarks, self.cast.femur);
+        self.on_tendon(tilt).map(|(q, touch)| {
+            PatellaBalance::of(
+                q * lm.patella.quadriceps_attachment,
+                femur * lm.quadriceps_path(&femur, &q).departure,
+                q * lm.patella.tendon_attachment,
+                lm.tibia.tuberosity,
+                touch.point,
+                touch.normal,
+            )
+        })
+    }
+}
+
+impl PatellaSeat {
+    /// Stage 2: the patella carried with the femur, rotated along the trochlea about the
+    /// flexion axis and tilted about its dome apex, cast onto the femur; for each tilt the
+    /// tendon length fixes the rotation, and the tilt is the one where quadriceps, tendon and
+    /// contact balance.
+    pub(crate) fn find(
+        p: &Prosthesis,
+        sh: &SeatingShapes,
+        s: &SeatingSettings,
+        femur: &Isometry3<f64>,
+    ) -> Result<Self, ProsthesisError> {
+        let err = |m: String| ProsthesisError::Seating(format!("{}: {m}", p.name));
+        let lm = &p.landmarks;
+        let femur = *femur;
+        let length = p.anthropometry.patellar_tendon_length;
+        let cast = PatellaCast {
+            p,
+            mesh: MeshCast::new(&sh.patella, &sh.femur, s.contact_gap),
+            femur,
+            knee_w: femur * lm.femur.knee_centre(),
+        };
+        let search = TendonSearch::new(cast, lm, length, s.patella_range_deg.to_radians());
+        let untilted = search.balance(0.0).ok_or_else(|| {
+            err(format!(
+                "the patellar tendon cannot reach its length {:.1} mm with the patella on the trochlea: set [segments] patellar_tendon_length_m or the tibial tuberosity landmark",
+                length * 1e3
+            ))
+        })?;
+        let tilt_range = s.patella_tilt_range_deg.to_radians();
+        let tilt = stable_balance(tilt_range, &|t| search.balance(t)).unwrap_or(0.0);
+        let (patella, _) = search
+            .on_tendon(tilt)
+            .ok_or_else(|| err("patella lost the trochlea".into()))?;
+        let balance = search.balance(tilt).unwrap_or(untilted);
+        let tendon_length = search.tendon(&patella);
+        let gap = MeshDistance::new(&sh.patella, &sh.femur).distance(&(femur.inverse() * patella));
+        Ok(Self {
+            pose: patella,
+            gap,
+            tendon_length,
+            tilt,
+            balance,
+        })
+    }
+}
