@@ -15,6 +15,7 @@ mod contact_linearisation;
 mod contact_model;
 mod contact_reader;
 mod contact_readings;
+mod descent;
 mod descent_controller;
 mod drive;
 mod health_monitor;
@@ -31,6 +32,7 @@ mod squat_scene_builder;
 mod squat_settings;
 mod squat_simulation;
 mod squat_world;
+mod start_state;
 mod surface_colliders;
 
 pub use blankevoort1991_ligament::Blankevoort1991Ligament;
