@@ -3,12 +3,9 @@
 use std::path::Path;
 
 use kneesim_mesh::SurfaceMesh;
-use nalgebra::{Point3, Vector2, Vector3};
+use nalgebra::{Point3, Vector3};
 
-use crate::{
-    Anthropometry, CircleFit, ComponentKind, FemurLandmarks, LandmarkOverrides, Landmarks,
-    PatellaLandmarks, ProsthesisError, Side, TibiaLandmarks, WrapCylinder,
-};
+use crate::{Anthropometry, ComponentKind, LandmarkOverrides, Landmarks, ProsthesisError, Side};
 
 /// Height of the tibial tuberosity below the dwell level (m).
 pub const TUBEROSITY_DEPTH: f64 = 0.035;
@@ -41,7 +38,7 @@ pub const QUADRICEPS_TENDON_HALF_THICKNESS: f64 = 0.0035;
 pub const PATELLA_CENTRE_DEPTH: f64 = 0.006;
 
 /// Triangles of `mesh` as (centroid, unit normal, area).
-fn facets(mesh: &SurfaceMesh) -> Vec<(Point3<f64>, Vector3<f64>, f64)> {
+pub(crate) fn facets(mesh: &SurfaceMesh) -> Vec<(Point3<f64>, Vector3<f64>, f64)> {
     (0..mesh.triangle_count())
         .filter_map(|i| {
             let an = mesh.triangle_area_normal(i);
@@ -53,7 +50,7 @@ fn facets(mesh: &SurfaceMesh) -> Vec<(Point3<f64>, Vector3<f64>, f64)> {
 
 /// Area-weighted centroid of the facets selected by `keep` that lie within `band` of the
 /// extreme value of `key` (minimum).
-fn extreme_patch(
+pub(crate) fn extreme_patch(
     f: &[(Point3<f64>, Vector3<f64>, f64)],
     keep: impl Fn(&Point3<f64>, &Vector3<f64>) -> bool,
     key: impl Fn(&Point3<f64>) -> f64,
@@ -94,7 +91,7 @@ pub struct LandmarkInputs<'a> {
 }
 
 impl LandmarkInputs<'_> {
-    fn err(
+    pub(crate) fn err(
         &self,
         component: &'static str,
         landmark: &'static str,
@@ -108,332 +105,13 @@ impl LandmarkInputs<'_> {
         }
     }
 
-    fn pick(&self, kind: ComponentKind, o: Option<[f64; 3]>) -> Option<Point3<f64>> {
+    pub(crate) fn pick(&self, kind: ComponentKind, o: Option<[f64; 3]>) -> Option<Point3<f64>> {
         o.map(|p| (self.to_model)(kind, p))
     }
-
-    /// The tibial sagittal mid-plane (x of the tibia's bounding-box centre, m) and the
-    /// bounding box.
-    fn tibia_box(&self, tibia: &SurfaceMesh) -> Result<kneesim_mesh::Aabb, ProsthesisError> {
-        tibia
-            .aabb()
-            .ok_or_else(|| self.err("tibia", "medial_dwell", "empty mesh"))
-    }
-
-    /// Femur landmarks (m, model frame); `mid` is the tibial mid-plane's x.
-    pub fn femur(&self, femur: &SurfaceMesh, mid: f64) -> Result<FemurLandmarks, ProsthesisError> {
-        let ff = facets(femur);
-        let fbox = femur
-            .aabb()
-            .ok_or_else(|| self.err("femur", "medial_condyle", "empty mesh"))?;
-        let ms = self.side.medial_sign();
-        let o = &self.overrides.femur;
-        let pick = |v| self.pick(ComponentKind::Femur, v);
-        let medial_condyle =
-            self.femoral_condyle(&ff, mid, ms, o.medial_condyle, "medial_condyle")?;
-        let lateral_condyle =
-            self.femoral_condyle(&ff, mid, -ms, o.lateral_condyle, "lateral_condyle")?;
-        let medial_condyle_centre = self.condyle_centre_of(
-            &ff,
-            medial_condyle,
-            o.medial_condyle_centre,
-            "medial_condyle_centre",
-        )?;
-        let lateral_condyle_centre = self.condyle_centre_of(
-            &ff,
-            lateral_condyle,
-            o.lateral_condyle_centre,
-            "lateral_condyle_centre",
-        )?;
-        let knee = nalgebra::center(&medial_condyle_centre, &lateral_condyle_centre);
-        let trochlear_groove = self.trochlear_groove(&ff, mid, o.trochlear_groove)?;
-        let epicondyle = |s: f64, c: Point3<f64>| {
-            Point3::new(if s > 0.0 { fbox.max.x } else { fbox.min.x }, c.y, c.z)
-        };
-        let quadriceps_wrap = self.quadriceps_wrap(&ff, mid, knee)?;
-        Ok(FemurLandmarks {
-            medial_condyle,
-            lateral_condyle,
-            medial_condyle_centre,
-            lateral_condyle_centre,
-            trochlear_groove,
-            quadriceps_origin: pick(o.quadriceps_origin).unwrap_or(
-                knee + Vector3::new(0.0, QUADRICEPS_ORIGIN_HEIGHT, QUADRICEPS_ORIGIN_ANTERIOR),
-            ),
-            quadriceps_wrap,
-            medial_epicondyle: pick(o.medial_epicondyle)
-                .unwrap_or(epicondyle(ms, medial_condyle_centre)),
-            lateral_epicondyle: pick(o.lateral_epicondyle)
-                .unwrap_or(epicondyle(-ms, lateral_condyle_centre)),
-            hip: pick(o.hip).unwrap_or(knee + Vector3::y() * self.anthropometry.femur_length),
-        })
-    }
-
-    /// The distal point of the femoral condyle on side `s` of the tibial mid-plane `x = mid`
-    /// (`s` > 0 towards +x; m, model frame): the manifest's point, or the lowest patch of
-    /// downward-facing facets there.
-    fn femoral_condyle(
-        &self,
-        ff: &[(Point3<f64>, Vector3<f64>, f64)],
-        mid: f64,
-        s: f64,
-        given: Option<[f64; 3]>,
-        name: &'static str,
-    ) -> Result<Point3<f64>, ProsthesisError> {
-        self.pick(ComponentKind::Femur, given)
-            .or_else(|| {
-                extreme_patch(
-                    ff,
-                    |c, n| n.y < -0.9 && (c.x - mid) * s > 0.0,
-                    |c| c.y,
-                    3e-4,
-                )
-            })
-            .ok_or_else(|| {
-                self.err(
-                    "femur",
-                    name,
-                    "no downward-facing facet on that side of the tibial mid-plane",
-                )
-            })
-    }
-
-    /// The centre of the sagittal circle of the condyle through its distal point `p` (m,
-    /// model frame): the manifest's point, or [`condyle_centre`] fitted to the distal facets.
-    fn condyle_centre_of(
-        &self,
-        ff: &[(Point3<f64>, Vector3<f64>, f64)],
-        p: Point3<f64>,
-        given: Option<[f64; 3]>,
-        name: &'static str,
-    ) -> Result<Point3<f64>, ProsthesisError> {
-        match self.pick(ComponentKind::Femur, given) {
-            Some(c) => Ok(c),
-            None => condyle_centre(ff, p).ok_or_else(|| {
-                self.err(
-                    "femur",
-                    name,
-                    "too few distal facets to fit the sagittal condyle circle",
-                )
-            }),
-        }
-    }
-
-    /// The deepest point of the trochlear groove (m, model frame): the manifest's point, or
-    /// the most anterior-facing facet within 2 mm of the mid-plane `x = mid`.
-    fn trochlear_groove(
-        &self,
-        ff: &[(Point3<f64>, Vector3<f64>, f64)],
-        mid: f64,
-        given: Option<[f64; 3]>,
-    ) -> Result<Point3<f64>, ProsthesisError> {
-        match self.pick(ComponentKind::Femur, given) {
-            Some(p) => Ok(p),
-            None => ff
-                .iter()
-                .filter(|(c, n, _)| (c.x - mid).abs() < 2e-3 && n.z > 0.9)
-                .max_by(|a, b| a.1.z.total_cmp(&b.1.z))
-                .map(|(c, _, _)| *c)
-                .ok_or_else(|| {
-                    self.err(
-                        "femur",
-                        "trochlear_groove",
-                        "no anterior-facing facet near the mid-plane",
-                    )
-                }),
-        }
-    }
-
-    /// The quadriceps wrap cylinder (m, model frame): the manifest's
-    /// `quadriceps_wrap_centre`/`quadriceps_wrap_radius` (both or neither), or
-    /// [`trochlear_cylinder`] fitted to the femur.
-    fn quadriceps_wrap(
-        &self,
-        ff: &[(Point3<f64>, Vector3<f64>, f64)],
-        mid: f64,
-        knee: Point3<f64>,
-    ) -> Result<WrapCylinder, ProsthesisError> {
-        let o = &self.overrides.femur;
-        match (o.quadriceps_wrap_centre, o.quadriceps_wrap_radius) {
-            (Some(c), Some(r)) if r.is_finite() && r >= 0.0 => {
-                let centre = (self.to_model)(ComponentKind::Femur, c);
-                // The model frame differs from the file's by a rigid motion and a scale.
-                let rim = (self.to_model)(ComponentKind::Femur, [c[0] + r, c[1], c[2]]);
-                Ok(WrapCylinder::new(centre, (rim - centre).norm()))
-            }
-            (None, None) => trochlear_cylinder(ff, mid, knee).ok_or_else(|| {
-                self.err(
-                    "femur",
-                    "quadriceps_wrap_centre",
-                    "too few anterior-distal facets near the mid-plane to fit the trochlear \
-                     groove; give quadriceps_wrap_centre and quadriceps_wrap_radius (radius 0 \
-                     for a straight quadriceps)",
-                )
-            }),
-            _ => Err(self.err(
-                "femur",
-                "quadriceps_wrap_radius",
-                "give quadriceps_wrap_centre and quadriceps_wrap_radius together (the radius \
-                 finite and ≥ 0)",
-            )),
-        }
-    }
-
-    /// Tibia landmarks (m, model frame).
-    pub fn tibia(&self, tibia: &SurfaceMesh) -> Result<TibiaLandmarks, ProsthesisError> {
-        let tbox = self.tibia_box(tibia)?;
-        let mid = tbox.center().x;
-        let ms = self.side.medial_sign();
-        let o = &self.overrides.tibia;
-        let pick = |v| self.pick(ComponentKind::Tibia, v);
-        let up = self.tibia_up;
-        let boundary = boundary_vertices(tibia);
-        let dwell = |s: f64, given: Option<[f64; 3]>, name: &'static str| {
-            if let Some(p) = pick(given) {
-                return Ok(p);
-            }
-            let on_side =
-                |c: &Point3<f64>, n: &Vector3<f64>| n.dot(&up) > 0.9 && (c.x - mid) * s > 0.0;
-            let Some(lowest) = lowest_patch(tibia, &on_side, &up, 3e-4) else {
-                return Err(self.err(
-                    "tibia",
-                    name,
-                    "no upward-facing facet on that side of the mid-plane",
-                ));
-            };
-            if !boundary.is_empty() && patch_on_boundary(tibia, &on_side, &up, 3e-4, &boundary) {
-                return Err(self.err(
-                    "tibia",
-                    name,
-                    "the lowest upward-facing point on that side lies on the edge of the open surface, so it is not the bottom of a dish (the insert may be cut off there, or tilted in the file)",
-                ));
-            }
-            Ok(lowest)
-        };
-        let medial_dwell = dwell(ms, o.medial_dwell, "medial_dwell")?;
-        let lateral_dwell = dwell(-ms, o.lateral_dwell, "lateral_dwell")?;
-        let plateau = nalgebra::center(&medial_dwell, &lateral_dwell);
-        let half_width = 0.5 * tbox.extent().x;
-        Ok(TibiaLandmarks {
-            medial_dwell,
-            lateral_dwell,
-            tuberosity: pick(o.tuberosity).unwrap_or(Point3::new(
-                mid,
-                plateau.y - TUBEROSITY_DEPTH,
-                tbox.max.z + TUBEROSITY_ANTERIOR,
-            )),
-            mcl_insertion: pick(o.mcl_insertion).unwrap_or(Point3::new(
-                mid + ms * (half_width - 0.004),
-                plateau.y - 0.055,
-                tbox.center().z + 0.005,
-            )),
-            lcl_insertion: pick(o.lcl_insertion).unwrap_or(Point3::new(
-                mid - ms * (half_width + 0.002),
-                plateau.y - 0.025,
-                tbox.center().z - 0.012,
-            )),
-            ankle: pick(o.ankle)
-                .unwrap_or(plateau - Vector3::y() * self.anthropometry.tibia_length),
-        })
-    }
-
-    /// Patella landmarks (m, model frame).
-    pub fn patella(&self, patella: &SurfaceMesh) -> Result<PatellaLandmarks, ProsthesisError> {
-        let o = &self.overrides.patella;
-        let pick = |v| self.pick(ComponentKind::Patella, v);
-        let pf = facets(patella);
-        let mut base = extreme_patch(&pf, |_, n| n.z > 0.5, |c| -c.z, 1e-3);
-        let mut base_normal = {
-            let (mut acc, mut w) = (Vector3::zeros(), 0.0);
-            for (_, n, a) in pf.iter().filter(|(_, n, _)| n.z > 0.5) {
-                acc += n * *a;
-                w += a;
-            }
-            (w > 0.0).then(|| acc.normalize())
-        };
-        if base.is_none() {
-            // An open dome (the articular surface only): the base plane is the rim's,
-            // perpendicular to the dome's axis.
-            if let Some((b, n)) = open_dome_base(patella, &pf) {
-                (base, base_normal) = (Some(b), Some(n));
-            }
-        }
-        // The apex is the point farthest along the dome axis (opposite the base normal).
-        let axis = base_normal.map_or(-Vector3::z(), |n| -n);
-        let dome_apex = match pick(o.dome_apex) {
-            Some(p) => p,
-            None => patella
-                .vertices
-                .iter()
-                .copied()
-                .max_by(|a, b| a.coords.dot(&axis).total_cmp(&b.coords.dot(&axis)))
-                .ok_or_else(|| self.err("patella", "dome_apex", "empty mesh"))?,
-        };
-        let axes = base.zip(base_normal).map(|(b, n)| {
-            let sup = (Vector3::y() - n * n.y).normalize();
-            (b + n * PATELLA_CENTRE_DEPTH, sup)
-        });
-        let pole = |given: Option<[f64; 3]>, sign: f64, name: &'static str| {
-            pick(given)
-                .or_else(|| axes.map(|(c, sup)| c + sup * (sign * PATELLA_POLE_DISTANCE)))
-                .ok_or_else(|| {
-                    self.err(
-                        "patella",
-                        name,
-                        "the patellar mesh has no anterior-facing base and is not an open dome facing posteriorly (its mean normal must point at the femur, its rim bound it)",
-                    )
-                })
-        };
-        let superior_pole = pole(o.superior_pole, 1.0, "superior_pole")?;
-        let inferior_pole = pole(o.inferior_pole, -1.0, "inferior_pole")?;
-        Ok(PatellaLandmarks {
-            superior_pole,
-            inferior_pole,
-            quadriceps_attachment: pick(o.quadriceps_attachment).unwrap_or(superior_pole),
-            tendon_attachment: pick(o.tendon_attachment).unwrap_or(inferior_pole),
-            dome_apex,
-        })
-    }
-
-    /// The tibial mid-plane's x (m): the centre of the tibia's bounding box.
-    pub fn mid_plane(&self, tibia: &SurfaceMesh) -> Result<f64, ProsthesisError> {
-        Ok(self.tibia_box(tibia)?.center().x)
-    }
-}
-
-/// Base of an open patellar dome (no base facets): the dome axis is the area-weighted mean
-/// of the outward normals (towards the femur); the base plane is perpendicular to it through
-/// the rim (boundary vertices), its centre the rim's centroid projected onto the axis through
-/// the apex. Returns the base centre and the base normal (minus the axis, facing anterior);
-/// `None` for a closed mesh, a dome not facing posteriorly, or no rim.
-fn open_dome_base(
-    patella: &SurfaceMesh,
-    pf: &[(Point3<f64>, Vector3<f64>, f64)],
-) -> Option<(Point3<f64>, Vector3<f64>)> {
-    let mean: Vector3<f64> = pf.iter().map(|(_, n, a)| n * *a).sum();
-    let axis = mean.try_normalize(1e-12)?;
-    if !(axis.z < -0.5) {
-        return None;
-    }
-    let rim = boundary_vertices(patella);
-    if rim.is_empty() {
-        return None;
-    }
-    let rim_centre = rim
-        .iter()
-        .map(|&v| patella.vertices[v as usize].coords)
-        .sum::<Vector3<f64>>()
-        / rim.len() as f64;
-    let apex = patella
-        .vertices
-        .iter()
-        .max_by(|a, b| a.coords.dot(&axis).total_cmp(&b.coords.dot(&axis)))?;
-    let depth = (apex.coords - rim_centre).dot(&axis);
-    Some((apex - axis * depth, -axis))
 }
 
 /// Vertices on the mesh's boundary (edges used by one triangle): empty for a closed mesh.
-fn boundary_vertices(mesh: &SurfaceMesh) -> std::collections::HashSet<u32> {
+pub(crate) fn boundary_vertices(mesh: &SurfaceMesh) -> std::collections::HashSet<u32> {
     let mut count: std::collections::HashMap<(u32, u32), u32> = std::collections::HashMap::new();
     for t in &mesh.triangles {
         for k in 0..3 {
@@ -446,88 +124,6 @@ fn boundary_vertices(mesh: &SurfaceMesh) -> std::collections::HashSet<u32> {
         .filter(|(_, n)| *n == 1)
         .flat_map(|((a, b), _)| [a, b])
         .collect()
-}
-
-/// The area-weighted centroid of the facets selected by `keep` within `band` of the lowest
-/// one along `up` ([`extreme_patch`] with key `c·up`).
-fn lowest_patch(
-    mesh: &SurfaceMesh,
-    keep: &dyn Fn(&Point3<f64>, &Vector3<f64>) -> bool,
-    up: &Vector3<f64>,
-    band: f64,
-) -> Option<Point3<f64>> {
-    let f = facets(mesh);
-    extreme_patch(&f, |c, n| keep(c, n), |c| c.coords.dot(up), band)
-}
-
-/// Whether a facet of the lowest patch (as [`lowest_patch`]) has a vertex on the mesh
-/// boundary.
-fn patch_on_boundary(
-    mesh: &SurfaceMesh,
-    keep: &dyn Fn(&Point3<f64>, &Vector3<f64>) -> bool,
-    up: &Vector3<f64>,
-    band: f64,
-    boundary: &std::collections::HashSet<u32>,
-) -> bool {
-    let sel: Vec<(usize, f64)> = (0..mesh.triangle_count())
-        .filter_map(|i| {
-            let an = mesh.triangle_area_normal(i);
-            let n = an.try_normalize(0.0)?;
-            let c = mesh.triangle_centroid(i);
-            keep(&c, &n).then(|| (i, c.coords.dot(up)))
-        })
-        .collect();
-    let min = sel.iter().map(|s| s.1).fold(f64::INFINITY, f64::min);
-    sel.iter()
-        .filter(|s| s.1 <= min + band)
-        .any(|(i, _)| mesh.triangles[*i].iter().any(|v| boundary.contains(v)))
-}
-
-/// Centre of the least-squares sagittal circle ([`CircleFit`]) through the femoral facets
-/// within 1.5 mm of the condyle's x whose normals are within ±20° of distal.
-fn condyle_centre(ff: &[(Point3<f64>, Vector3<f64>, f64)], p: Point3<f64>) -> Option<Point3<f64>> {
-    let pts: Vec<Vector2<f64>> = ff
-        .iter()
-        .filter(|(c, n, _)| {
-            let theta = (-n.z).atan2(-n.y);
-            (c.x - p.x).abs() < 1.5e-3 && n.x.abs() < 0.3 && theta.abs() < 20f64.to_radians()
-        })
-        .map(|(c, _, _)| Vector2::new(c.y, c.z))
-        .collect();
-    let fit = CircleFit::fit(&pts)?;
-    Some(Point3::new(p.x, fit.centre.x, fit.centre.y))
-}
-
-/// The cylinder the quadriceps wraps over (axis along x): a least-squares circle
-/// ([`CircleFit`]) in the sagittal plane through the outward-facing femoral facets within
-/// 3 mm of the mid-plane `mid` whose normals lie between anterior and distal (the trochlear
-/// groove from the flange to the distal femur, the patella's track from extension to deep
-/// flexion), its radius enlarged by [`QUADRICEPS_TENDON_HALF_THICKNESS`] so that the cylinder
-/// carries the tendon's line of action. `knee` tells outward from inward (bone-side) facets. `None` with fewer than eight
-/// such facets or a fit whose centre is more than 30 mm from the knee centre.
-fn trochlear_cylinder(
-    ff: &[(Point3<f64>, Vector3<f64>, f64)],
-    mid: f64,
-    knee: Point3<f64>,
-) -> Option<WrapCylinder> {
-    let pts: Vec<Vector2<f64>> = ff
-        .iter()
-        .filter(|(c, n, _)| {
-            (c.x - mid).abs() < 3e-3
-                && n.z > -0.1
-                && n.y < 0.1
-                && n.x.abs() < 0.5
-                && (c - knee).dot(n) > 0.0
-        })
-        .map(|(c, _, _)| Vector2::new(c.y, c.z))
-        .collect();
-    if pts.len() < 8 {
-        return None;
-    }
-    let fit = CircleFit::fit(&pts)?;
-    let centre = Point3::new(mid, fit.centre.x, fit.centre.y);
-    ((centre - knee).norm() < 0.03)
-        .then(|| WrapCylinder::new(centre, fit.radius + QUADRICEPS_TENDON_HALF_THICKNESS))
 }
 
 /// Detects every landmark not given in `inputs.overrides` and returns the full set (m, model
@@ -544,7 +140,8 @@ fn trochlear_cylinder(
 ///   femoral facets within 1.5 mm of the condyle's x whose normals are within ±20° of distal;
 /// - trochlear groove: the most exactly anterior-facing femoral facet within 2 mm of the
 ///   mid-plane;
-/// - quadriceps wrap: [`trochlear_cylinder`];
+/// - quadriceps wrap: the trochlear cylinder (`trochlear_cylinder`: a sagittal circle through the
+///   outward femoral facets near the mid-plane facing between anterior and distal);
 /// - epicondyles: the femur's medio-lateral extremes at the condyle-centre height;
 /// - patella: base = the facets facing most anterior; dome apex = the vertex farthest along
 ///   minus the base normal; centre [`PATELLA_CENTRE_DEPTH`] in front of the base; poles ±[`PATELLA_POLE_DISTANCE`]
@@ -571,7 +168,7 @@ pub fn resolve_landmarks(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::GeneratedPatella;
+    use crate::{FemurLandmarks, GeneratedPatella};
 
     fn with_inputs<R>(f: impl FnOnce(&LandmarkInputs<'_>) -> R) -> R {
         let anthropometry = Anthropometry::default();
