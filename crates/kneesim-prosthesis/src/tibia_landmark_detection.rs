@@ -1,4 +1,5 @@
-//! Tibial landmarks of [`LandmarkInputs`]: dwell points (refused on an open surface's edge),
+//! Tibial landmarks of [`LandmarkInputs`]: dwell points (on an open surface the bottom of each
+//! dish in the plane fitted to the insert's rim; refused on the surface's edge),
 //! tuberosity, ligament insertions and ankle; the tibial mid-plane.
 
 use kneesim_mesh::SurfaceMesh;
@@ -35,6 +36,20 @@ impl LandmarkInputs<'_> {
             if let Some(p) = pick(given) {
                 return Ok(p);
             }
+            // On an open surface, the bottom of the dish in the insert's own plane (fitted to
+            // its rim) whatever the insert's tilt in the file; else, or if that bottom is on
+            // the rim too, the lowest point along the tibia's superior axis.
+            let in_rim_plane = || {
+                let rim = rim_plane(tibia, &boundary, &up)?;
+                let on_side = |c: &Point3<f64>, n: &Vector3<f64>| {
+                    n.dot(&rim) > RIM_PLANE_FACING && (c.x - mid) * s > 0.0
+                };
+                let bottom = lowest_patch(tibia, &on_side, &rim, 3e-4)?;
+                (!patch_on_boundary(tibia, &on_side, &rim, 3e-4, &boundary)).then_some(bottom)
+            };
+            if let Some(p) = in_rim_plane() {
+                return Ok(p);
+            }
             let on_side =
                 |c: &Point3<f64>, n: &Vector3<f64>| n.dot(&up) > 0.9 && (c.x - mid) * s > 0.0;
             let Some(lowest) = lowest_patch(tibia, &on_side, &up, 3e-4) else {
@@ -48,7 +63,7 @@ impl LandmarkInputs<'_> {
                 return Err(self.err(
                     "tibia",
                     name,
-                    "the lowest upward-facing point on that side lies on the edge of the open surface, so it is not the bottom of a dish (the insert may be cut off there, or tilted in the file)",
+                    "the lowest upward-facing point on that side lies on the edge of the open surface, both along the tibia's axis and in the plane fitted to the insert's rim, so it is not the bottom of a dish (the insert may be cut off there): give the dwell point in [landmarks.tibia]",
                 ));
             }
             Ok(lowest)
@@ -84,6 +99,46 @@ impl LandmarkInputs<'_> {
     pub fn mid_plane(&self, tibia: &SurfaceMesh) -> Result<f64, ProsthesisError> {
         Ok(self.tibia_box(tibia)?.center().x)
     }
+}
+
+/// How closely a facet's normal must face the rim plane's normal (cosine) to count as part of
+/// the dish when the dwell point is sought in the insert's own plane: within about 25°.
+const RIM_PLANE_FACING: f64 = 0.9;
+
+/// The unit normal (turned to `up`) of the plane fitted by least squares to the boundary
+/// vertices of an open surface: the insert's own plane, whatever its tilt in the file.
+/// `None` for fewer than three boundary vertices or a degenerate (collinear) rim.
+fn rim_plane(
+    mesh: &SurfaceMesh,
+    boundary: &std::collections::HashSet<u32>,
+    up: &Vector3<f64>,
+) -> Option<Vector3<f64>> {
+    if boundary.len() < 3 {
+        return None;
+    }
+    let mut ids: Vec<u32> = boundary.iter().copied().collect();
+    ids.sort_unstable(); // a set's order is not deterministic; the sums' rounding would be
+    let points: Vec<Vector3<f64>> = ids
+        .iter()
+        .map(|&i| mesh.vertices[i as usize].coords)
+        .collect();
+    let centroid = points.iter().sum::<Vector3<f64>>() / points.len() as f64;
+    let covariance = points.iter().fold(nalgebra::Matrix3::zeros(), |acc, p| {
+        let d = p - centroid;
+        acc + d * d.transpose()
+    });
+    let eigen = covariance.symmetric_eigen();
+    let (k, smallest) = eigen
+        .eigenvalues
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))?;
+    let largest = eigen.eigenvalues.max();
+    if !(largest > 0.0) || *smallest > 0.5 * largest {
+        return None;
+    }
+    let n = eigen.eigenvectors.column(k).into_owned();
+    Some(if n.dot(up) < 0.0 { -n } else { n })
 }
 
 /// The area-weighted centroid of the facets selected by `keep` within `band` of the lowest
