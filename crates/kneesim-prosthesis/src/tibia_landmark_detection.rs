@@ -1,5 +1,6 @@
-//! Tibial landmarks of [`LandmarkInputs`]: dwell points (on an open surface the bottom of each
-//! dish in the plane fitted to the insert's rim; refused on the surface's edge),
+//! Tibial landmarks of [`LandmarkInputs`]: dwell points (the lowest points along the tibia's
+//! axis; on an open surface whose lowest point is its rim, the bottoms of the dishes in the
+//! plane fitted to the rim; refused on the surface's edge),
 //! tuberosity, ligament insertions and ankle; the tibial mid-plane.
 
 use kneesim_mesh::SurfaceMesh;
@@ -36,20 +37,6 @@ impl LandmarkInputs<'_> {
             if let Some(p) = pick(given) {
                 return Ok(p);
             }
-            // On an open surface, the bottom of the dish in the insert's own plane (fitted to
-            // its rim) whatever the insert's tilt in the file; else, or if that bottom is on
-            // the rim too, the lowest point along the tibia's superior axis.
-            let in_rim_plane = || {
-                let rim = rim_plane(tibia, &boundary, &up)?;
-                let on_side = |c: &Point3<f64>, n: &Vector3<f64>| {
-                    n.dot(&rim) > RIM_PLANE_FACING && (c.x - mid) * s > 0.0
-                };
-                let bottom = lowest_patch(tibia, &on_side, &rim, 3e-4)?;
-                (!patch_on_boundary(tibia, &on_side, &rim, 3e-4, &boundary)).then_some(bottom)
-            };
-            if let Some(p) = in_rim_plane() {
-                return Ok(p);
-            }
             let on_side =
                 |c: &Point3<f64>, n: &Vector3<f64>| n.dot(&up) > 0.9 && (c.x - mid) * s > 0.0;
             let Some(lowest) = lowest_patch(tibia, &on_side, &up, 3e-4) else {
@@ -59,14 +46,27 @@ impl LandmarkInputs<'_> {
                     "no upward-facing facet on that side of the mid-plane",
                 ));
             };
-            if !boundary.is_empty() && patch_on_boundary(tibia, &on_side, &up, 3e-4, &boundary) {
-                return Err(self.err(
+            if boundary.is_empty() || !patch_on_boundary(tibia, &on_side, &up, 3e-4, &boundary) {
+                return Ok(lowest);
+            }
+            // The lowest point along the tibia's axis lies on the rim of the open surface (an
+            // insert tilted in its file, or a shallow dish): the bottom of the dish in the
+            // insert's own plane, the plane fitted to its rim, instead.
+            let in_rim_plane = || {
+                let rim = rim_plane(tibia, &boundary, &up)?;
+                let on_side = |c: &Point3<f64>, n: &Vector3<f64>| {
+                    n.dot(&rim) > RIM_PLANE_FACING && (c.x - mid) * s > 0.0
+                };
+                let bottom = lowest_patch(tibia, &on_side, &rim, 3e-4)?;
+                (!patch_on_boundary(tibia, &on_side, &rim, 3e-4, &boundary)).then_some(bottom)
+            };
+            in_rim_plane().ok_or_else(|| {
+                self.err(
                     "tibia",
                     name,
                     "the lowest upward-facing point on that side lies on the edge of the open surface, both along the tibia's axis and in the plane fitted to the insert's rim, so it is not the bottom of a dish (the insert may be cut off there): give the dwell point in [landmarks.tibia]",
-                ));
-            }
-            Ok(lowest)
+                )
+            })
         };
         let medial_dwell = dwell(ms, o.medial_dwell, "medial_dwell")?;
         let lateral_dwell = dwell(-ms, o.lateral_dwell, "lateral_dwell")?;

@@ -1,7 +1,8 @@
 //! Dwell points on real, open inserts tilted in their files: the CAMS insert (OpenSim-JAM,
 //! `tests/assets/cams/`) turned by ±10° about the medio-lateral and the antero-posterior axes,
-//! and a shallow dish whose rim is its lowest point. On an open surface the dwell point is the
-//! bottom of each dish in the plane fitted to the insert's rim, so it turns with the insert.
+//! and a shallow dish whose rim is its lowest point. Where the lowest point along the tibia's
+//! axis is the rim of the open surface, the dwell point is the bottom of the dish in the plane
+//! fitted to the insert's rim.
 
 use std::path::Path;
 
@@ -46,7 +47,7 @@ fn dwell_points(mesh: &SurfaceMesh) -> Result<TibiaLandmarks, kneesim_prosthesis
 }
 
 #[test]
-fn the_cams_insert_tilted_ten_degrees_either_way_keeps_its_dwell_points() {
+fn the_cams_insert_tilted_ten_degrees_either_way_has_dwell_points_inside_its_dishes() {
     let insert = cams_insert();
     let level = dwell_points(&insert).unwrap();
     assert!(level.medial_dwell.x > 0.015 && level.lateral_dwell.x < -0.015);
@@ -57,19 +58,44 @@ fn the_cams_insert_tilted_ten_degrees_either_way_keeps_its_dwell_points() {
             tilted.transform(&Isometry3::from_parts(Translation3::identity(), turn));
             let found =
                 dwell_points(&tilted).unwrap_or_else(|e| panic!("{degrees}° about {axis:?}: {e}"));
-            // The bottom of each dish turns with the insert (to rounding).
-            for (got, want) in [
-                (found.medial_dwell, level.medial_dwell),
-                (found.lateral_dwell, level.lateral_dwell),
-            ] {
-                let want = turn * want;
-                assert!(
-                    (got - want).norm() < 1e-9,
-                    "{degrees}° about {axis:?}: {got} vs {want}"
-                );
-            }
+            let rim = rim_distance(&tilted, &found);
+            // Medial on +x (right knee), lateral on −x, each at least 3 mm inside the rim.
+            assert!(found.medial_dwell.x > 0.005 && found.lateral_dwell.x < -0.005);
+            assert!(
+                rim.iter().all(|d| *d > 0.003),
+                "{degrees}° about {axis:?}: {rim:?}"
+            );
         }
     }
+}
+
+/// Distances (m) from the medial and lateral dwell points to the nearest rim vertex.
+fn rim_distance(mesh: &SurfaceMesh, lm: &TibiaLandmarks) -> [f64; 2] {
+    let rim = rim_vertices(mesh);
+    [lm.medial_dwell, lm.lateral_dwell].map(|p| {
+        rim.iter()
+            .map(|v| (v - p).norm())
+            .fold(f64::INFINITY, f64::min)
+    })
+}
+
+/// The vertices on one triangle edge only.
+fn rim_vertices(mesh: &SurfaceMesh) -> Vec<Point3<f64>> {
+    let mut count = std::collections::HashMap::new();
+    for t in &mesh.triangles {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            *count.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+        }
+    }
+    let mut ids: Vec<u32> = count
+        .into_iter()
+        .filter(|(_, n)| *n == 1)
+        .flat_map(|((a, b), _)| [a, b])
+        .collect();
+    ids.sort_unstable();
+    ids.dedup();
+    ids.into_iter().map(|i| mesh.vertices[i as usize]).collect()
 }
 
 /// A shallow open dish, 60 mm across and 80 mm deep front to back, whose bottom is 0.5 mm
