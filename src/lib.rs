@@ -33,6 +33,7 @@ pub use kneesim_batch as batch;
 pub use kneesim_design as design;
 pub use kneesim_job as job;
 pub use kneesim_job::{JobOutput, JobStatus, SquatJob};
+pub use kneesim_ligament as ligament;
 pub use kneesim_mesh as mesh;
 pub use kneesim_osim as osim;
 pub use kneesim_plot as plot;
