@@ -3,9 +3,12 @@
 //! `cargo run --release --example import_osim -- model.osim [--out prosthesis.toml]`
 //!
 //! Finds the femur, tibia and patella bodies and their `Smith2018ContactMesh`es, places the
-//! meshes at the model's default pose, and writes the manifest (default: `prosthesis.toml`
-//! beside the model) that `squat` and `verify` load. A model without a patellar mesh gets a
-//! generated dome button. See `kneesim::osim::KneeImport`.
+//! meshes at the model's default pose, reads the `Blankevoort1991Ligament` bundles into
+//! `[ligaments]`, and writes the manifest (default: `prosthesis.toml` beside the model) that
+//! `squat` and `verify` load. A model without a patellar mesh gets a generated dome button.
+//! The notes printed (and written in the manifest's header) name every bundle that could not
+//! be imported, with the reason, and any contact mesh file that is missing. See
+//! `kneesim::osim::KneeImport`.
 
 use std::path::PathBuf;
 
@@ -50,10 +53,11 @@ fn run(args: &Args) -> anyhow::Result<()> {
     ] {
         match m {
             Some(m) => println!(
-                "  {what}: body {}, mesh {} ({})",
+                "  {what}: body {}, mesh {} ({}{})",
                 m.body,
                 m.mesh,
-                m.file.display()
+                m.file.display(),
+                if m.file_found { "" } else { ", missing" }
             ),
             None => println!("  {what}: none in the model; a dome button will be generated"),
         }

@@ -1,6 +1,6 @@
 //! [`KneeImport`]: a knee found in an OpenSim model — femur, tibia and patella contact meshes
-//! placed at the default pose, the side, the ground's axis convention and the insert's
-//! material — and the kneesim manifest it writes.
+//! placed at the default pose, the side, the ground's axis convention, the insert's
+//! material and the ligament bundles — and the kneesim manifest it writes.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -12,23 +12,35 @@ use kneesim_prosthesis::{
 };
 use nalgebra::{Isometry3, Matrix3, Point3, Vector3};
 
-use crate::{ContactMesh, FrameKind, Joint, OsimError, OsimModel};
+use kneesim_ligament::KneeBody;
+
+use crate::ligament_import::KneeBodyFrame;
+use crate::{ContactMesh, FrameKind, Joint, LigamentImport, OsimError, OsimModel};
 
 /// A contact mesh of one body, placed in the model's ground at the default pose.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ImportedMesh {
     /// The body's name (`femur_distal_r`).
     pub body: String,
+    /// The body's absolute component path (`/bodyset/femur_distal_r`).
+    pub body_path: String,
     /// The `Smith2018ContactMesh`'s name.
     pub mesh: String,
-    /// The mesh file, resolved as OpenSim does (beside the model, or in its `Geometry/`).
+    /// The mesh file, resolved as OpenSim does (beside the model, or in its `Geometry/`);
+    /// where it is in neither, the path in `Geometry/` (or beside the model when there is no
+    /// `Geometry/`) that the manifest names.
     pub file: PathBuf,
+    /// Whether `file` exists. A missing mesh does not stop the import (the ligaments and
+    /// placements are read all the same; the notes say so), but the manifest will not load
+    /// until the file is there.
+    pub file_found: bool,
     /// Ground ← mesh: the body's pose at the default coordinates composed with the frames
     /// and the mesh's `location`/`orientation` (m, ground axes).
     pub placement: Isometry3<f64>,
     /// The mesh's elastic layer as the model gives it.
     pub material: ContactMaterial,
-    /// Bounding-box centre of the placed mesh (m, ground).
+    /// Bounding-box centre of the placed mesh (m, ground); the mesh frame's origin when the
+    /// file is missing.
     pub centre: Point3<f64>,
 }
 
@@ -55,6 +67,13 @@ pub struct ImportedMesh {
 ///   `poissons_ratio`, `thickness` (kneesim's defaults where missing).
 /// - **No patellar mesh:** the manifest asks for a generated dome
 ///   ([`GeneratedPatella::default`]).
+/// - **Missing mesh file:** the import goes on with the mesh frame's origin as the mesh's
+///   centre and says so in the notes; the manifest names the file where it should be.
+/// - **Ligaments:** every `Blankevoort1991Ligament` on the femur, tibia and patella bodies
+///   becomes a `[[ligaments.bundle]]` in the bodies' mesh coordinates, and every one that
+///   cannot be represented is named in the notes with its reason ([`LigamentImport`]).
+/// - **Notes:** model, mesh and bundle names are written with control characters escaped, so
+///   that no name can end a header comment line and inject TOML.
 #[derive(Debug, Clone, PartialEq)]
 pub struct KneeImport {
     /// The model file.
@@ -73,8 +92,25 @@ pub struct KneeImport {
     pub frame: Frame,
     /// The insert's elastic layer.
     pub contact: ContactMaterial,
-    /// How each inference was made, for the manifest's header and the user.
+    /// The ligament bundles, and those left out with their reasons.
+    pub ligaments: LigamentImport,
+    /// How each inference was made, for the manifest's header and the user (control
+    /// characters escaped).
     pub notes: Vec<String>,
+}
+
+/// `text` with its control characters escaped (`\n` as the two characters `\` `n`): safe
+/// on one line of a TOML comment, where a newline from a model's names would start live TOML.
+pub(crate) fn comment_safe(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// The signed coordinate axis nearest `v`.
@@ -95,7 +131,7 @@ fn axis_name(v: &Vector3<f64>) -> String {
 }
 
 /// Euler angles `[a, b, c]` (rad) with `R = Rx(a)·Ry(b)·Rz(c)`.
-fn xyz_angles(m: &Matrix3<f64>) -> [f64; 3] {
+pub(crate) fn xyz_angles(m: &Matrix3<f64>) -> [f64; 3] {
     let b = m[(0, 2)].clamp(-1.0, 1.0).asin();
     if m[(0, 2)].abs() < 1.0 - 1e-12 {
         [
@@ -146,13 +182,14 @@ fn relative(from: &Path, to: &Path) -> PathBuf {
     out
 }
 
-struct Poser<'a> {
-    model: &'a OsimModel,
-    defaults: HashMap<String, f64>,
+/// Poses frames of a model at its coordinates' default values.
+pub(crate) struct Poser<'a> {
+    pub(crate) model: &'a OsimModel,
+    pub(crate) defaults: HashMap<String, f64>,
 }
 
 impl Poser<'_> {
-    fn err(&self, message: String) -> OsimError {
+    pub(crate) fn err(&self, message: String) -> OsimError {
         OsimError::Model {
             path: self.model.path.clone(),
             message,
@@ -160,7 +197,11 @@ impl Poser<'_> {
     }
 
     /// The body (or ground) a frame is fixed to, and the frame's pose in it.
-    fn on_body(&self, frame: &str, depth: usize) -> Result<(String, Isometry3<f64>), OsimError> {
+    pub(crate) fn on_body(
+        &self,
+        frame: &str,
+        depth: usize,
+    ) -> Result<(String, Isometry3<f64>), OsimError> {
         if depth > 64 {
             return Err(self.err(format!("{frame}: offset frames form a cycle")));
         }
@@ -179,7 +220,7 @@ impl Poser<'_> {
     }
 
     /// Ground pose of a frame at the default coordinates.
-    fn pose(&self, frame: &str, depth: usize) -> Result<Isometry3<f64>, OsimError> {
+    pub(crate) fn pose(&self, frame: &str, depth: usize) -> Result<Isometry3<f64>, OsimError> {
         if depth > 64 {
             return Err(self.err(format!("{frame}: the joint tree has a loop")));
         }
@@ -258,6 +299,27 @@ impl KneeImport {
                 "no patellar contact mesh: a dome button is generated on the trochlea".into(),
             );
         }
+        for m in [Some(&femur), Some(&tibia), patella.as_ref()]
+            .into_iter()
+            .flatten()
+        {
+            if !m.file_found {
+                notes.push(format!(
+                    "the {} mesh `{}` of `{}` is missing (expected at {}): placed and read without it (its centre taken at its frame's origin); put the file there before loading the manifest",
+                    m.body, m.mesh, m.body_path, m.file.display()
+                ));
+            }
+        }
+        let bodies = [
+            (KneeBody::Femur, Some(&femur)),
+            (KneeBody::Tibia, Some(&tibia)),
+            (KneeBody::Patella, patella.as_ref()),
+        ]
+        .into_iter()
+        .filter_map(|(k, m)| m.map(|m| KneeBodyFrame::new(k, m.body_path.clone(), m.placement)))
+        .collect();
+        let ligaments = LigamentImport::new(&poser, bodies);
+        Self::ligament_notes(&ligaments, model.ligaments.len(), &mut notes);
         Ok(Self {
             source: model.path.clone(),
             model: model.name.clone(),
@@ -267,8 +329,36 @@ impl KneeImport {
             patella,
             frame,
             contact,
-            notes,
+            ligaments,
+            notes: notes.iter().map(|n| comment_safe(n)).collect(),
         })
+    }
+
+    /// The notes on the ligaments: how many were imported per group, and each one left out
+    /// with its reason.
+    fn ligament_notes(ligaments: &LigamentImport, in_model: usize, notes: &mut Vec<String>) {
+        let groups: Vec<String> = ligaments
+            .group_counts()
+            .iter()
+            .map(|(g, n)| format!("{g} {n}"))
+            .collect();
+        notes.push(format!(
+            "ligaments: {} of the model's {in_model} Blankevoort1991Ligament bundles in [ligaments]{}{}",
+            ligaments.table.bundle.len(),
+            if groups.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", groups.join(", "))
+            },
+            if ligaments.skipped.is_empty() {
+                String::new()
+            } else {
+                format!("; {} not imported:", ligaments.skipped.len())
+            }
+        ));
+        for s in &ligaments.skipped {
+            notes.push(format!("ligament `{}` not imported: {}", s.name, s.reason));
+        }
     }
 
     fn missing(what: &str, model: &OsimModel) -> String {
@@ -313,34 +403,43 @@ impl KneeImport {
             )));
         }
         let dir = model.path.parent().unwrap_or(Path::new("."));
-        let file = [
-            dir.join(&mesh.mesh_file),
-            dir.join("Geometry").join(&mesh.mesh_file),
-        ]
-        .into_iter()
-        .find(|p| p.is_file())
-        .ok_or_else(|| {
-            poser.err(format!(
-                "{}: mesh_file `{}` is neither beside the model nor in its Geometry/ folder",
-                mesh.path, mesh.mesh_file
-            ))
-        })?;
+        let geometry = dir.join("Geometry");
+        let found = [dir.join(&mesh.mesh_file), geometry.join(&mesh.mesh_file)]
+            .into_iter()
+            .find(|p| p.is_file());
         let placement = poser.pose(&mesh.frame, 0)? * mesh.offset;
-        let stl = read_stl_file(&file).map_err(|e| poser.err(format!("{}: {e}", mesh.path)))?;
-        let mut merged = stl.merged_mesh();
-        merged.transform(&placement);
-        let centre = merged.aabb().map(|b| b.center()).ok_or_else(|| {
-            poser.err(format!(
-                "{}: {} has no triangles",
-                mesh.path,
-                file.display()
-            ))
-        })?;
+        let file_found = found.is_some();
+        let (file, centre) = match found {
+            Some(file) => {
+                let stl =
+                    read_stl_file(&file).map_err(|e| poser.err(format!("{}: {e}", mesh.path)))?;
+                let mut merged = stl.merged_mesh();
+                merged.transform(&placement);
+                let centre = merged.aabb().map(|b| b.center()).ok_or_else(|| {
+                    poser.err(format!(
+                        "{}: {} has no triangles",
+                        mesh.path,
+                        file.display()
+                    ))
+                })?;
+                (file, centre)
+            }
+            None if geometry.is_dir() => (
+                geometry.join(&mesh.mesh_file),
+                Point3::from(placement.translation.vector),
+            ),
+            None => (
+                dir.join(&mesh.mesh_file),
+                Point3::from(placement.translation.vector),
+            ),
+        };
         let d = ContactMaterial::default();
         Ok(Some(ImportedMesh {
             body: body.rsplit('/').next().unwrap_or_default().to_string(),
             mesh: mesh.name.clone(),
+            file_found,
             file,
+            body_path: body,
             placement,
             material: ContactMaterial {
                 elastic_modulus_pa: mesh.elastic_modulus_pa.unwrap_or(d.elastic_modulus_pa),
@@ -569,6 +668,7 @@ impl KneeImport {
                 patella: self.patella.as_ref().and_then(placed),
             },
             contact: self.contact,
+            ligaments: self.ligaments.table.clone(),
             ..Manifest::default()
         }
     }
@@ -576,13 +676,13 @@ impl KneeImport {
     /// The manifest's text: a header saying where it came from and what was inferred, then
     /// the TOML.
     pub fn manifest_text(&self, manifest_dir: &Path) -> String {
-        let mut s = format!(
-            "# Written by import_osim from {} (model `{}`).\n",
+        let mut s = comment_safe(&format!(
+            "# Written by import_osim from {} (model `{}`).",
             self.source.display(),
             self.model
-        );
+        )) + "\n";
         for n in &self.notes {
-            s += &format!("# {n}\n");
+            s += &format!("# {}\n", comment_safe(n));
         }
         // Inline arrays (`translation = [0.0, 0.008, -0.02]`) read better than the pretty
         // printer's one number per line; serialising plain data cannot fail.

@@ -1,8 +1,10 @@
 //! OpenSim model import for kneesim: reads an OpenSim 4 model (`.osim` XML) of a knee — the
 //! femur, tibia and patella bodies (right or left), their `Smith2018ContactMesh`es, the
-//! `PhysicalOffsetFrame`s and joints at the coordinates' default values — and writes the
-//! kneesim manifest that loads its contact meshes assembled: `[components]`, `[placement.…]`,
-//! `[contact]`, side and frame.
+//! `PhysicalOffsetFrame`s and joints at the coordinates' default values, its
+//! `Blankevoort1991Ligament` bundles and their wrap objects — and writes the kneesim manifest
+//! that loads its contact meshes assembled: `[components]`, `[placement.…]`, `[contact]`,
+//! side, frame and `[ligaments]` (every bundle that cannot be represented listed with its
+//! reason in the manifest's header).
 //!
 //! Inside, everything is SI (metres, radians) in the model's ground frame until the manifest
 //! names the frame; see [`KneeImport`].
@@ -10,13 +12,17 @@
 #![warn(missing_docs)]
 
 mod knee_import;
+mod ligament_import;
 mod osim_error;
+mod osim_ligament;
 mod osim_model;
 mod spatial_transform;
 mod transform_function;
 
 pub use knee_import::{ImportedMesh, KneeImport};
+pub use ligament_import::{LigamentImport, SkippedBundle, bundle_group};
 pub use osim_error::OsimError;
+pub use osim_ligament::{OsimLigament, OsimPathPoint, OsimPathWrap, OsimWrapObject};
 pub use osim_model::{ContactMesh, FrameKind, Joint, OsimModel};
 pub use spatial_transform::{SpatialTransform, TransformAxis};
 pub use transform_function::TransformFunction;

@@ -1,5 +1,6 @@
 //! [`OsimModel`]: the parts of an OpenSim 4 model (`.osim` XML) that place a knee's contact
-//! meshes — frames, joints with their default coordinates, and `Smith2018ContactMesh`es.
+//! meshes and ligaments — frames, joints with their default coordinates,
+//! `Smith2018ContactMesh`es, `Blankevoort1991Ligament`s and wrap objects.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -7,7 +8,9 @@ use std::path::{Path, PathBuf};
 use kneesim_prosthesis::xyz_body_fixed;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use crate::{OsimError, SpatialTransform, TransformAxis, TransformFunction};
+use crate::{
+    OsimError, OsimLigament, OsimWrapObject, SpatialTransform, TransformAxis, TransformFunction,
+};
 
 /// A physical frame of the model.
 #[derive(Debug, Clone, PartialEq)]
@@ -83,19 +86,23 @@ pub struct OsimModel {
     /// Paths of the meshes an articular contact force uses (`socket_target_mesh`,
     /// `socket_casting_mesh`).
     pub meshes_in_contact: Vec<String>,
+    /// The `Blankevoort1991Ligament`s in file order.
+    pub ligaments: Vec<OsimLigament>,
+    /// The wrap objects of every frame's `WrapObjectSet`, in file order.
+    pub wrap_objects: Vec<OsimWrapObject>,
 }
 
-fn child<'a>(n: roxmltree::Node<'a, 'a>, tag: &str) -> Option<roxmltree::Node<'a, 'a>> {
+pub(crate) fn child<'a>(n: roxmltree::Node<'a, 'a>, tag: &str) -> Option<roxmltree::Node<'a, 'a>> {
     n.children().find(|c| c.has_tag_name(tag))
 }
 
-fn text<'a>(n: roxmltree::Node<'a, 'a>, tag: &str) -> Option<&'a str> {
+pub(crate) fn text<'a>(n: roxmltree::Node<'a, 'a>, tag: &str) -> Option<&'a str> {
     child(n, tag).and_then(|c| c.text()).map(str::trim)
 }
 
 /// Absolute component path of an element: the names of its named ancestors below the
 /// `Model`, as OpenSim 4 forms them (`/bodyset/femur_r`, `/jointset/knee_r/femur_offset`).
-fn component_path(n: roxmltree::Node) -> String {
+pub(crate) fn component_path(n: roxmltree::Node) -> String {
     let mut names: Vec<&str> = n
         .ancestors()
         .take_while(|a| !a.has_tag_name("Model"))
@@ -108,7 +115,7 @@ fn component_path(n: roxmltree::Node) -> String {
 
 /// Resolves a socket's connectee path written in the component at `owner`: absolute, or
 /// relative to the owner (`..` is the owner's parent).
-fn resolve(owner: &str, socket: &str) -> String {
+pub(crate) fn resolve(owner: &str, socket: &str) -> String {
     if socket.starts_with('/') {
         return socket.trim_end_matches('/').to_string();
     }
@@ -155,6 +162,8 @@ impl OsimModel {
                 joints: Vec::new(),
                 contact_meshes: Vec::new(),
                 meshes_in_contact: Vec::new(),
+                ligaments: Vec::new(),
+                wrap_objects: Vec::new(),
             },
         };
         let model = doc
@@ -222,14 +231,14 @@ impl OsimModel {
 
 /// Reads the elements of one model file into the [`OsimModel`] it builds; `path` names the
 /// file in errors.
-struct ModelParser<'p> {
+pub(crate) struct ModelParser<'p> {
     path: &'p Path,
     model: OsimModel,
 }
 
 impl ModelParser<'_> {
     /// A model error naming the file.
-    fn err(&self, message: String) -> OsimError {
+    pub(crate) fn err(&self, message: String) -> OsimError {
         OsimError::Model {
             path: self.path.to_path_buf(),
             message,
@@ -237,14 +246,19 @@ impl ModelParser<'_> {
     }
 
     /// A number property; `what` names it in the error.
-    fn number(&self, s: &str, what: &str) -> Result<f64, OsimError> {
+    pub(crate) fn number(&self, s: &str, what: &str) -> Result<f64, OsimError> {
         s.trim()
             .parse::<f64>()
             .map_err(|_| self.err(format!("{what} is `{s}`, not a number")))
     }
 
     /// A `Vec3` property (three numbers), `default` when absent; `what` names it in errors.
-    fn vec3(&self, s: Option<&str>, what: &str, default: [f64; 3]) -> Result<[f64; 3], OsimError> {
+    pub(crate) fn vec3(
+        &self,
+        s: Option<&str>,
+        what: &str,
+        default: [f64; 3],
+    ) -> Result<[f64; 3], OsimError> {
         let Some(s) = s else { return Ok(default) };
         let v: Vec<f64> = s
             .split_whitespace()
@@ -271,8 +285,8 @@ impl ModelParser<'_> {
     }
 
     /// Reads one element into the model by its kind: a `Body`, a `PhysicalOffsetFrame`, a
-    /// `Smith2018ContactMesh`, a `…ContactForce`'s meshes, or a joint of a set; others are
-    /// skipped.
+    /// `Smith2018ContactMesh`, a `…ContactForce`'s meshes, a joint of a set, a
+    /// `Blankevoort1991Ligament` or a wrap object of a `WrapObjectSet`; others are skipped.
     fn element(&mut self, n: roxmltree::Node) -> Result<(), OsimError> {
         let tag = n.tag_name().name();
         let here = component_path(n);
@@ -301,6 +315,23 @@ impl ModelParser<'_> {
             t if t.ends_with("Joint") && n.parent().is_some_and(|p| p.has_tag_name("objects")) => {
                 let joint = self.joint(n, &here)?;
                 self.model.joints.push(joint);
+            }
+            "Blankevoort1991Ligament" => {
+                let ligament = self.ligament(n, &here)?;
+                self.model.ligaments.push(ligament);
+            }
+            t if t.starts_with("Wrap") => {
+                // objects ← WrapObjectSet ← the frame that owns it.
+                let owner = n
+                    .parent()
+                    .filter(|o| o.has_tag_name("objects"))
+                    .and_then(|o| o.parent())
+                    .filter(|set| set.has_tag_name("WrapObjectSet"))
+                    .and_then(|set| set.parent());
+                if let Some(owner) = owner {
+                    let wrap = self.wrap_object(n, component_path(owner))?;
+                    self.model.wrap_objects.push(wrap);
+                }
             }
             _ => {}
         }
