@@ -25,6 +25,7 @@
 //! assert!((state.loads[0].force_n - Vector3::new(0.0, -41.666_666_666, 0.0)).norm() < 1e-6);
 //! assert_eq!(set.group_totals(&state), vec![state.bundles[0].tension.total_n]);
 //! ```
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 #![warn(missing_docs)]
 
 mod blankevoort1991_ligament;

@@ -37,6 +37,9 @@ pub struct ImportedMesh {
     /// Ground ← mesh: the body's pose at the default coordinates composed with the frames
     /// and the mesh's `location`/`orientation` (m, ground axes).
     pub placement: Isometry3<f64>,
+    /// Body ← mesh: the offset frames between the body and the mesh, and the mesh's
+    /// `location`/`orientation` (m, body axes).
+    pub in_body: Isometry3<f64>,
     /// The mesh's elastic layer as the model gives it.
     pub material: ContactMaterial,
     /// Bounding-box centre of the placed mesh (m, ground); the mesh frame's origin when the
@@ -299,24 +302,14 @@ impl KneeImport {
                 "no patellar contact mesh: a dome button is generated on the trochlea".into(),
             );
         }
-        for m in [Some(&femur), Some(&tibia), patella.as_ref()]
-            .into_iter()
-            .flatten()
-        {
-            if !m.file_found {
-                notes.push(format!(
-                    "the {} mesh `{}` of `{}` is missing (expected at {}): placed and read without it (its centre taken at its frame's origin); put the file there before loading the manifest",
-                    m.body, m.mesh, m.body_path, m.file.display()
-                ));
-            }
-        }
+        Self::missing_mesh_notes([Some(&femur), Some(&tibia), patella.as_ref()], &mut notes);
         let bodies = [
             (KneeBody::Femur, Some(&femur)),
             (KneeBody::Tibia, Some(&tibia)),
             (KneeBody::Patella, patella.as_ref()),
         ]
         .into_iter()
-        .filter_map(|(k, m)| m.map(|m| KneeBodyFrame::new(k, m.body_path.clone(), m.placement)))
+        .filter_map(|(k, m)| m.map(|m| KneeBodyFrame::new(k, m)))
         .collect();
         let ligaments = LigamentImport::new(&poser, bodies);
         Self::ligament_notes(&ligaments, model.ligaments.len(), &mut notes);
@@ -332,6 +325,18 @@ impl KneeImport {
             ligaments,
             notes: notes.iter().map(|n| comment_safe(n)).collect(),
         })
+    }
+
+    /// A note for each mesh whose file is missing.
+    fn missing_mesh_notes(meshes: [Option<&ImportedMesh>; 3], notes: &mut Vec<String>) {
+        for m in meshes.into_iter().flatten() {
+            if !m.file_found {
+                notes.push(format!(
+                    "the contact mesh `{}` of `{}` is missing (expected at {}): placed and read without it (its centre taken at its frame's origin); put the file there before loading the manifest",
+                    m.mesh, m.body, m.file.display()
+                ));
+            }
+        }
     }
 
     /// The notes on the ligaments: how many were imported per group, and each one left out
@@ -408,6 +413,7 @@ impl KneeImport {
             .into_iter()
             .find(|p| p.is_file());
         let placement = poser.pose(&mesh.frame, 0)? * mesh.offset;
+        let in_body = poser.on_body(&mesh.frame, 0)?.1 * mesh.offset;
         let file_found = found.is_some();
         let (file, centre) = match found {
             Some(file) => {
@@ -441,6 +447,7 @@ impl KneeImport {
             file,
             body_path: body,
             placement,
+            in_body,
             material: ContactMaterial {
                 elastic_modulus_pa: mesh.elastic_modulus_pa.unwrap_or(d.elastic_modulus_pa),
                 poissons_ratio: mesh.poissons_ratio.unwrap_or(d.poissons_ratio),

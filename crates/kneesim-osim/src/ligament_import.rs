@@ -10,7 +10,7 @@ use kneesim_prosthesis::xyz_body_fixed;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use crate::knee_import::{Poser, xyz_angles};
-use crate::{Joint, OsimError, OsimLigament, OsimWrapObject};
+use crate::{ImportedMesh, Joint, OsimError, OsimLigament, OsimWrapObject};
 
 /// A `Blankevoort1991Ligament` the import left out, and why.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,9 +29,10 @@ pub struct SkippedBundle {
 ///   (the one carrying the contact mesh) — directly, or through joints without coordinates
 ///   (`WeldJoint`s, such as OpenSim-JAM's `femur_r`–`femur_distal_r`), never through ground.
 ///   The point is written in that body's mesh (STL) coordinates, the ones its
-///   `[placement.…]` applies to: `p_stl = X_G,mesh⁻¹ · X_G,F · p_F` with both ground poses at
-///   the default coordinates (the two are on one rigid body, so the result is independent of
-///   the pose).
+///   `[placement.…]` applies to: `p_stl = X_B,mesh⁻¹ · X_B,F · p_F` through the body's frames
+///   when `F` is on the mesh's body `B`, else `X_G,mesh⁻¹ · X_G,F · p_F` with both ground poses
+///   at the default coordinates (the two bodies are fixed together, so the result does not
+///   depend on the pose).
 /// - **Wraps:** `PathWrap`s over a `WrapCylinder` or `WrapEllipsoid` on such a body, over the
 ///   whole path (`range` absent, `-1 -1`, or covering every point), become
 ///   `[[ligaments.wrap]]` entries in the same mesh coordinates (`translation`,
@@ -62,18 +63,21 @@ pub(crate) struct KneeBodyFrame {
     pub(crate) body: String,
     /// Ground ← mesh (STL) coordinates at the default pose.
     pub(crate) placement: Isometry3<f64>,
+    /// Body ← mesh (STL) coordinates.
+    pub(crate) in_body: Isometry3<f64>,
     /// The bodies fixed to it (itself included), by absolute path.
     attached: Vec<String>,
 }
 
 impl KneeBodyFrame {
-    /// The knee body `knee_body` whose mesh is on `body` with `placement`.
-    pub(crate) fn new(knee_body: KneeBody, body: String, placement: Isometry3<f64>) -> Self {
+    /// The knee body `knee_body` that carries `mesh`.
+    pub(crate) fn new(knee_body: KneeBody, mesh: &ImportedMesh) -> Self {
         Self {
             knee_body,
-            attached: vec![body.clone()],
-            body,
-            placement,
+            attached: vec![mesh.body_path.clone()],
+            body: mesh.body_path.clone(),
+            placement: mesh.placement,
+            in_body: mesh.in_body,
         }
     }
 }
@@ -205,10 +209,14 @@ impl Reader<'_, '_> {
         frame: &str,
         local: Isometry3<f64>,
     ) -> Result<(KneeBody, Isometry3<f64>), String> {
-        let (body, _) = self.poser.on_body(frame, 0).map_err(message)?;
+        let (body, in_body) = self.poser.on_body(frame, 0).map_err(message)?;
         let Some(knee) = self.bodies.iter().find(|b| b.attached.contains(&body)) else {
             return Err(self.not_on_the_knee(&body));
         };
+        if body == knee.body {
+            // On the mesh's own body: through the body's frames, free of the pose.
+            return Ok((knee.knee_body, knee.in_body.inverse() * in_body * local));
+        }
         let ground = self.poser.pose(frame, 0).map_err(message)? * local;
         Ok((knee.knee_body, knee.placement.inverse() * ground))
     }
@@ -400,7 +408,8 @@ impl Reader<'_, '_> {
             radius,
             radii,
             translation: [t.x, t.y, t.z],
-            xyz_body_rotation: angles,
+            // `+ 0.0` writes −0.0 as 0.0.
+            xyz_body_rotation: angles.map(|a| a + 0.0),
             quadrant,
         })
     }

@@ -97,6 +97,8 @@ fn cams_collaterals_land_at_their_osim_locations() {
         let tibia = Point3::new(x, dy - 0.01, -0.01);
         let [f, t] = [b.points[0], b.points[1]];
         assert_eq!((f.body, t.body), (KneeBody::Femur, KneeBody::Tibia));
+        // The meshes sit at their bodies' origins: the mesh coordinates are the .osim's.
+        assert_eq!((Point3::from(f.at), Point3::from(t.at)), (femur, tibia));
         // Back through the manifest's placement to ground, and into the body frame.
         let f_body = femur_ground.inverse() * (placed[0] * Point3::from(f.at));
         let t_body = tibia_ground.inverse() * (placed[1] * Point3::from(t.at));
