@@ -36,7 +36,9 @@ pub struct Sample {
     /// The ligament bundles (`[squat] ligaments = "full"`), in the order of
     /// [`Trajectory::ligament_bundles`](crate::Trajectory::ligament_bundles): `from` the
     /// first path point and `to` the last (world, m), the path's length (m), lengthening
-    /// speed (m/s), slack length (m) and tension (N). Strain is `length/rest_length − 1`.
+    /// speed (m/s), slack length (m) and tension (N), at the start of the step (the state
+    /// whose tension the step applied: the previous sample's poses). Strain is
+    /// `length/rest_length − 1`.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub ligaments: Vec<ForceElementState>,
     /// Applied body-weight load at the hip (N, world).
