@@ -136,7 +136,7 @@ pub(crate) fn boundary_vertices(mesh: &SurfaceMesh) -> std::collections::HashSet
 /// - dwell points: per side, the area-weighted centroid of the upward-facing tibial facets
 ///   (n_y > 0.9) within 0.3 mm of the lowest one;
 /// - condyles: per side, the same for downward-facing femoral facets (most distal points);
-/// - condyle centres: a least-squares circle ([`CircleFit`]) in the sagittal plane through the
+/// - condyle centres: a least-squares circle ([`CircleFit`](crate::CircleFit)) in the sagittal plane through the
 ///   femoral facets within 1.5 mm of the condyle's x whose normals are within ±20° of distal;
 /// - trochlear groove: the most exactly anterior-facing femoral facet within 2 mm of the
 ///   mid-plane;

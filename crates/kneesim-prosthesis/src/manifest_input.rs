@@ -81,13 +81,13 @@ impl Prosthesis {
     /// Builds a prosthesis from a parsed manifest; relative paths are resolved against
     /// `input.base`.
     ///
-    /// Stages: the manifest's frame and placements are read ([`ManifestContext::new`]); the
+    /// Stages: the manifest's frame and placements are read (`ManifestContext::new`); the
     /// component meshes are read, placed (`[placement.…]`, file units and frame), repaired,
     /// checked for units, converted to metres in the project frame
-    /// ([`ManifestContext::components`]); the assembly is checked (assembled, femur above
+    /// (`ManifestContext::components`); the assembly is checked (assembled, femur above
     /// tibia, patella in front); the segments and the contact material are checked; the
     /// tibia's and the femur's landmarks are resolved, the patella is read or generated on the
-    /// trochlea, and its landmarks resolved ([`ManifestContext::landmarks`]).
+    /// trochlea, and its landmarks resolved (`ManifestContext::landmarks`).
     pub fn from_manifest(input: ManifestInput<'_>) -> Result<Self, ProsthesisError> {
         let ManifestInput {
             manifest,

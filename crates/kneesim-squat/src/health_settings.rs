@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::setting_range::SettingRange;
 
-/// Limits beyond which the run stops with a [`SquatError::Unhealthy`] instead of producing
+/// Limits beyond which the run stops with a [`SquatError::Unhealthy`](crate::SquatError::Unhealthy) instead of producing
 /// wrong numbers.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
