@@ -104,7 +104,7 @@ fn main() -> anyhow::Result<()> {
         let path = args.out.join(format!("{name}.stl"));
         let mut bytes = Vec::new();
         kneesim::mesh::write_stl_binary(&mut bytes, &mm, &format!("kneesim {name} mm"))?;
-        kneesim::plot::write_atomically(&path, &bytes)
+        kneesim::io::write_atomically(&path, &bytes)
             .with_context(|| format!("writing {}", path.display()))?;
     }
     let lm = &p.landmarks;
@@ -136,7 +136,7 @@ fn main() -> anyhow::Result<()> {
         "dt_s": s.solver.dt_s,
     });
     let path = args.out.join("scene.json");
-    kneesim::plot::write_atomically(&path, serde_json::to_string_pretty(&scene)?.as_bytes())
+    kneesim::io::write_atomically(&path, serde_json::to_string_pretty(&scene)?.as_bytes())
         .with_context(|| format!("writing {}", path.display()))?;
     println!(
         "{} at {:.1}° (loaded {:.1}°), femur {} triangles: {}",

@@ -31,6 +31,7 @@ pub use kneesim_analytic as analytic;
 pub use kneesim_anatomy as anatomy;
 pub use kneesim_batch as batch;
 pub use kneesim_design as design;
+pub use kneesim_io as io;
 pub use kneesim_job as job;
 pub use kneesim_job::{JobOutput, JobStatus, SquatJob};
 pub use kneesim_mesh as mesh;
@@ -41,3 +42,5 @@ pub use kneesim_report as report;
 pub use kneesim_slideroll as slideroll;
 pub use kneesim_squat as squat;
 pub use kneesim_trajectory as trajectory;
+/// The linear algebra of every public type (points, vectors, isometries: `nalgebra` 0.35, f64).
+pub use nalgebra;

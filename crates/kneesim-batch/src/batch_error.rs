@@ -69,9 +69,12 @@ pub enum BatchError {
         /// The parse error.
         source: serde_json::Error,
     },
-    /// A figure or table could not be written.
+    /// A figure could not be drawn or written.
     #[error(transparent)]
     Plot(#[from] kneesim_plot::PlotError),
+    /// A record, the plan, a table or the report could not be written.
+    #[error(transparent)]
+    Write(#[from] kneesim_io::WriteError),
     /// The thread pool could not be built.
     #[error("cannot start {threads} worker threads: {message}")]
     Threads {

@@ -3,7 +3,8 @@
 
 use std::path::Path;
 
-use kneesim_plot::{LineChart, PlotError, write_atomically};
+use kneesim_io::write_atomically;
+use kneesim_plot::{LineChart, PlotError};
 use serde::{Deserialize, Serialize};
 
 use crate::toml_paths::display_value;

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use kneesim_plot::write_atomically;
+use kneesim_io::write_atomically;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 

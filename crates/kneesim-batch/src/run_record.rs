@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use kneesim_analytic::CubicFit;
-use kneesim_plot::write_atomically;
+use kneesim_io::write_atomically;
 use kneesim_report::ChiAt;
 use kneesim_trajectory::HealthProblem;
 use serde::{Deserialize, Serialize};
@@ -190,17 +190,11 @@ impl RunRecord {
     /// run wrote it (or written without a hash) is refused, naming the file.
     pub fn read(dir: &Path, id: &str) -> Result<Self, BatchError> {
         let path = Self::path(dir, id);
-        let bytes = kneesim_mesh::read_regular_file(&path, MAX_RECORD_BYTES).map_err(|e| {
-            BatchError::Io {
+        let bytes =
+            kneesim_io::read_regular_file(&path, MAX_RECORD_BYTES).map_err(|e| BatchError::Io {
                 path: path.clone(),
-                source: match e {
-                    kneesim_mesh::ReadRefusal::Io(e) => e,
-                    other => {
-                        std::io::Error::new(std::io::ErrorKind::InvalidData, other.to_string())
-                    }
-                },
-            }
-        })?;
+                source: e.into(),
+            })?;
         let json = |source| BatchError::Json {
             path: path.clone(),
             source,

@@ -106,12 +106,12 @@ impl Study {
             path: path.to_path_buf(),
             message,
         };
-        let bytes = kneesim_mesh::read_regular_file(path, MAX_STUDY_BYTES)
+        let bytes = kneesim_io::read_regular_file(path, MAX_STUDY_BYTES)
             .map_err(|e| study_error(format!("{e}")))?;
         let text = String::from_utf8(bytes)
             .map_err(|_| study_error("is not UTF-8 text: save it as UTF-8 TOML".into()))?;
         let mut s: Study = toml::from_str(&text)
-            .map_err(|e| study_error(kneesim_mesh::with_key_suggestion(&e.to_string())))?;
+            .map_err(|e| study_error(kneesim_io::with_key_suggestion(&e.to_string())))?;
         let base = path.parent().unwrap_or(Path::new("."));
         for p in &mut s.prostheses {
             if p.is_relative() {
@@ -194,7 +194,7 @@ impl Study {
                 || key.strip_prefix("squat.").is_some_and(|k| !k.is_empty())
                 || key.strip_prefix("segments.").is_some_and(|k| !k.is_empty());
             if !known {
-                let near = kneesim_mesh::nearest_name(key, ["friction_ratio"])
+                let near = kneesim_io::nearest_name(key, ["friction_ratio"])
                     .map(|n| format!(" (did you mean `{n}`?)"))
                     .unwrap_or_default();
                 return Err(study_error(
@@ -239,7 +239,7 @@ impl Study {
                 toml::Value::Table(t)
                     .try_into::<SegmentOverrides>()
                     .map_err(|e| {
-                        let m = kneesim_mesh::with_key_suggestion(&e.to_string());
+                        let m = kneesim_io::with_key_suggestion(&e.to_string());
                         err(format!("[sweep] `{key}`: {}", qualify_suggestion(&m, key)))
                     })?;
             }

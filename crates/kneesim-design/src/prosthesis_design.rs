@@ -587,18 +587,17 @@ impl GeneratedProsthesis {
         )
     }
 
-    /// Writes `<dir>/<name>.stl` and `<dir>/<name>.toml`, each to a temporary file renamed
-    /// into place so no half-written file is left behind.
+    /// Writes `<dir>/<name>.stl` and `<dir>/<name>.toml`, each atomically
+    /// ([`kneesim_io::write_atomically`]) so no half-written file is left behind.
+    ///
+    /// # Errors
+    /// [`DesignError::Io`] naming the file.
     pub fn write(&self, dir: &std::path::Path) -> Result<(), DesignError> {
         let write = |file: String, bytes: &[u8]| -> Result<(), DesignError> {
-            let path = dir.join(&file);
-            let tmp = dir.join(format!(".{file}.tmp"));
-            let io = |e: std::io::Error| DesignError::Io {
-                path: path.clone(),
-                source: e,
-            };
-            std::fs::write(&tmp, bytes).map_err(io)?;
-            std::fs::rename(&tmp, &path).map_err(io)
+            kneesim_io::write_atomically(&dir.join(file), bytes).map_err(|e| DesignError::Io {
+                path: e.path,
+                source: e.source,
+            })
         };
         write(format!("{}.stl", self.name), &self.stl_bytes())?;
         write(

@@ -53,9 +53,6 @@ pub enum JobError {
     /// Writing the report failed.
     #[error("writing the report")]
     Report(#[source] kneesim_report::ReportError),
-    /// Writing `timing.json` failed.
-    #[error(transparent)]
-    Plot(#[from] kneesim_plot::PlotError),
     /// A file system operation on the output failed.
     #[error("{}: {source}", path.display())]
     Io {

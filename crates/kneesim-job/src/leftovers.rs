@@ -5,8 +5,9 @@
 //! - `.<name>.staging-<host>-<pid>-<n>/`, `.<name>.old-<host>-<pid>-<n>/`: an
 //!   [`OutputDirectory`](crate::OutputDirectory)'s staging directory and the earlier output it
 //!   moves aside while publishing;
-//! - `.<file>.<pid>.<n>.tmp`: a temporary file of an atomic write (`kneesim_plot::write_atomically`,
-//!   `kneesim_trajectory::write_file_atomically`).
+//! - `.<file>.<pid>.<n>.tmp`: a temporary file of an atomic write (every output file is written
+//!   through `kneesim_io::write_atomically`, whose [`TemporaryName`](kneesim_io::TemporaryName)
+//!   this module reads back).
 //!
 //! A staging directory is another process's until that process is gone: it is swept only when
 //! its host is this machine and no process `<pid>` runs here (`/proc/<pid>`), so shards of
@@ -59,12 +60,7 @@ fn classify(name: &str) -> Option<Leftover> {
             return Some(Leftover::Staging { host, pid });
         }
     }
-    let stem = name.strip_suffix(".tmp")?;
-    let mut parts = stem.rsplitn(3, '.');
-    let _n: u64 = parts.next()?.parse().ok()?;
-    let pid: u32 = parts.next()?.parse().ok()?;
-    parts.next().filter(|rest| rest.len() > 1)?;
-    Some(Leftover::Temporary { pid })
+    kneesim_io::TemporaryName::owner(name).map(|t| Leftover::Temporary { pid: t.pid })
 }
 
 /// Whether process `pid` runs on this machine (`false` only when `/proc` says so).

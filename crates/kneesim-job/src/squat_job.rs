@@ -2,7 +2,6 @@
 
 use std::path::{Path, PathBuf};
 
-use kneesim_plot::write_atomically;
 use kneesim_prosthesis::Prosthesis;
 use kneesim_report::{Provenance, SquatReport, WrittenReport, split_wall_clock};
 use kneesim_slideroll::Settings as PostProcessing;
@@ -242,10 +241,14 @@ impl SquatJob {
         let simulation = match run {
             Some(run) => {
                 let (simulation, timing) = split_wall_clock(serde_json::to_value(run)?);
-                write_atomically(
+                kneesim_io::write_atomically(
                     &dir.join(TIMING_FILE),
                     serde_json::to_string_pretty(&timing)?.as_bytes(),
-                )?;
+                )
+                .map_err(|e| JobError::Io {
+                    path: e.path,
+                    source: e.source,
+                })?;
                 Some(simulation)
             }
             None => None,
@@ -284,7 +287,7 @@ fn locate(source: &Path, error: &SquatError) -> Option<(PathBuf, crate::SettingL
         _ => return None,
     };
     let manifest = crate::manifest_of(source)?;
-    let bytes = kneesim_mesh::read_regular_file(&manifest, 1024 * 1024).ok()?;
+    let bytes = kneesim_io::read_regular_file(&manifest, 1024 * 1024).ok()?;
     let text = String::from_utf8(bytes).ok()?;
     let mut path = vec!["squat".to_string()];
     path.extend(key);

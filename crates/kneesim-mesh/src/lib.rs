@@ -37,7 +37,6 @@ mod stl_document;
 mod stl_reader;
 mod surface_mesh;
 mod union_find;
-mod unknown_key;
 mod vertex_welder;
 
 pub use ascii_stl_writer::write_stl_ascii;
@@ -51,8 +50,6 @@ pub use sphere_cap::SphereCap;
 pub use split_shells::split_shells;
 pub use stl_document::{NamedSolid, StlDocument, StlFormat};
 pub use stl_reader::{
-    MAX_STL_BYTES, ReadRefusal, detect_stl_format, parse_stl, read_regular_file, read_stl_file,
-    read_stl_file_with_limit,
+    MAX_STL_BYTES, detect_stl_format, parse_stl, read_stl_file, read_stl_file_with_limit,
 };
 pub use surface_mesh::{Aabb, SurfaceMesh};
-pub use unknown_key::{MAX_MESSAGE_CHARS, elide, nearest_name, with_key_suggestion};

@@ -2,6 +2,8 @@
 
 use std::path::Path;
 
+use kneesim_io::ReadRefusal;
+
 use crate::MeshError;
 use crate::ascii_stl_parser::AsciiStlParser;
 use crate::binary_stl::{declared_count, expected_len, parse_binary};
@@ -150,103 +152,20 @@ pub fn read_stl_file(path: &Path) -> Result<StlDocument, MeshError> {
 /// As [`read_stl_file`].
 pub fn read_stl_file_with_limit(path: &Path, max_bytes: u64) -> Result<StlDocument, MeshError> {
     let origin = path.display().to_string();
-    let bytes =
-        read_regular_file(path, max_bytes).map_err(|e| e.into_mesh_error(origin.clone()))?;
+    let bytes = kneesim_io::read_regular_file(path, max_bytes)
+        .map_err(|e| refusal_error(e, origin.clone()))?;
     parse_stl(&bytes, &origin)
 }
 
-/// Why [`read_regular_file`] refused or failed.
-#[derive(Debug)]
-pub enum ReadRefusal {
-    /// Not a regular file: what it is.
-    NotARegularFile(&'static str),
-    /// Larger than the limit: its size and the limit (bytes).
-    TooLarge(u64, u64),
-    /// The read itself failed.
-    Io(std::io::Error),
-}
-
-impl std::fmt::Display for ReadRefusal {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            ReadRefusal::NotARegularFile(kind) => {
-                write!(
-                    f,
-                    "not a regular file but a {kind}: give the path of a file"
-                )
-            }
-            ReadRefusal::TooLarge(bytes, limit) => {
-                write!(f, "{bytes} bytes, more than the limit of {limit} bytes")
-            }
-            ReadRefusal::Io(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl std::error::Error for ReadRefusal {}
-
-impl ReadRefusal {
-    fn into_mesh_error(self, origin: String) -> MeshError {
-        match self {
-            ReadRefusal::NotARegularFile(kind) => MeshError::NotARegularFile { origin, kind },
-            ReadRefusal::TooLarge(bytes, limit) => MeshError::FileTooLarge {
-                origin,
-                bytes,
-                limit,
-            },
-            ReadRefusal::Io(source) => MeshError::Io { origin, source },
-        }
-    }
-}
-
-/// Reads a whole file if it is a regular file (symbolic links followed) of at most
-/// `max_bytes`; never opens a FIFO or device, and never reads more than `max_bytes` + 1 bytes
-/// even if the file grows meanwhile.
-///
-/// # Errors
-/// [`ReadRefusal`].
-pub fn read_regular_file(path: &Path, max_bytes: u64) -> Result<Vec<u8>, ReadRefusal> {
-    use std::io::Read;
-    let meta = std::fs::metadata(path).map_err(ReadRefusal::Io)?;
-    let kind = meta.file_type();
-    if !kind.is_file() {
-        return Err(ReadRefusal::NotARegularFile(file_kind(&kind)));
-    }
-    if meta.len() > max_bytes {
-        return Err(ReadRefusal::TooLarge(meta.len(), max_bytes));
-    }
-    let file = std::fs::File::open(path).map_err(ReadRefusal::Io)?;
-    let mut bytes = Vec::with_capacity(meta.len() as usize);
-    file.take(max_bytes + 1)
-        .read_to_end(&mut bytes)
-        .map_err(ReadRefusal::Io)?;
-    if bytes.len() as u64 > max_bytes {
-        return Err(ReadRefusal::TooLarge(bytes.len() as u64, max_bytes));
-    }
-    Ok(bytes)
-}
-
-/// A name for a file type that is not a regular file.
-fn file_kind(kind: &std::fs::FileType) -> &'static str {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::FileTypeExt;
-        if kind.is_fifo() {
-            return "FIFO (named pipe)";
-        }
-        if kind.is_char_device() {
-            return "character device";
-        }
-        if kind.is_block_device() {
-            return "block device";
-        }
-        if kind.is_socket() {
-            return "socket";
-        }
-    }
-    if kind.is_dir() {
-        "directory"
-    } else {
-        "special file"
+/// The [`MeshError`] of a refused or failed read of the STL file `origin`.
+fn refusal_error(refusal: ReadRefusal, origin: String) -> MeshError {
+    match refusal {
+        ReadRefusal::NotARegularFile(kind) => MeshError::NotARegularFile { origin, kind },
+        ReadRefusal::TooLarge(bytes, limit) => MeshError::FileTooLarge {
+            origin,
+            bytes,
+            limit,
+        },
+        ReadRefusal::Io(source) => MeshError::Io { origin, source },
     }
 }

@@ -589,25 +589,23 @@ impl KneeImport {
         s + &toml::to_string(&self.manifest(manifest_dir)).unwrap_or_default()
     }
 
-    /// Writes the manifest to `path` atomically (a temporary file beside it, renamed): an
-    /// error leaves no partial file.
+    /// Writes the manifest to `path` atomically ([`kneesim_io::write_atomically`]): an error
+    /// leaves no partial file.
+    ///
+    /// # Errors
+    /// [`OsimError::Io`] naming the file.
     pub fn write_manifest(&self, path: &Path) -> Result<(), OsimError> {
         let dir = path
             .parent()
             .filter(|d| !d.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
-        let io = |e: std::io::Error| OsimError::Io {
-            path: path.to_path_buf(),
-            action: "cannot write",
-            source: e,
-        };
-        let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(io)?;
-        use std::io::Write;
-        tmp.write_all(self.manifest_text(dir).as_bytes())
-            .map_err(io)?;
-        tmp.as_file().sync_all().map_err(io)?;
-        tmp.persist(path).map_err(|e| io(e.error))?;
-        Ok(())
+        kneesim_io::write_atomically(path, self.manifest_text(dir).as_bytes()).map_err(|e| {
+            OsimError::Io {
+                path: e.path,
+                action: "cannot write",
+                source: e.source,
+            }
+        })
     }
 }
 

@@ -3,14 +3,13 @@
 //!
 //! A [`LineChart`] holds a title, axis labels and [`Series`] (solid or dashed lines, optional
 //! translucent [`Band`]s for uncertainty) and writes itself as SVG or PNG. Writes are atomic
-//! (temporary file in the same directory, then rename). PNG text is rasterised with
+//! (`kneesim_io::write_atomically`). PNG text is rasterised with
 //! `ab_glyph` from DejaVu Sans embedded at compile time (from the `dejavu` crate), so output
 //! needs no system fonts. Errors are typed ([`PlotError`]).
 
 #![warn(missing_docs)]
 
 mod annotation;
-mod atomic_write;
 mod band;
 mod chart_style;
 mod color_bar;
@@ -30,7 +29,6 @@ mod series_style;
 mod shaded_polygon;
 
 pub use annotation::Annotation;
-pub use atomic_write::write_atomically;
 pub use band::Band;
 pub use color_bar::ColorBar;
 pub use color_scale::ColorScale;

@@ -6,10 +6,10 @@ use image::ImageEncoder;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::atomic_write::write_atomically;
 use crate::embedded_font::{FONT_FAMILY, ensure_fonts_registered};
 use crate::polyline_clip::clip_polyline;
 use crate::{LegendPosition, LinePattern, PlotError, Rgb, Series};
+use kneesim_io::write_atomically;
 
 /// Opacity of band fills.
 const BAND_ALPHA: f64 = 0.18;
@@ -140,17 +140,20 @@ impl LineChart {
     /// Writes the chart as SVG to `path`, atomically.
     ///
     /// # Errors
-    /// As [`LineChart::render_svg`], and [`PlotError::InvalidPath`] / [`PlotError::Io`].
+    /// As [`LineChart::render_svg`], and [`PlotError::Write`].
     pub fn write_svg(&self, path: impl AsRef<Path>) -> Result<(), PlotError> {
-        write_atomically(path.as_ref(), self.render_svg()?.as_bytes())
+        Ok(write_atomically(
+            path.as_ref(),
+            self.render_svg()?.as_bytes(),
+        )?)
     }
 
     /// Writes the chart as PNG to `path`, atomically.
     ///
     /// # Errors
-    /// As [`LineChart::render_png`], and [`PlotError::InvalidPath`] / [`PlotError::Io`].
+    /// As [`LineChart::render_png`], and [`PlotError::Write`].
     pub fn write_png(&self, path: impl AsRef<Path>) -> Result<(), PlotError> {
-        write_atomically(path.as_ref(), &self.render_png()?)
+        Ok(write_atomically(path.as_ref(), &self.render_png()?)?)
     }
 
     /// Writes `<dir>/<stem>.svg` and `<dir>/<stem>.png`, atomically.
@@ -468,10 +471,7 @@ mod tests {
             bad.render_png(),
             Err(PlotError::InvalidSize { .. })
         ));
-        assert!(matches!(
-            sample().write_svg(""),
-            Err(PlotError::InvalidPath(_))
-        ));
+        assert!(matches!(sample().write_svg(""), Err(PlotError::Write(_))));
     }
 
     #[test]

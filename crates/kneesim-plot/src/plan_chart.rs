@@ -6,12 +6,12 @@ use image::ImageEncoder;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::atomic_write::write_atomically;
 use crate::embedded_font::{FONT_FAMILY, ensure_fonts_registered};
 use crate::{
     Annotation, ColorBar, LegendPosition, LinePattern, MarkerSeries, MarkerShape, PlotError, Rgb,
     Series, ShadedPolygon,
 };
+use kneesim_io::write_atomically;
 
 use crate::chart_style::{
     AXIS_DESC_SIZE, Chart2d, LABEL_SIZE, MARGIN, TITLE_SIZE, X_LABEL_AREA, Y_LABEL_AREA, draw_error,
@@ -117,14 +117,17 @@ impl PlanChart {
     /// Writes `<dir>/<stem>.svg` and `<dir>/<stem>.png`, atomically.
     ///
     /// # Errors
-    /// As [`PlanChart::render_png`], and [`PlotError::InvalidPath`] / [`PlotError::Io`].
+    /// As [`PlanChart::render_png`], and [`PlotError::Write`].
     pub fn write_both(&self, dir: impl AsRef<Path>, stem: &str) -> Result<(), PlotError> {
         let dir = dir.as_ref();
         write_atomically(
             &dir.join(format!("{stem}.svg")),
             self.render_svg()?.as_bytes(),
         )?;
-        write_atomically(&dir.join(format!("{stem}.png")), &self.render_png()?)
+        Ok(write_atomically(
+            &dir.join(format!("{stem}.png")),
+            &self.render_png()?,
+        )?)
     }
 
     fn prepare(&self) -> Result<(), PlotError> {

@@ -1,7 +1,5 @@
 //! The crate's error type.
 
-use std::path::PathBuf;
-
 /// Everything that can go wrong when building or writing a chart.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
@@ -47,16 +45,7 @@ pub enum PlotError {
     /// PNG encoding failed.
     #[error("PNG encoding failed: {0}")]
     Encode(String),
-    /// The output path has no file name.
-    #[error("output path {0:?} has no file name")]
-    InvalidPath(PathBuf),
     /// Writing the file (temporary file, sync or rename) failed.
-    #[error("writing {path:?} failed: {source}")]
-    Io {
-        /// The destination path.
-        path: PathBuf,
-        /// The I/O error.
-        #[source]
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    Write(#[from] kneesim_io::WriteError),
 }

@@ -192,7 +192,7 @@ impl Manifest {
     /// infinite (TOML allows `nan` and `inf`).
     pub fn from_toml(text: &str, origin: &Path) -> Result<Self, ProsthesisError> {
         let error = |e: toml::de::Error| {
-            let message = kneesim_mesh::with_key_suggestion(e.to_string().trim_end());
+            let message = kneesim_io::with_key_suggestion(e.to_string().trim_end());
             ProsthesisError::Manifest {
                 path: origin.to_path_buf(),
                 problem: ManifestProblem::classify(&message),
@@ -240,26 +240,23 @@ impl Manifest {
 
     /// Reads a manifest file.
     pub fn read(path: &Path) -> Result<Self, ProsthesisError> {
-        let bytes =
-            kneesim_mesh::read_regular_file(path, MAX_MANIFEST_BYTES).map_err(|refusal| {
-                let source = match refusal {
-                    kneesim_mesh::ReadRefusal::Io(e) => e,
-                    kneesim_mesh::ReadRefusal::NotARegularFile(kind) => std::io::Error::new(
-                        std::io::ErrorKind::InvalidInput,
-                        format!(
-                            "not a regular file but a {kind}: give the path of a .toml manifest"
-                        ),
-                    ),
-                    kneesim_mesh::ReadRefusal::TooLarge(bytes, limit) => std::io::Error::new(
-                        std::io::ErrorKind::InvalidInput,
-                        format!("{bytes} bytes is more than a manifest can need ({limit} bytes)"),
-                    ),
-                };
-                ProsthesisError::Io {
-                    path: path.to_path_buf(),
-                    source,
-                }
-            })?;
+        let bytes = kneesim_io::read_regular_file(path, MAX_MANIFEST_BYTES).map_err(|refusal| {
+            let source = match refusal {
+                kneesim_io::ReadRefusal::Io(e) => e,
+                kneesim_io::ReadRefusal::NotARegularFile(kind) => std::io::Error::new(
+                    std::io::ErrorKind::InvalidInput,
+                    format!("not a regular file but a {kind}: give the path of a .toml manifest"),
+                ),
+                kneesim_io::ReadRefusal::TooLarge(bytes, limit) => std::io::Error::new(
+                    std::io::ErrorKind::InvalidInput,
+                    format!("{bytes} bytes is more than a manifest can need ({limit} bytes)"),
+                ),
+            };
+            ProsthesisError::Io {
+                path: path.to_path_buf(),
+                source,
+            }
+        })?;
         let text = String::from_utf8(bytes).map_err(|e| {
             let at = e.utf8_error().valid_up_to();
             let line = 1 + e.as_bytes()[..at].iter().filter(|&&b| b == b'\n').count();

@@ -3,7 +3,8 @@
 use std::path::Path;
 
 use kneesim_analytic::{Fekete2013Forces, Fekete2013Squat};
-use kneesim_plot::{LineChart, Rgb, Series, SeriesStyle, write_atomically};
+use kneesim_io::write_atomically;
+use kneesim_plot::{LineChart, Rgb, Series, SeriesStyle};
 use kneesim_slideroll::{ChiBin, Settings, SlideRollAnalysis};
 use kneesim_trajectory::{ForceRow, PressureElement, Sample, Trajectory};
 

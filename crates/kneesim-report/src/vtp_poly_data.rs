@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use kneesim_plot::write_atomically;
+use kneesim_io::write_atomically;
 use kneesim_trajectory::PressureElement;
 use nalgebra::{Point3, Vector3};
 

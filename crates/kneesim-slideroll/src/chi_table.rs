@@ -91,17 +91,18 @@ impl ChiTable {
         out
     }
 
-    /// Writes [`csv_string`](Self::csv_string) to `path` atomically (temporary file in the same
-    /// directory, then rename).
+    /// Writes [`csv_string`](Self::csv_string) to `path` atomically
+    /// ([`kneesim_io::write_atomically`]).
+    ///
+    /// # Errors
+    /// [`SlideRollError::Io`] naming the file.
     pub fn write_csv(&self, path: &Path) -> Result<(), SlideRollError> {
-        let io = |e: std::io::Error| SlideRollError::Io {
-            path: path.to_path_buf(),
-            source: e,
-        };
-        kneesim_trajectory::write_file_atomically(path, |w| {
-            w.write_all(self.csv_string().as_bytes())
+        kneesim_io::write_atomically(path, self.csv_string().as_bytes()).map_err(|e| {
+            SlideRollError::Io {
+                path: e.path,
+                source: e.source,
+            }
         })
-        .map_err(io)
     }
 }
 

@@ -310,7 +310,7 @@ impl SquatSettings {
         toml::Value::Table(table.clone())
             .try_into()
             .map_err(|e: toml::de::Error| {
-                SquatError::Settings(kneesim_mesh::with_key_suggestion(e.to_string().trim_end()))
+                SquatError::Settings(kneesim_io::with_key_suggestion(e.to_string().trim_end()))
             })
     }
 

@@ -3,7 +3,6 @@
 //! medio-lateral, y up, z anterior; SI units.
 #![warn(missing_docs)]
 
-mod atomic_file;
 mod body_state;
 mod contact_point;
 mod force_element_state;
@@ -14,7 +13,6 @@ mod sample;
 mod trajectory;
 mod trajectory_error;
 
-pub use atomic_file::write_file_atomically;
 pub use body_state::BodyState;
 pub use contact_point::{ContactPatch, ContactPoint, ContactSet};
 pub use force_element_state::ForceElementState;

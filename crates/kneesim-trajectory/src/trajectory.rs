@@ -98,16 +98,18 @@ impl Trajectory {
         }
     }
 
-    /// Writes the trajectory as JSON, atomically ([`write_file_atomically`](crate::write_file_atomically)).
+    /// Writes the trajectory as JSON, atomically ([`kneesim_io::write_atomically_with`]).
+    ///
+    /// # Errors
+    /// [`TrajectoryError::Io`] naming the file.
     pub fn write_json(&self, path: &Path) -> Result<(), TrajectoryError> {
-        let io = |e: std::io::Error| TrajectoryError::Io {
-            path: path.to_path_buf(),
-            source: e,
-        };
-        crate::write_file_atomically(path, |w| {
+        kneesim_io::write_atomically_with(path, |w| {
             serde_json::to_writer(w, self).map_err(std::io::Error::other)
         })
-        .map_err(io)
+        .map_err(|e| TrajectoryError::Io {
+            path: e.path,
+            source: e.source,
+        })
     }
 
     /// Reads a trajectory written by [`write_json`](Self::write_json), of at most

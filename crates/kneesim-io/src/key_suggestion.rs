@@ -18,8 +18,8 @@ const SIMILARITY_MIN: f64 = 0.7;
 ///
 /// ```
 /// let names = ["dt_s", "solver_iterations", "max_penetration_m"];
-/// assert_eq!(kneesim_mesh::nearest_name("dt", names), Some("dt_s"));
-/// assert_eq!(kneesim_mesh::nearest_name("zzzz", names), None);
+/// assert_eq!(kneesim_io::nearest_name("dt", names), Some("dt_s"));
+/// assert_eq!(kneesim_io::nearest_name("zzzz", names), None);
 /// ```
 pub fn nearest_name<'a>(
     given: &str,
@@ -53,7 +53,7 @@ fn expected_names(message: &str) -> Vec<&str> {
 ///
 /// ```
 /// let m = "unknown field `dt`, expected `dt_s` or `solver_iterations`\nin `solver`\n";
-/// let s = kneesim_mesh::with_key_suggestion(m);
+/// let s = kneesim_io::with_key_suggestion(m);
 /// assert!(s.contains("did you mean `dt_s`?"), "{s}");
 /// assert!(s.contains("in `solver`"), "{s}");
 /// ```
@@ -85,9 +85,9 @@ pub fn with_key_suggestion(message: &str) -> String {
 ///
 /// ```
 /// let long = "x".repeat(10_000);
-/// let short = kneesim_mesh::elide(&long, 100);
+/// let short = kneesim_io::elide(&long, 100);
 /// assert!(short.chars().count() < 140 && short.contains("9900 more characters"));
-/// assert_eq!(kneesim_mesh::elide("short", 100), "short");
+/// assert_eq!(kneesim_io::elide("short", 100), "short");
 /// ```
 pub fn elide(text: &str, max_chars: usize) -> String {
     let count = text.chars().count();
