@@ -8,7 +8,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use kneesim::design::{ProsthesisDesign, Resolution};
 use kneesim::prosthesis::Prosthesis;
-use kneesim::slideroll::{Settings, SlideRollAnalysis};
+use kneesim::slideroll::{SlideRollAnalysis, SlideRollSettings};
 use kneesim::squat::{SquatError, SquatSettings, SquatSimulation};
 
 fn postprocess(c: &mut Criterion) {
@@ -43,7 +43,7 @@ fn postprocess(c: &mut Criterion) {
         flexion_deg(tr.samples.first()),
         flexion_deg(tr.samples.last())
     );
-    let settings = Settings::default();
+    let settings = SlideRollSettings::default();
     let mut group = c.benchmark_group("postprocess");
     group.sample_size(20);
     group.bench_function("slideroll/coarse-default-squat", |b| {

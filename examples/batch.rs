@@ -3,7 +3,7 @@
 //!
 //! `cargo run --release --example batch -- [DIR | files…] [--out DIR] [--ligaments off|on|both]
 //! [--study study.toml] [--shard i/n] [--threads N] [--merge] [--exclude NAME]…
-//! [--exclude-constant-below X] [--min-flexion-deg A] [--bin-width-deg W] [--smoothing N]
+//! [--exclude-constant-below X] [--min-flexion-deg A] [--bin-width-deg W] [--smoothing-s S]
 //! [--no-trajectory]`
 //!
 //! Writes `OUT/<run>/` (the squat outputs), `OUT/records/`, `OUT/plan.json` and, for a whole
@@ -60,10 +60,10 @@ struct Args {
     /// Width of the flexion bins of χ (°; default: kneesim-slideroll's).
     #[arg(long)]
     bin_width_deg: Option<f64>,
-    /// Half-width of the moving average smoothing the contact points (samples; default:
-    /// kneesim-slideroll's).
+    /// Half-width of the moving average smoothing the contact points (s; 0 = none; default:
+    /// kneesim-slideroll's, 0.05 s).
     #[arg(long)]
-    smoothing: Option<usize>,
+    smoothing_s: Option<f64>,
     /// Do not write the (large) trajectory.json of each run.
     #[arg(long)]
     no_trajectory: bool,
@@ -135,8 +135,8 @@ fn study(args: &Args) -> anyhow::Result<(Study, PathBuf)> {
     if let Some(w) = args.bin_width_deg {
         study.analysis.bin_width_deg = w;
     }
-    if let Some(n) = args.smoothing {
-        study.analysis.smoothing_half_window = n;
+    if let Some(s) = args.smoothing_s {
+        study.analysis.smoothing_half_window_s = s;
     }
     if args.no_trajectory {
         study.write_trajectory = false;

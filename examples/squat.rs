@@ -1,7 +1,7 @@
 //! Runs the squat on a prosthesis and writes the results.
 //!
 //! `cargo run --release --example squat -- [prosthesis.stl | prosthesis.toml] [--out DIR]
-//! [--reanalyse DIR] [--bin-width-deg W] [--smoothing N]`
+//! [--reanalyse DIR] [--bin-width-deg W] [--smoothing-s S]`
 //!
 //! Writes to `--out` (default `results/<prosthesis>/`) `trajectory.json` (or
 //! `trajectory-partial.json` when a health check stops the run) and the report of
@@ -18,7 +18,7 @@ use kneesim::SquatJob;
 use kneesim::job::{JobStatus, Leftovers, Reanalysis};
 use kneesim::prosthesis::Prosthesis;
 use kneesim::report::ReportSummary;
-use kneesim::slideroll::Settings as SlideRollSettings;
+use kneesim::slideroll::SlideRollSettings;
 use kneesim::squat::Progress;
 
 #[derive(Parser)]
@@ -37,10 +37,10 @@ struct Args {
     /// Width of the flexion bins of χ (°; default: the post-processor's, 5°).
     #[arg(long)]
     bin_width_deg: Option<f64>,
-    /// Half-width of the moving average smoothing the contact points (samples; 0 = none;
-    /// default: the post-processor's, 200 samples = 50 ms at the default recording).
+    /// Half-width of the moving average smoothing the contact points (s; 0 = none; default:
+    /// the post-processor's, 0.05 s = 200 samples at the default recording).
     #[arg(long)]
-    smoothing: Option<usize>,
+    smoothing_s: Option<f64>,
 }
 
 impl Args {
@@ -48,7 +48,7 @@ impl Args {
         let defaults = SlideRollSettings::default();
         SlideRollSettings {
             bin_width_deg: self.bin_width_deg.unwrap_or(defaults.bin_width_deg),
-            smoothing_half_window: self.smoothing.unwrap_or(defaults.smoothing_half_window),
+            smoothing_half_window_s: self.smoothing_s.unwrap_or(defaults.smoothing_half_window_s),
             ..defaults
         }
     }

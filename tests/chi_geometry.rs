@@ -14,7 +14,7 @@ use kneesim::design::{JCurve, ProsthesisDesign, Resolution};
 use kneesim::mesh::SurfaceMesh;
 use kneesim::prosthesis::{Compartment, Prosthesis};
 use kneesim::report::SquatReport;
-use kneesim::slideroll::{Settings, SlideRollAnalysis};
+use kneesim::slideroll::{SlideRollAnalysis, SlideRollSettings};
 use kneesim::squat::{Drive, SquatSettings, SquatSimulation};
 use kneesim::trajectory::Trajectory;
 use nalgebra::Point3;
@@ -63,7 +63,8 @@ fn run() -> &'static Run {
         let trajectory = SquatSimulation::run(&prosthesis, &settings, &mut |_| {})
             .unwrap_or_else(|e| panic!("{e}"))
             .trajectory;
-        let analysis = SlideRollAnalysis::run(&trajectory, &Settings::unsmoothed()).unwrap();
+        let analysis =
+            SlideRollAnalysis::run(&trajectory, &SlideRollSettings::unsmoothed()).unwrap();
         Run {
             design,
             prosthesis,
@@ -339,7 +340,7 @@ fn the_report_draws_the_contact_paths_over_the_insert() {
     let dir = tempfile::tempdir().unwrap();
     SquatReport {
         trajectory: &r.trajectory,
-        settings: Settings::default(),
+        settings: SlideRollSettings::default(),
         descent_from_s: 0.18,
     }
     .write_with_tibia(dir.path(), None, Some(&r.prosthesis.tibia.mesh))
@@ -381,7 +382,7 @@ fn arc_lengths_on_the_shipped_meshes_of_a_recorded_run() {
         .expect("a shipped prosthesis");
     let assets = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets");
     let prosthesis = Prosthesis::load(&assets.join(format!("{}.stl", design.name))).unwrap();
-    let analysis = SlideRollAnalysis::run(&trajectory, &Settings::unsmoothed()).unwrap();
+    let analysis = SlideRollAnalysis::run(&trajectory, &SlideRollSettings::unsmoothed()).unwrap();
     println!(
         "max |Eq. 3.57 − Grood & Suntay| {:.4}° over {} samples",
         analysis.flexion.max_difference().to_degrees(),
@@ -392,7 +393,7 @@ fn arc_lengths_on_the_shipped_meshes_of_a_recorded_run() {
     }
     SquatReport {
         trajectory: &trajectory,
-        settings: Settings::default(),
+        settings: SlideRollSettings::default(),
         descent_from_s: 0.18,
     }
     .write_with_tibia(&dir, None, Some(&prosthesis.tibia.mesh))

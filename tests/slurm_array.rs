@@ -235,7 +235,7 @@ fn sharded_study_as_slurm_array_equals_single_machine_run() {
     std::fs::write(
         &study,
         "name = \"slurm test\"\nprostheses = [\"knees\"]\n[squat]\ndrive = { final_flexion_deg = 30.0 }\n\
-         [sweep]\n\"squat.quadriceps_stiffness_n_per_mm\" = [40.0, 60.0]\n[analysis]\nbin_width_deg = 1.0\nsmoothing_half_window = 0\n[average]\nmin_flexion_deg = 25.0\n",
+         [sweep]\n\"squat.quadriceps_stiffness_n_per_mm\" = [40.0, 60.0]\n[analysis]\nbin_width_deg = 1.0\nsmoothing_half_window_s = 0.0\n[average]\nmin_flexion_deg = 25.0\n",
     )
     .unwrap();
 

@@ -3,7 +3,7 @@
 use kneesim::design::{ProsthesisDesign, Resolution};
 use kneesim::prosthesis::Prosthesis;
 use kneesim::report::SquatReport;
-use kneesim::slideroll::{CHI_CSV_HEADER, Settings};
+use kneesim::slideroll::{CHI_CSV_HEADER, SlideRollSettings};
 use kneesim::squat::{SquatSettings, SquatSimulation};
 use kneesim::trajectory::ForceRow;
 
@@ -25,7 +25,7 @@ fn a_short_squat_writes_the_whole_report() {
     std::fs::create_dir_all(&out).unwrap();
     let summary = SquatReport {
         trajectory: &run.trajectory,
-        settings: Settings::default(),
+        settings: SlideRollSettings::default(),
         descent_from_s: 0.18,
     }
     .write(&out, Some(serde_json::to_value(&run.summary).unwrap()))

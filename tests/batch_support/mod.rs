@@ -31,7 +31,7 @@ pub fn short_study(prostheses: Vec<PathBuf>, final_deg: f64) -> Study {
         name: "short".into(),
         prostheses,
         squat,
-        analysis: kneesim::slideroll::Settings::unsmoothed(),
+        analysis: kneesim::slideroll::SlideRollSettings::unsmoothed(),
         ..Study::default()
     };
     study.average.min_flexion_deg = final_deg - 5.0;

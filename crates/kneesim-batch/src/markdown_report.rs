@@ -69,9 +69,9 @@ fn settings(s: &mut String, plan: &Plan) {
     s.push_str("## Settings\n\n");
     let _ = writeln!(
         s,
-        "- χ bins: {}° wide, contact-point smoothing ±{} samples, flexion measure {:?}, minimum arc length {} m.",
+        "- χ bins: {}° wide, contact-point smoothing ±{} s, flexion measure {:?}, minimum arc length {} m.",
         plan.analysis.bin_width_deg,
-        plan.analysis.smoothing_half_window,
+        plan.analysis.smoothing_half_window_s,
         plan.analysis.flexion_measure,
         plan.analysis.min_arc_length
     );

@@ -24,7 +24,7 @@ pub struct Plan {
     /// The runs, `runs[k].index == k`.
     pub runs: Vec<RunSpec>,
     /// χ post-processing settings.
-    pub analysis: kneesim_slideroll::Settings,
+    pub analysis: kneesim_slideroll::SlideRollSettings,
     /// Which runs enter the average.
     pub average: AverageOptions,
     /// Whether runs write `trajectory.json`.

@@ -63,7 +63,7 @@ pub struct Study {
     /// Swept keys and their values.
     pub sweep: BTreeMap<String, Vec<toml::Value>>,
     /// χ post-processing settings.
-    pub analysis: kneesim_slideroll::Settings,
+    pub analysis: kneesim_slideroll::SlideRollSettings,
     /// Which runs enter the average.
     pub average: AverageOptions,
     /// Write each run's `trajectory.json` (large: ~130 MB for a full squat on a shipped mesh),
@@ -91,7 +91,7 @@ impl Default for Study {
             squat: toml::Table::new(),
             segments: SegmentOverrides::default(),
             sweep: BTreeMap::new(),
-            analysis: kneesim_slideroll::Settings::default(),
+            analysis: kneesim_slideroll::SlideRollSettings::default(),
             average: AverageOptions::default(),
             write_trajectory: true,
             max_runs: DEFAULT_MAX_RUNS,

@@ -7,6 +7,8 @@ use kneesim_slideroll::SlideRollAnalysis;
 use kneesim_squat::{HealthProblem, RunSummary, SquatSettings};
 use kneesim_trajectory::Trajectory;
 
+use crate::SquatOutcome;
+
 /// How the squat of a job ended.
 #[derive(Debug, Clone, PartialEq)]
 pub enum JobStatus {
@@ -53,13 +55,35 @@ pub struct JobOutput {
     /// The simulation's own summary, wall-clock times included (complete runs only; its
     /// wall-clock times went to `timing.json`, the rest into `summary.json`).
     pub run: Option<RunSummary>,
-    /// The contents of `summary.json`.
+    /// The contents of `summary.json`; its [`peak_ftf_bw`](ReportSummary::peak_ftf_bw) is the
+    /// run's peak tibiofemoral force.
     pub summary: ReportSummary,
     /// The χ analysis behind `chi.csv` and the figures.
     pub analysis: SlideRollAnalysis,
 }
 
 impl JobOutput {
+    /// The output of `outcome` written into `dir`.
+    pub fn new(dir: PathBuf, outcome: SquatOutcome) -> Self {
+        let SquatOutcome {
+            status,
+            settings,
+            trajectory,
+            run,
+            summary,
+            analysis,
+        } = outcome;
+        Self {
+            dir,
+            status,
+            settings,
+            trajectory,
+            run,
+            summary,
+            analysis,
+        }
+    }
+
     /// Whether the squat ran to its end.
     pub fn is_complete(&self) -> bool {
         self.status == JobStatus::Complete

@@ -1,8 +1,9 @@
 //! A squat job: from a prosthesis file, or a loaded [`kneesim_prosthesis::Prosthesis`] and
 //! settings, to a complete output directory — the trajectory, the report of
 //! `kneesim-report` (forces, χ, contact paths, `summary.json` with provenance) and
-//! `timing.json` — in one call, [`SquatJob::run`]. The squat example, the batch and the tests
-//! all run squats through it.
+//! `timing.json` — in one call, [`SquatJob::run`]; or in memory, nothing written,
+//! [`SquatJob::simulate`] (a [`SquatOutcome`]: trajectory, χ analysis, summary), then
+//! [`SquatJob::write`]. The squat example, the batch and the tests all run squats through it.
 //!
 //! The outputs are assembled in a staging directory beside the output directory and put in
 //! place as a whole ([`OutputDirectory`]), so an output directory always holds the files of one
@@ -16,6 +17,7 @@ mod output_directory;
 mod reanalysis;
 mod setting_location;
 mod squat_job;
+mod squat_outcome;
 
 pub use job_error::JobError;
 pub use job_output::{JobOutput, JobStatus};
@@ -24,3 +26,4 @@ pub use output_directory::{OutputDirectory, SUMMARY_FILE};
 pub use reanalysis::Reanalysis;
 pub use setting_location::{SettingLocation, manifest_of};
 pub use squat_job::{SquatJob, TIMING_FILE, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};
+pub use squat_outcome::SquatOutcome;

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use kneesim_mesh::SurfaceMesh;
 use kneesim_report::{Provenance, ReportSummary, SquatReport};
-use kneesim_slideroll::Settings as PostProcessing;
+use kneesim_slideroll::SlideRollSettings;
 use kneesim_squat::SquatSettings;
 use kneesim_trajectory::Trajectory;
 
@@ -18,7 +18,7 @@ pub struct Reanalysis<'a> {
     /// The earlier output directory.
     pub dir: &'a Path,
     /// The post-processing settings to use.
-    pub post_processing: PostProcessing,
+    pub post_processing: SlideRollSettings,
     /// The tibial component (tibia model frame, m) to draw under the contact paths, if known.
     pub tibia_mesh: Option<&'a SurfaceMesh>,
 }

@@ -3,12 +3,12 @@
 use std::path::{Path, PathBuf};
 
 use kneesim_prosthesis::Prosthesis;
-use kneesim_report::{Provenance, SquatReport, WrittenReport, split_wall_clock};
-use kneesim_slideroll::Settings as PostProcessing;
+use kneesim_report::{Provenance, SquatReport, split_wall_clock};
+use kneesim_slideroll::SlideRollSettings;
 use kneesim_squat::{Progress, RunSummary, SquatError, SquatRun, SquatSettings, SquatSimulation};
 use kneesim_trajectory::Trajectory;
 
-use crate::{JobError, JobOutput, JobStatus, OutputDirectory};
+use crate::{JobError, JobOutput, JobStatus, OutputDirectory, SquatOutcome};
 
 /// The trajectory of a complete run.
 pub const TRAJECTORY_FILE: &str = "trajectory.json";
@@ -45,7 +45,7 @@ pub struct SquatJob {
     /// The squat settings.
     pub settings: SquatSettings,
     /// The post-processor's settings (χ bins, smoothing).
-    pub post_processing: PostProcessing,
+    pub post_processing: SlideRollSettings,
     /// Whether to write the trajectory (large: ~10 kB per recorded sample).
     pub write_trajectory: bool,
     /// The files whose SHA-256 the provenance records (default:
@@ -61,7 +61,7 @@ impl SquatJob {
             inputs: prosthesis.input_files(),
             prosthesis,
             settings,
-            post_processing: PostProcessing::default(),
+            post_processing: SlideRollSettings::default(),
             write_trajectory: true,
         }
     }
@@ -142,7 +142,7 @@ impl SquatJob {
     }
 
     /// The same job with these post-processing settings.
-    pub fn with_post_processing(self, post_processing: PostProcessing) -> Self {
+    pub fn with_post_processing(self, post_processing: SlideRollSettings) -> Self {
         Self {
             post_processing,
             ..self
@@ -155,9 +155,10 @@ impl SquatJob {
         self.settings.descent_start_s()
     }
 
-    /// Runs the squat and writes its outputs into `out` (see the type's documentation).
-    /// `progress` is called about every 0.05 s of simulated time. `out` is checked before
-    /// anything is simulated ([`OutputDirectory::prepare`]).
+    /// Runs the squat and writes its outputs into `out` (see the type's documentation):
+    /// [`simulate`](Self::simulate), then [`write`](Self::write), with `out` checked before
+    /// anything is simulated ([`OutputDirectory::prepare`]). `progress` is called about every
+    /// 0.05 s of simulated time.
     ///
     /// A run stopped by a health check is not an error: its partial outputs are published and
     /// the result's status is [`JobStatus::Stopped`].
@@ -170,6 +171,65 @@ impl SquatJob {
         out: &Path,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<JobOutput, JobError> {
+        self.validate()?;
+        let output = OutputDirectory::prepare(out)?;
+        let outcome = self.simulate(progress)?;
+        self.write_into(output.staging(), &outcome)?;
+        Ok(JobOutput::new(output.publish()?, outcome))
+    }
+
+    /// Seats, simulates and analyses the squat in memory; writes nothing. A health stop is
+    /// the outcome's [`JobStatus::Stopped`] with the partial trajectory, not an error.
+    /// `progress` is called about every 0.05 s of simulated time. The summary's provenance
+    /// hashes [`inputs`](Self::inputs) (none for a prosthesis made in memory).
+    ///
+    /// # Errors
+    /// [`JobError::Settings`] or [`JobError::PostProcessing`] for settings out of range,
+    /// [`JobError::Squat`] for a squat that cannot be set up, [`JobError::Report`] if the
+    /// trajectory cannot be analysed or an input file cannot be hashed.
+    pub fn simulate(&self, progress: &mut dyn FnMut(&Progress)) -> Result<SquatOutcome, JobError> {
+        self.validate()?;
+        let (trajectory, status, run) = self.squat(progress)?;
+        let simulation = match &run {
+            Some(run) => Some(split_wall_clock(serde_json::to_value(run)?).0),
+            None => None,
+        };
+        let provenance = Provenance::new(
+            serde_json::json!({
+                "squat": self.settings,
+                "post_processing": self.post_processing,
+            }),
+            &self.inputs,
+        )
+        .map_err(JobError::Report)?;
+        let analysed = self
+            .report(&trajectory)
+            .analyse(simulation, Some(provenance))
+            .map_err(JobError::Report)?;
+        Ok(SquatOutcome {
+            status,
+            settings: self.settings,
+            trajectory,
+            run,
+            summary: analysed.summary,
+            analysis: analysed.analysis,
+        })
+    }
+
+    /// Writes a [`simulate`](Self::simulate)d squat into `out` as [`run`](Self::run) would
+    /// (staged beside it and put in place as a whole); returns the directory.
+    ///
+    /// # Errors
+    /// A bad output directory, or outputs that cannot be written; nothing is left in `out`
+    /// then.
+    pub fn write(&self, out: &Path, outcome: &SquatOutcome) -> Result<PathBuf, JobError> {
+        let output = OutputDirectory::prepare(out)?;
+        self.write_into(output.staging(), outcome)?;
+        output.publish()
+    }
+
+    /// Checks the squat and post-processing settings.
+    fn validate(&self) -> Result<(), JobError> {
         self.settings
             .validate()
             .map_err(|source| JobError::Settings {
@@ -179,24 +239,11 @@ impl SquatJob {
             })?;
         self.post_processing
             .validate()
-            .map_err(JobError::PostProcessing)?;
-        let output = OutputDirectory::prepare(out)?;
-        let (trajectory, status, run) = self.simulate(progress)?;
-        let written = self.write(output.staging(), &trajectory, &status, run.as_ref())?;
-        let dir = output.publish()?;
-        Ok(JobOutput {
-            dir,
-            status,
-            settings: self.settings,
-            trajectory,
-            run,
-            summary: written.summary,
-            analysis: written.analysis,
-        })
+            .map_err(JobError::PostProcessing)
     }
 
     /// Seats and simulates; a health stop becomes a status with the partial trajectory.
-    fn simulate(
+    fn squat(
         &self,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<(Trajectory, JobStatus, Option<RunSummary>), JobError> {
@@ -223,56 +270,43 @@ impl SquatJob {
         }
     }
 
-    /// Writes the trajectory, `timing.json` and the report into `dir`.
-    fn write(
-        &self,
-        dir: &Path,
-        trajectory: &Trajectory,
-        status: &JobStatus,
-        run: Option<&RunSummary>,
-    ) -> Result<WrittenReport, JobError> {
-        if self.write_trajectory {
-            let name = match status {
-                JobStatus::Complete => TRAJECTORY_FILE,
-                JobStatus::Stopped { .. } => TRAJECTORY_PARTIAL_FILE,
-            };
-            trajectory.write_json(&dir.join(name))?;
-        }
-        let simulation = match run {
-            Some(run) => {
-                let (simulation, timing) = split_wall_clock(serde_json::to_value(run)?);
-                kneesim_io::write_atomically(
-                    &dir.join(TIMING_FILE),
-                    serde_json::to_string_pretty(&timing)?.as_bytes(),
-                )
-                .map_err(|e| JobError::Io {
-                    path: e.path,
-                    source: e.source,
-                })?;
-                Some(simulation)
-            }
-            None => None,
-        };
-        let provenance = Provenance::new(
-            serde_json::json!({
-                "squat": self.settings,
-                "post_processing": self.post_processing,
-            }),
-            &self.inputs,
-        )
-        .map_err(JobError::Report)?;
+    /// The report of `trajectory` with this job's post-processing.
+    fn report<'t>(&self, trajectory: &'t Trajectory) -> SquatReport<'t> {
         SquatReport {
             trajectory,
             settings: self.post_processing.clone(),
             descent_from_s: self.descent_start_s(),
         }
-        .write_all(
-            dir,
-            simulation,
-            Some(&self.prosthesis.tibia.mesh),
-            Some(provenance),
-        )
-        .map_err(JobError::Report)
+    }
+
+    /// Writes the trajectory, `timing.json` and the report into `dir`.
+    fn write_into(&self, dir: &Path, outcome: &SquatOutcome) -> Result<(), JobError> {
+        if self.write_trajectory {
+            let name = match outcome.status {
+                JobStatus::Complete => TRAJECTORY_FILE,
+                JobStatus::Stopped { .. } => TRAJECTORY_PARTIAL_FILE,
+            };
+            outcome.trajectory.write_json(&dir.join(name))?;
+        }
+        if let Some(run) = &outcome.run {
+            let (_, timing) = split_wall_clock(serde_json::to_value(run)?);
+            kneesim_io::write_atomically(
+                &dir.join(TIMING_FILE),
+                serde_json::to_string_pretty(&timing)?.as_bytes(),
+            )
+            .map_err(|e| JobError::Io {
+                path: e.path,
+                source: e.source,
+            })?;
+        }
+        self.report(&outcome.trajectory)
+            .write_analysed(
+                dir,
+                &outcome.summary,
+                &outcome.analysis,
+                Some(&self.prosthesis.tibia.mesh),
+            )
+            .map_err(JobError::Report)
     }
 }
 

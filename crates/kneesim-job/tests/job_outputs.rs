@@ -241,7 +241,7 @@ fn outputs_share_one_mode_and_peaks_leave_out_the_unhealthy_tail() {
     std::fs::create_dir(&dir).unwrap();
     let written = SquatReport {
         trajectory: &stopped,
-        settings: kneesim_slideroll::Settings::default(),
+        settings: kneesim_slideroll::SlideRollSettings::default(),
         descent_from_s: 0.0,
     }
     .write_all(&dir, None, None, None)

@@ -29,7 +29,7 @@ fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 fn reanalyse(dir: &Path) -> Result<(), JobError> {
     Reanalysis {
         dir,
-        post_processing: kneesim_slideroll::Settings::default(),
+        post_processing: kneesim_slideroll::SlideRollSettings::default(),
         tibia_mesh: None,
     }
     .run()

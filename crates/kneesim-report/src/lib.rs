@@ -15,6 +15,6 @@ pub use pressure_map_figure::PressureMapFigure;
 pub use provenance::{InputFile, Provenance, sha256_file};
 pub use report_error::ReportError;
 pub use report_summary::{CHI_REPORT_FLEXIONS_DEG, ChiAt, ReportSummary};
-pub use squat_report::{SquatReport, WrittenReport};
+pub use squat_report::{SquatAnalysis, SquatReport};
 pub use vtp_poly_data::VtpPolyData;
 pub use wall_clock::{WALL_CLOCK_KEYS, split_wall_clock, step_cost};

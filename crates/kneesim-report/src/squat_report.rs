@@ -5,7 +5,7 @@ use std::path::Path;
 use kneesim_analytic::{Fekete2013Forces, Fekete2013Squat};
 use kneesim_io::write_atomically;
 use kneesim_plot::{LineChart, Rgb, Series, SeriesStyle};
-use kneesim_slideroll::{ChiBin, Settings, SlideRollAnalysis};
+use kneesim_slideroll::{ChiBin, SlideRollAnalysis, SlideRollSettings};
 use kneesim_trajectory::{ForceRow, PressureElement, Sample, Trajectory};
 
 use kneesim_mesh::SurfaceMesh;
@@ -26,14 +26,15 @@ pub struct SquatReport<'a> {
     /// The recorded squat.
     pub trajectory: &'a Trajectory,
     /// Post-processing settings.
-    pub settings: Settings,
+    pub settings: SlideRollSettings,
     /// Samples before this time (the load ramp and hold) are left out of the figures (s).
     pub descent_from_s: f64,
 }
 
-/// What [`SquatReport::write_all`] wrote: the summary and the χ analysis behind it.
+/// A recorded squat analysed in memory ([`SquatReport::analyse`]): the contents of
+/// `summary.json` and the χ analysis behind `chi.csv` and the figures.
 #[derive(Debug, Clone)]
-pub struct WrittenReport {
+pub struct SquatAnalysis {
     /// The contents of `summary.json`.
     pub summary: ReportSummary,
     /// The post-processor's result (`chi.csv` is its table).
@@ -138,32 +139,66 @@ impl SquatReport<'_> {
 
     /// [`write_with_provenance`](Self::write_with_provenance), also returning the χ analysis
     /// the report was drawn from, so a caller that needs it (the batch's cubic fits) does not
-    /// run the post-processor a second time.
+    /// run the post-processor a second time: [`analyse`](Self::analyse), then
+    /// [`write_analysed`](Self::write_analysed).
     pub fn write_all(
         &self,
         dir: &Path,
         simulation: Option<serde_json::Value>,
         tibia_mesh: Option<&SurfaceMesh>,
         provenance: Option<Provenance>,
-    ) -> Result<WrittenReport, ReportError> {
+    ) -> Result<SquatAnalysis, ReportError> {
+        let analysed = self.analyse(simulation, provenance)?;
+        self.write_analysed(dir, &analysed.summary, &analysed.analysis, tibia_mesh)?;
+        Ok(analysed)
+    }
+
+    /// The χ analysis and the summary, in memory: nothing is written. `simulation` (the
+    /// simulation's own summary, without wall-clock times) and `provenance` go into the
+    /// summary as they would into `summary.json`.
+    ///
+    /// # Errors
+    /// [`ReportError::SlideRoll`] if the post-processor refuses the trajectory.
+    pub fn analyse(
+        &self,
+        simulation: Option<serde_json::Value>,
+        provenance: Option<Provenance>,
+    ) -> Result<SquatAnalysis, ReportError> {
+        let rows = ForceRow::table(self.trajectory);
+        let analysis = SlideRollAnalysis::run(self.trajectory, &self.settings)?;
+        let summary = self.summary(&rows, &analysis, simulation, provenance);
+        Ok(SquatAnalysis { summary, analysis })
+    }
+
+    /// Writes every output of an [`analyse`](Self::analyse)d squat (its `summary` and χ
+    /// `analysis`) into `dir` (which must exist): forces, χ, contact paths and pressure maps
+    /// (figures and tables), and `summary.json`; the tibial component (tibia model frame, m),
+    /// if given, beneath the contact paths.
+    ///
+    /// # Errors
+    /// [`ReportError::Plot`] or [`ReportError::Write`] naming the file.
+    pub fn write_analysed(
+        &self,
+        dir: &Path,
+        summary: &ReportSummary,
+        analysis: &SlideRollAnalysis,
+        tibia_mesh: Option<&SurfaceMesh>,
+    ) -> Result<(), ReportError> {
         let tr = self.trajectory;
-        let rows = ForceRow::table(tr);
-        self.write_forces(dir, &rows)?;
-        let analysis = SlideRollAnalysis::run(tr, &self.settings)?;
-        self.write_chi(dir, &analysis)?;
+        self.write_forces(dir, &ForceRow::table(tr))?;
+        self.write_chi(dir, analysis)?;
         ContactPathFigure {
-            analysis: &analysis,
+            analysis,
             tibia_mesh,
             title: format!("{}: contact paths on the tibia", tr.prosthesis),
         }
         .write(dir, "contact_path")?;
-        write_pressure_maps(tr, &analysis, tibia_mesh, dir)?;
-        let summary = self.summary(&rows, &analysis, simulation, provenance);
+        write_pressure_maps(tr, analysis, tibia_mesh, dir)?;
         write_atomically(
             &dir.join("summary.json"),
-            serde_json::to_string_pretty(&summary)?.as_bytes(),
+            serde_json::to_string_pretty(summary)?.as_bytes(),
         )?;
-        Ok(WrittenReport { summary, analysis })
+        Ok(())
     }
 
     /// The descent's rows (the load ramp and hold left out).

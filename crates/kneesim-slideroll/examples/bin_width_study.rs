@@ -1,9 +1,9 @@
 //! How χ depends on the bin width and the smoothing window, on a recorded trajectory.
 //!
 //! `cargo run --release -p kneesim-slideroll --example bin_width_study -- TRAJECTORY.json
-//! [--widths 1,2,5,10] [--smoothing 0,25,100,200]`
+//! [--widths 1,2,5,10] [--smoothing-s 0,0.00625,0.025,0.05]`
 //!
-//! For every (bin width, smoothing half-window) it prints, per compartment and definition: the
+//! For every (bin width, smoothing half-window in s) it prints, per compartment and definition: the
 //! bins with a value, the median |difference| between neighbouring bins (roughness), the bins
 //! outside [−1, 2], the value at 30°, 50°, 70°, 90° and 110°, and χ of the whole descent (one
 //! bin: the ratio of the total arc lengths).
@@ -12,7 +12,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, bail};
 use kneesim_anatomy::Compartment;
-use kneesim_slideroll::{ChiTable, Settings, SlideRollAnalysis};
+use kneesim_slideroll::{ChiTable, SlideRollAnalysis, SlideRollSettings};
 use kneesim_trajectory::Trajectory;
 
 fn list(s: &str) -> anyhow::Result<Vec<f64>> {
@@ -65,18 +65,20 @@ fn stats(t: &ChiTable, c: Compartment, path: bool) -> String {
 fn main() -> anyhow::Result<()> {
     let mut args = std::env::args().skip(1);
     let mut path: Option<PathBuf> = None;
-    let (mut widths, mut smoothing) = (vec![1.0, 2.0, 5.0, 10.0], vec![0.0, 25.0, 100.0, 200.0]);
+    let (mut widths, mut smoothing) = (vec![1.0, 2.0, 5.0, 10.0], vec![0.0, 0.00625, 0.025, 0.05]);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--widths" => widths = list(&args.next().context("--widths needs a list")?)?,
-            "--smoothing" => smoothing = list(&args.next().context("--smoothing needs a list")?)?,
+            "--smoothing-s" => {
+                smoothing = list(&args.next().context("--smoothing-s needs a list")?)?
+            }
             _ if path.is_none() => path = Some(a.into()),
             _ => bail!("unexpected argument {a:?}"),
         }
     }
     let Some(path) = path else {
         bail!(
-            "usage: bin_width_study TRAJECTORY.json [--widths 1,2,5,10] [--smoothing 0,25,100,200]"
+            "usage: bin_width_study TRAJECTORY.json [--widths 1,2,5,10] [--smoothing-s 0,0.00625,0.025,0.05]"
         )
     };
     let tr = Trajectory::read_json(&path).with_context(|| format!("reading {}", path.display()))?;
@@ -86,12 +88,12 @@ fn main() -> anyhow::Result<()> {
         tr.samples.len()
     );
     for &n in &smoothing {
-        if !(n >= 0.0 && n.fract() == 0.0) {
-            bail!("smoothing must be a whole number of samples (got {n})");
+        if !(n >= 0.0 && n.is_finite()) {
+            bail!("a smoothing half-width must be finite and ≥ 0 s (got {n})");
         }
-        let settings = Settings {
-            smoothing_half_window: n as usize,
-            ..Settings::default()
+        let settings = SlideRollSettings {
+            smoothing_half_window_s: n,
+            ..SlideRollSettings::default()
         };
         let a = SlideRollAnalysis::run(&tr, &settings)?;
         let whole = a.table_for_width(1000.0)?;
@@ -102,7 +104,7 @@ fn main() -> anyhow::Result<()> {
             })
         };
         println!(
-            "smoothing ±{n} samples: whole descent χ_path medial {:?} lateral {:?}, thesis χ medial {:?} lateral {:?}",
+            "smoothing ±{n} s: whole descent χ_path medial {:?} lateral {:?}, thesis χ medial {:?} lateral {:?}",
             w(Compartment::Medial, true),
             w(Compartment::Lateral, true),
             w(Compartment::Medial, false),

@@ -7,7 +7,7 @@ use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::tolerances::{MIN_DIRECTION_NORM, MIN_TANGENT_NORM};
-use crate::{JointCoordinateSystem, Settings, TrackPoint};
+use crate::{JointCoordinateSystem, SlideRollSettings, TrackPoint};
 
 /// One compartment's contact over the run, one entry per sample.
 ///
@@ -15,7 +15,7 @@ use crate::{JointCoordinateSystem, Settings, TrackPoint};
 /// contact points ([`ContactSet::centroid`] and its femoral/tibial counterparts); with a single
 /// loaded point, that point. A sample whose set is empty, carries no normal force, or yields a
 /// non-finite centroid or no mean normal has no contact (`None`). Gaps of up to
-/// [`Settings::max_contact_gap`] such samples are bridged (the increment runs from the last
+/// [`SlideRollSettings::max_contact_gap`] such samples are bridged (the increment runs from the last
 /// sample before the gap to the first after it: the solver drops a loaded contact for single
 /// steps now and then); a longer gap breaks the arc-length integration (no increment spans it).
 ///
@@ -227,7 +227,7 @@ fn assign_tangents(
     points: &mut [Option<TrackPoint>],
     traj: &Trajectory,
     jcs: &JointCoordinateSystem,
-    settings: &Settings,
+    settings: &SlideRollSettings,
     contact_runs: &[(usize, usize)],
 ) {
     let half_chord = 0.5 * settings.tangent_chord;
@@ -372,12 +372,15 @@ impl ContactTrack {
         traj: &Trajectory,
         c: Compartment,
         jcs: &JointCoordinateSystem,
-        settings: &Settings,
+        settings: &SlideRollSettings,
     ) -> Self {
         let mut raws: Vec<Option<Raw>> =
             traj.samples.iter().map(|s| raw(s.compartment(c))).collect();
         let gap = settings.max_contact_gap;
-        smooth(&mut raws, settings.smoothing_half_window, gap);
+        let half = traj
+            .record_interval_s()
+            .map_or(0, |dt| settings.smoothing_half_window_samples(dt));
+        smooth(&mut raws, half, gap);
         let mut points = material_points(&raws, traj);
         let contact_runs = runs(&points, gap);
         assign_tangents(&mut points, traj, jcs, settings, &contact_runs);

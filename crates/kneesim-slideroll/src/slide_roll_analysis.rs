@@ -4,10 +4,10 @@ use kneesim_anatomy::{Compartment, Side};
 use kneesim_trajectory::{ForceRow, Trajectory};
 use serde::{Deserialize, Serialize};
 
-use crate::settings::check_bin_width;
+use crate::slide_roll_settings::check_bin_width;
 use crate::{
     ChiBin, ChiTable, ContactTrack, FlexionTrack, JointCoordinateSystem, MonotonicDescent,
-    Settings, SlideRollError,
+    SlideRollError, SlideRollSettings,
 };
 
 /// Largest number of bins a table may have.
@@ -24,7 +24,7 @@ const MAX_BINS: f64 = 1.0e6;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SlideRollAnalysis {
     /// The settings used.
-    pub settings: Settings,
+    pub settings: SlideRollSettings,
     /// Leg side.
     pub side: Side,
     /// Joint coordinate system from the landmarks.
@@ -109,7 +109,7 @@ impl SlideRollAnalysis {
     /// non-positive body weight, non-finite femur/tibia states or decreasing times; any other
     /// trajectory (empty, one sample, no contact) gives a result, with `None` where a quantity
     /// is undefined and never a NaN or infinity.
-    pub fn run(traj: &Trajectory, settings: &Settings) -> Result<Self, SlideRollError> {
+    pub fn run(traj: &Trajectory, settings: &SlideRollSettings) -> Result<Self, SlideRollError> {
         settings.validate()?;
         check(traj)?;
         let jcs = JointCoordinateSystem::from_landmarks(&traj.landmarks, traj.side)?;

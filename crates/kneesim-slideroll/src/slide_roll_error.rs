@@ -12,7 +12,7 @@ pub enum SlideRollError {
         if value.is_finite() { "" } else { " (not a finite number)" }
     )]
     SettingOutOfRange {
-        /// Setting name as in [`Settings`](crate::Settings), with its unit where it has one.
+        /// Setting name as in [`SlideRollSettings`](crate::SlideRollSettings), with its unit where it has one.
         name: &'static str,
         /// The value given.
         value: f64,

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TrackPoint {
     /// Contact point r_C: normal-force-weighted centroid of the compartment's contact points
-    /// (optionally smoothed, see [`Settings::smoothing_half_window`](crate::Settings)) (m).
+    /// (optionally smoothed, see [`SlideRollSettings::smoothing_half_window_s`](crate::SlideRollSettings)) (m).
     pub world: Point3<f64>,
     /// The same centroid of the femoral surface points, femur local (m).
     pub on_femur: Point3<f64>,

@@ -5,7 +5,7 @@ mod common;
 
 use common::*;
 use kneesim_anatomy::Compartment;
-use kneesim_slideroll::{CHI_CSV_HEADER, Settings, SlideRollAnalysis, SlideRollError};
+use kneesim_slideroll::{CHI_CSV_HEADER, SlideRollAnalysis, SlideRollError, SlideRollSettings};
 use nalgebra::{Isometry3, Point3, Vector3};
 
 /// Circle on a fixed plane whose χ_path grows with flexion, χ_path(α) = 0.2 + 0.6·(α − α0),
@@ -59,7 +59,7 @@ fn history(k1: usize, back: usize, total: usize) -> impl Fn(f64) -> f64 + Clone 
 
 #[test]
 fn non_monotonic_excursion_and_ascent_are_ignored() {
-    let s = Settings::unsmoothed();
+    let s = SlideRollSettings::unsmoothed();
     let mono = SlideRollAnalysis::run(
         &trajectory(&varying_slip(history(300, 0, 700)), 900, 1e-3),
         &s,
@@ -112,9 +112,9 @@ fn non_monotonic_excursion_and_ascent_are_ignored() {
 /// A circle rolling with slip 0.5 from 20° at 1 rad/s, sampled every millisecond for `n`
 /// samples; its χ_path bins (5°, unsmoothed).
 fn partial_last_bin(n: usize) -> Vec<Option<f64>> {
-    let settings = Settings {
+    let settings = SlideRollSettings {
         bin_width_deg: 5.0,
-        ..Settings::unsmoothed()
+        ..SlideRollSettings::unsmoothed()
     };
     let a = SlideRollAnalysis::run(
         &trajectory(&circle_on_plane(0.025, 1.0, 0.5), n, 1e-3),
@@ -139,10 +139,10 @@ fn a_bin_the_motion_only_enters_reports_no_chi() {
     assert_eq!(half.len(), 3);
     assert!((half[2].unwrap() - 0.5).abs() < 1e-6, "{half:?}");
     // With no coverage asked, the touched bin reports its (here exact) ratio.
-    let settings = Settings {
+    let settings = SlideRollSettings {
         bin_width_deg: 5.0,
         min_bin_coverage: 0.0,
-        ..Settings::unsmoothed()
+        ..SlideRollSettings::unsmoothed()
     };
     let a = SlideRollAnalysis::run(
         &trajectory(&circle_on_plane(0.025, 1.0, 0.5), 178, 1e-3),
@@ -156,7 +156,7 @@ fn a_bin_the_motion_only_enters_reports_no_chi() {
 fn wide_bins_are_weighted_means_of_narrow_ones() {
     let a = SlideRollAnalysis::run(
         &trajectory(&varying_slip(history(700, 0, 700)), 700, 1e-3),
-        &Settings::unsmoothed(),
+        &SlideRollSettings::unsmoothed(),
     )
     .unwrap();
     let study = a.bin_width_study(&[0.5, 1.0, 2.0, 5.0]).unwrap();
@@ -193,9 +193,9 @@ fn wide_bins_are_weighted_means_of_narrow_ones() {
 
 #[test]
 fn too_small_increments_give_none_never_nan() {
-    let s = Settings {
+    let s = SlideRollSettings {
         min_arc_length: 1.0, // 1 m: nothing qualifies
-        ..Settings::unsmoothed()
+        ..SlideRollSettings::unsmoothed()
     };
     let a = SlideRollAnalysis::run(
         &trajectory(&circle_on_plane(0.025, 1.0, 0.5), 300, 1e-3),
@@ -227,7 +227,7 @@ fn empty_contact_sets_give_no_nan() {
                     .for_each(|p| p.normal_force = 0.0);
             }
         }
-        let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+        let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
         let csv = a.table.csv_string();
         assert!(!csv.contains("NaN") && !csv.contains("inf"), "{csv}");
         assert!(!a.table.bins.is_empty());
@@ -249,11 +249,11 @@ fn empty_contact_sets_give_no_nan() {
 fn empty_and_one_sample_trajectories() {
     let scene = circle_on_plane(0.025, 1.0, 0.5);
     let mut t = trajectory(&scene, 1, 1e-3);
-    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
     assert_eq!(a.table.bins.len(), 1);
     assert!(a.table.bins[0].medial.chi.is_none() && a.table.bins[0].medial.chi_path.is_none());
     t.samples.clear();
-    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
     assert!(a.table.bins.is_empty());
     assert_eq!(a.table.csv_string(), format!("{CHI_CSV_HEADER}\n"));
 }
@@ -264,24 +264,24 @@ fn invalid_input_is_a_typed_error() {
     let mut t = trajectory(&scene, 10, 1e-3);
     t.samples[4].femur.angvel.x = f64::NAN;
     assert!(matches!(
-        SlideRollAnalysis::run(&t, &Settings::unsmoothed()),
+        SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()),
         Err(SlideRollError::NonFinite { index: 4, .. })
     ));
     let mut t = trajectory(&scene, 10, 1e-3);
     t.samples[3].time = -1.0;
     assert!(matches!(
-        SlideRollAnalysis::run(&t, &Settings::unsmoothed()),
+        SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()),
         Err(SlideRollError::TimeNotIncreasing { index: 3, .. })
     ));
     // NaN in a contact point: that sample has no contact, no NaN comes out.
     let mut t = trajectory(&scene, 100, 1e-3);
     t.samples[50].medial.points[0].world.x = f64::NAN;
-    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
     assert!(a.medial.points[50].is_none());
     let t = trajectory(&scene, 10, 1e-3);
-    let bad = Settings {
+    let bad = SlideRollSettings {
         bin_width_deg: 0.0,
-        ..Settings::unsmoothed()
+        ..SlideRollSettings::unsmoothed()
     };
     assert!(matches!(
         SlideRollAnalysis::run(&t, &bad),
@@ -291,7 +291,7 @@ fn invalid_input_is_a_typed_error() {
             ..
         })
     ));
-    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
     assert!(matches!(
         a.table_for_width(1e-9),
         Err(SlideRollError::SettingOutOfRange {
@@ -304,7 +304,7 @@ fn invalid_input_is_a_typed_error() {
 #[test]
 fn csv_columns_and_atomic_write() {
     let t = trajectory(&circle_on_plane(0.025, 1.0, 0.5), 300, 1e-3);
-    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("chi.csv");
     a.table.write_csv(&path).unwrap();
@@ -328,13 +328,23 @@ fn csv_columns_and_atomic_write() {
         .map(|e| e.unwrap().file_name())
         .collect();
     assert_eq!(names.len(), 1, "no temporary file left: {names:?}");
-    // Settings round-trip with defaults for missing fields.
-    let s: Settings = serde_json::from_str(r#"{"bin_width_deg": 2.0}"#).unwrap();
+    // SlideRollSettings round-trip with defaults for missing fields.
+    let s: SlideRollSettings = serde_json::from_str(r#"{"bin_width_deg": 2.0}"#).unwrap();
     assert_eq!(s.bin_width_deg, 2.0);
-    assert_eq!(s.min_arc_length, Settings::default().min_arc_length);
     assert_eq!(
-        s.smoothing_half_window,
-        Settings::default().smoothing_half_window
+        s.min_arc_length,
+        SlideRollSettings::default().min_arc_length
+    );
+    assert_eq!(
+        s.smoothing_half_window_s,
+        SlideRollSettings::default().smoothing_half_window_s
+    );
+    // The window in samples of the old files is refused, naming the key in seconds.
+    let old = serde_json::from_str::<SlideRollSettings>(r#"{"smoothing_half_window": 200}"#);
+    assert!(
+        old.unwrap_err()
+            .to_string()
+            .contains("smoothing_half_window_s")
     );
 }
 
@@ -356,9 +366,9 @@ fn short_contact_gaps_are_bridged() {
     let run = |t, gap| {
         SlideRollAnalysis::run(
             t,
-            &Settings {
+            &SlideRollSettings {
                 max_contact_gap: gap,
-                ..Settings::unsmoothed()
+                ..SlideRollSettings::unsmoothed()
             },
         )
         .unwrap()
@@ -387,9 +397,9 @@ fn smoothing_keeps_a_steady_slip() {
     let t = trajectory(&circle_on_plane(0.025, 1.0, 0.5), 600, 1e-3);
     let a = SlideRollAnalysis::run(
         &t,
-        &Settings {
-            smoothing_half_window: 50,
-            ..Settings::unsmoothed()
+        &SlideRollSettings {
+            smoothing_half_window_s: 50.0 * t.record_interval_s().unwrap(),
+            ..SlideRollSettings::unsmoothed()
         },
     )
     .unwrap();
@@ -421,7 +431,7 @@ fn pressure_columns_are_the_bin_mean_area_and_highest_peak() {
             loaded_elements: 10,
         });
     }
-    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
     let forces = &a.forces;
     for b in a.table.bins.iter().filter(|b| b.samples > 0) {
         let inside: Vec<usize> = a

@@ -5,7 +5,7 @@ mod common;
 
 use common::*;
 use kneesim_anatomy::Side;
-use kneesim_slideroll::{Settings, SlideRollAnalysis};
+use kneesim_slideroll::{SlideRollAnalysis, SlideRollSettings};
 
 #[test]
 fn grood_suntay_and_eq_3_57_equal_the_constructed_flexion() {
@@ -16,7 +16,7 @@ fn grood_suntay_and_eq_3_57_equal_the_constructed_flexion() {
         ] {
             scene.side = side;
             let t = trajectory(&scene, 700, 1e-3);
-            let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+            let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
             for (i, s) in t.samples.iter().enumerate() {
                 let alpha = ALPHA0 + s.time;
                 let j = a.flexion.joint[i];
@@ -39,7 +39,7 @@ fn grood_suntay_translations_of_the_rolling_scene() {
     // Circle of radius r on the plane: the knee centre is r above the plateau centre and moves
     // back by (1 − χ_path)·r·(α − α0) (tibia frame); no medio-lateral shift.
     let t = trajectory(&circle_on_plane(0.025, 1.0, 0.4), 500, 1e-3);
-    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
     for (i, s) in t.samples.iter().enumerate() {
         let j = a.flexion.joint[i];
         let alpha = ALPHA0 + s.time;

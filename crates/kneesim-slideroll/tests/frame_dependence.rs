@@ -6,10 +6,10 @@ mod common;
 
 use common::*;
 use kneesim_anatomy::Compartment;
-use kneesim_slideroll::{FlexionMeasure, Settings, SlideRollAnalysis};
+use kneesim_slideroll::{FlexionMeasure, SlideRollAnalysis, SlideRollSettings};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-fn analyse(scene: &Scene, settings: &Settings) -> SlideRollAnalysis {
+fn analyse(scene: &Scene, settings: &SlideRollSettings) -> SlideRollAnalysis {
     SlideRollAnalysis::run(&trajectory(scene, 700, 1e-3), settings).expect("analysis")
 }
 
@@ -21,7 +21,7 @@ fn translating(w: f64) -> impl Fn(f64) -> Isometry3<f64> + Clone + 'static {
 fn rolling_without_slip_in_a_moving_frame_has_chi_zero() {
     let a = analyse(
         &circle_on_plane(0.025, 1.0, 0.0).moved(translating(0.05)),
-        &Settings::unsmoothed(),
+        &SlideRollSettings::unsmoothed(),
     );
     let bins = &a.table.bins[1..a.table.bins.len() - 1];
     for b in bins {
@@ -37,7 +37,7 @@ fn rolling_without_slip_in_a_moving_frame_has_chi_zero() {
 fn uniform_translation_changes_thesis_chi_not_chi_path() {
     // χ_path = 0.5 slip; sliding speed χ_path·r·α̇ = 12.5 mm/s anterior. With the tibia fixed
     // the thesis χ is undefined; moving both bodies at w along z gives χ = −v_slip/w.
-    let settings = Settings::unsmoothed();
+    let settings = SlideRollSettings::unsmoothed();
     let fixed = analyse(&circle_on_plane(0.025, 1.0, 0.5), &settings);
     for (w, expected) in [(0.025, -0.5), (0.05, -0.25), (-0.05, 0.25)] {
         let moved = analyse(
@@ -68,9 +68,9 @@ fn uniform_translation_changes_thesis_chi_not_chi_path() {
 fn screw_motion_leaves_chi_path_unchanged() {
     // A uniform screw motion (rotation about an oblique axis through a point, plus a drift),
     // binned on the Grood & Suntay flexion, which such a motion does not change.
-    let settings = Settings {
+    let settings = SlideRollSettings {
         flexion_measure: FlexionMeasure::GroodSuntay,
-        ..Settings::unsmoothed()
+        ..SlideRollSettings::unsmoothed()
     };
     let axis = Vector3::new(0.3, 1.0, -0.2).normalize();
     let g = move |t: f64| {
@@ -108,7 +108,7 @@ fn thesis_chi_scales_with_condyle_radius_over_tibial_lever() {
         for chi_path in [1.0, 0.5] {
             let a = analyse(
                 &condyle_on_rotating_tibia(r, l, 1.0, phi, chi_path),
-                &Settings::unsmoothed(),
+                &SlideRollSettings::unsmoothed(),
             );
             let expected = -chi_path * r / (phi * l);
             for b in &a.table.bins[1..a.table.bins.len() - 1] {

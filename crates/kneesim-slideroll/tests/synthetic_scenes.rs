@@ -4,11 +4,11 @@ mod common;
 
 use common::*;
 use kneesim_anatomy::Compartment;
-use kneesim_slideroll::{Settings, SlideRollAnalysis};
+use kneesim_slideroll::{SlideRollAnalysis, SlideRollSettings};
 
 fn analyse(scene: &Scene) -> SlideRollAnalysis {
     let t = trajectory(scene, 700, 1e-3); // 20° → 60°
-    SlideRollAnalysis::run(&t, &Settings::unsmoothed()).expect("analysis")
+    SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).expect("analysis")
 }
 
 /// Bins fully inside the run (the first and last bins are partial).
@@ -92,7 +92,7 @@ fn multi_point_sets_use_the_force_weighted_centroid() {
             };
         }
     }
-    let a = SlideRollAnalysis::run(&t, &Settings::unsmoothed()).unwrap();
+    let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
     let b = &a.table.bins[3];
     assert!((b.medial.chi_path.unwrap() - 0.5).abs() < 1e-7, "{b:?}");
 }

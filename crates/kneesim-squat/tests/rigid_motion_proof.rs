@@ -15,7 +15,7 @@
 mod common;
 
 use common::{DrivenScene, Tibia, path_bins};
-use kneesim_slideroll::{CompartmentBin, Settings, SlideRollAnalysis};
+use kneesim_slideroll::{CompartmentBin, SlideRollAnalysis, SlideRollSettings};
 use kneesim_trajectory::Trajectory;
 use nalgebra::Vector3;
 
@@ -25,10 +25,10 @@ use nalgebra::Vector3;
 fn analyse(tr: &Trajectory, bin_width_deg: f64) -> SlideRollAnalysis {
     SlideRollAnalysis::run(
         tr,
-        &Settings {
+        &SlideRollSettings {
             bin_width_deg,
             tangent_chord: 5e-3,
-            ..Settings::unsmoothed()
+            ..SlideRollSettings::unsmoothed()
         },
     )
     .unwrap()
@@ -36,11 +36,11 @@ fn analyse(tr: &Trajectory, bin_width_deg: f64) -> SlideRollAnalysis {
 
 /// The whole run as one bin (which it fills only partly, so no coverage is asked of it).
 fn whole_run(tr: &Trajectory) -> CompartmentBin {
-    let settings = Settings {
+    let settings = SlideRollSettings {
         bin_width_deg: 360.0,
         tangent_chord: 5e-3,
         min_bin_coverage: 0.0,
-        ..Settings::unsmoothed()
+        ..SlideRollSettings::unsmoothed()
     };
     SlideRollAnalysis::run(tr, &settings).unwrap().table.bins[0].medial
 }

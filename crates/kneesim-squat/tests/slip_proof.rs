@@ -77,9 +77,9 @@ fn rolling_with_a_prescribed_slip_gives_the_exact_ratio() {
         // Smoothed over ±3 samples (one facet's passage): the sawtooth averages out.
         let smoothed = kneesim_slideroll::SlideRollAnalysis::run(
             &tr,
-            &kneesim_slideroll::Settings {
+            &kneesim_slideroll::SlideRollSettings {
                 bin_width_deg: 10.0,
-                smoothing_half_window: 3,
+                smoothing_half_window_s: 3.0 * tr.record_interval_s().unwrap(),
                 ..Default::default()
             },
         )

@@ -86,6 +86,14 @@ impl Trajectory {
         Some(stop - window)
     }
 
+    /// The mean interval between recorded samples (s): `(t_last − t_first)/(n − 1)`; `None`
+    /// with fewer than two samples.
+    pub fn record_interval_s(&self) -> Option<f64> {
+        let (first, last) = (self.samples.first()?, self.samples.last()?);
+        let n = self.samples.len();
+        (n >= 2).then(|| (last.time - first.time) / (n - 1) as f64)
+    }
+
     /// The samples of the healthy part of the run ([`healthy_until_s`](Self::healthy_until_s)):
     /// all of them for a run no health check stopped.
     pub fn healthy_samples(&self) -> &[Sample] {

@@ -12,7 +12,7 @@ use kneesim_design::RevolutionSolid;
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::parry_bridge::{to_glam_point, to_isometry, to_point, to_vector};
 use kneesim_prosthesis::{FemurLandmarks, Landmarks, PatellaLandmarks, Side, TibiaLandmarks};
-use kneesim_slideroll::{Settings, SlideRollAnalysis};
+use kneesim_slideroll::{SlideRollAnalysis, SlideRollSettings};
 use kneesim_squat::read_contacts;
 use kneesim_trajectory::{
     BodyMasses, BodyState, ContactSet, ForceElementState, Sample, TRAJECTORY_FORMAT, Trajectory,
@@ -342,9 +342,9 @@ fn to_glam(v: Vector3<f64>) -> Vector {
 pub fn analyse(tr: &Trajectory, bin_width_deg: f64) -> SlideRollAnalysis {
     SlideRollAnalysis::run(
         tr,
-        &Settings {
+        &SlideRollSettings {
             bin_width_deg,
-            ..Settings::unsmoothed()
+            ..SlideRollSettings::unsmoothed()
         },
     )
     .unwrap()
@@ -353,10 +353,10 @@ pub fn analyse(tr: &Trajectory, bin_width_deg: f64) -> SlideRollAnalysis {
 /// The medial compartment's sums over the whole run (one bin spanning every flexion).
 pub fn whole_run(tr: &Trajectory) -> kneesim_slideroll::CompartmentBin {
     // The run fills only part of the one bin, so no coverage is asked of it.
-    let settings = Settings {
+    let settings = SlideRollSettings {
         bin_width_deg: 360.0,
         min_bin_coverage: 0.0,
-        ..Settings::unsmoothed()
+        ..SlideRollSettings::unsmoothed()
     };
     let a = SlideRollAnalysis::run(tr, &settings).unwrap();
     assert_eq!(a.table.bins.len(), 1);

@@ -1,4 +1,4 @@
-//! [`Settings`]: parameters of the sliding-rolling post-processor.
+//! [`SlideRollSettings`]: parameters of the sliding-rolling post-processor.
 
 use serde::{Deserialize, Serialize};
 
@@ -6,46 +6,49 @@ use crate::{FlexionMeasure, SlideRollError};
 
 /// Parameters of the post-processor. Missing fields take their defaults when deserialised.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct Settings {
+#[serde(default, deny_unknown_fields)]
+pub struct SlideRollSettings {
     /// Width of the flexion bins (°). Bins are `[k·w, (k+1)·w)`, reported at their centre.
-    /// Default 5°: on the shipped stand-ins the contact point wanders by ±1–2 mm over the
+    /// (default: 5°) On the shipped stand-ins the contact point wanders by ±1–2 mm over the
     /// conforming contact patch while the femur travels 0.66 mm per degree, so 1° bins are
     /// dominated by that noise (docs/notes/sliding-rolling.md).
     pub bin_width_deg: f64,
     /// Smallest |Δs| (m) of a bin's denominator (Δs_tibia for the thesis χ, Δs_femur for
-    /// χ_path) for which a ratio is reported; below it the bin's χ is `None`.
+    /// χ_path) for which a ratio is reported; below it the bin's χ is `None`. (default: 1e-6 m)
     pub min_arc_length: f64,
     /// Smallest part of a bin's width (0–1) that the flexion travelled in it (between
     /// consecutive record samples, as its increments are summed) must reach for χ to be
     /// reported in it. A squat that ends 0.03° into a bin (six samples) otherwise
     /// reports a ratio of two 20 µm arcs there (χ_path 4.8 on the default squat with 12 solver
-    /// substeps). Default 0.5: a run's first and last bins count if they hold at least half
-    /// a bin of motion.
+    /// substeps). (default: 0.5: a run's first and last bins count if they hold at least half
+    /// a bin of motion)
     pub min_bin_coverage: f64,
     /// Chord length (m) over which the tangent e_C of the contact path in the absolute frame is
     /// taken: the chord runs from the last earlier to the first later sample at least half this
     /// distance from the current contact point (within the same contact run). This smooths the
-    /// facet-to-facet jumps of the contact point without moving it.
+    /// facet-to-facet jumps of the contact point without moving it. (default: 0.5e-3 m)
     pub tangent_chord: f64,
-    /// Largest number of samples searched on each side for the tangent chord.
+    /// Largest number of samples searched on each side for the tangent chord. (default: 200)
     pub tangent_max_half_window: usize,
-    /// Half width (samples) of a centred moving average applied to the contact point (world,
-    /// femur-local and tibia-local) within each contact run, narrowed symmetrically within
-    /// `smoothing_half_window` samples of a run's ends; 0 = none. Default 200: ±2.5° of
-    /// flexion at the squat's 4000 samples/s and 50 °/s, about the time over which the contact
-    /// point's wander over the conforming patch stays correlated and the femur crosses one
-    /// 2 mm facet (docs/notes/sliding-rolling.md). Scale it with the recording rate.
-    pub smoothing_half_window: usize,
+    /// Half width (s) of a centred moving average applied to the contact point (world,
+    /// femur-local and tibia-local) within each contact run, in whole samples of the
+    /// trajectory's recording interval ([`smoothing_half_window_samples`](Self::smoothing_half_window_samples)),
+    /// narrowed symmetrically near a run's ends; 0 = none. In seconds, so that a finer time step
+    /// or recording keeps the smoothing time. (default: 0.05 s, 200 samples at the squat's 4000
+    /// samples/s: ±2.5° of flexion at 50 °/s, about the time over which the contact point's
+    /// wander over the conforming patch stays correlated and the femur crosses one 2 mm facet;
+    /// docs/notes/sliding-rolling.md)
+    pub smoothing_half_window_s: f64,
     /// Longest run of samples without contact (samples) that the contact track bridges: the
     /// arc lengths then run from the last sample before to the first after the gap, and the
-    /// smoothing and tangent windows span it. Longer gaps break the track.
+    /// smoothing and tangent windows span it. Longer gaps break the track. (default: 10)
     pub max_contact_gap: usize,
-    /// The flexion measure the bins are laid on.
+    /// The flexion measure the bins are laid on. (default: [`FlexionMeasure::Integrated`],
+    /// thesis Eq. 3.57)
     pub flexion_measure: FlexionMeasure,
 }
 
-impl Default for Settings {
+impl Default for SlideRollSettings {
     fn default() -> Self {
         Self {
             bin_width_deg: 5.0,
@@ -53,21 +56,21 @@ impl Default for Settings {
             min_bin_coverage: 0.5,
             tangent_chord: 0.5e-3,
             tangent_max_half_window: 200,
-            smoothing_half_window: 200,
+            smoothing_half_window_s: 0.05,
             max_contact_gap: 10,
             flexion_measure: FlexionMeasure::Integrated,
         }
     }
 }
 
-impl Settings {
+impl SlideRollSettings {
     /// The default settings but 1° bins and no smoothing: every recorded contact point as it
     /// is, for scenes whose contact moves smoothly (synthetic scenes, proofs) or to look at the
     /// raw irregularities.
     pub fn unsmoothed() -> Self {
         Self {
             bin_width_deg: 1.0,
-            smoothing_half_window: 0,
+            smoothing_half_window_s: 0.0,
             ..Self::default()
         }
     }
@@ -81,7 +84,31 @@ impl Settings {
         check_range("min_arc_length", self.min_arc_length, 0.0, f64::INFINITY)?;
         // Up to 0.9: an interior bin's travel is its width give or take one sample step.
         check_range("min_bin_coverage", self.min_bin_coverage, 0.0, 0.9)?;
-        check_range("tangent_chord", self.tangent_chord, 0.0, f64::INFINITY)
+        check_range("tangent_chord", self.tangent_chord, 0.0, f64::INFINITY)?;
+        check_range(
+            "smoothing_half_window_s",
+            self.smoothing_half_window_s,
+            0.0,
+            f64::INFINITY,
+        )
+    }
+
+    /// The smoothing half width in whole samples of a recording `record_interval_s` apart:
+    /// `round(smoothing_half_window_s / record_interval_s)`, 0 for no smoothing or an unknown
+    /// (non-positive or non-finite) interval.
+    ///
+    /// ```
+    /// let s = kneesim_slideroll::SlideRollSettings::default();
+    /// assert_eq!(s.smoothing_half_window_samples(2.5e-4), 200);
+    /// assert_eq!(s.smoothing_half_window_samples(1e-3), 50);
+    /// ```
+    pub fn smoothing_half_window_samples(&self, record_interval_s: f64) -> usize {
+        let n = self.smoothing_half_window_s / record_interval_s;
+        if record_interval_s > 0.0 && n.is_finite() && n >= 0.5 {
+            n.round() as usize
+        } else {
+            0
+        }
     }
 }
 
