@@ -1,16 +1,39 @@
 //! kneesim: simulate a knee prosthesis through a squat and report how much the femur slides
 //! versus rolls on the tibia.
 //!
-//! This facade re-exports the pipeline-stage crates; see `ARCHITECTURE.md`. One squat, from a
-//! prosthesis to a complete output directory (trajectory, forces and χ tables and figures,
-//! `summary.json` with provenance, `timing.json`), is one [`SquatJob`]:
+//! This facade re-exports the pipeline-stage crates (and `nalgebra`, whose types the public
+//! API uses); see `ARCHITECTURE.md`. One squat is one [`SquatJob`]. In memory, nothing
+//! written — a coarse stand-in of the default prosthesis generated without a file, 0.4 s of
+//! squat (load ramp, hold, 20° → 31°), χ read per flexion bin and the peak tibiofemoral force:
 //!
 //! ```
 //! use kneesim::prelude::*;
-//! # fn main() -> anyhow::Result<()> {
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let design = ProsthesisDesign::multi_radius_primary().generate(Resolution::Coarse)?;
+//! let settings = SquatSettings { max_time_s: 0.4, ..SquatSettings::default() };
+//! let outcome = SquatJob::new(design.prosthesis()?, settings).simulate(&mut |_| {})?;
+//! assert_eq!(outcome.status, JobStatus::Complete);
+//! assert!(!outcome.analysis.table.bins.is_empty());
+//! for bin in &outcome.analysis.table.bins {
+//!     let (medial, lateral) = (bin.medial.chi_path, bin.lateral.chi_path);
+//!     println!("{:5.1}°  χ_path {medial:?} / {lateral:?}", bin.flexion_deg);
+//! }
+//! println!("peak Ftf {:.2} BW", outcome.summary.peak_ftf_bw);
+//! assert!(outcome.summary.peak_ftf_bw > 1.0);
+//! # Ok(())
+//! # }
+//! ```
+//!
+//! [`SquatJob::run`] does the same and writes a complete output directory (trajectory, forces
+//! and χ tables and figures, `summary.json` with provenance, `timing.json`);
+//! [`SquatJob::write`] writes an outcome already simulated; [`SquatJob::load`] reads a
+//! prosthesis file and applies its manifest's `[squat]` table:
+//!
+//! ```
+//! use kneesim::prelude::*;
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! # let tmp = tempfile::tempdir()?;
 //! # let dir = tmp.path();
-//! // A coarse stand-in of the default prosthesis, and 0.1 s of squat (load ramp and hold).
 //! let design = ProsthesisDesign::multi_radius_primary().generate(Resolution::Coarse)?;
 //! design.write(dir)?;
 //! let prosthesis = Prosthesis::load(&dir.join("multi-radius-primary.stl"))?;
@@ -22,8 +45,6 @@
 //! # Ok(())
 //! # }
 //! ```
-//!
-//! [`SquatJob::load`] reads a prosthesis file and applies its manifest's `[squat]` table.
 
 pub mod prelude;
 

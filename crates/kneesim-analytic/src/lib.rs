@@ -17,6 +17,15 @@
 //! extrapolated. Where the thesis's printed tables and figures disagree with its printed
 //! equations is documented, with numbers, in `DISCREPANCIES.md` beside this crate's manifest.
 
+//!
+//! ```
+//! use kneesim_analytic::Fekete2013Squat;
+//! let squat = Fekete2013Squat::default(); // Table 3.6 fits, 800 N
+//! let f = squat.forces(90.0)?; // Eqs. 3.3–3.12 at 90° of flexion
+//! assert!((f.ftf_bw - 4.968).abs() < 1e-3, "tibiofemoral force {} BW", f.ftf_bw);
+//! assert!(squat.forces(130.0).is_err()); // beyond the thesis's 120°
+//! # Ok::<(), kneesim_analytic::AnalyticError>(())
+//! ```
 #![warn(missing_docs)]
 
 mod analytic_error;

@@ -6,6 +6,20 @@
 //! pool, each run through [`run_one`] (the squat, its `kneesim-report` outputs in `OUT/<id>/`
 //! and a [`RunRecord`] in `OUT/records/`). [`collect_records`] gathers every shard's records
 //! and [`BatchReport`] writes `summary.csv`, `average.json`, `report.md` and the figures.
+//!
+//! ```
+//! use kneesim_batch::{Shard, evaluate_cubic, fit_cubic};
+//! let shard: Shard = "2/3".parse()?; // the second of three shards of a plan
+//! assert!(shard.contains(1) && !shard.contains(0));
+//! // A weighted cubic through χ(α) points (α °, χ, weight), as the thesis's Eq. 4.3.
+//! let points: Vec<_> = (0..10).map(|k| {
+//!     let a = 20.0 + 10.0 * k as f64;
+//!     (a, 0.2 + 1e-3 * a + 1e-6 * a * a * a, 1.0)
+//! }).collect();
+//! let fit = fit_cubic(&points).expect("enough points");
+//! assert!((evaluate_cubic(&fit, 50.0) - (0.25 + 0.125)).abs() < 1e-9);
+//! # Ok::<(), kneesim_batch::BatchError>(())
+//! ```
 #![warn(missing_docs)]
 
 mod average_options;

@@ -5,6 +5,26 @@
 //! update (every millisecond by default) and hands the [`ContactLoad`] and its linearisation
 //! to its bodies; between updates [`ArticularContact::carried_point`] moves the recorded
 //! contact point with the bodies ([`CentreOfPressureMotion`]).
+//!
+//! The foundation's pressure law and the friction law, by hand:
+//!
+//! ```
+//! use kneesim_contact::{CoulombFriction, ElasticFoundation, FoundationLaw};
+//! // UHMWPE, 5 mm thick: confined modulus M = (1−ν)E/((1+ν)(1−2ν)) = 2.14 GPa.
+//! let layer = ElasticFoundation::new(463e6, 0.46, 5e-3, FoundationLaw::Nonlinear);
+//! let p = layer.pressure_pa(0.1e-3); // pressed 0.1 mm
+//! assert!((p - -layer.confined_modulus_pa * (1.0f64 - 0.02).ln()).abs() < 1e-3);
+//! assert!((p / 1e6 - 43.2).abs() < 0.1, "{p} Pa");
+//! let friction = CoulombFriction {
+//!     static_coefficient: 0.003,
+//!     dynamic_coefficient: 0.001,
+//!     stiction_velocity_m_s: 1e-3,
+//!     transition_velocity_m_s: 2e-3,
+//! };
+//! assert_eq!(friction.coefficient(0.0), 0.0); // no friction at rest,
+//! assert!((friction.coefficient(1e-3) - 0.003).abs() < 1e-15); // µs at v_s,
+//! assert!((friction.coefficient(5e-3) - 0.001).abs() < 1e-15); // µd beyond 2·v_s.
+//! ```
 #![warn(missing_docs)]
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 

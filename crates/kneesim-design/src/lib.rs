@@ -6,6 +6,17 @@
 //! inserts are [`HeightfieldSolid`]s, patellar buttons [`RevolutionSolid`]s.
 // `!(x > 0.0)` is deliberate throughout: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+//!
+//! ```
+//! use kneesim_design::{ProsthesisDesign, Resolution};
+//! let design = ProsthesisDesign::multi_radius_primary().generate(Resolution::Coarse)?;
+//! assert_eq!(design.name, "multi-radius-primary");
+//! assert!(design.triangle_count() > 1000);
+//! // The binary STL (mm) and its sidecar manifest with the exact landmarks, in memory.
+//! assert_eq!(&design.stl_bytes()[80..84], &(design.triangle_count() as u32).to_le_bytes());
+//! assert!(design.sidecar_toml().contains("[landmarks"));
+//! # Ok::<(), kneesim_design::DesignError>(())
+//! ```
 #![warn(missing_docs)]
 
 mod coronal_profile;

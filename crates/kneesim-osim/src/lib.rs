@@ -7,6 +7,14 @@
 //! Inside, everything is SI (metres, radians) in the model's ground frame until the manifest
 //! names the frame; see [`KneeImport`].
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+//!
+//! ```
+//! use kneesim_osim::TransformFunction;
+//! // A SpatialTransform's LinearFunction: `coefficients = "0.5 0.01"` of its coordinate q.
+//! let f = TransformFunction::Linear { slope: 0.5, intercept: 0.01 };
+//! assert_eq!(f.value(0.2), 0.11);
+//! assert_eq!(f.slope(0.2), 0.5);
+//! ```
 #![warn(missing_docs)]
 
 mod knee_import;

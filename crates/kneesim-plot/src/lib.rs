@@ -7,6 +7,15 @@
 //! `ab_glyph` from DejaVu Sans embedded at compile time (from the `dejavu` crate), so output
 //! needs no system fonts. Errors are typed ([`PlotError`]).
 
+//!
+//! ```
+//! use kneesim_plot::{LineChart, Series};
+//! let chart = LineChart::new("Ftf", "flexion (°)", "force (BW)")
+//!     .with_series(Series::new("multibody", vec![(20.0, 3.0), (60.0, 4.9), (120.0, 8.8)]));
+//! let svg = chart.render_svg()?;
+//! assert!(svg.starts_with("<svg") && svg.contains("multibody"));
+//! # Ok::<(), kneesim_plot::PlotError>(())
+//! ```
 #![warn(missing_docs)]
 
 mod annotation;

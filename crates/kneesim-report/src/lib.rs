@@ -1,4 +1,14 @@
 //! Reports of a recorded squat: force and χ tables, figures and `summary.json`.
+//!
+//! [`SquatReport::analyse`] gives a recorded squat's χ analysis and summary in memory,
+//! [`SquatReport::write_analysed`] writes them. Wall-clock times stay out of `summary.json`:
+//!
+//! ```
+//! let run = serde_json::json!({"steps": 8678, "wall_time_s": 0.9, "seating_time_s": 0.2});
+//! let (kept, timing) = kneesim_report::split_wall_clock(run);
+//! assert_eq!(kept, serde_json::json!({"steps": 8678}));
+//! assert_eq!(timing["wall_time_s"], 0.9);
+//! ```
 #![warn(missing_docs)]
 
 mod contact_path_figure;

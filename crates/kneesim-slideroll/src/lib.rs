@@ -33,6 +33,21 @@
 //! tibia fixed (ω_T = 0) the denominator vanishes and the thesis χ is undefined (`None`). Under a
 //! uniform rigid motion of both bodies χ_path is unchanged, the thesis χ is not: adding a
 //! common velocity w along the path gives `χ = −v_slip/(v_T·e_C + w)`.
+//!
+//! [`SlideRollAnalysis::run`] takes a recorded [`Trajectory`](kneesim_trajectory::Trajectory)
+//! and [`SlideRollSettings`] (windows in seconds, converted by the recording interval); its
+//! [`table`](SlideRollAnalysis::table) holds χ per flexion bin (the facade's top page, `kneesim`,
+//! shows a whole squat read this way):
+//!
+//! ```
+//! use kneesim_slideroll::{MonotonicDescent, SlideRollSettings};
+//! let settings = SlideRollSettings::default(); // 5° bins, ±0.05 s smoothing
+//! assert_eq!(settings.smoothing_half_window_samples(2.5e-4), 200); // at 4000 samples/s
+//! assert!(settings.validate().is_ok());
+//! // Only new records of the flexion are binned: the dip to 21° (sample 2) is left out.
+//! let descent = MonotonicDescent::of(&[20.0, 22.0, 21.0, 23.0, 25.0]);
+//! assert_eq!(descent.increments().collect::<Vec<_>>(), [(0, 1), (1, 3), (3, 4)]);
+//! ```
 #![warn(missing_docs)]
 
 mod chi_bin;

@@ -1,6 +1,21 @@
 //! The recorded squat trajectory: the serde-serialisable hand-over from the simulation
 //! (`kneesim-squat`) to the post-processor (`kneesim-slideroll`). World frame: x
 //! medio-lateral, y up, z anterior; SI units.
+//!
+//! ```
+//! use kneesim_trajectory::BodyState;
+//! use nalgebra::{Isometry3, Point3, Vector3};
+//! // A body spinning at 1 rad/s about x through its centre of mass at the origin.
+//! let body = BodyState {
+//!     pose: Isometry3::identity(),
+//!     linvel: Vector3::zeros(),
+//!     angvel: Vector3::x(),
+//!     com: Point3::origin(),
+//! };
+//! // Its material point 10 mm below the centre moves anteriorly (+z) at 10 mm/s (Eq. 3.47).
+//! let v = body.velocity_at(&Point3::new(0.0, -0.01, 0.0));
+//! assert!((v - Vector3::new(0.0, 0.0, 0.01)).norm() < 1e-15);
+//! ```
 #![warn(missing_docs)]
 
 mod body_state;
