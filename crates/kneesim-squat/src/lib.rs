@@ -6,18 +6,34 @@
 #![warn(missing_docs)]
 
 mod blankevoort1991_ligament;
+mod body_reading;
+mod compliant_contact_state;
 mod compliant_contacts;
 mod contact_hook;
 mod contact_joint;
 mod contact_linearisation;
 mod contact_model;
 mod contact_reader;
+mod contact_readings;
+mod descent;
 mod descent_controller;
+mod drive;
 mod health_monitor;
+mod health_settings;
+mod knee_bodies;
+mod ligament;
+mod ligament_forces;
+mod patellar_tendon;
+mod quadriceps;
+mod setting_range;
+mod solver_settings;
 mod squat_error;
+mod squat_scene_builder;
 mod squat_settings;
 mod squat_simulation;
 mod squat_world;
+mod start_state;
+mod surface_colliders;
 
 pub use blankevoort1991_ligament::Blankevoort1991Ligament;
 pub use compliant_contacts::{CompliantContacts, CompliantLoads};
@@ -26,13 +42,17 @@ pub use contact_joint::ContactJoint;
 pub use contact_linearisation::ContactLinearisation;
 pub use contact_model::ContactModel;
 pub use contact_reader::{ContactReference, read_contacts, read_contacts_against};
+pub use contact_readings::ContactReadings;
 pub use descent_controller::DescentController;
+pub use drive::Drive;
 pub use health_monitor::{ENERGY_ALLOWANCE_J, FLEXION_RATE_WINDOW_S, HealthMonitor};
+pub use health_settings::HealthSettings;
 pub use kneesim_contact::{AdamsStep, CullStatistics};
 pub use kneesim_trajectory::HealthProblem;
+pub use solver_settings::SolverSettings;
 pub use squat_error::SquatError;
-pub use squat_settings::{Drive, HealthSettings, SolverSettings, SquatSettings};
+pub use squat_settings::SquatSettings;
 pub use squat_simulation::{
     PRESSURE_MAP_FLEXIONS_DEG, Progress, RunSummary, SquatRun, SquatSimulation,
 };
-pub use squat_world::{ContactReadings, SquatWorld};
+pub use squat_world::SquatWorld;
