@@ -6,9 +6,9 @@ use std::f64::consts::PI;
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::{
     FemurLandmarkOverrides, LandmarkOverrides, Manifest, PATELLA_CENTRE_DEPTH,
-    PATELLA_POLE_DISTANCE, PatellaLandmarkOverrides, QUADRICEPS_ORIGIN_ANTERIOR,
-    QUADRICEPS_ORIGIN_HEIGHT, Side, TUBEROSITY_ANTERIOR, TUBEROSITY_DEPTH, TibiaLandmarkOverrides,
-    Units,
+    PATELLA_POLE_DISTANCE, PatellaLandmarkOverrides, Prosthesis, ProsthesisError,
+    QUADRICEPS_ORIGIN_ANTERIOR, QUADRICEPS_ORIGIN_HEIGHT, Side, TUBEROSITY_ANTERIOR,
+    TUBEROSITY_DEPTH, TibiaLandmarkOverrides, Units,
 };
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -576,6 +576,17 @@ impl GeneratedProsthesis {
         // Writing to a Vec cannot fail.
         let _ = kneesim_mesh::write_stl_binary(&mut out, &self.combined_mesh_mm(), &header);
         out
+    }
+
+    /// The prosthesis itself, made in memory from the generated meshes and manifest without
+    /// writing a file ([`Prosthesis::from_stl_bytes`]; `source` empty, no input files):
+    /// the same prosthesis [`write`](Self::write) and [`Prosthesis::load`] give, apart from
+    /// the file names.
+    ///
+    /// # Errors
+    /// [`ProsthesisError`] if the loader refuses it (never for the shipped designs).
+    pub fn prosthesis(&self) -> Result<Prosthesis, ProsthesisError> {
+        Prosthesis::from_stl_bytes(&self.stl_bytes(), self.manifest.clone(), &self.name)
     }
 
     /// The sidecar manifest as TOML text.

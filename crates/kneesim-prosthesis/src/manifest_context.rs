@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use kneesim_mesh::{RepairReport, RepairSettings, SurfaceMesh, repair, split_shells};
+use kneesim_mesh::{RepairReport, RepairSettings, StlDocument, SurfaceMesh, repair, split_shells};
 use nalgebra::{Isometry3, Point3, Rotation3, Vector3};
 
 use crate::plausibility_checks::check_units;
@@ -61,19 +61,32 @@ impl<'m> ManifestContext<'m> {
         })
     }
 
-    /// Reads the femur, the tibia and (unless `patella_generated`) the patella file, each
-    /// placed, repaired, checked and converted to metres in the project frame; relative paths
-    /// are resolved against `base`.
-    pub(crate) fn components(
+    /// Reads the meshes the manifest names, relative paths resolved against `base`, or, given
+    /// the `combined` STL document of all three components, takes them from it.
+    pub(crate) fn raw(
         &self,
         base: &Path,
+        combined: Option<StlDocument>,
+    ) -> Result<RawComponents, ProsthesisError> {
+        match combined {
+            Some(doc) => {
+                RawComponents::from_combined(doc, self.source, self.manifest.units, &self.rotation)
+            }
+            None => RawComponents::read(self.manifest, self.manifest_path, base, &self.rotation),
+        }
+    }
+
+    /// The femur, the tibia and (unless `patella_generated`) the patella of `raw`, each
+    /// placed, repaired, checked and converted to metres in the project frame.
+    pub(crate) fn components(
+        &self,
+        raw: &RawComponents,
         patella_generated: bool,
     ) -> Result<(Component, Component, Option<Component>), ProsthesisError> {
-        let raw = RawComponents::read(self.manifest, self.manifest_path, base, &self.rotation)?;
         let build = |kind: ComponentKind| {
             build_component(
                 kind,
-                &raw,
+                raw,
                 &self.placements[kind as usize],
                 (self.manifest.units, &self.rotation),
                 self.manifest_path,

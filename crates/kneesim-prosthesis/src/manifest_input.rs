@@ -3,6 +3,8 @@
 
 use std::path::{Path, PathBuf};
 
+use kneesim_mesh::StlDocument;
+
 use crate::manifest_context::{ManifestContext, generated_patella};
 use crate::plausibility_checks::{check_assembled, check_plausible};
 use crate::{Anthropometry, Manifest, Prosthesis, ProsthesisError, RawSquatTable};
@@ -24,6 +26,49 @@ pub struct ManifestInput<'a> {
 }
 
 impl Prosthesis {
+    /// A prosthesis from the bytes of one STL holding all three components and its
+    /// `manifest` (units, frame, landmarks, …; its `stl` and `[components]` are not read),
+    /// without any file: e.g. a generated design
+    /// (`kneesim_design::GeneratedProsthesis::prosthesis`). `name` is the prosthesis's name
+    /// if the manifest gives none, and names it in errors.
+    ///
+    /// # Errors
+    /// As [`load`](Self::load): the bytes are not STL, or the meshes or landmarks are not a
+    /// plausible knee.
+    pub fn from_stl_bytes(
+        stl: &[u8],
+        manifest: Manifest,
+        name: &str,
+    ) -> Result<Self, ProsthesisError> {
+        let origin = PathBuf::from(format!("{name}.stl (in memory)"));
+        let doc = kneesim_mesh::parse_stl(stl, &origin.display().to_string())?;
+        let manifest = Manifest {
+            stl: None,
+            components: None,
+            ..manifest
+        };
+        let mut prosthesis = Self::assemble(
+            ManifestInput {
+                manifest,
+                manifest_path: &origin,
+                base: Path::new("."),
+                default_name: name,
+                source: &origin,
+            },
+            Some(doc),
+        )?;
+        // No file: nothing to hash for a provenance, no manifest to point errors into.
+        prosthesis.source = PathBuf::new();
+        for c in [
+            &mut prosthesis.femur,
+            &mut prosthesis.tibia,
+            &mut prosthesis.patella,
+        ] {
+            c.source = PathBuf::new();
+        }
+        Ok(prosthesis)
+    }
+
     /// Loads a prosthesis from a `.stl` (all three components; a `name.toml` beside it is read
     /// as its sidecar manifest) or a `.toml` manifest.
     pub fn load(path: &Path) -> Result<Self, ProsthesisError> {
@@ -89,6 +134,15 @@ impl Prosthesis {
     /// tibia's and the femur's landmarks are resolved, the patella is read or generated on the
     /// trochlea, and its landmarks resolved ([`ManifestContext::landmarks`]).
     pub fn from_manifest(input: ManifestInput<'_>) -> Result<Self, ProsthesisError> {
+        Self::assemble(input, None)
+    }
+
+    /// [`from_manifest`](Self::from_manifest), the meshes taken from `combined` (one STL
+    /// document of all three components) instead of the files the manifest names.
+    pub(crate) fn assemble(
+        input: ManifestInput<'_>,
+        combined: Option<StlDocument>,
+    ) -> Result<Self, ProsthesisError> {
         let ManifestInput {
             manifest,
             manifest_path,
@@ -98,7 +152,8 @@ impl Prosthesis {
         } = input;
         let context = ManifestContext::new(&manifest, manifest_path, source)?;
         let generated = generated_patella(&manifest, manifest_path)?;
-        let (femur, tibia, patella_file) = context.components(base, generated.is_some())?;
+        let raw = context.raw(base, combined)?;
+        let (femur, tibia, patella_file) = context.components(&raw, generated.is_some())?;
         check_assembled(&femur, &tibia, patella_file.as_ref(), source)?;
         check_plausible(&femur, &tibia, patella_file.as_ref(), source, &manifest)?;
         let anthropometry = Anthropometry::from_overrides(&manifest.segments, manifest_path)?;

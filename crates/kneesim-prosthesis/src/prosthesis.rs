@@ -22,7 +22,8 @@ pub struct Prosthesis {
     pub description: Option<String>,
     /// Leg side.
     pub side: Side,
-    /// The file the user gave (STL or manifest).
+    /// The file the user gave (STL or manifest); empty for one made in memory
+    /// ([`Prosthesis::from_stl_bytes`]).
     pub source: PathBuf,
     /// Femoral component.
     pub femur: Component,
@@ -68,6 +69,8 @@ impl Prosthesis {
                 out.push(c.source.clone());
             }
         }
+        // A prosthesis made in memory has no files.
+        out.retain(|p| !p.as_os_str().is_empty());
         out
     }
 

@@ -77,14 +77,24 @@ impl RawComponents {
         }
     }
 
-    /// Reads one STL holding all three components: named solids if every solid's name says
-    /// which component it is, else connected shells classified by position.
+    /// Reads one STL holding all three components ([`from_combined`](Self::from_combined)).
     fn read_combined(
         path: &Path,
         units: Units,
         rotation: &Rotation3<f64>,
     ) -> Result<RawComponents, ProsthesisError> {
-        let doc = read_doc(path)?;
+        Self::from_combined(read_doc(path)?, path, units, rotation)
+    }
+
+    /// The components of one STL document `path` holding all three: named solids if every
+    /// solid's name says which component it is, else connected shells classified by
+    /// position.
+    pub(crate) fn from_combined(
+        doc: StlDocument,
+        path: &Path,
+        units: Units,
+        rotation: &Rotation3<f64>,
+    ) -> Result<RawComponents, ProsthesisError> {
         let sources = [path.to_path_buf(), path.to_path_buf(), path.to_path_buf()];
         let kinds: Vec<Option<ComponentKind>> = doc
             .solids
