@@ -228,7 +228,7 @@ fn lengths(
         let (mut off_femur, mut off_tibia) = (0.0f64, 0.0f64);
         for &i in a.descent.indices.iter().step_by(25) {
             for p in &trajectory.samples[i].compartment(c).points {
-                let beyond = distance_to_mesh(&prosthesis.femur.mesh, p.on_femur) - p.penetration;
+                let beyond = distance_to_mesh(&prosthesis.femur.mesh, p.on_femur) - p.penetration_m;
                 off_femur = off_femur.max(beyond);
                 off_tibia = off_tibia.max(distance_to_mesh(&prosthesis.tibia.mesh, p.on_other));
             }

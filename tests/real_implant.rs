@@ -145,5 +145,5 @@ fn cams_squats_through_the_load_ramp() {
     };
     let run = SquatSimulation::run(&p, &s, &mut |_| {}).unwrap_or_else(|e| panic!("{e}"));
     let last = run.trajectory.samples.last().unwrap();
-    assert!(last.time >= 0.1 - 1e-9, "stopped at {} s", last.time);
+    assert!(last.time_s >= 0.1 - 1e-9, "stopped at {} s", last.time_s);
 }

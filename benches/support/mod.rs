@@ -220,7 +220,7 @@ impl LoadedKnee {
                 dt,
                 world.flexion(),
                 world.flexion_rate(),
-                world.quadriceps().force,
+                world.quadriceps().force_n,
             );
             rest = l0 - preload * (load / w) / k + correction;
             world.set_quadriceps_rest_length(rest);

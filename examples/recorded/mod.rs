@@ -58,6 +58,6 @@ impl RecordedSquat {
         self.trajectory
             .samples
             .iter()
-            .map(|s| (s.time, [s.femur, s.tibia, s.patella]))
+            .map(|s| (s.time_s, [s.femur, s.tibia, s.patella]))
     }
 }

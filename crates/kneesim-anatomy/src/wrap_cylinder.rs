@@ -45,7 +45,7 @@ pub struct WrapPath {
     /// moves with the cylinder's body.
     pub wrapped_length_m: f64,
     /// Wrapping angle φ in the sagittal projection (rad); 0 for a straight path.
-    pub wrap_angle: f64,
+    pub wrap_angle_rad: f64,
 }
 
 /// The 2-D point of `p` in the cylinder's cross-section plane (y, z).
@@ -81,7 +81,7 @@ impl WrapCylinder {
             length_m: (insertion - origin).norm(),
             departure: *origin,
             wrapped_length_m: 0.0,
-            wrap_angle: 0.0,
+            wrap_angle_rad: 0.0,
         };
         if !self.is_active() {
             return straight;
@@ -116,7 +116,7 @@ impl WrapCylinder {
             length_m: projected * stretch,
             departure: t2_3d,
             wrapped_length_m: wrapped * stretch,
-            wrap_angle: phi,
+            wrap_angle_rad: phi,
         }
     }
 
@@ -173,7 +173,7 @@ mod tests {
         let path = cyl().path(&o, &p);
         assert_eq!(path.length_m, 0.2);
         assert_eq!(path.departure, o);
-        assert_eq!(path.wrap_angle, 0.0);
+        assert_eq!(path.wrap_angle_rad, 0.0);
         assert!(!WrapCylinder::none().is_active());
         assert_eq!(WrapCylinder::none().path(&o, &p).length_m, 0.2);
     }
@@ -197,13 +197,16 @@ mod tests {
     fn a_chord_above_the_cylinder_does_not_wrap_and_one_through_it_does() {
         let r = 0.02;
         let (o, p, _, _) = pulley();
-        assert_eq!(cyl().path(&o, &Point3::new(0.0, 0.1, -r)).wrap_angle, 0.0);
         assert_eq!(
-            cyl().path(&o, &Point3::new(0.0, -0.1, 0.05)).wrap_angle,
+            cyl().path(&o, &Point3::new(0.0, 0.1, -r)).wrap_angle_rad,
+            0.0
+        );
+        assert_eq!(
+            cyl().path(&o, &Point3::new(0.0, -0.1, 0.05)).wrap_angle_rad,
             0.0
         );
         let w = cyl().path(&o, &p);
-        assert!(w.wrap_angle > 0.0);
+        assert!(w.wrap_angle_rad > 0.0);
         assert!(w.length_m > (p - o).norm());
     }
 
@@ -213,9 +216,9 @@ mod tests {
         let (o, p, phi, beta) = pulley();
         let w = cyl().path(&o, &p);
         assert!(
-            (w.wrap_angle - phi).abs() < 1e-12,
+            (w.wrap_angle_rad - phi).abs() < 1e-12,
             "{} vs {phi}",
-            w.wrap_angle
+            w.wrap_angle_rad
         );
         let free = (0.1f64 * 0.1 - r * r).sqrt();
         assert!((w.length_m - (0.1 + r * phi + free)).abs() < 1e-12);

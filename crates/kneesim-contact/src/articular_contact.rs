@@ -344,9 +344,9 @@ impl ArticularContact {
                     on_femur: cop_on_rigid,
                     on_other: cop_on_surface,
                     normal,
-                    normal_force,
-                    friction_force: friction,
-                    penetration: acc.depth,
+                    normal_force_n: normal_force,
+                    friction_force_n: friction,
+                    penetration_m: acc.depth,
                 }],
                 patch: Some(ContactPatch {
                     area_m2: acc.area,
@@ -390,7 +390,7 @@ impl ArticularContact {
             on_femur: rigid.pose.inverse() * world_pressed,
             on_other: on_surface,
             normal: compliant.pose.rotation * (grid_in_body.rotation * motion.normal),
-            penetration: recorded.penetration - s.normal.dot(&travel),
+            penetration_m: recorded.penetration_m - s.normal.dot(&travel),
             ..*recorded
         })
     }

@@ -104,7 +104,7 @@ fn at_the_evaluation_the_carried_point_is_the_recorded_one() {
     let recorded = load.contact.points[0];
     let (layer, sphere) = apart(&carried, &recorded);
     assert!(layer < 1e-12 && sphere < 1e-12, "{layer} m, {sphere} m");
-    assert!((carried.penetration - recorded.penetration).abs() < 1e-15);
+    assert!((carried.penetration_m - recorded.penetration_m).abs() < 1e-15);
 }
 
 /// A motion of 0.1 mm (about what the default squat's femur does between two evaluations at
@@ -143,10 +143,10 @@ fn the_carried_point_follows_rolling_sliding_and_pressing() {
             );
             assert!(layer < 1e-6 && sphere < 1e-6, "{law:?} {name}");
             assert!(
-                (carried.penetration - fresh.penetration).abs() < 0.1 * press.abs() + 5e-7,
+                (carried.penetration_m - fresh.penetration_m).abs() < 0.1 * press.abs() + 5e-7,
                 "{law:?} {name}: penetration {} against {}",
-                carried.penetration,
-                fresh.penetration
+                carried.penetration_m,
+                fresh.penetration_m
             );
             assert!(
                 (carried.normal - fresh.normal).norm() < 1e-6,

@@ -219,8 +219,8 @@ fn outputs_share_one_mode_and_peaks_leave_out_the_unhealthy_tail() {
         "the medial condyle carries load"
     );
     for c in &mut last.medial.points {
-        c.normal_force *= 1000.0;
-        c.penetration = 0.01;
+        c.normal_force_n *= 1000.0;
+        c.penetration_m = 0.01;
     }
     stopped.aborted = Some(HealthProblem::Penetration {
         depth_m: 0.01,
@@ -230,7 +230,7 @@ fn outputs_share_one_mode_and_peaks_leave_out_the_unhealthy_tail() {
     assert_eq!(stopped.healthy_samples().len(), healthy.len());
     let want_peak = healthy
         .iter()
-        .map(|s| ForceRow::of(s, stopped.body_weight).ftf_bw)
+        .map(|s| ForceRow::of(s, stopped.body_weight_n).ftf_bw)
         .fold(0.0, f64::max);
     let want_penetration_mm = healthy
         .iter()
@@ -246,7 +246,7 @@ fn outputs_share_one_mode_and_peaks_leave_out_the_unhealthy_tail() {
     }
     .write_all(&dir, None, None, None)
     .unwrap();
-    let spiked = ForceRow::of(stopped.samples.last().unwrap(), stopped.body_weight).ftf_bw;
+    let spiked = ForceRow::of(stopped.samples.last().unwrap(), stopped.body_weight_n).ftf_bw;
     assert!(spiked > 100.0 * want_peak, "{spiked} vs {want_peak}");
     assert_eq!(written.summary.peak_ftf_bw, want_peak);
     assert_eq!(written.summary.max_penetration_mm, want_penetration_mm);

@@ -36,6 +36,75 @@ fn reanalyse(dir: &Path) -> Result<(), JobError> {
     .map(|_| ())
 }
 
+/// The fields of schema version 1, which carried no unit suffixes, by their version-2 names.
+const VERSION_1_NAMES: [(&str, &str); 14] = [
+    ("schema_version", "format"),
+    ("body_weight_n", "body_weight"),
+    ("initial_flexion_rad", "initial_flexion"),
+    ("dt_s", "dt"),
+    ("mass_kg", "mass"),
+    ("inertia_kg_m2", "inertia"),
+    ("time_s", "time"),
+    ("normal_force_n", "normal_force"),
+    ("friction_force_n", "friction_force"),
+    ("penetration_m", "penetration"),
+    ("length_m", "length"),
+    ("rate_m_s", "rate"),
+    ("rest_length_m", "rest_length"),
+    ("force_n", "force"),
+];
+
+/// `value` with every key renamed to its version-1 name (the recorded settings left alone).
+fn to_version_1(value: serde_json::Value) -> serde_json::Value {
+    use serde_json::Value;
+    match value {
+        Value::Object(map) => Value::Object(
+            map.into_iter()
+                .map(|(k, v)| {
+                    let old = VERSION_1_NAMES
+                        .iter()
+                        .find(|(new, _)| *new == k)
+                        .map_or(k.clone(), |(_, old)| old.to_string());
+                    let v = if k == "settings" { v } else { to_version_1(v) };
+                    (old, v)
+                })
+                .collect(),
+        ),
+        Value::Array(items) => Value::Array(items.into_iter().map(to_version_1).collect()),
+        other => other,
+    }
+}
+
+/// A trajectory written by the previous schema (version 1, no unit suffixes) reads back as
+/// the same trajectory, and `--reanalyse` of it writes the same report.
+fn version_1_files_are_read_as_today(out: &Path, trajectory: &Trajectory) {
+    let path = out.join("trajectory.json");
+    let report = files(out);
+    // Today's file as read back (the parser's own rounding of the decimals included).
+    let today = Trajectory::read_json(&path).unwrap();
+    let mut old = to_version_1(serde_json::to_value(trajectory).unwrap());
+    old["format"] = 1.into();
+    let text = serde_json::to_string(&old).unwrap();
+    assert!(text.contains("\"time\":") && !text.contains("\"time_s\":"));
+    std::fs::write(&path, text).unwrap();
+    let read = Trajectory::read_json(&path).unwrap();
+    assert_eq!(read.schema_version, 1);
+    let same = Trajectory {
+        schema_version: today.schema_version,
+        ..read
+    } == today;
+    assert!(same, "a version-1 file reads as another trajectory");
+    reanalyse(out).unwrap();
+    let mut again = files(out);
+    // Only the provenance's hash and size of the input file differ.
+    for (name, bytes) in &report {
+        if name != "trajectory.json" && name != "summary.json" {
+            assert_eq!(again.remove(name).as_ref(), Some(bytes), "{name}");
+        }
+    }
+    trajectory.write_json(&path).unwrap();
+}
+
 #[test]
 fn bad_trajectories_are_refused_before_anything_is_rewritten() {
     let tmp = tempfile::tempdir().unwrap();
@@ -52,16 +121,17 @@ fn bad_trajectories_are_refused_before_anything_is_rewritten() {
     let done = SquatJob::new(p, settings).run(&out, &mut |_| {}).unwrap();
     assert_eq!(done.status, JobStatus::Complete);
     reanalyse(&out).unwrap();
+    version_1_files_are_read_as_today(&out, &done.trajectory);
     let path = out.join("trajectory.json");
 
     let mut backwards = done.trajectory.clone();
     let n = backwards.samples.len();
-    backwards.samples[n / 2].time = backwards.samples[n / 2 - 2].time;
+    backwards.samples[n / 2].time_s = backwards.samples[n / 2 - 2].time_s;
     let mut weightless = done.trajectory.clone();
-    weightless.body_weight = 0.0;
+    weightless.body_weight_n = 0.0;
     for (bad, expected) in [
         (backwards, "time goes backwards"),
-        (weightless, "body_weight = 0 N"),
+        (weightless, "body_weight_n = 0 N"),
     ] {
         bad.write_json(&path).unwrap();
         let before = files(&out);

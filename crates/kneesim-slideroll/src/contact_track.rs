@@ -276,7 +276,7 @@ fn thesis_arc_lengths(points: &[Option<TrackPoint>], traj: &Trajectory, gap: usi
         };
         match last.filter(|&(j, _)| i - j <= gap + 1) {
             Some((j, q)) => {
-                let dt = traj.samples[i].time - traj.samples[j].time;
+                let dt = traj.samples[i].time_s - traj.samples[j].time_s;
                 arcs.femur[i] = arcs.femur[j].map(|sf| sf + 0.5 * (q.v_femur_t + p.v_femur_t) * dt);
                 arcs.tibia[i] = arcs.tibia[j].map(|st| st + 0.5 * (q.v_tibia_t + p.v_tibia_t) * dt);
                 arcs.segment[i] = seg;

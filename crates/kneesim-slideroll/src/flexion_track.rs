@@ -31,20 +31,20 @@ impl FlexionTrack {
     /// [`SlideRollAnalysis::run`](crate::SlideRollAnalysis)).
     pub fn build(traj: &Trajectory, jcs: &JointCoordinateSystem) -> Self {
         let mut integrated = Vec::with_capacity(traj.samples.len());
-        let mut alpha = traj.initial_flexion;
+        let mut alpha = traj.initial_flexion_rad;
         let rate = |i: usize| {
             let s = &traj.samples[i];
             (s.tibia.angvel - s.femur.angvel).dot(&Vector3::x())
         };
         for i in 0..traj.samples.len() {
             if i > 0 {
-                let dt = traj.samples[i].time - traj.samples[i - 1].time;
+                let dt = traj.samples[i].time_s - traj.samples[i - 1].time_s;
                 alpha += 0.5 * (rate(i - 1) + rate(i)) * dt;
             }
             integrated.push(alpha);
         }
         Self {
-            time: traj.samples.iter().map(|s| s.time).collect(),
+            time: traj.samples.iter().map(|s| s.time_s).collect(),
             integrated,
             joint: traj
                 .samples

@@ -48,10 +48,10 @@ fn finite3(v: &nalgebra::Vector3<f64>) -> bool {
 }
 
 fn check(traj: &Trajectory) -> Result<(), SlideRollError> {
-    if !(traj.body_weight.is_finite() && traj.body_weight > 0.0) {
-        return Err(SlideRollError::InvalidBodyWeight(traj.body_weight));
+    if !(traj.body_weight_n.is_finite() && traj.body_weight_n > 0.0) {
+        return Err(SlideRollError::InvalidBodyWeight(traj.body_weight_n));
     }
-    if !traj.initial_flexion.is_finite() {
+    if !traj.initial_flexion_rad.is_finite() {
         return Err(SlideRollError::NonFinite {
             index: 0,
             what: "initial flexion",
@@ -59,19 +59,19 @@ fn check(traj: &Trajectory) -> Result<(), SlideRollError> {
     }
     let mut last = f64::NEG_INFINITY;
     for (index, s) in traj.samples.iter().enumerate() {
-        if !s.time.is_finite() {
+        if !s.time_s.is_finite() {
             return Err(SlideRollError::NonFinite {
                 index,
                 what: "time",
             });
         }
-        if s.time < last {
+        if s.time_s < last {
             return Err(SlideRollError::TimeNotIncreasing {
                 index,
-                time: s.time,
+                time: s.time_s,
             });
         }
-        last = s.time;
+        last = s.time_s;
         for (b, what) in [(&s.femur, "femur state"), (&s.tibia, "tibia state")] {
             let ok = finite3(&b.pose.translation.vector)
                 && b.pose.rotation.coords.iter().all(|c| c.is_finite())

@@ -224,7 +224,7 @@ fn empty_contact_sets_give_no_nan() {
                 s.lateral
                     .points
                     .iter_mut()
-                    .for_each(|p| p.normal_force = 0.0);
+                    .for_each(|p| p.normal_force_n = 0.0);
             }
         }
         let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
@@ -268,7 +268,7 @@ fn invalid_input_is_a_typed_error() {
         Err(SlideRollError::NonFinite { index: 4, .. })
     ));
     let mut t = trajectory(&scene, 10, 1e-3);
-    t.samples[3].time = -1.0;
+    t.samples[3].time_s = -1.0;
     assert!(matches!(
         SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()),
         Err(SlideRollError::TimeNotIncreasing { index: 3, .. })

@@ -18,7 +18,7 @@ fn grood_suntay_and_eq_3_57_equal_the_constructed_flexion() {
             let t = trajectory(&scene, 700, 1e-3);
             let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
             for (i, s) in t.samples.iter().enumerate() {
-                let alpha = ALPHA0 + s.time;
+                let alpha = ALPHA0 + s.time_s;
                 let j = a.flexion.joint[i];
                 assert!((j.flexion - alpha).abs() < 1e-12, "{side:?}");
                 assert!(j.adduction.abs() < 1e-12 && j.internal_rotation.abs() < 1e-12);
@@ -42,7 +42,7 @@ fn grood_suntay_translations_of_the_rolling_scene() {
     let a = SlideRollAnalysis::run(&t, &SlideRollSettings::unsmoothed()).unwrap();
     for (i, s) in t.samples.iter().enumerate() {
         let j = a.flexion.joint[i];
-        let alpha = ALPHA0 + s.time;
+        let alpha = ALPHA0 + s.time_s;
         let z = -(0.6 * 0.025 * (alpha - ALPHA0));
         // H = plateau centre − knee centre = (0, −r, −z) in the world; e3 = y (fixed tibia),
         // e2 = e1 × e3 = z: the tibia sits −z anterior of the knee centre (femoral rollback).

@@ -81,11 +81,11 @@ fn multi_point_sets_use_the_force_weighted_centroid() {
             a.world += 3.0 * d;
             a.on_femur = s.femur.to_local(&a.world);
             a.on_other = s.tibia.to_local(&a.world);
-            a.normal_force = 25.0;
+            a.normal_force_n = 25.0;
             b.world -= d;
             b.on_femur = s.femur.to_local(&b.world);
             b.on_other = s.tibia.to_local(&b.world);
-            b.normal_force = 75.0;
+            b.normal_force_n = 75.0;
             *set = ContactSet {
                 points: vec![a, b],
                 ..ContactSet::default()

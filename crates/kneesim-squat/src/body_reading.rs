@@ -42,10 +42,10 @@ pub(crate) fn force_element_state(
     ForceElementState {
         from,
         to,
-        length,
-        rate,
-        rest_length: 0.0,
-        force: 0.0,
+        length_m: length,
+        rate_m_s: rate,
+        rest_length_m: 0.0,
+        force_n: 0.0,
     }
 }
 

@@ -153,7 +153,7 @@ impl CompliantContactState {
                 if let Some(point) = point {
                     *p = point;
                 }
-                p.normal_force = joint.normal_force(world);
+                p.normal_force_n = joint.normal_force(world);
             }
             set
         };

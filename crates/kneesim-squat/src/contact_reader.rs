@@ -107,9 +107,9 @@ pub fn read_contacts_against(
                     on_femur,
                     on_other,
                     normal: -n * s,
-                    normal_force: pt.data.impulse / dt,
-                    friction_force: to_vector(pt.data.warmstart_tangent_world) * (s / dt),
-                    penetration,
+                    normal_force_n: pt.data.impulse / dt,
+                    friction_force_n: to_vector(pt.data.warmstart_tangent_world) * (s / dt),
+                    penetration_m: penetration,
                 });
             }
         }

@@ -68,7 +68,7 @@ impl Descent {
         };
         Self {
             t: 0.0,
-            dt: trajectory.dt,
+            dt: trajectory.dt_s,
             steps: 0,
             duration_s,
             ramp: AdamsStep::new(0.0, 0.0, settings.load_ramp_s, w),
@@ -134,7 +134,7 @@ impl Descent {
             self.dt,
             self.flexion,
             world.flexion_rate(),
-            world.quadriceps().force,
+            world.quadriceps().force_n,
         );
         // The preload builds up with the load: rest length l − F0·ramp(t)/W/k.
         let rest = self.quadriceps_length_m
@@ -165,7 +165,7 @@ impl Descent {
 
     fn keep_pressure_map(&mut self, world: &mut SquatWorld) {
         if let Some(mut map) = world.take_pressure_map() {
-            map.time = self.t;
+            map.time_s = self.t;
             map.flexion_deg = self.flexion.to_degrees();
             self.trajectory.pressure_maps.push(map);
         }
@@ -185,12 +185,12 @@ impl Descent {
         let ligs = world.ligaments();
         let applied_load = Vector3::new(0.0, -load, 0.0);
         let acc = |v: Vector3<f64>, v0: Vector3<f64>| (v - v0) / dt;
-        let quad_on_femur = (quadriceps.to - quadriceps.from).normalize() * quadriceps.force;
+        let quad_on_femur = (quadriceps.to - quadriceps.from).normalize() * quadriceps.force_n;
         let tendon_on_tibia =
-            (patellar_tendon.to - patellar_tendon.from).normalize() * patellar_tendon.force;
+            (patellar_tendon.to - patellar_tendon.from).normalize() * patellar_tendon.force_n;
         let lig_on_femur: Vector3<f64> = ligs
             .iter()
-            .map(|l| (l.to - l.from).normalize() * l.force)
+            .map(|l| (l.to - l.from).normalize() * l.force_n)
             .sum();
         let tf = c.medial.total_force() + c.lateral.total_force() + c.cam_post.total_force();
         let pf = c.patellofemoral.total_force();
@@ -205,7 +205,7 @@ impl Descent {
             a.tibia.mass * (acc(tibia.linvel, v_tibia) - g) + tf - tendon_on_tibia + lig_on_femur;
         self.prev_velocities = [femur.linvel, tibia.linvel, patella.linvel];
         Sample {
-            time: self.t,
+            time_s: self.t,
             femur,
             tibia,
             patella,
@@ -244,7 +244,7 @@ impl Descent {
         if self.t > self.loaded_after_s && work > 1.0 {
             self.kinetic_to_work = self
                 .kinetic_to_work
-                .max(sample.kinetic_energy(masses.mass, masses.inertia) / work);
+                .max(sample.kinetic_energy(masses.mass_kg, masses.inertia_kg_m2) / work);
         }
         if self.steps.is_multiple_of(self.record_every) {
             self.trajectory.samples.push(sample);
@@ -282,8 +282,8 @@ fn summarise(d: &Descent, costs: RunCosts) -> RunSummary {
     let tr = &d.trajectory;
     let t_start = d.loaded_after_s;
     let flex = |s: &Sample| ForceRow::flexion(s).to_degrees();
-    let w = tr.body_weight;
-    let descent: Vec<&Sample> = tr.samples.iter().filter(|s| s.time > t_start).collect();
+    let w = tr.body_weight_n;
+    let descent: Vec<&Sample> = tr.samples.iter().filter(|s| s.time_s > t_start).collect();
     let increasing = descent
         .windows(2)
         .filter(|p| flex(p[1]) > flex(p[0]))
@@ -306,7 +306,7 @@ fn summarise(d: &Descent, costs: RunCosts) -> RunSummary {
         seating_time_s: costs.seating_time_s,
         simulated_time_s: d.t,
         flexion_range_deg: [
-            tr.initial_flexion.to_degrees(),
+            tr.initial_flexion_rad.to_degrees(),
             tr.samples.last().map_or(0.0, flex),
         ],
         monotonic_fraction,
@@ -317,7 +317,7 @@ fn summarise(d: &Descent, costs: RunCosts) -> RunSummary {
             .map(Sample::max_penetration)
             .fold(0.0, f64::max),
         peak_tibiofemoral_bw: peak(&|s| s.tibiofemoral_force().norm()),
-        peak_quadriceps_bw: peak(&|s| s.quadriceps.force),
+        peak_quadriceps_bw: peak(&|s| s.quadriceps.force_n),
         peak_patellofemoral_bw: peak(&|s| s.patellofemoral.total_force().norm()),
         initial_quadriceps_tension_n: d.preload_n,
         triangles: costs.triangles,

@@ -62,11 +62,11 @@ impl HealthMonitor {
             return Err(HealthProblem::NonFiniteState);
         }
         self.check_penetration(s)?;
-        if s.time > self.loaded_after {
+        if s.time_s > self.loaded_after {
             self.check_contact(s)?;
         }
         self.check_patella_tracking(s, lm)?;
-        self.check_flexion_rate(s.time, flexion)?;
+        self.check_flexion_rate(s.time_s, flexion)?;
         self.check_energy(s, work, masses)
     }
 
@@ -145,10 +145,10 @@ impl HealthMonitor {
             if force_n > 0.0 {
                 *since = None;
             } else if since.is_none() {
-                *since = Some(s.time);
+                *since = Some(s.time_s);
             }
         }
-        let lost = |i: usize| self.lost_since[i].is_some_and(|t0| s.time - t0 > limit_s);
+        let lost = |i: usize| self.lost_since[i].is_some_and(|t0| s.time_s - t0 > limit_s);
         if lost(MEDIAL) && lost(LATERAL) {
             return Err(HealthProblem::FemurLeftTibia);
         }
@@ -190,7 +190,7 @@ impl HealthMonitor {
         work_j: f64,
         masses: &BodyMasses,
     ) -> Result<(), HealthProblem> {
-        let kinetic_energy_j = s.kinetic_energy(masses.mass, masses.inertia);
+        let kinetic_energy_j = s.kinetic_energy(masses.mass_kg, masses.inertia_kg_m2);
         if kinetic_energy_j > self.settings.health.max_kinetic_to_work * work_j + ENERGY_ALLOWANCE_J
         {
             return Err(HealthProblem::EnergyGrowth {

@@ -51,8 +51,8 @@ impl Ligament {
         (femur, tibia): (RigidBodyHandle, RigidBodyHandle),
     ) -> ForceElementState {
         let mut st = force_element_state(world, (femur, self.femur), (tibia, self.tibia));
-        st.force = self.law.tension(st.length, st.rate);
-        st.rest_length = self.law.slack_length;
+        st.force_n = self.law.tension(st.length_m, st.rate_m_s);
+        st.rest_length_m = self.law.slack_length;
         st
     }
 }

@@ -65,17 +65,17 @@ impl LigamentForces {
             .collect();
         self.states.clear();
         for st in states {
-            let dir = (st.to - st.from) / st.length.max(f64::MIN_POSITIVE); // femur → tibia
+            let dir = (st.to - st.from) / st.length_m.max(f64::MIN_POSITIVE); // femur → tibia
             if let Some(f) = world.bodies.get_mut(femur) {
                 f.add_force_at_point(
-                    to_glam_vector(&(dir * st.force)),
+                    to_glam_vector(&(dir * st.force_n)),
                     to_glam_point(&st.from),
                     true,
                 );
             }
             if let Some(t) = world.bodies.get_mut(tibia) {
                 t.add_force_at_point(
-                    to_glam_vector(&(-dir * st.force)),
+                    to_glam_vector(&(-dir * st.force_n)),
                     to_glam_point(&st.to),
                     true,
                 );

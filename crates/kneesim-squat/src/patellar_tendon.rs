@@ -48,13 +48,13 @@ impl PatellarTendon {
             (tibia, landmarks.tibia.tuberosity),
             (patella, landmarks.patella.tendon_attachment),
         );
-        st.rest_length = self.length_m;
+        st.rest_length_m = self.length_m;
         let impulse = world
             .impulse_joints
             .get(self.joint)
             .and_then(|j| j.data.limits(JointAxis::LinX))
             .map_or(0.0, |l| l.impulse);
-        st.force = joint_tension(world, impulse);
+        st.force_n = joint_tension(world, impulse);
         st
     }
 }

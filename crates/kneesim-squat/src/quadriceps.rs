@@ -115,14 +115,14 @@ impl Quadriceps {
             (femur, self.path.departure),
             (patella, landmarks.patella.quadriceps_attachment),
         );
-        st.length += self.path.wrapped_length_m;
-        st.rest_length = self.rest_length_m;
+        st.length_m += self.path.wrapped_length_m;
+        st.rest_length_m = self.rest_length_m;
         let impulse = world
             .impulse_joints
             .get(self.joint)
             .and_then(|j| j.data.motor(JointAxis::LinX))
             .map_or(0.0, |m| m.impulse);
-        st.force = joint_tension(world, impulse);
+        st.force_n = joint_tension(world, impulse);
         st
     }
 }

@@ -162,17 +162,17 @@ fn new_trajectory(
 ) -> Trajectory {
     let a = &p.anthropometry;
     Trajectory {
-        format: TRAJECTORY_FORMAT,
+        schema_version: TRAJECTORY_FORMAT,
         tool_version: env!("CARGO_PKG_VERSION").to_string(),
         prosthesis: p.name.clone(),
         side: p.side,
         landmarks: p.landmarks,
-        body_weight: a.body_weight,
-        initial_flexion: seated.flexion,
-        dt,
+        body_weight_n: a.body_weight,
+        initial_flexion_rad: seated.flexion,
+        dt_s: dt,
         masses: BodyMasses {
-            mass: [a.femur.mass, a.tibia.mass, a.patella.mass],
-            inertia: [a.femur.inertia, a.tibia.inertia, a.patella.inertia],
+            mass_kg: [a.femur.mass, a.tibia.mass, a.patella.mass],
+            inertia_kg_m2: [a.femur.inertia, a.tibia.inertia, a.patella.inertia],
         },
         settings: serde_json::to_value(settings).unwrap_or_default(),
         samples: Vec::new(),

@@ -27,12 +27,12 @@ fn run(p: &kneesim_prosthesis::Prosthesis, interval_s: f64) -> Trajectory {
 /// Means over the samples after `from_s` of the tibiofemoral normal force, the quadriceps
 /// tension and the flexion (N, N, rad).
 fn late_means(tr: &Trajectory, from_s: f64) -> [f64; 3] {
-    let late: Vec<&Sample> = tr.samples.iter().filter(|s| s.time > from_s).collect();
+    let late: Vec<&Sample> = tr.samples.iter().filter(|s| s.time_s > from_s).collect();
     let mean =
         |f: &dyn Fn(&Sample) -> f64| late.iter().map(|s| f(s)).sum::<f64>() / late.len() as f64;
     [
         mean(&|s| s.medial.normal_force() + s.lateral.normal_force()),
-        mean(&|s| s.quadriceps.force),
+        mean(&|s| s.quadriceps.force_n),
         mean(&|s| s.femur.flexion_relative_to(&s.tibia)),
     ]
 }
@@ -77,7 +77,7 @@ fn contacts_updated_every_millisecond_give_the_squat_of_every_step() {
     let map_samples: Vec<usize> = default
         .pressure_maps
         .iter()
-        .map(|m| (m.time / dt).round() as usize - 1)
+        .map(|m| (m.time_s / dt).round() as usize - 1)
         .collect();
     let patch = |s: &Sample| s.medial.patch.map(|p| (p.area_m2, p.loaded_elements));
     let point = |s: &Sample| s.medial.points.first().map(|p| p.on_other);

@@ -29,15 +29,15 @@ fn the_wrapped_quadriceps_obeys_its_law_and_leaves_the_trochlea_tangentially() {
     let extended = seat(20.0);
     assert_eq!(
         lm.quadriceps_path(&extended.femur, &extended.patella)
-            .wrap_angle,
+            .wrap_angle_rad,
         0.0
     );
     let seated = seat(110.0);
     let path = lm.quadriceps_path(&seated.femur, &seated.patella);
     assert!(
-        path.wrap_angle > 10f64.to_radians(),
+        path.wrap_angle_rad > 10f64.to_radians(),
         "wrap angle at 110°: {:.1}°",
-        path.wrap_angle.to_degrees()
+        path.wrap_angle_rad.to_degrees()
     );
     // The wrapped path is longer than the straight line through the femur.
     let straight = (seated.femur * lm.femur.quadriceps_origin
@@ -63,8 +63,8 @@ fn the_wrapped_quadriceps_obeys_its_law_and_leaves_the_trochlea_tangentially() {
         let q = world.quadriceps();
         if i > 80 {
             // The read-back is the last solver substep's: compare means over the ramp's end.
-            law_sum += k * (q.length - q.rest_length) + c * q.rate;
-            solver_sum += q.force;
+            law_sum += k * (q.length_m - q.rest_length_m) + c * q.rate_m_s;
+            solver_sum += q.force_n;
         }
         // `from` lies on the cylinder and the free end is tangent to it (sagittal projection,
         // femur frame). The departure point is found at the start of the step and the patella

@@ -48,7 +48,11 @@ fn stopped(p: &Prosthesis, s: &SquatSettings) -> Stop {
             assert!(message.ends_with(&problem.to_string()), "{message}");
             assert_eq!(trajectory.aborted.as_ref(), Some(&problem));
             let last = trajectory.samples.last().expect("partial trajectory kept");
-            assert!((last.time - time).abs() < 1e-9, "{} vs {time}", last.time);
+            assert!(
+                (last.time_s - time).abs() < 1e-9,
+                "{} vs {time}",
+                last.time_s
+            );
             Stop {
                 time,
                 flexion_deg,
@@ -154,10 +158,10 @@ fn a_descent_faster_than_the_rate_limit_stops_as_a_collapse() {
         .samples
         .iter()
         .rev()
-        .find(|x| last.time - x.time >= window_s - 1e-9)
+        .find(|x| last.time_s - x.time_s >= window_s - 1e-9)
         .unwrap();
     let measured = (ForceRow::flexion(last) - ForceRow::flexion(first)).to_degrees()
-        / (last.time - first.time);
+        / (last.time_s - first.time_s);
     assert!(
         (measured - rate_deg_s).abs() < 0.05 * rate_deg_s,
         "{measured} vs {rate_deg_s}"
@@ -191,7 +195,7 @@ fn an_absurdly_stiff_quadriceps_at_a_coarse_step_stops_on_energy_growth() {
     assert!(stop.time < 0.1, "{}", stop.message);
     let tr = &stop.trajectory;
     let last = tr.samples.last().unwrap();
-    let ke = last.kinetic_energy(tr.masses.mass, tr.masses.inertia);
+    let ke = last.kinetic_energy(tr.masses.mass_kg, tr.masses.inertia_kg_m2);
     assert_eq!(ke, kinetic_energy_j);
     assert!(
         ke > d.health.max_kinetic_to_work * work_j + kneesim_squat::ENERGY_ALLOWANCE_J,

@@ -46,9 +46,9 @@ fn constraints_springs_load_and_load_path() {
         let hip = smp.femur.pose * lm.femur.hip;
         hip_drift = hip_drift.max((hip.x - hip0.x).abs().max((hip.z - hip0.z).abs()));
         tendon_err = tendon_err
-            .max((smp.patellar_tendon.length - p.anthropometry.patellar_tendon_length).abs());
+            .max((smp.patellar_tendon.length_m - p.anthropometry.patellar_tendon_length).abs());
         // The load is the STEP ramp.
-        assert!((smp.applied_load.y + ramp.value(smp.time)).abs() < 1e-9);
+        assert!((smp.applied_load.y + ramp.value(smp.time_s)).abs() < 1e-9);
         // Friction never exceeds µs·N at any contact. (The compliant contact's friction is
         // explicit: it comes from the pressure resultant at the start of the step, i.e. the
         // state the previous sample recorded, while the recorded normal force is what the
@@ -60,14 +60,14 @@ fn constraints_springs_load_and_load_path() {
         for (k, cs) in now.iter().enumerate() {
             let earlier = before
                 .and_then(|b| b[k].points.first())
-                .map_or(0.0, |p| p.normal_force);
+                .map_or(0.0, |p| p.normal_force_n);
             for pt in &cs.points {
-                let normal = pt.normal_force.max(earlier);
+                let normal = pt.normal_force_n.max(earlier);
                 assert!(
-                    pt.friction_force.norm() <= s.static_friction * normal * 1.02 + 1e-6,
+                    pt.friction_force_n.norm() <= s.static_friction * normal * 1.02 + 1e-6,
                     "friction {} N against {normal} N at t = {}",
-                    pt.friction_force.norm(),
-                    smp.time
+                    pt.friction_force_n.norm(),
+                    smp.time_s
                 );
             }
         }
@@ -89,14 +89,15 @@ fn constraints_springs_load_and_load_path() {
     assert!((ramp.value(0.03) - 800.0).abs() < 1e-9);
 
     // Quasi-static hold (after the ramp): averaged over the last 0.1 s.
-    let hold: Vec<_> = tr.samples.iter().filter(|x| x.time > 0.15).collect();
+    let hold: Vec<_> = tr.samples.iter().filter(|x| x.time_s > 0.15).collect();
     let mean = |f: &dyn Fn(&kneesim_trajectory::Sample) -> f64| {
         hold.iter().map(|x| f(x)).sum::<f64>() / hold.len() as f64
     };
     // The quadriceps force the solver applied equals k·stretch + c·rate of the recorded geometry.
-    let law =
-        mean(&|x| k * (x.quadriceps.length - x.quadriceps.rest_length) + c * x.quadriceps.rate);
-    let solver = mean(&|x| x.quadriceps.force);
+    let law = mean(&|x| {
+        k * (x.quadriceps.length_m - x.quadriceps.rest_length_m) + c * x.quadriceps.rate_m_s
+    });
+    let solver = mean(&|x| x.quadriceps.force_n);
     assert!(
         (law - solver).abs() < 0.03 * law,
         "quadriceps: law {law:.1} N, solver {solver:.1} N"
@@ -105,7 +106,7 @@ fn constraints_springs_load_and_load_path() {
     // ≈ 0 (its acceleration is small); the vertical tibiofemoral force carries the body weight
     // plus the vertical pull of the quadriceps minus the patellofemoral lift.
     let vertical = mean(&|x| {
-        let q = (x.quadriceps.to - x.quadriceps.from).normalize() * x.quadriceps.force;
+        let q = (x.quadriceps.to - x.quadriceps.from).normalize() * x.quadriceps.force_n;
         x.tibiofemoral_force().y + x.patellofemoral.total_force().y + q.y + x.applied_load.y
     });
     let w = p.anthropometry.body_weight;
@@ -119,14 +120,14 @@ fn constraints_springs_load_and_load_path() {
     let residual = hold
         .iter()
         .map(|x| {
-            let q = (x.quadriceps.from - x.quadriceps.to).normalize() * x.quadriceps.force;
+            let q = (x.quadriceps.from - x.quadriceps.to).normalize() * x.quadriceps.force_n;
             let t = (x.patellar_tendon.from - x.patellar_tendon.to).normalize()
-                * x.patellar_tendon.force;
+                * x.patellar_tendon.force_n;
             q + t - x.patellofemoral.total_force()
         })
         .sum::<nalgebra::Vector3<f64>>()
         / hold.len() as f64;
-    let fq = mean(&|x| x.quadriceps.force);
+    let fq = mean(&|x| x.quadriceps.force_n);
     assert!(
         residual.norm() < 0.05 * fq,
         "patella imbalance {:.1} N of {fq:.1} N",
@@ -138,11 +139,12 @@ fn constraints_springs_load_and_load_path() {
         let mut m = nalgebra::Vector3::zeros();
         for cs in [&x.medial, &x.lateral, &x.cam_post] {
             for pt in &cs.points {
-                m += (pt.world - ankle).cross(&-(pt.normal * pt.normal_force + pt.friction_force));
+                m += (pt.world - ankle)
+                    .cross(&-(pt.normal * pt.normal_force_n + pt.friction_force_n));
             }
         }
         let t =
-            (x.patellar_tendon.to - x.patellar_tendon.from).normalize() * x.patellar_tendon.force;
+            (x.patellar_tendon.to - x.patellar_tendon.from).normalize() * x.patellar_tendon.force_n;
         m += (x.patellar_tendon.from - ankle).cross(&t);
         m.x
     });

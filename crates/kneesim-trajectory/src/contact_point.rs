@@ -16,11 +16,14 @@ pub struct ContactPoint {
     /// direction of the normal force on the femur).
     pub normal: Vector3<f64>,
     /// Normal force magnitude (N, ≥ 0).
-    pub normal_force: f64,
+    #[serde(alias = "normal_force")]
+    pub normal_force_n: f64,
     /// Friction force on the femur (N, world, tangent to the contact).
-    pub friction_force: Vector3<f64>,
+    #[serde(alias = "friction_force")]
+    pub friction_force_n: Vector3<f64>,
     /// Penetration depth (m, > 0 when the surfaces overlap, < 0 for a gap).
-    pub penetration: f64,
+    #[serde(alias = "penetration")]
+    pub penetration_m: f64,
 }
 
 /// The loaded patch of a compliant (elastic-foundation) contact at one instant.
@@ -52,25 +55,25 @@ impl ContactSet {
     pub fn total_force(&self) -> Vector3<f64> {
         self.points
             .iter()
-            .map(|p| p.normal * p.normal_force + p.friction_force)
+            .map(|p| p.normal * p.normal_force_n + p.friction_force_n)
             .sum()
     }
 
     /// Sum of the normal-force magnitudes (N).
     pub fn normal_force(&self) -> f64 {
-        self.points.iter().map(|p| p.normal_force).sum()
+        self.points.iter().map(|p| p.normal_force_n).sum()
     }
 
     /// Sum of the friction-force magnitudes (N).
     pub fn friction_force(&self) -> f64 {
-        self.points.iter().map(|p| p.friction_force.norm()).sum()
+        self.points.iter().map(|p| p.friction_force_n.norm()).sum()
     }
 
     /// Largest penetration (m; negative if all points have a gap; 0 if there are none).
     pub fn max_penetration(&self) -> f64 {
         self.points
             .iter()
-            .map(|p| p.penetration)
+            .map(|p| p.penetration_m)
             .fold(None, |m: Option<f64>, d| Some(m.map_or(d, |m| m.max(d))))
             .unwrap_or(0.0)
     }
@@ -94,7 +97,11 @@ impl ContactSet {
 
     /// Normal-force-weighted mean normal (unit), `None` without force.
     pub fn mean_normal(&self) -> Option<Vector3<f64>> {
-        let n: Vector3<f64> = self.points.iter().map(|p| p.normal * p.normal_force).sum();
+        let n: Vector3<f64> = self
+            .points
+            .iter()
+            .map(|p| p.normal * p.normal_force_n)
+            .sum();
         n.try_normalize(1e-12)
     }
 
@@ -104,7 +111,7 @@ impl ContactSet {
             Point3::from(
                 self.points
                     .iter()
-                    .map(|p| f(p) * p.normal_force)
+                    .map(|p| f(p) * p.normal_force_n)
                     .sum::<Vector3<f64>>()
                     / w,
             )

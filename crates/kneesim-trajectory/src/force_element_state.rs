@@ -13,11 +13,15 @@ pub struct ForceElementState {
     /// Second attachment in the world (m).
     pub to: Point3<f64>,
     /// Current length (m).
-    pub length: f64,
+    #[serde(alias = "length")]
+    pub length_m: f64,
     /// Rate of lengthening (m/s).
-    pub rate: f64,
+    #[serde(alias = "rate")]
+    pub rate_m_s: f64,
     /// Rest (slack) length (m); for an inextensible tendon its fixed length.
-    pub rest_length: f64,
+    #[serde(alias = "rest_length")]
+    pub rest_length_m: f64,
     /// Tension (N, ≥ 0 pulls the attachments together).
-    pub force: f64,
+    #[serde(alias = "force")]
+    pub force_n: f64,
 }

@@ -47,13 +47,13 @@ impl ForceRow {
         Self {
             contact_area_mm2: sets.map(|c| c.patch.map(|p| p.area_m2 * 1e6)),
             peak_pressure_mpa: sets.map(|c| c.patch.map(|p| p.peak_pressure_pa * 1e-6)),
-            time_s: s.time,
+            time_s: s.time_s,
             flexion_deg: Self::flexion(s).to_degrees(),
             ftf_medial_bw: s.medial.total_force().norm() / bw,
             ftf_lateral_bw: s.lateral.total_force().norm() / bw,
             ftf_bw: s.tibiofemoral_force().norm() / bw,
-            fq_bw: s.quadriceps.force / bw,
-            fpt_bw: s.patellar_tendon.force / bw,
+            fq_bw: s.quadriceps.force_n / bw,
+            fpt_bw: s.patellar_tendon.force_n / bw,
             fpf_bw: s.patellofemoral.total_force().norm() / bw,
         }
     }
@@ -62,7 +62,7 @@ impl ForceRow {
     pub fn table(t: &Trajectory) -> Vec<Self> {
         t.samples
             .iter()
-            .map(|s| Self::of(s, t.body_weight))
+            .map(|s| Self::of(s, t.body_weight_n))
             .collect()
     }
 

@@ -26,7 +26,8 @@ pub struct PressureElement {
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct PressureMap {
     /// Simulated time (s).
-    pub time: f64,
+    #[serde(alias = "time")]
+    pub time_s: f64,
     /// Knee flexion (°) the map was taken at.
     pub flexion_deg: f64,
     /// Medial tibial compartment (tibia frame).

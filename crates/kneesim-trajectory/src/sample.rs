@@ -10,7 +10,8 @@ use crate::{BodyState, ContactSet, ForceElementState};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Sample {
     /// Simulated time (s).
-    pub time: f64,
+    #[serde(alias = "time")]
+    pub time_s: f64,
     /// Femur state.
     pub femur: BodyState,
     /// Tibia state.

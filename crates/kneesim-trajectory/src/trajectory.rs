@@ -7,8 +7,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::{HealthProblem, PressureMap, Sample, TrajectoryError};
 
-/// Version of the on-disk trajectory format.
-pub const TRAJECTORY_FORMAT: u32 = 1;
+/// Schema version of the trajectory files written ([`Trajectory::schema_version`]): 2 since
+/// the fields carry their units (`time_s`, `dt_s`, `normal_force_n`, …). Version 1 files
+/// (the same fields without the suffixes) are read as well, through serde aliases.
+pub const TRAJECTORY_FORMAT: u32 = 2;
+
+/// The oldest schema version read.
+const OLDEST_TRAJECTORY_FORMAT: u32 = 1;
 
 /// Largest trajectory file read (bytes): 2 GiB. A full default squat writes about 130 MB;
 /// parsing holds roughly as much again in memory, so 2 GiB stays within a workstation's
@@ -21,17 +26,21 @@ pub const MAX_TRAJECTORY_BYTES: u64 = 2 * 1024 * 1024 * 1024;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct BodyMasses {
     /// Femur, tibia, patella masses (kg).
-    pub mass: [f64; 3],
+    #[serde(alias = "mass")]
+    pub mass_kg: [f64; 3],
     /// Femur, tibia, patella principal inertias (kg·m²).
-    pub inertia: [nalgebra::Vector3<f64>; 3],
+    #[serde(alias = "inertia")]
+    pub inertia_kg_m2: [nalgebra::Vector3<f64>; 3],
 }
 
 /// A recorded squat: what was simulated and every recorded sample. No physics-engine types:
 /// it can be written, read back and re-analysed without re-simulating.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Trajectory {
-    /// Format version ([`TRAJECTORY_FORMAT`]).
-    pub format: u32,
+    /// Schema version of the file ([`TRAJECTORY_FORMAT`]; files of version 1, which named it
+    /// `format` and had no unit suffixes, are read too).
+    #[serde(alias = "format")]
+    pub schema_version: u32,
     /// Tool version that wrote it.
     pub tool_version: String,
     /// Prosthesis name.
@@ -41,11 +50,14 @@ pub struct Trajectory {
     /// Landmarks in each body's local (model) frame (m).
     pub landmarks: Landmarks,
     /// Body weight (N).
-    pub body_weight: f64,
+    #[serde(alias = "body_weight")]
+    pub body_weight_n: f64,
     /// Initial flexion of the seated pose (rad).
-    pub initial_flexion: f64,
+    #[serde(alias = "initial_flexion")]
+    pub initial_flexion_rad: f64,
     /// Integration time step (s).
-    pub dt: f64,
+    #[serde(alias = "dt")]
+    pub dt_s: f64,
     /// Mass properties used.
     pub masses: BodyMasses,
     /// The simulation settings, as the simulation serialised them.
@@ -71,7 +83,7 @@ impl Trajectory {
     /// ran through its rate window, so the run was unhealthy from then on. Peaks and summaries use only the samples before this time.
     pub fn healthy_until_s(&self) -> Option<f64> {
         let problem = self.aborted.as_ref()?;
-        let stop = self.samples.last().map_or(0.0, |s| s.time);
+        let stop = self.samples.last().map_or(0.0, |s| s.time_s);
         let window = match problem {
             HealthProblem::CondyleContactLost { limit_s, .. }
             | HealthProblem::PatellaContactLost { limit_s } => *limit_s,
@@ -91,7 +103,7 @@ impl Trajectory {
     pub fn record_interval_s(&self) -> Option<f64> {
         let (first, last) = (self.samples.first()?, self.samples.last()?);
         let n = self.samples.len();
-        (n >= 2).then(|| (last.time - first.time) / (n - 1) as f64)
+        (n >= 2).then(|| (last.time_s - first.time_s) / (n - 1) as f64)
     }
 
     /// The samples of the healthy part of the run ([`healthy_until_s`](Self::healthy_until_s)):
@@ -100,7 +112,7 @@ impl Trajectory {
         match self.healthy_until_s() {
             None => &self.samples,
             Some(until) => {
-                let n = self.samples.partition_point(|s| s.time < until);
+                let n = self.samples.partition_point(|s| s.time_s < until);
                 &self.samples[..n]
             }
         }
@@ -168,10 +180,10 @@ impl Trajectory {
                 e.to_string()
             })
         })?;
-        if t.format != TRAJECTORY_FORMAT {
+        if !(OLDEST_TRAJECTORY_FORMAT..=TRAJECTORY_FORMAT).contains(&t.schema_version) {
             return Err(format(format!(
-                "format version {} (this tool reads {TRAJECTORY_FORMAT}): re-run the squat",
-                t.format
+                "schema version {} (this tool reads {OLDEST_TRAJECTORY_FORMAT} to {TRAJECTORY_FORMAT}): re-run the squat",
+                t.schema_version
             )));
         }
         t.check().map_err(format)?;
@@ -184,26 +196,26 @@ impl Trajectory {
     /// # Errors
     /// What is wrong, with the sample index and times.
     pub fn check(&self) -> Result<(), String> {
-        if !(self.body_weight.is_finite() && self.body_weight > 0.0) {
+        if !(self.body_weight_n.is_finite() && self.body_weight_n > 0.0) {
             return Err(format!(
-                "body_weight = {} N: forces are reported per body weight, which must be finite and positive; re-run the squat with body_weight_n > 0",
-                self.body_weight
+                "body_weight_n = {} N: forces are reported per body weight, which must be finite and positive; re-run the squat with body_weight_n > 0",
+                self.body_weight_n
             ));
         }
-        if !(self.dt.is_finite() && self.dt > 0.0) {
+        if !(self.dt_s.is_finite() && self.dt_s > 0.0) {
             return Err(format!(
-                "dt = {} s: the time step must be finite and positive",
-                self.dt
+                "dt_s = {} s: the time step must be finite and positive",
+                self.dt_s
             ));
         }
         for (i, w) in self.samples.windows(2).enumerate() {
             // `partial_cmp` is `None` for a NaN time, which is refused too.
-            if w[1].time.partial_cmp(&w[0].time) != Some(std::cmp::Ordering::Greater) {
+            if w[1].time_s.partial_cmp(&w[0].time_s) != Some(std::cmp::Ordering::Greater) {
                 return Err(format!(
                     "time goes backwards or stands still at sample {}: {} s after {} s; the samples must be in time order (re-run the squat, or restore the file)",
                     i + 1,
-                    w[1].time,
-                    w[0].time
+                    w[1].time_s,
+                    w[0].time_s
                 ));
             }
         }
@@ -211,9 +223,9 @@ impl Trajectory {
             .samples
             .iter()
             .enumerate()
-            .find(|(_, s)| !s.time.is_finite())
+            .find(|(_, s)| !s.time_s.is_finite())
         {
-            return Err(format!("sample {i} has time {} s", s.time));
+            return Err(format!("sample {i} has time {} s", s.time_s));
         }
         Ok(())
     }

@@ -96,10 +96,10 @@ fn element() -> ForceElementState {
     ForceElementState {
         from: Point3::origin(),
         to: Point3::origin(),
-        length: 0.0,
-        rate: 0.0,
-        rest_length: 0.0,
-        force: 0.0,
+        length_m: 0.0,
+        rate_m_s: 0.0,
+        rest_length_m: 0.0,
+        force_n: 0.0,
     }
 }
 
@@ -129,15 +129,15 @@ pub fn trajectory_at(scene: &Scene, times: &[f64]) -> Trajectory {
                         on_femur: femur.to_local(&w),
                         on_other: tibia.to_local(&w),
                         normal,
-                        normal_force: FORCE,
-                        friction_force: Vector3::zeros(),
-                        penetration: 0.0,
+                        normal_force_n: FORCE,
+                        friction_force_n: Vector3::zeros(),
+                        penetration_m: 0.0,
                     })
                     .collect(),
                 ..ContactSet::default()
             };
             Sample {
-                time: t,
+                time_s: t,
                 femur,
                 tibia,
                 patella: tibia,
@@ -156,17 +156,17 @@ pub fn trajectory_at(scene: &Scene, times: &[f64]) -> Trajectory {
         })
         .collect();
     Trajectory {
-        format: kneesim_trajectory::TRAJECTORY_FORMAT,
+        schema_version: kneesim_trajectory::TRAJECTORY_FORMAT,
         tool_version: "test".into(),
         prosthesis: "synthetic".into(),
         side: scene.side,
         landmarks: landmarks(scene.plateau_y, scene.lever, scene.side),
-        body_weight: BW,
-        initial_flexion: scene.initial_flexion,
-        dt: times.get(1).map_or(1e-3, |t| t - times[0]),
+        body_weight_n: BW,
+        initial_flexion_rad: scene.initial_flexion,
+        dt_s: times.get(1).map_or(1e-3, |t| t - times[0]),
         masses: BodyMasses {
-            mass: [1.0; 3],
-            inertia: [Vector3::repeat(0.01); 3],
+            mass_kg: [1.0; 3],
+            inertia_kg_m2: [Vector3::repeat(0.01); 3],
         },
         settings: serde_json::Value::Null,
         samples,

@@ -154,13 +154,13 @@ pub fn sample(time: f64, femur: BodyState, tibia: BodyState, medial: ContactSet)
     let none = ForceElementState {
         from: Point3::origin(),
         to: Point3::new(0.0, 1.0, 0.0),
-        length: 1.0,
-        rate: 0.0,
-        rest_length: 1.0,
-        force: 0.0,
+        length_m: 1.0,
+        rate_m_s: 0.0,
+        rest_length_m: 1.0,
+        force_n: 0.0,
     };
     Sample {
-        time,
+        time_s: time,
         femur,
         tibia,
         patella: rest,
@@ -181,17 +181,17 @@ pub fn sample(time: f64, femur: BodyState, tibia: BodyState, medial: ContactSet)
 /// A trajectory of the samples of a cylinder of radius `r`, starting at 20° of flexion.
 pub fn trajectory(name: &str, r: f64, samples: Vec<Sample>) -> Trajectory {
     Trajectory {
-        format: TRAJECTORY_FORMAT,
+        schema_version: TRAJECTORY_FORMAT,
         tool_version: "test".into(),
         prosthesis: name.into(),
         side: Side::Right,
         landmarks: landmarks(r),
-        body_weight: 9.81,
-        initial_flexion: 20f64.to_radians(),
-        dt: DT,
+        body_weight_n: 9.81,
+        initial_flexion_rad: 20f64.to_radians(),
+        dt_s: DT,
         masses: BodyMasses {
-            mass: [1.0, 1.0, 1.0],
-            inertia: [Vector3::new(1e-4, 1e-4, 1e-4); 3],
+            mass_kg: [1.0, 1.0, 1.0],
+            inertia_kg_m2: [Vector3::new(1e-4, 1e-4, 1e-4); 3],
         },
         settings: serde_json::Value::Null,
         samples,
