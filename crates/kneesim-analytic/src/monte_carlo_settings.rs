@@ -12,9 +12,9 @@ use crate::AnalyticError;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct MonteCarloSettings {
-    /// Number of parameter sets drawn (≥ 2, ≤ 1 000 000).
+    /// Number of parameter sets drawn (≥ 2, ≤ 1 000 000). (default: 4000)
     pub samples: usize,
-    /// Seed of the ChaCha8 random number generator.
+    /// Seed of the ChaCha8 random number generator. (default: 2013)
     pub seed: u64,
     /// Lower quantile of the band, in `[0, 1)` (default 0.05).
     pub lower_quantile: f64,

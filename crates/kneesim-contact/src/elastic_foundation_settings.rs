@@ -8,9 +8,9 @@ use crate::FoundationLaw;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ElasticFoundationSettings {
-    /// Pressure law of the layer.
+    /// Pressure law of the layer. (default: `FoundationLaw::Nonlinear`)
     pub law: FoundationLaw,
-    /// Spacing of the height-field grid of the compliant surface (m).
+    /// Spacing of the height-field grid of the compliant surface (m). (default: 2.5e-4 m)
     pub grid_cell_m: f64,
     /// Femoral triangles larger than this are split into smaller query elements (m²), up to
     /// 8 × 8 per triangle. The contact patch of a conforming knee at 800 N is a few tens of
@@ -20,31 +20,31 @@ pub struct ElasticFoundationSettings {
     /// ripple, but the vibration of the leg it drives still grows with the size: on the
     /// default stand-in (2 mm triangles) the tibial centre of pressure vibrates 0.013 mm rms
     /// at 0.15 mm² (unsmoothed χ_path bins differing by a median 0.046), 0.020 mm at 0.3 mm²
-    /// (0.066) and 0.044 mm at 0.6 mm² (0.098), for 1, 0.55 and 0.32 × the cost per step.
+    /// (0.066) and 0.044 mm at 0.6 mm² (0.098), for 1, 0.55 and 0.32 × the cost per step. (default: 0.15e-6 m²)
     pub max_element_area_m2: f64,
     /// The same for the femoral elements against the patellar button (m²). χ is measured on
     /// the tibial contacts only, and the patellofemoral patch (60–190 mm² on the default) is
     /// large against its elements: at 0.6 mm² the default squat's forces stay within 0.1 % of
     /// 0.15 mm² at 30/60/90/120° and its unsmoothed χ_path within run-to-run noise, with
-    /// about a quarter of the patellar elements to evaluate.
+    /// about a quarter of the patellar elements to evaluate. (default: 0.6e-6 m²)
     pub patellar_max_element_area_m2: f64,
     /// Elements within this gap of the compliant surface are kept as candidates; the set is
-    /// rebuilt when the bodies have moved a third of it relative to each other (m).
+    /// rebuilt when the bodies have moved a third of it relative to each other (m). (default: 1e-3 m)
     pub search_margin_m: f64,
     /// Of the candidates, those whose deepest vertex is within this clearance of the surface
     /// are evaluated at every evaluation; any other is tested again once the bodies could have
     /// moved it three quarters of its clearance (m; at most `search_margin_m`). On the default
     /// squat the relative motion near the contact is 7–12 µm per 0.25 ms step, 30–50 µm between
-    /// two contact updates 1 ms apart.
+    /// two contact updates 1 ms apart. (default: 2e-5 m)
     pub active_margin_m: f64,
     /// Hunt–Crossley damping `β` (s/m): each element's pressure is `p(δ)·(1 + β·δ̇)`, so the
     /// damping vanishes with the load. Linearised for the contact joint as `β·Σ pᵢAᵢ·gᵢgᵢᵀ`
     /// about its pivot ([`ContactLoad::pressure_tensor`](crate::ContactLoad::pressure_tensor)):
     /// `≈ β·F` along the normal, and on the tangential and tilt axes what the patch's normals
-    /// make of it.
+    /// make of it. (default: 30 s/m)
     pub damping_s_per_m: f64,
     /// An element loads the surface only if its normal opposes the surface's by at least this
-    /// cosine, and the surface's triangles count only if they face its axis by this cosine.
+    /// cosine, and the surface's triangles count only if they face its axis by this cosine. (default: 0.2)
     pub min_facing_cos: f64,
 }
 

@@ -8,6 +8,15 @@
 //! The outputs are assembled in a staging directory beside the output directory and put in
 //! place as a whole ([`OutputDirectory`]), so an output directory always holds the files of one
 //! run: a stopped run never sits beside an older complete `trajectory.json`.
+//!
+//! ```
+//! use kneesim_job::{JobError, OutputDirectory, SquatJob};
+//! // The default output directory of a manifest `name` stays one safe file name.
+//! assert_eq!(OutputDirectory::file_name_for("../../tmp/x"), "_.._tmp_x");
+//! // A missing prosthesis is an error naming the file, before anything is simulated.
+//! let e = SquatJob::load("no-such-knee.stl".as_ref()).unwrap_err();
+//! assert!(matches!(e, JobError::Load { .. }) && e.to_string().contains("no-such-knee.stl"));
+//! ```
 #![warn(missing_docs)]
 
 mod job_error;

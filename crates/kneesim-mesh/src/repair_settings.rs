@@ -8,10 +8,10 @@ use serde::{Deserialize, Serialize};
 pub struct RepairSettings {
     /// Vertices closer than this (absolute distance, in the mesh's unit — for an STL the file
     /// unit, usually mm) are merged. `0`, negative or non-finite values merge only
-    /// bit-identical positions. Default `1e-9`.
+    /// bit-identical positions. (default: 1e-9)
     pub weld_tolerance: f64,
     /// Orient triangles consistently within each shell and make closed shells face outward.
-    /// Default `true`.
+    /// (default: `true`)
     pub orient: bool,
 }
 

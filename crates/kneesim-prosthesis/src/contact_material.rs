@@ -24,11 +24,11 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ContactMaterial {
-    /// Young's modulus of the layer `E` (Pa).
+    /// Young's modulus of the layer `E` (Pa). (default: 463e6 Pa)
     pub elastic_modulus_pa: f64,
-    /// Poisson's ratio of the layer `ν` (dimensionless, 0 ≤ ν < 0.5).
+    /// Poisson's ratio of the layer `ν` (dimensionless, 0 ≤ ν < 0.5). (default: 0.46)
     pub poissons_ratio: f64,
-    /// Thickness of the layer `h` (m).
+    /// Thickness of the layer `h` (m). (default: 5e-3 m)
     pub thickness_m: f64,
 }
 

@@ -11,17 +11,17 @@ use crate::{Compartment, Prosthesis, Side};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct CropSettings {
-    /// Keep only articular triangles (true) or the whole component meshes (false).
+    /// Keep only articular triangles (true) or the whole component meshes (false). (default: `true`)
     pub crop: bool,
     /// Femur: keep triangles whose normal points away from the flexion axis by at least this
-    /// cosine (drops the bone side, side walls and end caps).
+    /// cosine (drops the bone side, side walls and end caps). (default: 0.2)
     pub femur_min_cos: f64,
-    /// Tibia: keep triangles whose normal has at least this upward (y) component.
+    /// Tibia: keep triangles whose normal has at least this upward (y) component. (default: 0.2)
     pub tibia_min_up: f64,
-    /// Patella: keep triangles whose normal has at least this component along the dome axis.
+    /// Patella: keep triangles whose normal has at least this component along the dome axis. (default: 0.2)
     pub patella_min_cos: f64,
     /// A tibial or femoral shell that straddles the mid-plane and is narrower than this
-    /// fraction of the component's width is intercondylar (post, cam) rather than split.
+    /// fraction of the component's width is intercondylar (post, cam) rather than split. (default: 0.4)
     pub intercondylar_width_fraction: f64,
 }
 

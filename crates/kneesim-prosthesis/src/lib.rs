@@ -4,6 +4,16 @@
 //!
 //! Inside this crate everything is SI (metres) in the project frame: x medio-lateral (flexion
 //! axis, +x = the subject's left), y superior, z anterior.
+//!
+//! [`Prosthesis::load`] reads an STL or a manifest; [`Prosthesis::from_stl_bytes`] makes one
+//! in memory. The manifest's `[contact]` layer, by hand:
+//!
+//! ```
+//! use kneesim_prosthesis::ContactMaterial;
+//! let uhmwpe = ContactMaterial::default(); // E 463 MPa, ν 0.46, 5 mm
+//! // (1 − ν)·E / ((1 + ν)(1 − 2ν)) = 0.54 · 463 MPa / (1.46 · 0.08)
+//! assert!((uhmwpe.confined_modulus_pa() / 1e9 - 2.1406).abs() < 1e-4);
+//! ```
 // `!(x > 0.0)` is deliberate throughout: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 #![warn(missing_docs)]

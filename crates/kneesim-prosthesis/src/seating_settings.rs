@@ -6,17 +6,17 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct SeatingSettings {
-    /// Knee flexion of the start pose (degrees, at this boundary); the thesis starts at 20°.
+    /// Knee flexion of the start pose (degrees, at this boundary); the thesis starts at 20°. (default: 20°)
     pub flexion_deg: f64,
-    /// Gap left between touching surfaces (m): touching without penetration.
+    /// Gap left between touching surfaces (m): touching without penetration. (default: 1e-6 m)
     pub contact_gap: f64,
-    /// Antero-posterior search range of the femur on the tibia, ± (m).
+    /// Antero-posterior search range of the femur on the tibia, ± (m). (default: 0.02 m)
     pub ap_range: f64,
-    /// Varus–valgus search range, ± (degrees).
+    /// Varus–valgus search range, ± (degrees). (default: 4°)
     pub roll_range_deg: f64,
-    /// Search range of the patella along the trochlea, ± (degrees about the flexion axis).
+    /// Search range of the patella along the trochlea, ± (degrees about the flexion axis). (default: 90°)
     pub patella_range_deg: f64,
-    /// Search range of the patella's equilibrium tilt about its dome apex, ± (degrees).
+    /// Search range of the patella's equilibrium tilt about its dome apex, ± (degrees). (default: 80°)
     pub patella_tilt_range_deg: f64,
 }
 

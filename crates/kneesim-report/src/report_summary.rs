@@ -38,8 +38,8 @@ pub struct ReportSummary {
     pub flexion_range_deg: [f64; 2],
     /// χ at 20, 40, … 120° (bins without data are omitted).
     pub chi: Vec<ChiAt>,
-    /// Peak total tibiofemoral force over body weight during the descent, over the healthy
-    /// part of the run ([`Trajectory::healthy_until_s`](kneesim_trajectory::Trajectory::healthy_until_s)).
+    /// The run's peak Ftf: peak total tibiofemoral force over body weight during the descent
+    /// (the load ramp and hold left out), over the healthy part of the run ([`Trajectory::healthy_until_s`](kneesim_trajectory::Trajectory::healthy_until_s)).
     pub peak_ftf_bw: f64,
     /// Flexion of that peak (°).
     pub peak_ftf_flexion_deg: f64,

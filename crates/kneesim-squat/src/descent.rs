@@ -316,7 +316,7 @@ fn summarise(d: &Descent, costs: RunCosts) -> RunSummary {
             .iter()
             .map(Sample::max_penetration)
             .fold(0.0, f64::max),
-        peak_tibiofemoral_bw: peak(&|s| s.tibiofemoral_force().norm()),
+        peak_tibiofemoral_any_sample_bw: peak(&|s| s.tibiofemoral_force().norm()),
         peak_quadriceps_bw: peak(&|s| s.quadriceps.force_n),
         peak_patellofemoral_bw: peak(&|s| s.patellofemoral.total_force().norm()),
         initial_quadriceps_tension_n: d.preload_n,

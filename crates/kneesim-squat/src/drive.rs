@@ -34,21 +34,22 @@ pub enum Drive {
     /// travel with Td = 0.05 s, 0.3 mm without), and Kp = 10 mm/° made the compliant contact
     /// unstable.
     Controlled {
-        /// Flexion rate of the descent (°/s).
+        /// Flexion rate of the descent (°/s). (default: 50 °/s)
         flexion_rate_deg_s: f64,
-        /// Flexion at which the run stops (°).
+        /// Flexion at which the run stops (°). (default: 120°)
         final_flexion_deg: f64,
-        /// Hold at the initial flexion after the load ramp (s).
+        /// Hold at the initial flexion after the load ramp (s). (default: 0.15 s)
         settle_s: f64,
         /// Proportional gain Kp: rest-length change per degree of flexion error (mm/°).
+        /// (default: 4 mm/°)
         gain_mm_per_deg: f64,
-        /// Integral time Ti (s).
+        /// Integral time Ti (s). (default: 0.2 s)
         integral_time_s: f64,
-        /// Derivative time Td (s).
+        /// Derivative time Td (s). (default: 0.02 s)
         derivative_time_s: f64,
         /// Cut-off of the first-order low-pass filter on the measured flexion rate that the
         /// derivative term uses (Hz); it keeps the contact's high-frequency rocking out of the
-        /// command. Optional in TOML (default 20 Hz).
+        /// command. Optional in TOML. (default: 20 Hz)
         #[serde(default = "Drive::default_derivative_filter_hz")]
         derivative_filter_hz: f64,
     },

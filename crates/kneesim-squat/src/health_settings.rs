@@ -10,22 +10,22 @@ use crate::setting_range::SettingRange;
 #[serde(default, deny_unknown_fields)]
 pub struct HealthSettings {
     /// Largest tolerated femur–tibia or femur–patella penetration of rapier's rigid contact
-    /// (m).
+    /// (m). (default: 5e-4 m)
     pub max_penetration_m: f64,
     /// Largest compression of the elastic layer of the compliant contact at any surface
     /// element (m): beyond half the default 5 mm layer the foundation law no longer describes
-    /// the material (its pressure there is hundreds of MPa, far beyond UHMWPE's yield).
+    /// the material (its pressure there is hundreds of MPa, far beyond UHMWPE's yield). (default: 2.5e-3 m)
     pub max_compliant_depth_m: f64,
     /// A condyle (or the patella) may carry no load for at most this long (s) once the load
-    /// is on.
+    /// is on. (default: 0.05 s)
     pub max_contact_loss_s: f64,
-    /// Largest medio-lateral offset of the patella from the femoral mid-plane (m).
+    /// Largest medio-lateral offset of the patella from the femoral mid-plane (m). (default: 0.015 m)
     pub max_patella_offset_m: f64,
-    /// Kinetic energy may not exceed this fraction of the work done by the load plus 1 J.
+    /// Kinetic energy may not exceed this fraction of the work done by the load plus 1 J. (default: 0.5)
     pub max_kinetic_to_work: f64,
     /// In a controlled descent, the flexion rate averaged over 10 ms may not exceed this
     /// multiple of the drive's rate: a knee that collapses faster than the contact-loss window
-    /// would otherwise read as a complete run.
+    /// would otherwise read as a complete run. (default: 4)
     pub max_flexion_rate_ratio: f64,
 }
 

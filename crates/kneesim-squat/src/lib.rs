@@ -3,6 +3,22 @@
 //! load, recording into a [`kneesim_trajectory::Trajectory`] and health checks.
 //!
 //! This is the only crate that touches rapier; [`SquatWorld`] is the seam.
+//!
+//! [`SquatSimulation::run`] simulates a loaded [`kneesim_prosthesis::Prosthesis`] with
+//! [`SquatSettings`] (the thesis's values by default; a manifest's `[squat]` table):
+//!
+//! ```
+//! use kneesim_squat::{ContactModel, SquatSettings};
+//! let table: toml::Table = toml::from_str("ligaments = true\n[solver]\ndt_s = 5e-4")?;
+//! let s = SquatSettings::from_toml_table(&table)?;
+//! assert!(s.ligaments && s.solver.dt_s == 5e-4);
+//! assert_eq!(s.contact, ContactModel::ElasticFoundation, "a default kept");
+//! s.validate()?;
+//! let typo: toml::Table = toml::from_str("[solver]\ndt = 5e-4")?;
+//! let e = SquatSettings::from_toml_table(&typo).unwrap_err();
+//! assert!(e.to_string().contains("did you mean `dt_s`?"), "{e}");
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 #![warn(missing_docs)]
 
 mod blankevoort1991_ligament;

@@ -10,25 +10,25 @@ use crate::setting_range::SettingRange;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SolverSettings {
-    /// Time step (s).
+    /// Time step (s). (default: 2.5e-4 s)
     pub dt_s: f64,
-    /// Contact prediction distance (m).
+    /// Contact prediction distance (m). (default: 1e-4 m)
     pub prediction_distance_m: f64,
-    /// Allowed penetration before correction (m).
+    /// Allowed penetration before correction (m). (default: 1e-5 m)
     pub allowed_linear_error_m: f64,
-    /// Largest velocity the position correction may use (m/s).
+    /// Largest velocity the position correction may use (m/s). (default: 0.05 m/s)
     pub max_corrective_velocity_m_s: f64,
-    /// Natural frequency of the contact constraint softness (Hz).
+    /// Natural frequency of the contact constraint softness (Hz). (default: 600 Hz)
     pub contact_natural_frequency_hz: f64,
     /// Solver substeps per step (rapier's `num_solver_iterations`: the constraints are
-    /// rebuilt and the bodies integrated at each).
+    /// rebuilt and the bodies integrated at each). (default: 8)
     pub solver_iterations: usize,
     /// Projected Gauss–Seidel sweeps per substep (rapier's `num_internal_pgs_iterations`).
     /// Eight substeps of three sweeps (the default) solve the squat's joints closer to the
     /// fine-time-step answer than 24 substeps of one, for 54 % of rapier's instructions: on
     /// the default squat Fq at 120° reads 14.40 BW against 14.46 with 24 × 1 and 14.41 at a
     /// quarter of the time step, and the unsmoothed χ bins lie 0.009/0.007 rms from that
-    /// fine run against 0.020/0.013 (`docs/notes/compliant-contact.md`, session 8).
+    /// fine run against 0.020/0.013 (`docs/notes/compliant-contact.md`, session 8). (default: 3)
     pub pgs_iterations: usize,
     /// How often the elastic-foundation contacts are evaluated and linearised afresh (s),
     /// rounded to a whole number of steps (at least one). Between two evaluations each
@@ -40,10 +40,10 @@ pub struct SolverSettings {
     /// step's. At the
     /// default 1 ms (4 steps of 0.25 ms) the default squat's forces stay within 0.01 BW of
     /// evaluating every step and its unsmoothed χ bins within ±0.05
-    /// (`docs/notes/compliant-contact.md`). Rapier's rigid contact ignores it.
+    /// (`docs/notes/compliant-contact.md`). Rapier's rigid contact ignores it. (default: 1e-3 s)
     pub contact_update_interval_s: f64,
     /// Merge contacts within a normal cone into at most four per manifold (faster, fewer
-    /// points).
+    /// points). (default: `true`)
     pub contact_clustering: bool,
     /// Smallest patella mass the solver is given (kg); a lighter anthropometric patella is
     /// scaled up to it, inertia with it (same radii of gyration). Mass scaling: the 0.05 kg
@@ -58,13 +58,13 @@ pub struct SolverSettings {
     /// forces of 3 kg within 0.1 % (Fq 14.41 against 14.40), but 0.3 kg is not resolved (Ftf
     /// 10.5 against 8.8 BW at 120°) and 0.1 kg stops at 119.7° (`docs/notes/compliant-contact.md`,
     /// session 8). The 0.05 kg patella stops in every setting tried (37.6° at 0.25 ms, 58.1° at
-    /// 62.5 µs, 43.2° with 8 × 3).
+    /// 62.5 µs, 43.2° with 8 × 3). (default: 3 kg)
     pub patella_min_mass_kg: f64,
     /// Angular velocity damping of the patella (1/s; rapier's `angular_damping`). A dome
     /// touching the groove at one point can rock about it; on the posterior-stabilised
     /// stand-in the patella spins up to 180 rad/s within 0.1 s without damping, while 500/s
     /// lets the run reach 83° (damping torque ≈ 1 % of the tendon torques at 1 rad/s). Off by
-    /// default: on the default prosthesis 500/s stops the run at 99° instead of 117°.
+    /// default: on the default prosthesis 500/s stops the run at 99° instead of 117°. (default: 0 /s)
     pub patella_angular_damping_per_s: f64,
 }
 

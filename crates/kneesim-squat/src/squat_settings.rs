@@ -14,45 +14,51 @@ use crate::{ContactModel, Drive, HealthSettings, SolverSettings, SquatError};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SquatSettings {
-    /// How the knee is driven.
+    /// How the knee is driven. (default: `Drive::Controlled`, 50 °/s to 120°)
     pub drive: Drive,
-    /// Articular contact model (`"rapier"`, rapier's rigid contact, by default;
-    /// `"elastic-foundation"` for the compliant contact).
+    /// Articular contact model: `"elastic-foundation"`, the compliant contact of
+    /// `kneesim-contact`, or `"rapier"`, rapier's rigid contact (the reference).
+    /// (default: `"elastic-foundation"`)
     pub contact: ContactModel,
-    /// Discretisation and damping of the elastic-foundation contact.
+    /// Discretisation and damping of the elastic-foundation contact. (default: `ElasticFoundationSettings::default()`)
     pub elastic_foundation: ElasticFoundationSettings,
-    /// Body weight (N); `None` uses the prosthesis's anthropometry (800 N by default).
+    /// Body weight (N); `None` uses the prosthesis's anthropometry (800 N by default). (default: `None`)
     pub body_weight_n: Option<f64>,
-    /// Duration of the STEP ramp of the load (s); thesis 0.03.
+    /// Duration of the STEP ramp of the load (s); thesis 0.03. (default: 0.03 s)
     pub load_ramp_s: f64,
-    /// Quadriceps (rectus femoris) stiffness (N/mm); thesis 40 (literature 15–83).
+    /// Quadriceps (rectus femoris) stiffness (N/mm); thesis 40 (literature 15–83). (default: 40 N/mm)
     pub quadriceps_stiffness_n_per_mm: f64,
-    /// Damping of all tendons and ligaments (N·s/mm); thesis 0.15.
+    /// Damping of all tendons and ligaments (N·s/mm); thesis 0.15. (default: 0.15 N·s/mm)
     pub tendon_damping_ns_per_mm: f64,
-    /// Model the collateral ligaments (thesis 4.2.2.1).
+    /// Model the collateral ligaments (thesis 4.2.2.1). (default: `false`)
     pub ligaments: bool,
-    /// Medial collateral ligament stiffness (N/mm); thesis 134.
+    /// Medial collateral ligament stiffness (N/mm); thesis 134. (default: 134 N/mm)
     pub mcl_stiffness_n_per_mm: f64,
-    /// Lateral collateral ligament stiffness (N/mm); thesis 114.
+    /// Lateral collateral ligament stiffness (N/mm); thesis 114. (default: 114 N/mm)
     pub lcl_stiffness_n_per_mm: f64,
-    /// Static Coulomb friction coefficient; thesis 0.003.
+    /// Static Coulomb friction coefficient; thesis 0.003. (default: 0.003)
     pub static_friction: f64,
-    /// Dynamic Coulomb friction coefficient; thesis 0.001.
+    /// Dynamic Coulomb friction coefficient; thesis 0.001. (default: 0.001)
     pub dynamic_friction: f64,
-    /// Slip speed over which friction blends from static to dynamic (m/s).
+    /// Stiction transition speed `v_s` of both friction laws (m/s), with the friction
+    /// transition speed fixed at `2·v_s`. The compliant contact (`CoulombFriction`): µ rises
+    /// from 0 at rest to `static_friction` at `v_s` (a stiff viscous stiction) and falls to
+    /// `dynamic_friction` at `2·v_s`. Rapier's rigid contact (`ContactHook`): µ is
+    /// `static_friction` from rest up to `v_s` and falls to `dynamic_friction` at `2·v_s`.
+    /// Both blend with ADAMS's cubic STEP (docs/model.md §Contact). (default: 1e-3 m/s)
     pub stiction_velocity_m_s: f64,
     /// Apply gravity to the segment masses (off by default: the 800 N load stands for the
-    /// body weight above the knee).
+    /// body weight above the knee). (default: `false`)
     pub gravity: bool,
-    /// Initial flexion (°); thesis 20.
+    /// Initial flexion (°); thesis 20. (default: 20°)
     pub initial_flexion_deg: f64,
-    /// Record every this many steps.
+    /// Record every this many steps. (default: 1)
     pub record_every: usize,
-    /// Stop after this much simulated time whatever happens (s).
+    /// Stop after this much simulated time whatever happens (s). (default: 10 s)
     pub max_time_s: f64,
-    /// Rapier settings.
+    /// Rapier settings. (default: `SolverSettings::default()`)
     pub solver: SolverSettings,
-    /// Health limits.
+    /// Health limits. (default: `HealthSettings::default()`)
     pub health: HealthSettings,
 }
 

@@ -48,8 +48,12 @@ pub struct RunSummary {
     pub kinetic_to_work: f64,
     /// Largest femur–tibia or femur–patella penetration (m).
     pub max_penetration_m: f64,
-    /// Peak total tibiofemoral force over body weight, and its flexion (°).
-    pub peak_tibiofemoral_bw: [f64; 2],
+    /// Peak total tibiofemoral force over body weight, and its flexion (°), over every
+    /// recorded sample, load ramp and hold included — not the report's peak Ftf
+    /// (`kneesim_report::ReportSummary::peak_ftf_bw`, over the healthy descent only). Written
+    /// as `peak_tibiofemoral_bw`.
+    #[serde(rename = "peak_tibiofemoral_bw")]
+    pub peak_tibiofemoral_any_sample_bw: [f64; 2],
     /// Peak quadriceps force over body weight, and its flexion (°).
     pub peak_quadriceps_bw: [f64; 2],
     /// Peak patellofemoral force over body weight, and its flexion (°).
