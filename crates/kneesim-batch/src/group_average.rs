@@ -62,7 +62,11 @@ pub struct GroupAverage {
 }
 
 /// Why `r` is left out of the medial average of `def`, or `None` if it enters it.
-pub fn exclusion_reason(r: &RunRecord, def: ChiDefinition, o: &AverageOptions) -> Option<String> {
+pub(crate) fn exclusion_reason(
+    r: &RunRecord,
+    def: ChiDefinition,
+    o: &AverageOptions,
+) -> Option<String> {
     if let RunStatus::Failed { error } = &r.status {
         return Some(format!("failed: {error}"));
     }

@@ -26,7 +26,7 @@ fn cell(s: &str) -> String {
 /// The markdown report: runs and their status, the settings, the χ table (both definitions,
 /// both sides, 20°…120°), the cubics, the averages with what was excluded and why, and the
 /// figures. `skipped` lists figures that had nothing to draw.
-pub fn markdown_report(
+pub(crate) fn markdown_report(
     plan: &Plan,
     records: &[RunRecord],
     outcome: &BatchOutcome,

@@ -34,7 +34,7 @@ fn coefficients(c: Option<&CubicFit>) -> [Option<f64>; 5] {
 /// deepest flexion, χ and χ_path at 20°…120°, both cubics (`c1 + c2·α + c3·α² + c4·α³`, α in
 /// degrees, with the weighted RMS residual and the fitted range), the compartment's peak
 /// tibiofemoral force per body weight and its flexion, the total peak, and the message.
-pub fn summary_header(plan: &Plan) -> String {
+pub(crate) fn summary_header(plan: &Plan) -> String {
     let mut h: Vec<String> = vec!["run".into(), "prosthesis".into()];
     h.extend(plan.sweep_keys.iter().cloned());
     h.extend(["ligaments", "side", "status", "flexion_max_deg"].map(String::from));
@@ -66,7 +66,7 @@ pub fn summary_header(plan: &Plan) -> String {
 /// `summary.csv`: per run (in plan order) a `medial`, a `lateral` and a
 /// `medial-minus-lateral` row (χ and cubic coefficients subtracted, peak forces subtracted).
 /// Numbers are written in full (shortest round-trip) precision; empty fields mean undefined.
-pub fn summary_csv(plan: &Plan, records: &[RunRecord]) -> String {
+pub(crate) fn summary_csv(plan: &Plan, records: &[RunRecord]) -> String {
     let mut out = summary_header(plan);
     out.push('\n');
     for r in records {

@@ -2,10 +2,7 @@
 
 use std::path::PathBuf;
 
-use kneesim_report::ReportSummary;
-use kneesim_slideroll::SlideRollAnalysis;
-use kneesim_squat::{HealthProblem, RunSummary, SquatSettings};
-use kneesim_trajectory::Trajectory;
+use kneesim_squat::HealthProblem;
 
 use crate::SquatOutcome;
 
@@ -41,51 +38,29 @@ impl std::fmt::Display for JobStatus {
     }
 }
 
-/// A finished job: its directory, how the squat ended, and what was written there.
+/// A finished job: its output directory and the [`SquatOutcome`] written there (its fields
+/// read through: `output.status`, `output.summary`, `output.analysis`, …).
 #[derive(Debug, Clone)]
 pub struct JobOutput {
     /// The output directory, complete.
     pub dir: PathBuf,
-    /// How the squat ended.
-    pub status: JobStatus,
-    /// The squat settings that were simulated (the manifest's `[squat]` table applied).
-    pub settings: SquatSettings,
-    /// The recorded trajectory (partial when stopped).
-    pub trajectory: Trajectory,
-    /// The simulation's own summary, wall-clock times included (complete runs only; its
-    /// wall-clock times went to `timing.json`, the rest into `summary.json`).
-    pub run: Option<RunSummary>,
-    /// The contents of `summary.json`; its [`peak_ftf_bw`](ReportSummary::peak_ftf_bw) is the
-    /// run's peak tibiofemoral force.
-    pub summary: ReportSummary,
-    /// The χ analysis behind `chi.csv` and the figures.
-    pub analysis: SlideRollAnalysis,
+    /// What was simulated and written: status, settings, trajectory, the simulation's own
+    /// summary (its wall-clock times went to `timing.json`, the rest into `summary.json`),
+    /// the `summary.json` contents and the χ analysis.
+    pub outcome: SquatOutcome,
 }
 
 impl JobOutput {
     /// The output of `outcome` written into `dir`.
     pub fn new(dir: PathBuf, outcome: SquatOutcome) -> Self {
-        let SquatOutcome {
-            status,
-            settings,
-            trajectory,
-            run,
-            summary,
-            analysis,
-        } = outcome;
-        Self {
-            dir,
-            status,
-            settings,
-            trajectory,
-            run,
-            summary,
-            analysis,
-        }
+        Self { dir, outcome }
     }
+}
 
-    /// Whether the squat ran to its end.
-    pub fn is_complete(&self) -> bool {
-        self.status == JobStatus::Complete
+impl std::ops::Deref for JobOutput {
+    type Target = SquatOutcome;
+
+    fn deref(&self) -> &SquatOutcome {
+        &self.outcome
     }
 }

@@ -33,6 +33,7 @@ pub use job_output::{JobOutput, JobStatus};
 pub use leftovers::{Leftovers, STALE_TEMPORARY_S, host_tag};
 pub use output_directory::{OutputDirectory, SUMMARY_FILE};
 pub use reanalysis::Reanalysis;
-pub use setting_location::{SettingLocation, manifest_of};
+pub use setting_location::SettingLocation;
+pub(crate) use setting_location::manifest_of;
 pub use squat_job::{SquatJob, TIMING_FILE, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};
 pub use squat_outcome::SquatOutcome;

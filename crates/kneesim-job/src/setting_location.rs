@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 /// The manifest holding a prosthesis's `[squat]` table: the `.toml` given, or the sidecar
 /// beside the `.stl` given.
-pub fn manifest_of(source: &Path) -> Option<PathBuf> {
+pub(crate) fn manifest_of(source: &Path) -> Option<PathBuf> {
     let is_toml = source
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("toml"));

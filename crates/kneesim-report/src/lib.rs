@@ -27,4 +27,4 @@ pub use report_error::ReportError;
 pub use report_summary::{CHI_REPORT_FLEXIONS_DEG, ChiAt, ReportSummary};
 pub use squat_report::{SquatAnalysis, SquatReport};
 pub use vtp_poly_data::VtpPolyData;
-pub use wall_clock::{WALL_CLOCK_KEYS, split_wall_clock, step_cost};
+pub use wall_clock::{split_wall_clock, step_cost};

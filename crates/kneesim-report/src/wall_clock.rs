@@ -2,7 +2,7 @@
 
 /// Keys of a simulation summary (`kneesim_squat::RunSummary`) that hold wall-clock times (s),
 /// which differ from run to run.
-pub const WALL_CLOCK_KEYS: [&str; 2] = ["wall_time_s", "seating_time_s"];
+const WALL_CLOCK_KEYS: [&str; 2] = ["wall_time_s", "seating_time_s"];
 
 /// Removes the [`WALL_CLOCK_KEYS`] from a JSON object and returns them as their own object
 /// (`timing.json`), so that what remains (`summary.json`) is byte-identical across runs on the
