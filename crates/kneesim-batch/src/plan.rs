@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use kneesim_plot::write_atomically;
+use kneesim_io::write_atomically;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
@@ -24,7 +24,7 @@ pub struct Plan {
     /// The runs, `runs[k].index == k`.
     pub runs: Vec<RunSpec>,
     /// χ post-processing settings.
-    pub analysis: kneesim_slideroll::Settings,
+    pub analysis: kneesim_slideroll::SlideRollSettings,
     /// Which runs enter the average.
     pub average: AverageOptions,
     /// Whether runs write `trajectory.json`.

@@ -6,9 +6,9 @@ use std::f64::consts::PI;
 use kneesim_mesh::SurfaceMesh;
 use kneesim_prosthesis::{
     FemurLandmarkOverrides, LandmarkOverrides, Manifest, PATELLA_CENTRE_DEPTH,
-    PATELLA_POLE_DISTANCE, PatellaLandmarkOverrides, QUADRICEPS_ORIGIN_ANTERIOR,
-    QUADRICEPS_ORIGIN_HEIGHT, Side, TUBEROSITY_ANTERIOR, TUBEROSITY_DEPTH, TibiaLandmarkOverrides,
-    Units,
+    PATELLA_POLE_DISTANCE, PatellaLandmarkOverrides, Prosthesis, ProsthesisError,
+    QUADRICEPS_ORIGIN_ANTERIOR, QUADRICEPS_ORIGIN_HEIGHT, Side, TUBEROSITY_ANTERIOR,
+    TUBEROSITY_DEPTH, TibiaLandmarkOverrides, Units,
 };
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -620,6 +620,17 @@ impl GeneratedProsthesis {
         out
     }
 
+    /// The prosthesis itself, made in memory from the generated meshes and manifest without
+    /// writing a file ([`Prosthesis::from_stl_bytes`]; `source` empty, no input files):
+    /// the same prosthesis [`write`](Self::write) and [`Prosthesis::load`] give, apart from
+    /// the file names.
+    ///
+    /// # Errors
+    /// [`ProsthesisError`] if the loader refuses it (never for the shipped designs).
+    pub fn prosthesis(&self) -> Result<Prosthesis, ProsthesisError> {
+        Prosthesis::from_stl_bytes(&self.stl_bytes(), self.manifest.clone(), &self.name)
+    }
+
     /// The sidecar manifest as TOML text.
     pub fn sidecar_toml(&self) -> String {
         format!(
@@ -629,18 +640,17 @@ impl GeneratedProsthesis {
         )
     }
 
-    /// Writes `<dir>/<name>.stl` and `<dir>/<name>.toml`, each to a temporary file renamed
-    /// into place so no half-written file is left behind.
+    /// Writes `<dir>/<name>.stl` and `<dir>/<name>.toml`, each atomically
+    /// ([`kneesim_io::write_atomically`]) so no half-written file is left behind.
+    ///
+    /// # Errors
+    /// [`DesignError::Io`] naming the file.
     pub fn write(&self, dir: &std::path::Path) -> Result<(), DesignError> {
         let write = |file: String, bytes: &[u8]| -> Result<(), DesignError> {
-            let path = dir.join(&file);
-            let tmp = dir.join(format!(".{file}.tmp"));
-            let io = |e: std::io::Error| DesignError::Io {
-                path: path.clone(),
-                source: e,
-            };
-            std::fs::write(&tmp, bytes).map_err(io)?;
-            std::fs::rename(&tmp, &path).map_err(io)
+            kneesim_io::write_atomically(&dir.join(file), bytes).map_err(|e| DesignError::Io {
+                path: e.path,
+                source: e.source,
+            })
         };
         write(format!("{}.stl", self.name), &self.stl_bytes())?;
         write(

@@ -145,7 +145,7 @@ fn over_a_cylinder_the_length_is_the_quadriceps_wraps() {
     assert!((state.length_m - quadriceps.length_m).abs() < 1e-12);
     assert!(
         (state.wrapped_length_m
-            - r * quadriceps.wrap_angle
+            - r * quadriceps.wrap_angle_rad
                 * (state.length_m / (state.length_m.powi(2) - 0.015f64.powi(2)).sqrt()))
         .abs()
             < 1e-9

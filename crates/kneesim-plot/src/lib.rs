@@ -3,14 +3,22 @@
 //!
 //! A [`LineChart`] holds a title, axis labels and [`Series`] (solid or dashed lines, optional
 //! translucent [`Band`]s for uncertainty) and writes itself as SVG or PNG. Writes are atomic
-//! (temporary file in the same directory, then rename). PNG text is rasterised with
+//! (`kneesim_io::write_atomically`). PNG text is rasterised with
 //! `ab_glyph` from DejaVu Sans embedded at compile time (from the `dejavu` crate), so output
 //! needs no system fonts. Errors are typed ([`PlotError`]).
 
+//!
+//! ```
+//! use kneesim_plot::{LineChart, Series};
+//! let chart = LineChart::new("Ftf", "flexion (°)", "force (BW)")
+//!     .with_series(Series::new("multibody", vec![(20.0, 3.0), (60.0, 4.9), (120.0, 8.8)]));
+//! let svg = chart.render_svg()?;
+//! assert!(svg.starts_with("<svg") && svg.contains("multibody"));
+//! # Ok::<(), kneesim_plot::PlotError>(())
+//! ```
 #![warn(missing_docs)]
 
 mod annotation;
-mod atomic_write;
 mod band;
 mod chart_style;
 mod color_bar;
@@ -30,7 +38,6 @@ mod series_style;
 mod shaded_polygon;
 
 pub use annotation::Annotation;
-pub use atomic_write::write_atomically;
 pub use band::Band;
 pub use color_bar::ColorBar;
 pub use color_scale::ColorScale;

@@ -4,10 +4,10 @@ use kneesim_anatomy::{Compartment, Side};
 use kneesim_trajectory::{ForceRow, Trajectory};
 use serde::{Deserialize, Serialize};
 
-use crate::settings::check_bin_width;
+use crate::slide_roll_settings::check_bin_width;
 use crate::{
     ChiBin, ChiTable, ContactTrack, FlexionTrack, JointCoordinateSystem, MonotonicDescent,
-    Settings, SlideRollError,
+    SlideRollError, SlideRollSettings,
 };
 
 /// Largest number of bins a table may have.
@@ -24,7 +24,7 @@ const MAX_BINS: f64 = 1.0e6;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SlideRollAnalysis {
     /// The settings used.
-    pub settings: Settings,
+    pub settings: SlideRollSettings,
     /// Leg side.
     pub side: Side,
     /// Joint coordinate system from the landmarks.
@@ -48,10 +48,10 @@ fn finite3(v: &nalgebra::Vector3<f64>) -> bool {
 }
 
 fn check(traj: &Trajectory) -> Result<(), SlideRollError> {
-    if !(traj.body_weight.is_finite() && traj.body_weight > 0.0) {
-        return Err(SlideRollError::InvalidBodyWeight(traj.body_weight));
+    if !(traj.body_weight_n.is_finite() && traj.body_weight_n > 0.0) {
+        return Err(SlideRollError::InvalidBodyWeight(traj.body_weight_n));
     }
-    if !traj.initial_flexion.is_finite() {
+    if !traj.initial_flexion_rad.is_finite() {
         return Err(SlideRollError::NonFinite {
             index: 0,
             what: "initial flexion",
@@ -59,19 +59,19 @@ fn check(traj: &Trajectory) -> Result<(), SlideRollError> {
     }
     let mut last = f64::NEG_INFINITY;
     for (index, s) in traj.samples.iter().enumerate() {
-        if !s.time.is_finite() {
+        if !s.time_s.is_finite() {
             return Err(SlideRollError::NonFinite {
                 index,
                 what: "time",
             });
         }
-        if s.time < last {
+        if s.time_s < last {
             return Err(SlideRollError::TimeNotIncreasing {
                 index,
-                time: s.time,
+                time: s.time_s,
             });
         }
-        last = s.time;
+        last = s.time_s;
         for (b, what) in [(&s.femur, "femur state"), (&s.tibia, "tibia state")] {
             let ok = finite3(&b.pose.translation.vector)
                 && b.pose.rotation.coords.iter().all(|c| c.is_finite())
@@ -109,7 +109,7 @@ impl SlideRollAnalysis {
     /// non-positive body weight, non-finite femur/tibia states or decreasing times; any other
     /// trajectory (empty, one sample, no contact) gives a result, with `None` where a quantity
     /// is undefined and never a NaN or infinity.
-    pub fn run(traj: &Trajectory, settings: &Settings) -> Result<Self, SlideRollError> {
+    pub fn run(traj: &Trajectory, settings: &SlideRollSettings) -> Result<Self, SlideRollError> {
         settings.validate()?;
         check(traj)?;
         let jcs = JointCoordinateSystem::from_landmarks(&traj.landmarks, traj.side)?;

@@ -70,7 +70,7 @@ impl Descent {
         };
         Self {
             t: 0.0,
-            dt: trajectory.dt,
+            dt: trajectory.dt_s,
             steps: 0,
             duration_s,
             ramp: AdamsStep::new(0.0, 0.0, settings.load_ramp_s, w),
@@ -136,7 +136,7 @@ impl Descent {
             self.dt,
             self.flexion,
             world.flexion_rate(),
-            world.quadriceps().force,
+            world.quadriceps().force_n,
         );
         // The preload builds up with the load: rest length l − F0·ramp(t)/W/k.
         let rest = self.quadriceps_length_m
@@ -167,7 +167,7 @@ impl Descent {
 
     fn keep_pressure_map(&mut self, world: &mut SquatWorld) {
         if let Some(mut map) = world.take_pressure_map() {
-            map.time = self.t;
+            map.time_s = self.t;
             map.flexion_deg = self.flexion.to_degrees();
             self.trajectory.pressure_maps.push(map);
         }
@@ -188,9 +188,9 @@ impl Descent {
         let collaterals = world.ligament_choice() == LigamentChoice::Collaterals;
         let applied_load = Vector3::new(0.0, -load, 0.0);
         let acc = |v: Vector3<f64>, v0: Vector3<f64>| (v - v0) / dt;
-        let quad_on_femur = (quadriceps.to - quadriceps.from).normalize() * quadriceps.force;
+        let quad_on_femur = (quadriceps.to - quadriceps.from).normalize() * quadriceps.force_n;
         let tendon_on_tibia =
-            (patellar_tendon.to - patellar_tendon.from).normalize() * patellar_tendon.force;
+            (patellar_tendon.to - patellar_tendon.from).normalize() * patellar_tendon.force_n;
         let lig_on_femur = world.ligament_net_force(KneeBody::Femur);
         // 0 − F (not −F) so that no ligament gives +0, as the sum over none did.
         let tibia_pull_on_ligaments = Vector3::zeros() - world.ligament_net_force(KneeBody::Tibia);
@@ -207,7 +207,7 @@ impl Descent {
             + tibia_pull_on_ligaments;
         self.prev_velocities = [femur.linvel, tibia.linvel, patella.linvel];
         Sample {
-            time: self.t,
+            time_s: self.t,
             femur,
             tibia,
             patella,
@@ -251,7 +251,7 @@ impl Descent {
         if self.t > self.loaded_after_s && work > 1.0 {
             self.kinetic_to_work = self
                 .kinetic_to_work
-                .max(sample.kinetic_energy(masses.mass, masses.inertia) / work);
+                .max(sample.kinetic_energy(masses.mass_kg, masses.inertia_kg_m2) / work);
         }
         if self.steps.is_multiple_of(self.record_every) {
             self.trajectory.samples.push(sample);
@@ -289,8 +289,8 @@ fn summarise(d: &Descent, costs: RunCosts) -> RunSummary {
     let tr = &d.trajectory;
     let t_start = d.loaded_after_s;
     let flex = |s: &Sample| ForceRow::flexion(s).to_degrees();
-    let w = tr.body_weight;
-    let descent: Vec<&Sample> = tr.samples.iter().filter(|s| s.time > t_start).collect();
+    let w = tr.body_weight_n;
+    let descent: Vec<&Sample> = tr.samples.iter().filter(|s| s.time_s > t_start).collect();
     let increasing = descent
         .windows(2)
         .filter(|p| flex(p[1]) > flex(p[0]))
@@ -313,7 +313,7 @@ fn summarise(d: &Descent, costs: RunCosts) -> RunSummary {
         seating_time_s: costs.seating_time_s,
         simulated_time_s: d.t,
         flexion_range_deg: [
-            tr.initial_flexion.to_degrees(),
+            tr.initial_flexion_rad.to_degrees(),
             tr.samples.last().map_or(0.0, flex),
         ],
         monotonic_fraction,
@@ -323,8 +323,8 @@ fn summarise(d: &Descent, costs: RunCosts) -> RunSummary {
             .iter()
             .map(Sample::max_penetration)
             .fold(0.0, f64::max),
-        peak_tibiofemoral_bw: peak(&|s| s.tibiofemoral_force().norm()),
-        peak_quadriceps_bw: peak(&|s| s.quadriceps.force),
+        peak_tibiofemoral_any_sample_bw: peak(&|s| s.tibiofemoral_force().norm()),
+        peak_quadriceps_bw: peak(&|s| s.quadriceps.force_n),
         peak_patellofemoral_bw: peak(&|s| s.patellofemoral.total_force().norm()),
         initial_quadriceps_tension_n: d.preload_n,
         triangles: costs.triangles,

@@ -102,10 +102,10 @@ impl LigamentForces {
             self.states.push(ForceElementState {
                 from: first.world(&knee),
                 to: last.world(&knee),
-                length: s.length_m,
-                rate: s.lengthening_speed_m_s,
-                rest_length: bundle.law.slack_length_m,
-                force: s.tension.total_n,
+                length_m: s.length_m,
+                rate_m_s: s.lengthening_speed_m_s,
+                rest_length_m: bundle.law.slack_length_m,
+                force_n: s.tension.total_n,
             });
         }
     }

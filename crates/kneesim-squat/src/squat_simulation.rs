@@ -48,8 +48,12 @@ pub struct RunSummary {
     pub kinetic_to_work: f64,
     /// Largest femur–tibia or femur–patella penetration (m).
     pub max_penetration_m: f64,
-    /// Peak total tibiofemoral force over body weight, and its flexion (°).
-    pub peak_tibiofemoral_bw: [f64; 2],
+    /// Peak total tibiofemoral force over body weight, and its flexion (°), over every
+    /// recorded sample, load ramp and hold included — not the report's peak Ftf
+    /// (`kneesim_report::ReportSummary::peak_ftf_bw`, over the healthy descent only). Written
+    /// as `peak_tibiofemoral_bw`.
+    #[serde(rename = "peak_tibiofemoral_bw")]
+    pub peak_tibiofemoral_any_sample_bw: [f64; 2],
     /// Peak quadriceps force over body weight, and its flexion (°).
     pub peak_quadriceps_bw: [f64; 2],
     /// Peak patellofemoral force over body weight, and its flexion (°).
@@ -175,17 +179,17 @@ fn new_trajectory(
 ) -> Trajectory {
     let a = &p.anthropometry;
     Trajectory {
-        format: TRAJECTORY_FORMAT,
+        schema_version: TRAJECTORY_FORMAT,
         tool_version: env!("CARGO_PKG_VERSION").to_string(),
         prosthesis: p.name.clone(),
         side: p.side,
         landmarks: p.landmarks,
-        body_weight: a.body_weight,
-        initial_flexion: seated.flexion,
-        dt,
+        body_weight_n: a.body_weight,
+        initial_flexion_rad: seated.flexion,
+        dt_s: dt,
         masses: BodyMasses {
-            mass: [a.femur.mass, a.tibia.mass, a.patella.mass],
-            inertia: [a.femur.inertia, a.tibia.inertia, a.patella.inertia],
+            mass_kg: [a.femur.mass, a.tibia.mass, a.patella.mass],
+            inertia_kg_m2: [a.femur.inertia, a.tibia.inertia, a.patella.inertia],
         },
         settings: serde_json::to_value(settings).unwrap_or_default(),
         samples: Vec::new(),

@@ -73,18 +73,18 @@ fn the_bundles_are_recorded_where_they_attach_with_the_tension_of_their_law() {
             let from = pose(path[0].body) * path[0].location_m;
             let to = pose(path[1].body) * path[1].location_m;
             assert!((state.from - from).norm() < 1e-12 && (state.to - to).norm() < 1e-12);
-            assert!((state.length - (to - from).norm()).abs() < 1e-12);
-            assert_eq!(state.rest_length, info.slack_length_m);
+            assert!((state.length_m - (to - from).norm()).abs() < 1e-12);
+            assert_eq!(state.rest_length_m, info.slack_length_m);
             // The tension of OpenSim's law at the recorded length and speed.
             let law = Blankevoort1991Ligament::new(info.slack_length_m, info.linear_stiffness_n);
-            let f = law.tension(state.length, state.rate);
+            let f = law.tension(state.length_m, state.rate_m_s);
             assert!(
-                (state.force - f).abs() <= 1e-9 * f.max(1.0),
+                (state.force_n - f).abs() <= 1e-9 * f.max(1.0),
                 "{}: {} vs {f}",
                 info.name,
-                state.force
+                state.force_n
             );
-            assert!(state.force >= 0.0);
+            assert!(state.force_n >= 0.0);
         }
     }
     // Lengthening speed: integrated over the run it gives the change of length. (Step by step
@@ -96,9 +96,9 @@ fn the_bundles_are_recorded_where_they_attach_with_the_tension_of_their_law() {
         let s = &tr.samples;
         let integral: f64 = s
             .windows(2)
-            .map(|w| w[1].ligaments[i].rate * (w[1].time - w[0].time))
+            .map(|w| w[1].ligaments[i].rate_m_s * (w[1].time_s - w[0].time_s))
             .sum();
-        let change = s[s.len() - 1].ligaments[i].length - s[0].ligaments[i].length;
+        let change = s[s.len() - 1].ligaments[i].length_m - s[0].ligaments[i].length_m;
         let name = &tr.ligament_bundles[i].name;
         assert!(
             (integral - change).abs() < 0.1 * change.abs() + 1e-4,
@@ -110,12 +110,12 @@ fn the_bundles_are_recorded_where_they_attach_with_the_tension_of_their_law() {
     let first = &tr.samples[0];
     for (state, e) in first.ligaments.iter().zip(reference) {
         assert!(
-            (state.length / state.rest_length - 1.0 - e).abs() < 1e-3,
+            (state.length_m / state.rest_length_m - 1.0 - e).abs() < 1e-3,
             "{state:?} vs {e}"
         );
     }
     // The collaterals carry load from the start (reference strains 4 and 6 %).
-    assert!(first.ligaments[2].force > 10.0 && first.ligaments[3].force > 10.0);
+    assert!(first.ligaments[2].force_n > 10.0 && first.ligaments[3].force_n > 10.0);
 }
 
 #[test]
