@@ -12,6 +12,7 @@
 #![warn(missing_docs)]
 
 mod contact_path_figure;
+mod ligament_figure;
 mod pressure_map_figure;
 mod provenance;
 mod report_error;
@@ -21,6 +22,7 @@ mod vtp_poly_data;
 mod wall_clock;
 
 pub use contact_path_figure::ContactPathFigure;
+pub use ligament_figure::LigamentFigure;
 pub use pressure_map_figure::PressureMapFigure;
 pub use provenance::{InputFile, Provenance, sha256_file};
 pub use report_error::ReportError;

@@ -11,8 +11,8 @@ use kneesim_trajectory::{ForceRow, PressureElement, Sample, Trajectory};
 use kneesim_mesh::SurfaceMesh;
 
 use crate::{
-    CHI_REPORT_FLEXIONS_DEG, ChiAt, ContactPathFigure, PressureMapFigure, Provenance, ReportError,
-    ReportSummary,
+    CHI_REPORT_FLEXIONS_DEG, ChiAt, ContactPathFigure, LigamentFigure, PressureMapFigure, Provenance,
+    ReportError, ReportSummary,
 };
 
 /// Writes, into a directory: `forces.csv` (every sample: forces per body weight against
@@ -20,7 +20,9 @@ use crate::{
 /// non-standard squat of Fekete 2013), `chi.csv` and `chi.svg`/`.png` (χ per flexion bin, both
 /// definitions, both compartments), `contact_path.svg`/`.png` (the tibial insert from above with
 /// the contact paths, [`ContactPathFigure`]; the insert only with
-/// [`write_with_tibia`](Self::write_with_tibia)) and `summary.json` ([`ReportSummary`]). Every
+/// [`write_with_tibia`](Self::write_with_tibia)), with ligament bundles each group's tension in
+/// `forces.csv` (`pcl_n` …) and `ligaments.svg`/`.png` ([`LigamentFigure`]), and
+/// `summary.json` ([`ReportSummary`]). Every
 /// file is written to a temporary name and renamed.
 pub struct SquatReport<'a> {
     /// The recorded squat.
@@ -92,7 +94,7 @@ fn write_pressure_maps(
     Ok(())
 }
 
-fn style(color: usize, dashed: bool) -> SeriesStyle {
+pub(crate) fn style(color: usize, dashed: bool) -> SeriesStyle {
     let s = if dashed {
         SeriesStyle::dashed()
     } else {
@@ -187,6 +189,11 @@ impl SquatReport<'_> {
         let tr = self.trajectory;
         self.write_forces(dir, &ForceRow::table(tr))?;
         self.write_chi(dir, analysis)?;
+        LigamentFigure {
+            trajectory: tr,
+            descent_from_s: self.descent_from_s,
+        }
+        .write(dir, "ligaments")?;
         ContactPathFigure {
             analysis,
             tibia_mesh,
@@ -211,10 +218,22 @@ impl SquatReport<'_> {
     /// `forces.csv` (every sample) and `forces.svg`/`.png` (the descent over the analytical
     /// model).
     fn write_forces(&self, dir: &Path, rows: &[ForceRow]) -> Result<(), ReportError> {
+        let tr = self.trajectory;
+        // With ligament bundles, each group's total tension after the forces (`pcl_n` …).
+        let columns = tr.ligament_group_columns();
         let mut csv = String::from(ForceRow::CSV_HEADER);
+        for c in &columns {
+            csv.push(',');
+            csv.push_str(c);
+        }
         csv.push('\n');
-        for r in rows {
+        for (r, s) in rows.iter().zip(&tr.samples) {
             csv.push_str(&r.csv_line());
+            if !columns.is_empty() {
+                for f in tr.ligament_group_forces_n(s) {
+                    csv.push_str(&format!(",{f:.3}"));
+                }
+            }
             csv.push('\n');
         }
         write_atomically(&dir.join("forces.csv"), csv.as_bytes())?;

@@ -89,6 +89,36 @@ pub struct LigamentBundleInfo {
 }
 
 impl Trajectory {
+    /// The total tension of each ligament group in `sample` (N), in
+    /// [`ligament_groups`](Self::ligament_groups) order (empty without bundles).
+    pub fn ligament_group_forces_n(&self, sample: &Sample) -> Vec<f64> {
+        self.ligament_groups()
+            .iter()
+            .map(|(_, bundles)| {
+                bundles
+                    .iter()
+                    .filter_map(|&i| sample.ligaments.get(i))
+                    .map(|b| b.force_n)
+                    .sum()
+            })
+            .collect()
+    }
+
+    /// The CSV column of each ligament group's total tension: the group in lower case, other
+    /// characters than letters and digits as `_`, with `_n` (`PCL` → `pcl_n`).
+    pub fn ligament_group_columns(&self) -> Vec<String> {
+        self.ligament_groups()
+            .iter()
+            .map(|(g, _)| {
+                let name: String = g
+                    .chars()
+                    .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' })
+                    .collect();
+                format!("{name}_n")
+            })
+            .collect()
+    }
+
     /// The ligament groups in order of first appearance, with the indices of their bundles.
     pub fn ligament_groups(&self) -> Vec<(String, Vec<usize>)> {
         let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
