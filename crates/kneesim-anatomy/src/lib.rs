@@ -18,7 +18,7 @@
 //! let path = WrapCylinder::new(Point3::origin(), r)
 //!     .path(&Point3::new(0.0, 0.1, r), &Point3::new(0.0, -0.1, 0.0));
 //! let phi = std::f64::consts::FRAC_PI_2 - (r / 0.1f64).acos();
-//! assert!((path.wrap_angle - phi).abs() < 1e-12);
+//! assert!((path.wrap_angle_rad - phi).abs() < 1e-12);
 //! assert!((path.length_m - (0.1 + r * phi + (0.01f64 - r * r).sqrt())).abs() < 1e-12);
 //! ```
 #![warn(missing_docs)]
