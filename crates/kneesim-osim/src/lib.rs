@@ -12,8 +12,8 @@
 //! use kneesim_osim::TransformFunction;
 //! // A SpatialTransform's LinearFunction: `coefficients = "0.5 0.01"` of its coordinate q.
 //! let f = TransformFunction::Linear { slope: 0.5, intercept: 0.01 };
-//! assert_eq!(f.value(0.2), 0.11);
-//! assert_eq!(f.slope(0.2), 0.5);
+//! assert!((f.value(0.2) - 0.11).abs() < 1e-15);
+//! assert!((f.slope(0.2) - 0.5).abs() < 1e-9); // a central difference
 //! ```
 #![warn(missing_docs)]
 

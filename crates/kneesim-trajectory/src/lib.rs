@@ -12,9 +12,10 @@
 //!     angvel: Vector3::x(),
 //!     com: Point3::origin(),
 //! };
-//! // Its material point 10 mm below the centre moves anteriorly (+z) at 10 mm/s (Eq. 3.47).
+//! // Its material point 10 mm below the centre moves posteriorly (−z) at 10 mm/s:
+//! // v = v_com + ω × (p − r_com) (Eq. 3.47), x × (−0.01·y) = −0.01·z.
 //! let v = body.velocity_at(&Point3::new(0.0, -0.01, 0.0));
-//! assert!((v - Vector3::new(0.0, 0.0, 0.01)).norm() < 1e-15);
+//! assert!((v - Vector3::new(0.0, 0.0, -0.01)).norm() < 1e-15);
 //! ```
 #![warn(missing_docs)]
 
