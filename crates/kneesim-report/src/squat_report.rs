@@ -11,8 +11,8 @@ use kneesim_trajectory::{ForceRow, PressureElement, Sample, Trajectory};
 use kneesim_mesh::SurfaceMesh;
 
 use crate::{
-    CHI_REPORT_FLEXIONS_DEG, ChiAt, ContactPathFigure, LigamentFigure, PressureMapFigure, Provenance,
-    ReportError, ReportSummary,
+    CHI_REPORT_FLEXIONS_DEG, ChiAt, ContactPathFigure, LigamentFigure, PressureMapFigure,
+    Provenance, ReportError, ReportSummary,
 };
 
 /// Writes, into a directory: `forces.csv` (every sample: forces per body weight against

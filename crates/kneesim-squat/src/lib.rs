@@ -8,10 +8,10 @@
 //! [`SquatSettings`] (the thesis's values by default; a manifest's `[squat]` table):
 //!
 //! ```
-//! use kneesim_squat::{ContactModel, SquatSettings};
-//! let table: toml::Table = toml::from_str("ligaments = true\n[solver]\ndt_s = 5e-4")?;
+//! use kneesim_squat::{ContactModel, LigamentChoice, SquatSettings};
+//! let table: toml::Table = toml::from_str("ligaments = \"full\"\n[solver]\ndt_s = 5e-4")?;
 //! let s = SquatSettings::from_toml_table(&table)?;
-//! assert!(s.ligaments && s.solver.dt_s == 5e-4);
+//! assert!(s.ligaments == LigamentChoice::Full && s.solver.dt_s == 5e-4);
 //! assert_eq!(s.contact, ContactModel::ElasticFoundation, "a default kept");
 //! s.validate()?;
 //! let typo: toml::Table = toml::from_str("[solver]\ndt = 5e-4")?;
@@ -65,6 +65,7 @@ pub use kneesim_contact::{AdamsStep, CullStatistics};
 pub use kneesim_ligament::Blankevoort1991Ligament;
 pub use kneesim_trajectory::HealthProblem;
 pub use ligament_choice::LigamentChoice;
+pub use ligament_forces::PATELLAR_TENDON_GROUP;
 pub use solver_settings::SolverSettings;
 pub use squat_error::SquatError;
 pub use squat_settings::SquatSettings;

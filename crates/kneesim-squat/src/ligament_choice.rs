@@ -17,7 +17,9 @@ pub enum LigamentChoice {
     /// `mcl_stiffness_n_per_mm` / `lcl_stiffness_n_per_mm`.
     Collaterals,
     /// Every bundle of the prosthesis's `[ligaments]` (cruciates, collaterals, capsule … as
-    /// the manifest or an imported OpenSim-JAM model gives them); none if it has none.
+    /// the manifest or an imported OpenSim-JAM model gives them) but the patellar tendon's
+    /// (group [`crate::PATELLAR_TENDON_GROUP`]: the tendon stays the inextensible rope); none
+    /// if it has none.
     Full,
 }
 

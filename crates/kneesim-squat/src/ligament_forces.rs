@@ -27,6 +27,12 @@ pub(crate) struct LigamentForces {
     net_force_n: [Vector3<f64>; 3],
 }
 
+/// The group of an imported model's patellar-tendon bundles (`PT1`…, OpenSim-JAM's naming),
+/// which `ligaments = "full"` leaves out: the squat's patellar tendon is the thesis's
+/// inextensible rope (its length sets the patella's height, thesis 3.5), and bundles beside it
+/// would carry the same load twice.
+pub const PATELLAR_TENDON_GROUP: &str = "PT";
+
 /// The seated pose as ligament kinematics (at rest).
 fn seated_kinematics(seated: &SeatedPose) -> KneeKinematics {
     KneeKinematics::at_rest(seated.femur, seated.tibia, seated.patella)
@@ -39,12 +45,19 @@ impl LigamentForces {
     ///   stiffness `mcl_stiffness_n_per_mm` / `lcl_stiffness_n_per_mm` (N/mm beyond the toe),
     ///   damping `tendon_damping_ns_per_mm`, slack at the seated length;
     /// - `full`: the prosthesis's `[ligaments]` bundles, reference strains taken at the
-    ///   seated pose.
+    ///   seated pose, except those of group [`PATELLAR_TENDON_GROUP`]: the patellar tendon
+    ///   stays the thesis's inextensible rope, which such bundles would double.
     pub(crate) fn new(p: &Prosthesis, seated: &SeatedPose, settings: &SquatSettings) -> Self {
         let set = match settings.ligaments {
             LigamentChoice::None => LigamentSet::default(),
             LigamentChoice::Collaterals => collaterals(p, seated, settings),
-            LigamentChoice::Full => p.ligaments.at_reference(&seated_kinematics(seated)),
+            LigamentChoice::Full => {
+                let mut model = p.ligaments.clone();
+                model
+                    .bundles
+                    .retain(|b| b.bundle.group != PATELLAR_TENDON_GROUP);
+                model.at_reference(&seated_kinematics(seated))
+            }
         };
         Self {
             choice: settings.ligaments,

@@ -112,7 +112,13 @@ impl Trajectory {
             .map(|(g, _)| {
                 let name: String = g
                     .chars()
-                    .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' })
+                    .map(|c| {
+                        if c.is_ascii_alphanumeric() {
+                            c.to_ascii_lowercase()
+                        } else {
+                            '_'
+                        }
+                    })
                     .collect();
                 format!("{name}_n")
             })
