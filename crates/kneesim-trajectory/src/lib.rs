@@ -24,6 +24,7 @@ mod contact_point;
 mod force_element_state;
 mod force_table;
 mod health_problem;
+mod ligament_bundle_info;
 mod pressure_map;
 mod sample;
 mod trajectory;
@@ -34,9 +35,8 @@ pub use contact_point::{ContactPatch, ContactPoint, ContactSet};
 pub use force_element_state::ForceElementState;
 pub use force_table::ForceRow;
 pub use health_problem::HealthProblem;
+pub use ligament_bundle_info::LigamentBundleInfo;
 pub use pressure_map::{PressureElement, PressureMap};
 pub use sample::Sample;
-pub use trajectory::{
-    BodyMasses, LigamentBundleInfo, MAX_TRAJECTORY_BYTES, TRAJECTORY_FORMAT, Trajectory,
-};
+pub use trajectory::{BodyMasses, MAX_TRAJECTORY_BYTES, TRAJECTORY_FORMAT, Trajectory};
 pub use trajectory_error::TrajectoryError;

@@ -5,7 +5,7 @@ use std::path::Path;
 use kneesim_anatomy::{Landmarks, Side};
 use serde::{Deserialize, Serialize};
 
-use crate::{HealthProblem, PressureMap, Sample, TrajectoryError};
+use crate::{HealthProblem, LigamentBundleInfo, PressureMap, Sample, TrajectoryError};
 
 /// Schema version of the trajectory files written ([`Trajectory::schema_version`]): 2 since
 /// the fields carry their units (`time_s`, `dt_s`, `normal_force_n`, …). Version 1 files
@@ -75,66 +75,24 @@ pub struct Trajectory {
     pub ligament_bundles: Vec<LigamentBundleInfo>,
 }
 
-/// A recorded ligament bundle's identity and slack length.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct LigamentBundleInfo {
-    /// Bundle name (`"PCLal"`).
-    pub name: String,
-    /// Structure it belongs to (`"PCL"`); forces are summed per group in reports.
-    pub group: String,
-    /// Slack length (m).
-    pub slack_length_m: f64,
-    /// Linear stiffness (N per unit strain).
-    pub linear_stiffness_n: f64,
-}
-
 impl Trajectory {
     /// The total tension of each ligament group in `sample` (N), in
     /// [`ligament_groups`](Self::ligament_groups) order (empty without bundles).
     pub fn ligament_group_forces_n(&self, sample: &Sample) -> Vec<f64> {
-        self.ligament_groups()
-            .iter()
-            .map(|(_, bundles)| {
-                bundles
-                    .iter()
-                    .filter_map(|&i| sample.ligaments.get(i))
-                    .map(|b| b.force_n)
-                    .sum()
-            })
-            .collect()
+        LigamentBundleInfo::group_forces_n(&self.ligament_groups(), &sample.ligaments)
     }
 
-    /// The CSV column of each ligament group's total tension: the group in lower case, other
-    /// characters than letters and digits as `_`, with `_n` (`PCL` → `pcl_n`).
+    /// The CSV column of each ligament group's total tension ([`LigamentBundleInfo::column`]).
     pub fn ligament_group_columns(&self) -> Vec<String> {
         self.ligament_groups()
             .iter()
-            .map(|(g, _)| {
-                let name: String = g
-                    .chars()
-                    .map(|c| {
-                        if c.is_ascii_alphanumeric() {
-                            c.to_ascii_lowercase()
-                        } else {
-                            '_'
-                        }
-                    })
-                    .collect();
-                format!("{name}_n")
-            })
+            .map(|(g, _)| LigamentBundleInfo::column(g))
             .collect()
     }
 
     /// The ligament groups in order of first appearance, with the indices of their bundles.
     pub fn ligament_groups(&self) -> Vec<(String, Vec<usize>)> {
-        let mut groups: Vec<(String, Vec<usize>)> = Vec::new();
-        for (i, b) in self.ligament_bundles.iter().enumerate() {
-            match groups.iter_mut().find(|(g, _)| *g == b.group) {
-                Some((_, v)) => v.push(i),
-                None => groups.push((b.group.clone(), vec![i])),
-            }
-        }
-        groups
+        LigamentBundleInfo::groups(&self.ligament_bundles)
     }
 }
 
