@@ -29,4 +29,4 @@ mod wrap_cylinder;
 
 pub use landmarks::{FemurLandmarks, Landmarks, PatellaLandmarks, TibiaLandmarks};
 pub use side::{Compartment, Side};
-pub use wrap_cylinder::{WrapCylinder, WrapPath};
+pub use wrap_cylinder::{WrapCylinder, WrapPath, segment_cuts_circle};

@@ -130,8 +130,9 @@ impl WrapCylinder {
 }
 
 /// Whether the segment `a`–`b` passes strictly inside the circle of radius `r` about the
-/// origin (both end points outside it).
-fn segment_cuts_circle(a: &Vector2<f64>, b: &Vector2<f64>, r: f64) -> bool {
+/// origin (both end points outside it). Plane coordinates (m); shared with the ligament
+/// bundles' wraps (`kneesim-ligament`).
+pub fn segment_cuts_circle(a: &Vector2<f64>, b: &Vector2<f64>, r: f64) -> bool {
     let d = b - a;
     let len2 = d.norm_squared();
     if len2 == 0.0 {

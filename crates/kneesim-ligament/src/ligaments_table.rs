@@ -271,91 +271,14 @@ impl BundleEntry {
         to_model: &impl Fn(KneeBody) -> Isometry3<f64>,
         scale: f64,
     ) -> Result<BundleModel, LigamentError> {
-        let name = &self.name;
-        if self.points.len() < 2 {
-            return Err(LigamentError::TooFewPoints {
-                bundle: name.clone(),
-                points: self.points.len(),
-            });
-        }
-        for p in &self.points {
-            for v in p.at {
-                check(name, "points.at", v, true, "give finite coordinates")?;
-            }
-        }
-        check(
-            name,
-            "linear_stiffness_n",
-            self.linear_stiffness_n,
-            self.linear_stiffness_n >= 0.0,
-            "give a stiffness ≥ 0 (N per unit strain)",
-        )?;
-        check(
-            name,
-            "transition_strain",
-            self.transition_strain,
-            self.transition_strain > 0.0,
-            "give a transition strain > 0 (OpenSim's default is 0.06)",
-        )?;
-        check(
-            name,
-            "damping_coefficient_ns",
-            self.damping_coefficient_ns,
-            self.damping_coefficient_ns >= 0.0,
-            "give a damping coefficient ≥ 0 (N per unit strain rate)",
-        )?;
-        let slack = match (self.slack_length, self.reference_strain) {
-            (Some(l), None) => {
-                check(
-                    name,
-                    "slack_length",
-                    l,
-                    l > 0.0,
-                    "give a slack length > 0 (file units)",
-                )?;
-                SlackLength::Length(l * scale)
-            }
-            (None, Some(e)) => {
-                check(
-                    name,
-                    "reference_strain",
-                    e,
-                    e > -1.0,
-                    "give a reference strain > −1",
-                )?;
-                SlackLength::ReferenceStrain(e)
-            }
-            _ => {
-                return Err(LigamentError::SlackLength {
-                    bundle: name.clone(),
-                });
-            }
-        };
-        let wraps =
-            self.wrap
-                .iter()
-                .map(|w| {
-                    wraps.iter().position(|o| &o.name == w).ok_or_else(|| {
-                        LigamentError::UnknownWrap {
-                            bundle: name.clone(),
-                            wrap: w.clone(),
-                            known: wraps
-                                .iter()
-                                .map(|o| o.name.as_str())
-                                .collect::<Vec<_>>()
-                                .join(", "),
-                        }
-                    })
-                })
-                .collect::<Result<Vec<_>, _>>()?;
+        self.check_numbers()?;
+        let slack = self.slack(scale)?;
         let path = self
             .points
             .iter()
             .map(|p| {
-                PathPoint::new(
-                    p.body,
-                    to_model(p.body) * Point3::from(Vector3::from(p.at) * scale),
-                )
+                let at = Point3::from(Vector3::from(p.at) * scale);
+                PathPoint::new(p.body, to_model(p.body) * at)
             })
             .collect();
         let law = Blankevoort1991Ligament {
@@ -369,13 +292,105 @@ impl BundleEntry {
         };
         Ok(BundleModel {
             bundle: LigamentBundle {
-                name: name.clone(),
+                name: self.name.clone(),
                 group: self.group.clone(),
                 path,
-                wraps,
+                wraps: self.wrap_indices(wraps)?,
                 law,
             },
             slack,
         })
+    }
+
+    /// At least two points, finite coordinates, a stiffness ≥ 0, a transition strain > 0 and
+    /// a damping ≥ 0.
+    fn check_numbers(&self) -> Result<(), LigamentError> {
+        let name = &self.name;
+        if self.points.len() < 2 {
+            return Err(LigamentError::TooFewPoints {
+                bundle: name.clone(),
+                points: self.points.len(),
+            });
+        }
+        for v in self.points.iter().flat_map(|p| p.at) {
+            check(name, "points.at", v, true, "give finite coordinates")?;
+        }
+        let (k, et, c) = (
+            self.linear_stiffness_n,
+            self.transition_strain,
+            self.damping_coefficient_ns,
+        );
+        check(
+            name,
+            "linear_stiffness_n",
+            k,
+            k >= 0.0,
+            "give a stiffness ≥ 0 (N per unit strain)",
+        )?;
+        check(
+            name,
+            "transition_strain",
+            et,
+            et > 0.0,
+            "give a transition strain > 0 (OpenSim's default is 0.06)",
+        )?;
+        check(
+            name,
+            "damping_coefficient_ns",
+            c,
+            c >= 0.0,
+            "give a damping coefficient ≥ 0 (N per unit strain rate)",
+        )
+    }
+
+    /// The slack length (m) or the reference strain: exactly one of the two keys.
+    fn slack(&self, scale: f64) -> Result<SlackLength, LigamentError> {
+        let name = &self.name;
+        match (self.slack_length, self.reference_strain) {
+            (Some(l), None) => {
+                check(
+                    name,
+                    "slack_length",
+                    l,
+                    l > 0.0,
+                    "give a slack length > 0 (file units)",
+                )?;
+                Ok(SlackLength::Length(l * scale))
+            }
+            (None, Some(e)) => {
+                check(
+                    name,
+                    "reference_strain",
+                    e,
+                    e > -1.0,
+                    "give a reference strain > −1",
+                )?;
+                Ok(SlackLength::ReferenceStrain(e))
+            }
+            _ => Err(LigamentError::SlackLength {
+                bundle: name.clone(),
+            }),
+        }
+    }
+
+    /// The indices of the bundle's wrap surfaces among `wraps`.
+    fn wrap_indices(&self, wraps: &[WrapEntry]) -> Result<Vec<usize>, LigamentError> {
+        self.wrap
+            .iter()
+            .map(|w| {
+                wraps
+                    .iter()
+                    .position(|o| &o.name == w)
+                    .ok_or_else(|| LigamentError::UnknownWrap {
+                        bundle: self.name.clone(),
+                        wrap: w.clone(),
+                        known: wraps
+                            .iter()
+                            .map(|o| o.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                    })
+            })
+            .collect()
     }
 }

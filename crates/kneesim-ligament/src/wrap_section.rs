@@ -30,17 +30,7 @@ impl SectionPath {
     }
 }
 
-/// Whether the segment `a`–`b` passes strictly inside the circle of radius `r` about the
-/// origin.
-pub(crate) fn segment_cuts_circle(a: &Vector2<f64>, b: &Vector2<f64>, r: f64) -> bool {
-    let d = b - a;
-    let len2 = d.norm_squared();
-    if len2 == 0.0 {
-        return false;
-    }
-    let t = (-a.dot(&d) / len2).clamp(0.0, 1.0);
-    (a + d * t).norm() < r
-}
+pub(crate) use kneesim_anatomy::segment_cuts_circle;
 
 /// The path around the circle of radius `r` about the origin passing with the circle on
 /// side `side` of the direction of travel (+1: the circle to the right, the path bulging to
