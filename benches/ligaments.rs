@@ -1,8 +1,8 @@
 //! The ligament bundles' cost per step: `LigamentSet::evaluate` (paths, lengths, lengthening
 //! speeds, tensions and point loads) for the default stand-in's 4 bundles (two-bundle PCL and
 //! the collaterals, straight) and for 152 bundles (an OpenSim-JAM-sized set: the 4 repeated
-//! 38 times with jittered attachments), straight and with every bundle over a wrap cylinder,
-//! at the seated pose with the bodies moving.
+//! 38 times with jittered attachments), straight and with every bundle over a wrap cylinder
+//! or a wrap ellipsoid, at the seated pose with the bodies moving.
 
 use std::path::Path;
 
@@ -51,18 +51,19 @@ fn repeated(set: &LigamentSet, copies: usize) -> LigamentSet {
     out
 }
 
-/// Every bundle over a cylinder on the tibia about the medio-lateral axis, behind the joint
-/// (it wraps the posterior bundles and is missed by the rest).
-fn wrapped(set: &LigamentSet) -> LigamentSet {
+/// Every bundle over `shape` on the tibia behind the joint, centred `medial_m` medial of the
+/// origin (along −x), its frame's z axis medio-lateral (it wraps some of the collaterals'
+/// copies and is missed by the rest).
+fn wrapped(set: &LigamentSet, shape: WrapShape, medial_m: f64) -> LigamentSet {
     let mut out = set.clone();
     out.wrap_surfaces.push(WrapSurface {
         name: "posterior".into(),
         body: KneeBody::Tibia,
         frame: Isometry3::from_parts(
-            Translation3::new(0.0, -0.005, -0.02),
+            Translation3::new(-medial_m, -0.005, -0.02),
             UnitQuaternion::rotation_between(&Vector3::z(), &Vector3::x()).expect("a turn"),
         ),
-        shape: WrapShape::Cylinder { radius_m: 0.01 },
+        shape,
         quadrant: WrapQuadrant::All,
     });
     for b in &mut out.bundles {
@@ -78,7 +79,22 @@ fn ligaments(c: &mut Criterion) {
     for (name, set) in [
         ("evaluate/4-straight", four.clone()),
         ("evaluate/152-straight", many.clone()),
-        ("evaluate/152-cylinder", wrapped(&many)),
+        (
+            "evaluate/152-cylinder",
+            wrapped(&many, WrapShape::Cylinder { radius_m: 0.01 }, 0.0),
+        ),
+        // An ellipsoid about the cylinder's axis, short enough that the bundles' ends lie off
+        // its principal planes: their paths are three-dimensional geodesics.
+        (
+            "evaluate/152-ellipsoid",
+            wrapped(
+                &many,
+                WrapShape::Ellipsoid {
+                    radii_m: [0.011, 0.013, 0.03],
+                },
+                0.03,
+            ),
+        ),
     ] {
         group.bench_function(name, |b| {
             b.iter(|| set.evaluate(std::hint::black_box(&knee)))

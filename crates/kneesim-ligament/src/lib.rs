@@ -29,6 +29,7 @@
 #![warn(missing_docs)]
 
 mod blankevoort1991_ligament;
+mod ellipsoid_path;
 mod knee_body;
 mod knee_kinematics;
 mod ligament_bundle;

@@ -1,11 +1,8 @@
 //! The two-dimensional problem under every wrap: the shortest path from `p` to `s` around a
-//! convex section (a circle, or an ellipse drawn as a fine polygon), on a chosen side.
+//! circle (a cylinder's cross-section; an ellipsoid's central section, scaled to the unit
+//! sphere), on a chosen side.
 
 use nalgebra::Vector2;
-
-/// Number of polygon vertices that stand for an ellipse: chords of 1° of parameter, whose
-/// length falls short of the arc by about (π/180)²/24 ≈ 1.3·10⁻⁵ of it.
-pub(crate) const ELLIPSE_VERTICES: usize = 360;
 
 fn cross2(a: &Vector2<f64>, b: &Vector2<f64>) -> f64 {
     a.x * b.y - a.y * b.x
@@ -72,55 +69,6 @@ pub(crate) fn around_circle(p: &Vector2<f64>, s: &Vector2<f64>, r: f64, side: f6
     }
 }
 
-/// The path around the convex polygon `poly` (counter-clockwise vertices) on side `side` (as
-/// [`around_circle`]). Both ends must lie outside it.
-pub(crate) fn around_polygon(
-    p: &Vector2<f64>,
-    s: &Vector2<f64>,
-    poly: &[Vector2<f64>],
-    side: f64,
-) -> SectionPath {
-    let n = poly.len();
-    // The tangent vertex from q with the polygon on the right (+1) of q→vertex: the one
-    // extreme to the left as seen from q, i.e. all vertices lie right of (or on) that line.
-    let tangent = |q: &Vector2<f64>, polygon_right: f64| -> usize {
-        let mut best = 0;
-        for i in 1..n {
-            let c = cross2(&(poly[best] - q), &(poly[i] - q));
-            // poly[i] left of q→best (c > 0) beats best when the polygon must lie right.
-            if c * polygon_right > 0.0 {
-                best = i;
-            }
-        }
-        best
-    };
-    let i1 = tangent(p, side);
-    let i2 = tangent(s, -side);
-    // Polygon on the right of travel: walk clockwise (decreasing index).
-    let step = |i: usize| {
-        if side > 0.0 {
-            (i + n - 1) % n
-        } else {
-            (i + 1) % n
-        }
-    };
-    let mut arc = 0.0;
-    let mut walk = vec![i1];
-    let mut i = i1;
-    while i != i2 && walk.len() <= n {
-        let j = step(i);
-        arc += (poly[j] - poly[i]).norm();
-        walk.push(j);
-        i = j;
-    }
-    SectionPath {
-        t1: poly[i1],
-        t2: poly[i2],
-        arc,
-        middle: poly[walk[walk.len() / 2]],
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -140,25 +88,6 @@ mod tests {
             assert!(((path.t1 - p).norm() - (d * d - r * r).sqrt()).abs() < 1e-12);
             // The path bulges to the left (+y) for side +1.
             assert_eq!(path.middle.y.signum(), side);
-        }
-    }
-
-    #[test]
-    fn a_fine_polygon_agrees_with_the_circle() {
-        let r = 0.02;
-        let poly: Vec<_> = (0..ELLIPSE_VERTICES)
-            .map(|i| {
-                let a = i as f64 * std::f64::consts::TAU / ELLIPSE_VERTICES as f64;
-                Vector2::new(a.cos(), a.sin()) * r
-            })
-            .collect();
-        let p = Vector2::new(-0.07, 0.01);
-        let s = Vector2::new(0.05, -0.015);
-        for side in [1.0, -1.0] {
-            let c = around_circle(&p, &s, r, side);
-            let q = around_polygon(&p, &s, &poly, side);
-            assert!((c.length(&p, &s) - q.length(&p, &s)).abs() < 2e-6, "{side}");
-            assert!((c.t1 - q.t1).norm() < 4e-4 && (c.t2 - q.t2).norm() < 4e-4);
         }
     }
 }

@@ -1,12 +1,11 @@
 //! [`WrapSurface`]: a frictionless cylinder or ellipsoid fixed in a body that ligament paths
 //! wrap over (OpenSim's `WrapCylinder` and `WrapEllipsoid`).
 
-use nalgebra::{Isometry3, Point3, Vector2, Vector3};
+use nalgebra::{Isometry3, Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::wrap_section::{
-    ELLIPSE_VERTICES, SectionPath, around_circle, around_polygon, segment_cuts_circle,
-};
+use crate::ellipsoid_path::EllipsoidPath;
+use crate::wrap_section::{around_circle, segment_cuts_circle};
 use crate::{KneeBody, KneeKinematics};
 
 /// The shape of a [`WrapSurface`], in its own frame.
@@ -93,10 +92,16 @@ impl WrapQuadrant {
 /// - **Cylinder:** exact. In the cross-section the path is two tangents and a circular arc;
 ///   along the axis the coordinate varies linearly with the projected length (a helix, the
 ///   geodesic of the unrolled cylinder), so `L = √(L₂² + Δz²)`.
-/// - **Ellipsoid:** the path lies in the plane through `P`, `S` and the ellipsoid's centre,
-///   around the ellipse that plane cuts, drawn as a polygon of 360 vertices (arc-length error
-///   ≈ 1.3·10⁻⁵ of the arc). This is not the 3-D geodesic when `P` and `S` are off a
-///   principal plane; OpenSim's `WrapEllipsoid` corrects its planar start iteratively.
+/// - **Ellipsoid:** the shortest path over the surface, a geodesic between two tangent
+///   lines. It starts from the path in the plane through `P`, `S` and the centre (exact when
+///   that plane is a principal plane or the ellipsoid a sphere) and is found by shooting
+///   the geodesic from a tangent point of `P` until its end's tangent line meets `S`
+///   (Newton's method on two residuals, RK4 along the geodesic; lengths agree with an
+///   independent taut-string minimisation within 1.3·10⁻⁷). Off the principal planes it is
+///   shorter than the planar path (by 1.1 % in `tests/ellipsoid_wrap.rs`). Where the
+///   iteration does not converge the planar path is kept. On `lenhart2015`'s nine
+///   ellipsoid-wrapped bundles the lengths equal OpenSim 4.6's `WrapEllipsoid` within 0.8 µm.
+///   It costs 10–15 µs per wrapped segment (`cargo bench --bench ligaments`).
 ///
 /// The [`quadrant`](Self::quadrant) restricts the side: of the two ways round, the one whose
 /// mid-arc point lies on the allowed side (the shorter if both or neither do).
@@ -153,27 +158,23 @@ impl WrapSurface {
         })
     }
 
-    /// Of the two ways round, the allowed (or shorter) one.
-    fn choose(
+    /// Of the two ways round, the allowed one (the shorter if both or neither are), given
+    /// each one's length and its arc's middle point (surface frame).
+    fn choose<T>(
         &self,
-        p: &Vector2<f64>,
-        s: &Vector2<f64>,
-        paths: [SectionPath; 2],
-        lift: impl Fn(&Vector2<f64>) -> Vector3<f64>,
-    ) -> SectionPath {
+        paths: [T; 2],
+        length: impl Fn(&T) -> f64,
+        middle: impl Fn(&T) -> Vector3<f64>,
+    ) -> T {
         let [a, b] = paths;
         let (ok_a, ok_b) = (
-            self.quadrant.allows(&lift(&a.middle)),
-            self.quadrant.allows(&lift(&b.middle)),
+            self.quadrant.allows(&middle(&a)),
+            self.quadrant.allows(&middle(&b)),
         );
         if ok_a != ok_b {
             return if ok_a { a } else { b };
         }
-        if a.length(p, s) <= b.length(p, s) {
-            a
-        } else {
-            b
-        }
+        if length(&a) <= length(&b) { a } else { b }
     }
 
     fn around_cylinder(
@@ -188,13 +189,12 @@ impl WrapSurface {
         }
         let z_mid = 0.5 * (pl.z + sl.z);
         let path = self.choose(
-            &p,
-            &s,
             [
                 around_circle(&p, &s, r, 1.0),
                 around_circle(&p, &s, r, -1.0),
             ],
-            |m| Vector3::new(m.x, m.y, z_mid),
+            |c| c.length(&p, &s),
+            |c| Vector3::new(c.middle.x, c.middle.y, z_mid),
         );
         let projected = path.length(&p, &s);
         let dz = sl.z - pl.z;
@@ -218,46 +218,26 @@ impl WrapSurface {
         if radii.iter().any(|r| !(*r > 0.0)) {
             return None;
         }
-        let inv = Vector3::new(1.0 / radii[0], 1.0 / radii[1], 1.0 / radii[2]);
-        let (pu, su) = (pl.coords.component_mul(&inv), sl.coords.component_mul(&inv));
+        let radii = Vector3::from(radii);
+        let (p, s) = (pl.coords, sl.coords);
+        let (pu, su) = (p.component_div(&radii), s.component_div(&radii));
         if pu.norm() <= 1.0 || su.norm() <= 1.0 || !segment_cuts_unit_sphere(&pu, &su) {
             return None;
         }
-        // The plane through P, S and the centre; basis e1 along P.
-        let e1 = pl.coords.normalize();
-        let mut normal = pl.coords.cross(&sl.coords);
-        if normal.norm() < 1e-12 * pl.coords.norm() * sl.coords.norm() {
-            // P, S and the centre in a line: any plane through it; the one with the axis
-            // the line is most perpendicular to.
-            let axis = Vector3::ith(e1.iamin(), 1.0);
-            normal = e1.cross(&axis);
-        }
-        let e2 = normal.cross(&e1).normalize();
-        let polygon: Vec<Vector2<f64>> = (0..ELLIPSE_VERTICES)
-            .map(|i| {
-                let a = i as f64 * std::f64::consts::TAU / ELLIPSE_VERTICES as f64;
-                let d = e1 * a.cos() + e2 * a.sin();
-                let r = 1.0 / d.component_mul(&inv).norm();
-                Vector2::new(a.cos(), a.sin()) * r
-            })
-            .collect();
-        let to2 = |q: &Point3<f64>| Vector2::new(q.coords.dot(&e1), q.coords.dot(&e2));
-        let (p, s) = (to2(pl), to2(sl));
-        let lift = |m: &Vector2<f64>| e1 * m.x + e2 * m.y;
-        let path = self.choose(
-            &p,
-            &s,
-            [
-                around_polygon(&p, &s, &polygon, 1.0),
-                around_polygon(&p, &s, &polygon, -1.0),
-            ],
-            lift,
+        let planar = self.choose(
+            EllipsoidPath::planar(&radii, &p, &s),
+            |e| e.length(&p, &s),
+            |e| e.middle,
         );
-        Some((
-            Point3::from(lift(&path.t1)),
-            Point3::from(lift(&path.t2)),
-            path.arc,
-        ))
+        // The geodesic from the planar path, if it is no longer (it is the shortest on that
+        // side; 10⁻⁹ allows for the quadrature) and stays on the planar path's side.
+        let path = EllipsoidPath::geodesic(&radii, &p, &s, &planar)
+            .filter(|g| {
+                g.length(&p, &s) <= planar.length(&p, &s) * (1.0 + 1e-9)
+                    && (self.quadrant.allows(&g.middle) || !self.quadrant.allows(&planar.middle))
+            })
+            .unwrap_or(planar);
+        Some((Point3::from(path.t1), Point3::from(path.t2), path.arc))
     }
 }
 

@@ -217,7 +217,7 @@ fn a_line_that_misses_the_cylinder_or_the_wrong_quadrant_stays_straight_or_goes_
 fn over_a_sphere_the_ellipsoid_path_is_the_great_circle_path() {
     // A sphere of radius R (an ellipsoid with equal semi-axes) between two points 0.1 m from
     // its centre on opposite sides: L = 2√(0.1² − R²) + R(π − 2β), β = acos(R/0.1), in any
-    // plane; and off-centre points reach within the polygon's accuracy.
+    // plane (the planar start is already the geodesic; the shooting keeps it within 10⁻⁹).
     let r = 0.025;
     let sphere = WrapSurface {
         name: "s".into(),
@@ -236,10 +236,8 @@ fn over_a_sphere_the_ellipsoid_path_is_the_great_circle_path() {
     let beta = (r / 0.1f64).acos();
     let hand = 2.0 * (0.01f64 - r * r).sqrt() + r * (std::f64::consts::PI - 2.0 * beta);
     let l = b.length_m(std::slice::from_ref(&sphere), &identity_knee());
-    // The chords fall short of the arc by (2π/360)²/24 of it.
-    let arc = r * (std::f64::consts::PI - 2.0 * beta);
-    assert!(l < hand + 1e-12 && hand - l < 2e-5 * arc, "{l} vs {hand}");
-    // A stretched ellipsoid makes the path longer than the sphere inscribed in it.
+    assert!((l - hand).abs() < 1e-9 * hand, "{l} vs {hand}");
+    // A larger sphere makes the path longer.
     let mut long = sphere.clone();
     long.shape = WrapShape::Ellipsoid {
         radii_m: [1.5 * r, 1.5 * r, 1.5 * r],
