@@ -255,9 +255,10 @@ fn fixture() -> serde_json::Value {
 
 /// The imported bundles at the model's default pose (bodies at the placements the manifest
 /// writes) against OpenSim 4.6's `getLength`: within 1 µm for straight and cylinder paths
-/// (measured: 0.000 and −0.006 µm). The ellipsoid path lies in the plane through its ends and
-/// the centre in kneesim, while OpenSim iterates towards the shortest path: kneesim's is longer
-/// (measured +73.8 µm on PT1's 10.5 mm arc, 0.1 % of its length), bounded here.
+/// (measured: 0.000 and −0.006 µm). Over the ellipsoid both iterate towards the shortest
+/// path: kneesim's geodesic (which equals an independent taut-string minimisation within
+/// 1.3·10⁻⁷ in kneesim-ligament's tests) is measured +2.1 µm longer than OpenSim's on PT1's
+/// 10.5 mm arc (2·10⁻⁴ of the arc; the planar path it replaced was +73.8 µm), bounded at 5 µm.
 #[test]
 fn default_pose_lengths_equal_opensims() {
     let knee = KneeImport::read(&synthetic()).unwrap();
@@ -279,11 +280,7 @@ fn default_pose_lengths_equal_opensims() {
             s.wrapped_length_m * 1e3
         );
         if b.name == "PT1" {
-            assert!(
-                error_um > 0.0 && error_um < 100.0,
-                "{}: {error_um} µm",
-                b.name
-            );
+            assert!(error_um.abs() < 5.0, "{}: {error_um} µm", b.name);
         } else {
             assert!(error_um.abs() < 1.0, "{}: {error_um} µm", b.name);
         }
