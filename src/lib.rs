@@ -4,13 +4,17 @@
 //! This facade re-exports the pipeline-stage crates (and `nalgebra`, whose types the public
 //! API uses); see `ARCHITECTURE.md`. One squat is one [`SquatJob`]. In memory, nothing
 //! written — a coarse stand-in of the default prosthesis generated without a file, 0.4 s of
-//! squat (load ramp, hold, 20° → 31°), χ read per flexion bin and the peak tibiofemoral force:
+//! squat (load ramp, 0.15 s hold, 20° → 31° at 50 °/s), χ read per flexion bin and the peak
+//! tibiofemoral force:
 //!
 //! ```
 //! use kneesim::prelude::*;
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
 //! let design = ProsthesisDesign::multi_radius_primary().generate(Resolution::Coarse)?;
-//! let settings = SquatSettings { max_time_s: 0.4, ..SquatSettings::default() };
+//! let settings = SquatSettings {
+//!     drive: Drive::controlled_to(31.0, 0.15),
+//!     ..SquatSettings::default()
+//! };
 //! let outcome = SquatJob::new(design.prosthesis()?, settings).simulate(&mut |_| {})?;
 //! assert_eq!(outcome.status, JobStatus::Complete);
 //! assert!(!outcome.analysis.table.bins.is_empty());
@@ -37,7 +41,11 @@
 //! let design = ProsthesisDesign::multi_radius_primary().generate(Resolution::Coarse)?;
 //! design.write(dir)?;
 //! let prosthesis = Prosthesis::load(&dir.join("multi-radius-primary.stl"))?;
-//! let settings = SquatSettings { max_time_s: 0.1, ..SquatSettings::default() };
+//! // The load ramped on (0.03 s), then at once 20° → 21°.
+//! let settings = SquatSettings {
+//!     drive: Drive::controlled_to(21.0, 0.0),
+//!     ..SquatSettings::default()
+//! };
 //! let output = SquatJob::new(prosthesis, settings).run(&dir.join("out"), &mut |_| {})?;
 //! assert_eq!(output.status, JobStatus::Complete);
 //! assert!(output.dir.join("summary.json").is_file());

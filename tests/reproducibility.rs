@@ -14,7 +14,8 @@ use std::process::Command;
 use kneesim::prelude::*;
 use kneesim::report::{ReportSummary, sha256_file};
 
-/// A coarse default stand-in and a manifest running 0.25 s of it (ramp, hold, first degrees).
+/// A coarse default stand-in and a manifest running about 0.22 s of it (ramp, hold, 20° →
+/// 22°), within 0.25 s.
 fn inputs(dir: &Path) -> PathBuf {
     let g = ProsthesisDesign::multi_radius_primary()
         .generate(Resolution::Coarse)
@@ -24,7 +25,7 @@ fn inputs(dir: &Path) -> PathBuf {
     std::fs::write(
         &manifest,
         format!(
-            "name = \"short\"\nstl = \"{}.stl\"\n[squat]\nmax_time_s = 0.25\n",
+            "name = \"short\"\nstl = \"{}.stl\"\n[squat]\nmax_time_s = 0.25\n[squat.drive]\nmode = \"controlled\"\nflexion_rate_deg_s = 50.0\nfinal_flexion_deg = 22.0\nsettle_s = 0.15\ngain_mm_per_deg = 4.0\nintegral_time_s = 0.2\nderivative_time_s = 0.02\n",
             g.name
         ),
     )

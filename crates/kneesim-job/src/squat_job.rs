@@ -244,16 +244,30 @@ impl SquatJob {
             .map_err(JobError::PostProcessing)
     }
 
-    /// Seats and simulates; a health stop becomes a status with the partial trajectory.
+    /// Seats and simulates; a health stop, or a run that `max_time_s` cut short of its
+    /// drive's end ([`RunSummary::cut_short`]), becomes a stopped status with the partial
+    /// trajectory.
     fn squat(
         &self,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<(Trajectory, JobStatus, Option<RunSummary>), JobError> {
         match SquatSimulation::run(&self.prosthesis, &self.settings, progress) {
             Ok(SquatRun {
-                trajectory,
+                mut trajectory,
                 summary,
-            }) => Ok((trajectory, JobStatus::Complete, Some(summary))),
+            }) => Ok(match summary.cut_short(&self.settings) {
+                // Short of what the drive asked: a stopped run, everywhere.
+                Some(problem) => {
+                    trajectory.aborted = Some(problem.clone());
+                    let status = JobStatus::Stopped {
+                        time_s: summary.simulated_time_s,
+                        flexion_deg: summary.flexion_range_deg[1],
+                        problem,
+                    };
+                    (trajectory, status, Some(summary))
+                }
+                None => (trajectory, JobStatus::Complete, Some(summary)),
+            }),
             Err(SquatError::Unhealthy {
                 time,
                 flexion_deg,

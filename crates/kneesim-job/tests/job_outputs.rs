@@ -7,7 +7,7 @@ use kneesim_design::{ProsthesisDesign, Resolution};
 use kneesim_job::{JobError, JobStatus, SquatJob};
 use kneesim_prosthesis::Prosthesis;
 use kneesim_report::ReportSummary;
-use kneesim_squat::{HealthProblem, HealthSettings, SquatSettings};
+use kneesim_squat::{Drive, HealthProblem, HealthSettings, SquatSettings};
 
 fn coarse(dir: &std::path::Path) -> Prosthesis {
     let g = ProsthesisDesign::multi_radius_primary()
@@ -26,10 +26,12 @@ fn names(dir: &std::path::Path) -> Vec<String> {
     n
 }
 
-/// The default squat cut at 0.06 s: the load ramped on and a little of the hold.
+/// A complete squat of about 0.05 s: the load ramped on (0.03 s), no hold, and the drive's
+/// 1° from 20° to its final 21° at 50 °/s.
 fn short_squat() -> SquatSettings {
     SquatSettings {
-        max_time_s: 0.06,
+        drive: Drive::controlled_to(21.0, 0.0),
+        max_time_s: 0.2,
         ..SquatSettings::default()
     }
 }
@@ -61,6 +63,7 @@ fn a_stopped_run_replaces_a_complete_one_as_a_whole() {
             ..short.health
         },
         max_time_s: 0.3,
+        drive: Drive::default(),
         ..short
     };
     let stopped = SquatJob::new(p, stopping).run(&out, &mut |_| {}).unwrap();
@@ -288,4 +291,80 @@ fn squat_setting_errors_point_into_the_users_manifest() {
             "{squat}: {msg}"
         );
     }
+}
+
+#[test]
+fn a_run_cut_short_by_max_time_is_stopped_not_complete() {
+    // A drive that needs 0.03 + 100°/50 °/s = 2.03 s with 0.1 s allowed: the run ends near
+    // 23.5° and says so; its trajectory is the partial one.
+    let tmp = tempfile::tempdir().unwrap();
+    let p = coarse(tmp.path());
+    let slow = SquatSettings {
+        drive: Drive::controlled_to(120.0, 0.0),
+        max_time_s: 0.1,
+        ..SquatSettings::default()
+    };
+    let out = tmp.path().join("slow");
+    let done = SquatJob::new(p.clone(), slow)
+        .run(&out, &mut |_| {})
+        .unwrap();
+    let JobStatus::Stopped {
+        problem,
+        flexion_deg,
+        ..
+    } = &done.status
+    else {
+        panic!("{:?}", done.status)
+    };
+    let HealthProblem::FinalFlexionNotReached {
+        final_flexion_deg,
+        max_time_s,
+        needed_s,
+        ..
+    } = problem
+    else {
+        panic!("{problem}")
+    };
+    assert_eq!((*final_flexion_deg, *max_time_s), (120.0, 0.1));
+    assert!((needed_s - 2.03).abs() < 1e-9, "{needed_s}");
+    assert!(*flexion_deg > 20.0 && *flexion_deg < 30.0, "{flexion_deg}");
+    assert!(
+        problem.to_string().contains("raise [squat] max_time_s"),
+        "{problem}"
+    );
+    let files = names(&out);
+    assert!(
+        files.iter().any(|n| n == "trajectory-partial.json"),
+        "{files:?}"
+    );
+    assert!(!files.iter().any(|n| n == "trajectory.json"), "{files:?}");
+    // Every sample is healthy: the report keeps them all.
+    assert_eq!(
+        done.trajectory.healthy_samples().len(),
+        done.trajectory.samples.len()
+    );
+
+    // The load-driven drive cut before its duration.
+    let literal = SquatSettings {
+        drive: Drive::LoadDriven {
+            duration_s: 1.0,
+            preload_n: 0.0,
+        },
+        max_time_s: 0.04,
+        ..SquatSettings::default()
+    };
+    let cut = SquatJob::new(p, literal)
+        .run(&tmp.path().join("literal"), &mut |_| {})
+        .unwrap();
+    assert!(
+        matches!(
+            &cut.status,
+            JobStatus::Stopped {
+                problem: HealthProblem::DurationNotReached { duration_s, max_time_s },
+                ..
+            } if *duration_s == 1.0 && *max_time_s == 0.04
+        ),
+        "{:?}",
+        cut.status
+    );
 }

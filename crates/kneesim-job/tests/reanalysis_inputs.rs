@@ -8,7 +8,7 @@ use std::path::Path;
 use kneesim_design::{ProsthesisDesign, Resolution};
 use kneesim_job::{JobError, JobStatus, Reanalysis, SquatJob};
 use kneesim_prosthesis::Prosthesis;
-use kneesim_squat::SquatSettings;
+use kneesim_squat::{Drive, SquatSettings};
 use kneesim_trajectory::{Trajectory, TrajectoryError};
 
 /// Every file of `dir` and its bytes.
@@ -114,8 +114,10 @@ fn bad_trajectories_are_refused_before_anything_is_rewritten() {
     g.write(tmp.path()).unwrap();
     let p = Prosthesis::load(&tmp.path().join(format!("{}.stl", g.name))).unwrap();
     let out = tmp.path().join("out");
+    // A complete squat of about 0.05 s: the load on, then 20° → 21° at once.
     let settings = SquatSettings {
-        max_time_s: 0.06,
+        drive: Drive::controlled_to(21.0, 0.0),
+        max_time_s: 0.2,
         ..SquatSettings::default()
     };
     let done = SquatJob::new(p, settings).run(&out, &mut |_| {}).unwrap();

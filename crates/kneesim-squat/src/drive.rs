@@ -59,6 +59,30 @@ impl Drive {
     /// Default cut-off of the flexion-rate filter of the derivative term (Hz).
     pub const DEFAULT_DERIVATIVE_FILTER_HZ: f64 = 20.0;
 
+    /// The default controlled descent, stopping at `final_flexion_deg` (°) after holding the
+    /// initial flexion for `settle_s` (s) once the load is on; every other field its default.
+    pub fn controlled_to(final_flexion_deg: f64, settle_s: f64) -> Self {
+        match Self::default() {
+            Drive::Controlled {
+                flexion_rate_deg_s,
+                gain_mm_per_deg,
+                integral_time_s,
+                derivative_time_s,
+                derivative_filter_hz,
+                ..
+            } => Drive::Controlled {
+                flexion_rate_deg_s,
+                final_flexion_deg,
+                settle_s,
+                gain_mm_per_deg,
+                integral_time_s,
+                derivative_time_s,
+                derivative_filter_hz,
+            },
+            load_driven => load_driven,
+        }
+    }
+
     fn default_derivative_filter_hz() -> f64 {
         Self::DEFAULT_DERIVATIVE_FILTER_HZ
     }

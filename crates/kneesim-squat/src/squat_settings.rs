@@ -55,7 +55,9 @@ pub struct SquatSettings {
     pub initial_flexion_deg: f64,
     /// Record every this many steps. (default: 1)
     pub record_every: usize,
-    /// Stop after this much simulated time whatever happens (s). (default: 10 s)
+    /// Stop after this much simulated time whatever happens (s); a run it ends before the
+    /// drive's final flexion (or the load-driven duration) is reported as stopped
+    /// ([`RunSummary::cut_short`](crate::RunSummary::cut_short)). (default: 10 s)
     pub max_time_s: f64,
     /// Rapier settings. (default: `SolverSettings::default()`)
     pub solver: SolverSettings,

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::descent::{Descent, RunCosts};
 use crate::start_state::StartState;
-use crate::{LigamentChoice, SquatError, SquatSettings, SquatWorld};
+use crate::{Drive, HealthProblem, LigamentChoice, SquatError, SquatSettings, SquatWorld};
 
 /// Progress report, passed to the caller's callback about every 0.05 s of simulated time.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,6 +64,35 @@ pub struct RunSummary {
     pub triangles: usize,
     /// Whether the drive reached its final flexion.
     pub reached_final_flexion: bool,
+}
+
+impl RunSummary {
+    /// Why the run covers less than its drive asked for, if it does: the controlled drive
+    /// short of its final flexion, or the load-driven one short of its duration, when
+    /// `settings.max_time_s` ran out (`settings` are the run's). `None` for a run that did
+    /// what its drive asked. A caller reports such a run as stopped, not complete.
+    pub fn cut_short(&self, settings: &SquatSettings) -> Option<HealthProblem> {
+        match settings.drive {
+            Drive::Controlled {
+                flexion_rate_deg_s,
+                final_flexion_deg,
+                ..
+            } => (!self.reached_final_flexion).then(|| HealthProblem::FinalFlexionNotReached {
+                flexion_deg: self.flexion_range_deg[1],
+                final_flexion_deg,
+                max_time_s: settings.max_time_s,
+                needed_s: settings.descent_start_s()
+                    + (final_flexion_deg - settings.initial_flexion_deg).max(0.0)
+                        / flexion_rate_deg_s,
+            }),
+            Drive::LoadDriven { duration_s, .. } => {
+                (settings.max_time_s < duration_s).then_some(HealthProblem::DurationNotReached {
+                    duration_s,
+                    max_time_s: settings.max_time_s,
+                })
+            }
+        }
+    }
 }
 
 /// The result of a squat: the trajectory and its summary.

@@ -96,6 +96,32 @@ pub enum HealthProblem {
         /// Work done by the load so far (J).
         work_j: f64,
     },
+    /// The controlled drive had not reached its final flexion when `max_time_s` ran out: the
+    /// run covers only part of the squat (a slow drive needs
+    /// `load_ramp_s + settle_s + (final − initial)/flexion_rate_deg_s` of simulated time).
+    #[error(
+        "max_time_s = {max_time_s} s ran out at {flexion_deg:.1}° flexion, before the drive's final {final_flexion_deg:.1}°: raise [squat] max_time_s (the drive needs {needed_s:.2} s) or lower drive.final_flexion_deg"
+    )]
+    FinalFlexionNotReached {
+        /// Flexion when the time ran out (°).
+        flexion_deg: f64,
+        /// `drive.final_flexion_deg` (°).
+        final_flexion_deg: f64,
+        /// `max_time_s` (s).
+        max_time_s: f64,
+        /// Simulated time the drive's schedule needs (s).
+        needed_s: f64,
+    },
+    /// The load-driven drive was cut short: `max_time_s` is below its `duration_s`.
+    #[error(
+        "max_time_s = {max_time_s} s ended the load-driven squat before its duration_s = {duration_s} s: raise [squat] max_time_s or lower drive.duration_s"
+    )]
+    DurationNotReached {
+        /// `drive.duration_s` (s).
+        duration_s: f64,
+        /// `max_time_s` (s).
+        max_time_s: f64,
+    },
 }
 
 /// A length given in m, shown in mm to 3 decimals, or in µm when that would read 0.000 mm

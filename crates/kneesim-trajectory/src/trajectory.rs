@@ -105,7 +105,8 @@ impl Trajectory {
     /// stopped. A stopped run's last sample is the one that failed the check; a lost contact
     /// (a condyle, the patella, both condyles) had been lost for the tolerance before that
     /// (the problem's `limit_s`, else the recorded `health.max_contact_loss_s`), and a collapse
-    /// ran through its rate window, so the run was unhealthy from then on. Peaks and summaries use only the samples before this time.
+    /// ran through its rate window, so the run was unhealthy from then on; a run cut short by
+    /// `max_time_s` was healthy throughout (infinity). Peaks and summaries use only the samples before this time.
     pub fn healthy_until_s(&self) -> Option<f64> {
         let problem = self.aborted.as_ref()?;
         let stop = self.samples.last().map_or(0.0, |s| s.time_s);
@@ -118,6 +119,9 @@ impl Trajectory {
                 .pointer("/health/max_contact_loss_s")
                 .and_then(serde_json::Value::as_f64)
                 .unwrap_or(DEFAULT_CONTACT_LOSS_S),
+            // Cut short by the time limit: every sample is healthy.
+            HealthProblem::FinalFlexionNotReached { .. }
+            | HealthProblem::DurationNotReached { .. } => return Some(f64::INFINITY),
             _ => 0.0,
         };
         Some(stop - window)
