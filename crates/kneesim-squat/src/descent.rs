@@ -79,7 +79,8 @@ impl Descent {
             quadriceps_stiffness_n_per_m: settings.quadriceps_stiffness_n_per_mm * 1e3,
             preload_n: start.preload_n,
             controller: DescentController::new(settings, alpha0, start.preload_n),
-            health: HealthMonitor::new(settings),
+            health: HealthMonitor::new(settings)
+                .with_layer_thickness(p.contact_material.thickness_m),
             gravity: if settings.gravity {
                 Vector3::new(0.0, -kneesim_prosthesis::STANDARD_GRAVITY, 0.0)
             } else {

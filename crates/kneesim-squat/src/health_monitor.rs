@@ -31,6 +31,8 @@ pub struct HealthMonitor {
     lost_since: [Option<f64>; 3],
     /// Start (time s, flexion rad) of the current flexion-rate window.
     rate_window: Option<(f64, f64)>,
+    /// Thickness of the compliant contacts' elastic layer (m; infinite: no relative limit).
+    layer_thickness_m: f64,
 }
 
 impl HealthMonitor {
@@ -41,7 +43,24 @@ impl HealthMonitor {
             loaded_after: settings.load_ramp_s,
             lost_since: [None; 3],
             rate_window: None,
+            layer_thickness_m: f64::INFINITY,
         }
+    }
+
+    /// The same monitor for compliant contacts whose elastic layer is `thickness_m` (m)
+    /// thick (`[contact] thickness_m`): their depth limit is then also
+    /// `health.max_compliant_strain` × `thickness_m`.
+    pub fn with_layer_thickness(mut self, thickness_m: f64) -> Self {
+        self.layer_thickness_m = thickness_m;
+        self
+    }
+
+    /// The compliant contacts' depth limit (m): the smaller of `health.max_compliant_depth_m`
+    /// and `health.max_compliant_strain` × the layer's thickness.
+    pub fn compliant_depth_limit_m(&self) -> f64 {
+        let h = &self.settings.health;
+        h.max_compliant_depth_m
+            .min(h.max_compliant_strain * self.layer_thickness_m)
     }
 
     /// Checks one sample; `flexion` in rad, `work` = work done by the load so far (J).
@@ -81,7 +100,7 @@ impl HealthMonitor {
 
     /// Rigid contacts (no compliant patch) may not penetrate deeper than
     /// `health.max_penetration_m`; the elastic layer of compliant contacts may not be pressed
-    /// deeper than `health.max_compliant_depth_m`.
+    /// deeper than [`compliant_depth_limit_m`](Self::compliant_depth_limit_m).
     fn check_penetration(&self, s: &Sample) -> Result<(), HealthProblem> {
         let sets = [&s.medial, &s.lateral, &s.cam_post, &s.patellofemoral];
         let deepest = |compliant: bool| {
@@ -95,7 +114,7 @@ impl HealthMonitor {
         if depth_m > limit_m {
             return Err(HealthProblem::Penetration { depth_m, limit_m });
         }
-        let (depth_m, limit_m) = (deepest(true), health.max_compliant_depth_m);
+        let (depth_m, limit_m) = (deepest(true), self.compliant_depth_limit_m());
         if depth_m > limit_m {
             return Err(HealthProblem::ElasticLayerOverloaded { depth_m, limit_m });
         }

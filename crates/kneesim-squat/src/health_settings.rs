@@ -16,6 +16,12 @@ pub struct HealthSettings {
     /// element (m): beyond half the default 5 mm layer the foundation law no longer describes
     /// the material (its pressure there is hundreds of MPa, far beyond UHMWPE's yield). (default: 2.5e-3 m)
     pub max_compliant_depth_m: f64,
+    /// Largest compression of the elastic layer relative to its thickness, `δ/h`: the
+    /// effective depth limit is the smaller of this times `[contact] thickness_m` and
+    /// `max_compliant_depth_m`, so a thin layer is not pressed through (a linear law has no
+    /// bound at `δ = h`, the nonlinear one turns to its tangent at 0.9·h). The default equals
+    /// the absolute limit on the default 5 mm layer. (default: 0.5)
+    pub max_compliant_strain: f64,
     /// A condyle (or the patella) may carry no load for at most this long (s) once the load
     /// is on. (default: 0.05 s)
     pub max_contact_loss_s: f64,
@@ -34,6 +40,7 @@ impl Default for HealthSettings {
         Self {
             max_penetration_m: 5e-4,
             max_compliant_depth_m: 2.5e-3,
+            max_compliant_strain: 0.5,
             max_contact_loss_s: 0.05,
             max_patella_offset_m: 0.015,
             max_kinetic_to_work: 0.5,
@@ -53,6 +60,12 @@ impl HealthSettings {
                 h.max_compliant_depth_m,
                 0.0,
                 0.1,
+            ),
+            (
+                "health.max_compliant_strain",
+                h.max_compliant_strain,
+                0.0,
+                0.9,
             ),
             ("health.max_contact_loss_s", h.max_contact_loss_s, 0.0, 1e4),
             (

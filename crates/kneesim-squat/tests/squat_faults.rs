@@ -328,6 +328,37 @@ fn a_nan_femur_mass_freezes_the_femur_and_is_reported_as_leaving_the_tibia() {
 }
 
 #[test]
+fn a_soft_thin_layer_is_not_pressed_through() {
+    // E = 1 MPa on a 1 mm layer (a careless [contact] table): the body weight presses it
+    // millimetres deep. The depth limit is relative to the layer: half its thickness, 0.5 mm,
+    // not the absolute 2.5 mm that the default 5 mm layer gives.
+    let mut p = coarse();
+    p.contact_material.elastic_modulus_pa = 1e6;
+    p.contact_material.thickness_m = 1e-3;
+    let d = SquatSettings::default();
+    let s = SquatSettings {
+        contact: ContactModel::ElasticFoundation,
+        max_time_s: 0.3,
+        ..d
+    };
+    let stop = stopped(&p, &s);
+    let HealthProblem::ElasticLayerOverloaded { depth_m, limit_m } = stop.problem else {
+        panic!("{}", stop.message)
+    };
+    assert_eq!(limit_m, d.health.max_compliant_strain * 1e-3);
+    assert!(limit_m < d.health.max_compliant_depth_m);
+    assert!(depth_m > limit_m && depth_m < 1e-3, "{depth_m} m");
+    assert!(stop.message.contains("thickness_m"), "{}", stop.message);
+    // On the default layer the relative limit is the absolute one.
+    let monitor = HealthMonitor::new(&d).with_layer_thickness(5e-3);
+    assert_eq!(
+        monitor.compliant_depth_limit_m(),
+        d.health.max_compliant_depth_m
+    );
+    assert_eq!(HealthMonitor::new(&d).compliant_depth_limit_m(), 2.5e-3);
+}
+
+#[test]
 fn a_non_finite_state_is_caught_before_anything_else() {
     // rapier does not produce NaN from these inputs (see the test above), so a NaN is put into
     // a recorded sample and handed to the monitor the simulation uses.

@@ -41,7 +41,8 @@ pub enum HealthProblem {
     ElasticLayerOverloaded {
         /// Deepest compression of the layer in the sample (m).
         depth_m: f64,
-        /// `health.max_compliant_depth_m` (m).
+        /// The limit: the smaller of `health.max_compliant_depth_m` and
+        /// `health.max_compliant_strain` × the layer's thickness (m).
         limit_m: f64,
     },
     /// Neither condyle carried load for longer than the tolerated contact loss.
