@@ -54,19 +54,31 @@ impl ContactMaterial {
         self.confined_modulus_pa() / self.thickness_m
     }
 
-    /// Why the material is not physical, if it is not: `E` > 0, 0 ≤ ν < 0.5, `h` > 0, all
-    /// finite.
+    /// The range of Young's modulus accepted (Pa): from soft cartilage-like layers (articular
+    /// cartilage is 5–15 MPa) to above any implant material (CoCr ≈ 230 GPa; diamond 1.2 TPa).
+    pub const ELASTIC_MODULUS_RANGE_PA: (f64, f64) = (1e5, 1.5e12);
+
+    /// The largest Poisson's ratio accepted: the confined modulus grows as `1/(1 − 2ν)`, 26×
+    /// `E` at 0.49 and 250 000× at 0.499999, where a layer is a rigid body the solver cannot
+    /// step (forces of hundreds of body weights before any check stops it).
+    pub const MAX_POISSONS_RATIO: f64 = 0.49;
+
+    /// Why the material is not physical, if it is not: `E` in
+    /// [`ELASTIC_MODULUS_RANGE_PA`](Self::ELASTIC_MODULUS_RANGE_PA), 0 ≤ ν ≤
+    /// [`MAX_POISSONS_RATIO`](Self::MAX_POISSONS_RATIO), 0 < `h` < 0.1 m, all finite.
     pub fn problem(&self) -> Option<String> {
         let e = self.elastic_modulus_pa;
         let nu = self.poissons_ratio;
         let h = self.thickness_m;
-        if !(e.is_finite() && e > 0.0) {
+        let (e_min, e_max) = Self::ELASTIC_MODULUS_RANGE_PA;
+        if !(e.is_finite() && (e_min..=e_max).contains(&e)) {
             Some(format!(
-                "[contact] elastic_modulus_pa must be a positive number of pascals (UHMWPE: 463.0e6), got {e}"
+                "[contact] elastic_modulus_pa must be a Young's modulus in pascals from {e_min:e} to {e_max:e} (UHMWPE: 463.0e6), got {e}"
             ))
-        } else if !(nu.is_finite() && (0.0..0.5).contains(&nu)) {
+        } else if !(nu.is_finite() && (0.0..=Self::MAX_POISSONS_RATIO).contains(&nu)) {
             Some(format!(
-                "[contact] poissons_ratio must be in [0, 0.5) (UHMWPE: 0.46), got {nu}"
+                "[contact] poissons_ratio must be in [0, {}] (UHMWPE: 0.46), got {nu}",
+                Self::MAX_POISSONS_RATIO
             ))
         } else if !(h.is_finite() && h > 0.0 && h < 0.1) {
             Some(format!(
@@ -108,6 +120,20 @@ mod tests {
                 .unwrap()
                 .contains("elastic_modulus_pa")
         );
+        // Beyond any material, and a practically incompressible layer (issue 25: they ran
+        // with peak forces of 299 and 118 BW before a check stopped them).
+        assert!(
+            bad(|m| m.elastic_modulus_pa = 1e13)
+                .unwrap()
+                .contains("elastic_modulus_pa")
+        );
+        assert!(
+            bad(|m| m.poissons_ratio = 0.499_999)
+                .unwrap()
+                .contains("poissons_ratio")
+        );
+        assert!(bad(|m| m.poissons_ratio = 0.49).is_none());
+        assert!(bad(|m| m.elastic_modulus_pa = 1e6).is_none());
         assert!(
             bad(|m| m.thickness_m = f64::NAN)
                 .unwrap()
