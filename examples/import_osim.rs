@@ -30,7 +30,8 @@ fn main() -> std::process::ExitCode {
     match run(&args) {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("import_osim: {e:#}");
+            // `{e}`, not `{e:#}`: every OsimError message quotes its cause already.
+            eprintln!("import_osim: {e}");
             std::process::ExitCode::FAILURE
         }
     }

@@ -26,6 +26,9 @@ pub struct ImportedMesh {
     pub body_path: String,
     /// The `Smith2018ContactMesh`'s name.
     pub mesh: String,
+    /// The `Smith2018ContactMesh`'s absolute component path
+    /// (`/contactgeometryset/tibia_insert`).
+    pub mesh_path: String,
     /// The mesh file, resolved as OpenSim does (beside the model, or in its `Geometry/`);
     /// where it is in neither, the path in `Geometry/` (or beside the model when there is no
     /// `Geometry/`) that the manifest names.
@@ -116,6 +119,22 @@ pub(crate) fn comment_safe(text: &str) -> String {
     out
 }
 
+/// Whether two paths are one file: the same device and inode (links and hard links
+/// included) on Unix, the same canonical path elsewhere.
+fn same_file(a: &Path, b: &Path) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if let (Ok(x), Ok(y)) = (std::fs::metadata(a), std::fs::metadata(b)) {
+            return x.dev() == y.dev() && x.ino() == y.ino();
+        }
+    }
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => a == b,
+    }
+}
+
 /// The signed coordinate axis nearest `v`.
 fn snap(v: Vector3<f64>) -> Vector3<f64> {
     let i = v.iamax();
@@ -185,6 +204,16 @@ fn relative(from: &Path, to: &Path) -> PathBuf {
     out
 }
 
+/// Longest chain of `PhysicalOffsetFrame`s between a frame and its body, and of joints
+/// between a body and ground, that the import follows: 64. OpenSim models use one or two
+/// offset frames per socket and a dozen joints from ground to a foot.
+pub const MAX_OFFSET_CHAIN: usize = 64;
+
+/// Farthest a contact mesh may be placed from the model's ground origin (m): 100. Models
+/// stand at their ground's origin (a knee is about 0.5 m from it); a knee farther away is a
+/// model in the wrong unit or a corrupt coordinate, and the manifest would fail at the squat.
+pub const MAX_PLACEMENT_M: f64 = 100.0;
+
 /// Poses frames of a model at its coordinates' default values.
 pub(crate) struct Poser<'a> {
     pub(crate) model: &'a OsimModel,
@@ -199,50 +228,98 @@ impl Poser<'_> {
         }
     }
 
-    /// The body (or ground) a frame is fixed to, and the frame's pose in it.
-    pub(crate) fn on_body(
-        &self,
-        frame: &str,
-        depth: usize,
-    ) -> Result<(String, Isometry3<f64>), OsimError> {
-        if depth > 64 {
-            return Err(self.err(format!("{frame}: offset frames form a cycle")));
-        }
-        match self.model.frames.get(frame) {
-            Some(FrameKind::Ground | FrameKind::Body) => {
-                Ok((frame.to_string(), Isometry3::identity()))
+    /// The body (or ground) a frame is fixed to, and the frame's pose in it, through any
+    /// chain of offset frames: a frame met twice is [`OsimError::FrameCycle`], a chain longer
+    /// than [`MAX_OFFSET_CHAIN`] without a cycle [`OsimError::FrameChainTooDeep`] (the walk
+    /// goes on past the limit only to tell the two apart; each frame is visited once).
+    pub(crate) fn on_body(&self, frame: &str) -> Result<(String, Isometry3<f64>), OsimError> {
+        let mut chain: Vec<&str> = Vec::new();
+        let mut index: HashMap<&str, usize> = HashMap::new();
+        let mut pose = Isometry3::identity();
+        let mut current = frame;
+        loop {
+            match self.model.frames.get(current) {
+                Some(FrameKind::Ground | FrameKind::Body) => {
+                    if chain.len() > MAX_OFFSET_CHAIN {
+                        return Err(OsimError::FrameChainTooDeep {
+                            path: self.model.path.clone(),
+                            frame: frame.to_string(),
+                            body: current.to_string(),
+                            depth: chain.len(),
+                            limit: MAX_OFFSET_CHAIN,
+                        });
+                    }
+                    return Ok((current.to_string(), pose));
+                }
+                Some(FrameKind::Offset { parent, offset }) => {
+                    if let Some(&i) = index.get(current) {
+                        let mut frames: Vec<String> =
+                            chain[i..].iter().map(|c| c.to_string()).collect();
+                        frames.push(current.to_string());
+                        return Err(OsimError::FrameCycle {
+                            path: self.model.path.clone(),
+                            frames,
+                        });
+                    }
+                    index.insert(current, chain.len());
+                    chain.push(current);
+                    pose = offset * pose;
+                    current = parent;
+                }
+                None => {
+                    return Err(self.err(format!(
+                        "the frame `{current}` a socket names is not in the model (no ground, body or PhysicalOffsetFrame at that path)"
+                    )));
+                }
             }
-            Some(FrameKind::Offset { parent, offset }) => {
-                let (body, pose) = self.on_body(parent, depth + 1)?;
-                Ok((body, pose * offset))
-            }
-            None => Err(self.err(format!(
-                "the frame `{frame}` a socket names is not in the model (no ground, body or PhysicalOffsetFrame at that path)"
-            ))),
         }
     }
 
-    /// Ground pose of a frame at the default coordinates.
-    pub(crate) fn pose(&self, frame: &str, depth: usize) -> Result<Isometry3<f64>, OsimError> {
-        if depth > 64 {
-            return Err(self.err(format!("{frame}: the joint tree has a loop")));
+    /// Ground pose of a frame at the default coordinates: up the joint tree from the frame's
+    /// body to ground, through at most [`MAX_OFFSET_CHAIN`] joints.
+    pub(crate) fn pose(&self, frame: &str) -> Result<Isometry3<f64>, OsimError> {
+        let mut bodies: Vec<String> = Vec::new();
+        let mut pose = Isometry3::identity();
+        let mut current = frame.to_string();
+        loop {
+            let (body, in_body) = self.on_body(&current)?;
+            pose = in_body * pose;
+            if body == "/ground" {
+                return Ok(pose);
+            }
+            if let Some(i) = bodies.iter().position(|b| *b == body) {
+                let mut cycle = bodies[i..].to_vec();
+                cycle.push(body);
+                return Err(OsimError::JointTree {
+                    path: self.model.path.clone(),
+                    message: format!(
+                        "the joints form a loop: each of the bodies {} is the child of a joint whose parent is on the next, so `{frame}` never reaches /ground: make one of those joints' parent a body on the way to /ground",
+                        cycle.join(" → ")
+                    ),
+                });
+            }
+            bodies.push(body.clone());
+            if bodies.len() > MAX_OFFSET_CHAIN {
+                return Err(OsimError::JointTree {
+                    path: self.model.path.clone(),
+                    message: format!(
+                        "`{frame}` is more than {MAX_OFFSET_CHAIN} joints from /ground (the import's limit; a leg has a dozen), or on a loop of joints longer than that (from `{}`): shorten the chain of joints",
+                        bodies[0]
+                    ),
+                });
+            }
+            let joint = self.joint_of(&body)?;
+            let (_, child_in_body) = self.on_body(&joint.child_frame)?;
+            pose = joint.transform.pose(&self.defaults) * child_in_body.inverse() * pose;
+            current = joint.parent_frame.clone();
         }
-        let (body, in_body) = self.on_body(frame, 0)?;
-        if body == "/ground" {
-            return Ok(in_body);
-        }
-        let joint = self.joint_of(&body)?;
-        let (_, child_in_body) = self.on_body(&joint.child_frame, 0)?;
-        let parent = self.pose(&joint.parent_frame, depth + 1)?;
-        let x_pc = joint.transform.pose(&self.defaults);
-        Ok(parent * x_pc * child_in_body.inverse() * in_body)
     }
 
     /// The joint whose child frame is on `body`.
     fn joint_of(&self, body: &str) -> Result<&Joint, OsimError> {
         let mut found = None;
         for j in &self.model.joints {
-            if self.on_body(&j.child_frame, 0)?.0 == body {
+            if self.on_body(&j.child_frame)?.0 == body {
                 found = Some(j);
                 break;
             }
@@ -269,12 +346,14 @@ impl KneeImport {
             .flat_map(|j| j.coordinates.iter().cloned())
             .collect();
         let poser = Poser { model, defaults };
+        Self::check_joint_values(&poser)?;
         let mut notes = Vec::new();
         let femur = Self::body_mesh(&poser, "femur")?
             .ok_or_else(|| poser.err(Self::missing("femur", model)))?;
         let tibia = Self::body_mesh(&poser, "tibia")?
             .ok_or_else(|| poser.err(Self::missing("tibia", model)))?;
         let patella = Self::body_mesh(&poser, "patella")?;
+        Self::check_distinct_files(&poser, [Some(&femur), Some(&tibia), patella.as_ref()])?;
         let side = Self::side(model, &femur.body).ok_or_else(|| {
             poser.err(format!(
                 "cannot tell the side from the body `{}` or the model `{}`: name them …_r or …_l",
@@ -290,6 +369,13 @@ impl KneeImport {
         ));
         let frame = Self::frame(&poser, &femur, &tibia, patella.as_ref(), &mut notes)?;
         let contact = tibia.material;
+        if let Some(problem) = contact.problem() {
+            return Err(OsimError::InvalidMaterial {
+                path: model.path.clone(),
+                mesh: tibia.mesh_path.clone(),
+                problem,
+            });
+        }
         notes.push(format!(
             "[contact] from the tibial mesh `{}` (E {:.0} MPa, ν {}, {} mm)",
             tibia.mesh,
@@ -313,7 +399,7 @@ impl KneeImport {
         .collect();
         let ligaments = LigamentImport::new(&poser, bodies);
         Self::ligament_notes(&ligaments, model.ligaments.len(), &mut notes);
-        Ok(Self {
+        let knee = Self {
             source: model.path.clone(),
             model: model.name.clone(),
             side,
@@ -324,7 +410,9 @@ impl KneeImport {
             contact,
             ligaments,
             notes: notes.iter().map(|n| comment_safe(n)).collect(),
-        })
+        };
+        knee.check_manifest_numbers()?;
+        Ok(knee)
     }
 
     /// A note for each mesh whose file is missing.
@@ -383,7 +471,7 @@ impl KneeImport {
         let model = poser.model;
         let mut candidates: Vec<(&ContactMesh, String)> = Vec::new();
         for m in &model.contact_meshes {
-            let (body, _) = poser.on_body(&m.frame, 0)?;
+            let (body, _) = poser.on_body(&m.frame)?;
             let name = body
                 .rsplit('/')
                 .next()
@@ -409,16 +497,25 @@ impl KneeImport {
         }
         let dir = model.path.parent().unwrap_or(Path::new("."));
         let geometry = dir.join("Geometry");
-        let found = [dir.join(&mesh.mesh_file), geometry.join(&mesh.mesh_file)]
-            .into_iter()
-            .find(|p| p.is_file());
-        let placement = poser.pose(&mesh.frame, 0)? * mesh.offset;
-        let in_body = poser.on_body(&mesh.frame, 0)?.1 * mesh.offset;
+        let candidates = [dir.join(&mesh.mesh_file), geometry.join(&mesh.mesh_file)];
+        // A regular file where OpenSim looks; else anything there (a FIFO, a device, a
+        // directory), which the STL reader refuses by what it is, not as "missing".
+        let found = candidates
+            .iter()
+            .find(|p| p.is_file())
+            .or_else(|| candidates.iter().find(|p| std::fs::metadata(p).is_ok()))
+            .cloned();
+        let placement = poser.pose(&mesh.frame)? * mesh.offset;
+        Self::check_placement(poser, mesh, &placement)?;
+        let in_body = poser.on_body(&mesh.frame)?.1 * mesh.offset;
         let file_found = found.is_some();
         let (file, centre) = match found {
             Some(file) => {
-                let stl =
-                    read_stl_file(&file).map_err(|e| poser.err(format!("{}: {e}", mesh.path)))?;
+                let stl = read_stl_file(&file).map_err(|error| OsimError::Mesh {
+                    path: model.path.clone(),
+                    mesh: mesh.path.clone(),
+                    error,
+                })?;
                 let mut merged = stl.merged_mesh();
                 merged.transform(&placement);
                 let centre = merged.aabb().map(|b| b.center()).ok_or_else(|| {
@@ -443,6 +540,7 @@ impl KneeImport {
         Ok(Some(ImportedMesh {
             body: body.rsplit('/').next().unwrap_or_default().to_string(),
             mesh: mesh.name.clone(),
+            mesh_path: mesh.path.clone(),
             file_found,
             file,
             body_path: body,
@@ -455,6 +553,123 @@ impl KneeImport {
             },
             centre,
         }))
+    }
+
+    /// Refuses a mesh placement that is not finite or farther than [`MAX_PLACEMENT_M`] from
+    /// the ground's origin, naming the mesh and its frame.
+    fn check_placement(
+        poser: &Poser,
+        mesh: &ContactMesh,
+        placement: &Isometry3<f64>,
+    ) -> Result<(), OsimError> {
+        let t = placement.translation.vector;
+        let finite = t.iter().all(|v| v.is_finite())
+            && placement.rotation.coords.iter().all(|v| v.is_finite());
+        if finite && t.norm() <= MAX_PLACEMENT_M {
+            return Ok(());
+        }
+        Err(OsimError::InvalidNumber {
+            path: poser.model.path.clone(),
+            element: format!(
+                "{} (on {}), placed at the coordinates' defaults,",
+                mesh.path, mesh.frame
+            ),
+            value: format!("translation [{}, {}, {}] m", t.x, t.y, t.z),
+            reason: format!(
+                "not within {MAX_PLACEMENT_M} m of the ground's origin: check the <default_value>s of the coordinates and the translations of the joints and frames above it (in metres)"
+            ),
+        })
+    }
+
+    /// Refuses a joint whose `TransformAxis` function is not finite (or beyond
+    /// [`MAX_NUMBER_MAGNITUDE`](crate::MAX_NUMBER_MAGNITUDE)) at its coordinate's default
+    /// value, or has no finite slope there, naming the joint, the axis and the value.
+    fn check_joint_values(poser: &Poser) -> Result<(), OsimError> {
+        for j in &poser.model.joints {
+            let axes = j
+                .transform
+                .rotations
+                .iter()
+                .chain(&j.transform.translations);
+            for a in axes {
+                let q = a
+                    .coordinate
+                    .as_ref()
+                    .and_then(|c| poser.defaults.get(c))
+                    .copied()
+                    .unwrap_or(0.0);
+                let (v, slope) = (a.function.value(q), a.function.slope(q));
+                let ok = |x: f64| x.is_finite() && x.abs() <= crate::MAX_NUMBER_MAGNITUDE;
+                if !(ok(v) && slope.is_finite()) {
+                    return Err(OsimError::InvalidNumber {
+                        path: poser.model.path.clone(),
+                        element: format!(
+                            "joint `{}` TransformAxis {} at {} = {q}",
+                            j.name,
+                            a.name,
+                            a.coordinate.as_deref().unwrap_or("(no coordinate) 0")
+                        ),
+                        value: format!("{v} (slope {slope})"),
+                        reason: format!(
+                            "its function's value must be finite and at most {:e} in magnitude at the coordinate's default: check the function's numbers and the coordinate's <default_value>",
+                            crate::MAX_NUMBER_MAGNITUDE
+                        ),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Refuses two of the knee's meshes that are one file (the same path, a link to it, or a
+    /// hard link): the femur's STL given as the tibia's.
+    fn check_distinct_files(
+        poser: &Poser,
+        meshes: [Option<&ImportedMesh>; 3],
+    ) -> Result<(), OsimError> {
+        let found: Vec<&ImportedMesh> = meshes
+            .into_iter()
+            .flatten()
+            .filter(|m| m.file_found)
+            .collect();
+        for (i, a) in found.iter().enumerate() {
+            for b in &found[i + 1..] {
+                if same_file(&a.file, &b.file) {
+                    return Err(OsimError::SameMeshFile {
+                        path: poser.model.path.clone(),
+                        first: format!("`{}` of `{}`", a.mesh, a.body),
+                        second: format!("`{}` of `{}`", b.mesh, b.body),
+                        file: b.file.clone(),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Refuses a manifest with a number that is not finite: a last check that nothing the
+    /// model gave reaches the file as NaN or infinity, naming the manifest key.
+    fn check_manifest_numbers(&self) -> Result<(), OsimError> {
+        fn walk(v: &toml::Value, key: &str) -> Option<(String, f64)> {
+            match v {
+                toml::Value::Float(f) if !f.is_finite() => Some((key.to_string(), *f)),
+                toml::Value::Array(a) => a.iter().find_map(|x| walk(x, key)),
+                toml::Value::Table(t) => t.iter().find_map(|(k, x)| walk(x, &format!("{key}.{k}"))),
+                _ => None,
+            }
+        }
+        let Ok(value) = toml::Value::try_from(self.manifest(Path::new("."))) else {
+            return Ok(());
+        };
+        match walk(&value, "manifest") {
+            Some((key, v)) => Err(OsimError::InvalidNumber {
+                path: self.source.clone(),
+                element: format!("`{key}` of the manifest it would write"),
+                value: v.to_string(),
+                reason: "not finite: check the model's numbers behind it".into(),
+            }),
+            None => Ok(()),
+        }
     }
 
     fn side(model: &OsimModel, body: &str) -> Option<Side> {
@@ -531,7 +746,7 @@ impl KneeImport {
                     knee.name
                 ))
             })?;
-        let parent = poser.pose(&knee.parent_frame, 0)?;
+        let parent = poser.pose(&knee.parent_frame)?;
         let flexion_g = parent.rotation * axis_p;
         let medio_lateral = snap(flexion_g);
         if medio_lateral.dot(superior) != 0.0 {
@@ -625,7 +840,7 @@ impl KneeImport {
     ) -> Result<(&'m Joint, bool), OsimError> {
         let name = |frame: &str| -> Result<String, OsimError> {
             Ok(poser
-                .on_body(frame, 0)?
+                .on_body(frame)?
                 .0
                 .rsplit('/')
                 .next()

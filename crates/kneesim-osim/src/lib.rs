@@ -27,10 +27,12 @@ mod osim_model;
 mod spatial_transform;
 mod transform_function;
 
-pub use knee_import::{ImportedMesh, KneeImport};
+pub use knee_import::{ImportedMesh, KneeImport, MAX_OFFSET_CHAIN, MAX_PLACEMENT_M};
 pub use ligament_import::{LigamentImport, SkippedBundle, bundle_group};
 pub use osim_error::OsimError;
 pub use osim_ligament::{OsimLigament, OsimPathPoint, OsimPathWrap, OsimWrapObject};
-pub use osim_model::{ContactMesh, FrameKind, Joint, OsimModel};
+pub use osim_model::{
+    ContactMesh, FrameKind, Joint, MAX_NUMBER_MAGNITUDE, MAX_OSIM_BYTES, MAX_XML_DEPTH, OsimModel,
+};
 pub use spatial_transform::{SpatialTransform, TransformAxis};
 pub use transform_function::TransformFunction;

@@ -112,10 +112,7 @@ fn is_rigid(joint: &Joint) -> bool {
 
 /// The message of a model error without the file name (the notes name the file once).
 fn message(e: OsimError) -> String {
-    match e {
-        OsimError::Model { message, .. } => message,
-        other => other.to_string(),
-    }
+    e.detail()
 }
 
 /// The last segment of a component path.
@@ -175,8 +172,8 @@ impl LigamentImport {
             .iter()
             .filter(|j| is_rigid(j))
             .filter_map(|j| {
-                let p = poser.on_body(&j.parent_frame, 0).ok()?.0;
-                let c = poser.on_body(&j.child_frame, 0).ok()?.0;
+                let p = poser.on_body(&j.parent_frame).ok()?.0;
+                let c = poser.on_body(&j.child_frame).ok()?.0;
                 (p != "/ground" && c != "/ground").then_some((p, c))
             })
             .collect()
@@ -209,7 +206,7 @@ impl Reader<'_, '_> {
         frame: &str,
         local: Isometry3<f64>,
     ) -> Result<(KneeBody, Isometry3<f64>), String> {
-        let (body, in_body) = self.poser.on_body(frame, 0).map_err(message)?;
+        let (body, in_body) = self.poser.on_body(frame).map_err(message)?;
         let Some(knee) = self.bodies.iter().find(|b| b.attached.contains(&body)) else {
             return Err(self.not_on_the_knee(&body));
         };
@@ -217,7 +214,7 @@ impl Reader<'_, '_> {
             // On the mesh's own body: through the body's frames, free of the pose.
             return Ok((knee.knee_body, knee.in_body.inverse() * in_body * local));
         }
-        let ground = self.poser.pose(frame, 0).map_err(message)? * local;
+        let ground = self.poser.pose(frame).map_err(message)? * local;
         Ok((knee.knee_body, knee.placement.inverse() * ground))
     }
 

@@ -142,7 +142,7 @@ impl ModelParser<'_> {
         let frame = text(p, "socket_parent_frame")
             .map(|s| resolve(&component_path(p), s))
             .ok_or_else(|| self.err(format!("{here}: no <socket_parent_frame>")))?;
-        let location = self.vec3(text(p, "location"), &here, [0.0; 3])?;
+        let location = self.vec3(text(p, "location"), &format!("{here} <location>"), [0.0; 3])?;
         Ok(OsimPathPoint {
             name,
             kind: p.tag_name().name().to_string(),
@@ -170,8 +170,16 @@ impl ModelParser<'_> {
         Ok(OsimWrapObject {
             kind: n.tag_name().name().to_string(),
             active: text(n, "active").is_none_or(|s| s.eq_ignore_ascii_case("true")),
-            translation_m: self.vec3(text(n, "translation"), &here, [0.0; 3])?,
-            xyz_body_rotation_rad: self.vec3(text(n, "xyz_body_rotation"), &here, [0.0; 3])?,
+            translation_m: self.vec3(
+                text(n, "translation"),
+                &format!("{here} <translation>"),
+                [0.0; 3],
+            )?,
+            xyz_body_rotation_rad: self.vec3(
+                text(n, "xyz_body_rotation"),
+                &format!("{here} <xyz_body_rotation>"),
+                [0.0; 3],
+            )?,
             radius_m: radius,
             dimensions_m: dimensions,
             quadrant: text(n, "quadrant").unwrap_or("all").to_string(),

@@ -132,26 +132,104 @@ pub(crate) fn resolve(owner: &str, socket: &str) -> String {
     format!("/{}", parts.join("/"))
 }
 
+/// Largest model file [`OsimModel::read`] reads (bytes): 64 MiB. OpenSim-JAM's full-body
+/// lenhart2015 model with every ligament bundle is about 1 MB; parsing takes roughly 17 bytes
+/// of memory per byte of XML, so the limit keeps a model's tree near 1 GB.
+pub const MAX_OSIM_BYTES: u64 = 64 * 1024 * 1024;
+
+/// Deepest element nesting the import reads (the document's root element is at depth 1).
+/// OpenSim models nest about 15 deep (`OpenSimDocument/Model/JointSet/objects/CustomJoint/
+/// SpatialTransform/TransformAxis/MultiplierFunction/function/SimmSpline/x` is 11); the limit
+/// leaves room for a few nested `MultiplierFunction`s (two levels each) and keeps both the
+/// recursion of nested functions and the component paths of every element short, so reading
+/// takes time linear in the file's size.
+pub const MAX_XML_DEPTH: usize = 100;
+
+/// Largest magnitude of a number the import accepts from a model: 1e12. Everything in an
+/// OpenSim model is SI — lengths in metres, angles in radians, moduli in pascals (the stiffest
+/// implant metal, CoCr, is 2.3e11 Pa), stiffnesses in newtons — so a larger number (1e308) is
+/// a corrupt or hostile file, not a knee.
+pub const MAX_NUMBER_MAGNITUDE: f64 = 1e12;
+
+/// The line (1-based) of a node.
+pub(crate) fn line_of(n: roxmltree::Node) -> u32 {
+    n.document().text_pos_at(n.range().start).row
+}
+
+/// Line and column (1-based; the column in bytes) of byte offset `at` of `bytes`.
+fn line_and_column(bytes: &[u8], at: usize) -> (usize, usize) {
+    let before = &bytes[..at.min(bytes.len())];
+    let line = 1 + before.iter().filter(|&&b| b == b'\n').count();
+    let column = 1 + before.iter().rev().take_while(|&&b| b != b'\n').count();
+    (line, column)
+}
+
 impl OsimModel {
-    /// Reads and parses a `.osim` file.
+    /// Reads and parses a `.osim` file of at most [`MAX_OSIM_BYTES`] ([`Self::read_with_limit`]).
+    ///
+    /// # Errors
+    /// As [`Self::read_with_limit`].
     pub fn read(path: &Path) -> Result<Self, OsimError> {
-        let text = std::fs::read_to_string(path).map_err(|e| OsimError::Io {
-            path: path.to_path_buf(),
-            action: "cannot read",
-            source: e,
+        Self::read_with_limit(path, MAX_OSIM_BYTES)
+    }
+
+    /// Reads and parses a `.osim` file of at most `max_bytes`. The path (links followed)
+    /// must be a regular file: a FIFO, device (a link to `/dev/zero`), socket or directory is
+    /// refused from its metadata before it is opened, and a file that grows past the limit
+    /// while it is read is refused too ([`kneesim_io::read_regular_file`], as for STL files
+    /// and manifests).
+    ///
+    /// # Errors
+    /// [`OsimError::NotARegularFile`], [`OsimError::TooLarge`], [`OsimError::Io`],
+    /// [`OsimError::NotUtf8`] (with the first bad byte's line and column), otherwise as
+    /// [`Self::parse`].
+    pub fn read_with_limit(path: &Path, max_bytes: u64) -> Result<Self, OsimError> {
+        let bytes = kneesim_io::read_regular_file(path, max_bytes).map_err(|r| {
+            let path = path.to_path_buf();
+            match r {
+                kneesim_io::ReadRefusal::NotARegularFile(kind) => {
+                    OsimError::NotARegularFile { path, kind }
+                }
+                kneesim_io::ReadRefusal::TooLarge(bytes, limit) => {
+                    OsimError::TooLarge { path, bytes, limit }
+                }
+                kneesim_io::ReadRefusal::Io(source) => OsimError::Io {
+                    path,
+                    action: "cannot read",
+                    source,
+                },
+            }
+        })?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            let byte = e.utf8_error().valid_up_to();
+            let (line, column) = line_and_column(e.as_bytes(), byte);
+            OsimError::NotUtf8 {
+                path: path.to_path_buf(),
+                byte,
+                line,
+                column,
+            }
         })?;
         Self::parse(&text, path)
     }
 
     /// Parses the XML text of a model; `path` names the file in errors.
     ///
-    /// Stages: the XML is parsed, the `<Model>` found, and every element below it read by
+    /// Stages: the XML is parsed, its nesting checked against [`MAX_XML_DEPTH`] (one pass
+    /// over the tree), the `<Model>` found, and every element below it read by
     /// [`ModelParser::element`] in document order.
+    ///
+    /// # Errors
+    /// [`OsimError::Xml`], [`OsimError::TooDeep`], and an error naming the element for
+    /// every number that is not finite or beyond [`MAX_NUMBER_MAGNITUDE`]
+    /// ([`OsimError::InvalidNumber`]), every function with unequal or unordered points,
+    /// every repeated component and every element the import needs but cannot read.
     pub fn parse(xml: &str, path: &Path) -> Result<Self, OsimError> {
         let doc = roxmltree::Document::parse(xml).map_err(|e| OsimError::Xml {
             path: path.to_path_buf(),
             source: e,
         })?;
+        Self::check_depth(&doc, path)?;
         let mut parser = ModelParser {
             path,
             model: Self {
@@ -181,51 +259,33 @@ impl OsimModel {
         Ok(parser.model)
     }
 
-    /// One OpenSim function element; `None` for an element that is not a known function.
-    fn function(
-        f: roxmltree::Node,
-        nums: &dyn Fn(&str) -> Result<Vec<f64>, OsimError>,
-    ) -> Result<Option<TransformFunction>, OsimError> {
-        let list = |tag: &str| nums(text(f, tag).unwrap_or(""));
-        Ok(Some(match f.tag_name().name() {
-            "LinearFunction" => {
-                let c = list("coefficients")?;
-                TransformFunction::Linear {
-                    slope: c.first().copied().unwrap_or(1.0),
-                    intercept: c.get(1).copied().unwrap_or(0.0),
-                }
+    /// Refuses a document nested deeper than [`MAX_XML_DEPTH`]: one walk over the tree in
+    /// document order, each element's depth one more than its parent's (looked up by node
+    /// id, so the walk is linear however deep the tree).
+    fn check_depth(doc: &roxmltree::Document, path: &Path) -> Result<(), OsimError> {
+        let mut depth: Vec<u32> = Vec::new();
+        for n in doc.descendants() {
+            let id = n.id().get_usize();
+            let here = n
+                .parent()
+                .and_then(|p| depth.get(p.id().get_usize()).copied())
+                .unwrap_or(0)
+                + u32::from(n.is_element());
+            if depth.len() <= id {
+                depth.resize(id + 1, 0);
             }
-            "Constant" => {
-                TransformFunction::Constant(list("value")?.first().copied().unwrap_or(0.0))
+            depth[id] = here;
+            if here as usize > MAX_XML_DEPTH {
+                return Err(OsimError::TooDeep {
+                    path: path.to_path_buf(),
+                    element: n.tag_name().name().to_string(),
+                    line: line_of(n),
+                    depth: here as usize,
+                    limit: MAX_XML_DEPTH,
+                });
             }
-            "PiecewiseLinearFunction" => TransformFunction::PiecewiseLinear {
-                x: list("x")?,
-                y: list("y")?,
-            },
-            "SimmSpline" | "NaturalCubicSpline" => TransformFunction::NaturalCubic {
-                x: list("x")?,
-                y: list("y")?,
-            },
-            "PolynomialFunction" => TransformFunction::Polynomial(list("coefficients")?),
-            "MultiplierFunction" => {
-                let scale = list("scale")?.first().copied().unwrap_or(1.0);
-                let inner = child(f, "function")
-                    .into_iter()
-                    .flat_map(|c| c.children())
-                    .chain(f.children())
-                    .filter(|c| c.is_element())
-                    .find_map(|c| Self::function(c, nums).transpose())
-                    .transpose()?;
-                match inner {
-                    Some(inner) => TransformFunction::Multiplier {
-                        scale,
-                        function: Box::new(inner),
-                    },
-                    None => return Ok(None),
-                }
-            }
-            _ => return Ok(None),
-        }))
+        }
+        Ok(())
     }
 }
 
@@ -245,11 +305,36 @@ impl ModelParser<'_> {
         }
     }
 
-    /// A number property; `what` names it in the error.
+    /// A number property: finite and at most [`MAX_NUMBER_MAGNITUDE`] in magnitude; `what`
+    /// names the element in the error ([`OsimError::InvalidNumber`], with the value as
+    /// written).
     pub(crate) fn number(&self, s: &str, what: &str) -> Result<f64, OsimError> {
-        s.trim()
+        let invalid = |reason: String| OsimError::InvalidNumber {
+            path: self.path.to_path_buf(),
+            element: what.to_string(),
+            value: kneesim_io::elide(s.trim(), 100),
+            reason,
+        };
+        let v = s
+            .trim()
             .parse::<f64>()
-            .map_err(|_| self.err(format!("{what} is `{s}`, not a number")))
+            .map_err(|_| invalid("not a number".into()))?;
+        if !v.is_finite() {
+            return Err(invalid(
+                "not a finite number (NaN and infinity, or a number beyond 1.8e308, mean nothing in a model): give the value in SI units".into(),
+            ));
+        }
+        if v.abs() > MAX_NUMBER_MAGNITUDE {
+            return Err(invalid(format!(
+                "larger in magnitude than {MAX_NUMBER_MAGNITUDE:e}, the most the import accepts (everything in a model is SI: metres, radians, pascals, newtons): give the value in SI units"
+            )));
+        }
+        Ok(v)
+    }
+
+    /// A list of numbers (whitespace-separated), each checked by [`Self::number`].
+    pub(crate) fn numbers(&self, s: &str, what: &str) -> Result<Vec<f64>, OsimError> {
+        s.split_whitespace().map(|t| self.number(t, what)).collect()
     }
 
     /// A `Vec3` property (three numbers), `default` when absent; `what` names it in errors.
@@ -260,10 +345,7 @@ impl ModelParser<'_> {
         default: [f64; 3],
     ) -> Result<[f64; 3], OsimError> {
         let Some(s) = s else { return Ok(default) };
-        let v: Vec<f64> = s
-            .split_whitespace()
-            .map(|t| self.number(t, what))
-            .collect::<Result<_, _>>()?;
+        let v = self.numbers(s, what)?;
         <[f64; 3]>::try_from(v).map_err(|_| self.err(format!("{what} is `{s}`, not three numbers")))
     }
 
@@ -276,8 +358,8 @@ impl ModelParser<'_> {
         r: &str,
         what: &str,
     ) -> Result<Isometry3<f64>, OsimError> {
-        let t = self.vec3(text(n, t), what, [0.0; 3])?;
-        let r = self.vec3(text(n, r), what, [0.0; 3])?;
+        let t = self.vec3(text(n, t), &format!("{what} <{t}>"), [0.0; 3])?;
+        let r = self.vec3(text(n, r), &format!("{what} <{r}>"), [0.0; 3])?;
         Ok(Isometry3::from_parts(
             Translation3::from(Vector3::from(t)),
             UnitQuaternion::from_rotation_matrix(&xyz_body_fixed(r)),
@@ -292,14 +374,14 @@ impl ModelParser<'_> {
         let here = component_path(n);
         match tag {
             "Body" => {
-                self.model.frames.insert(here.clone(), FrameKind::Body);
+                self.new_frame(n, here, FrameKind::Body)?;
                 self.model
                     .bodies
                     .push(n.attribute("name").unwrap_or_default().to_string());
             }
             "PhysicalOffsetFrame" => {
                 let frame = self.offset_frame(n, &here)?;
-                self.model.frames.insert(here, frame);
+                self.new_frame(n, here, frame)?;
             }
             "Smith2018ContactMesh" => {
                 let mesh = self.contact_mesh(n, &here)?;
@@ -338,6 +420,26 @@ impl ModelParser<'_> {
         Ok(())
     }
 
+    /// Adds the frame of element `n` at component path `here`; a second component at that
+    /// path (two bodies named alike) is [`OsimError::DuplicateComponent`].
+    fn new_frame(
+        &mut self,
+        n: roxmltree::Node,
+        here: String,
+        frame: FrameKind,
+    ) -> Result<(), OsimError> {
+        if self.model.frames.contains_key(&here) {
+            return Err(OsimError::DuplicateComponent {
+                path: self.path.to_path_buf(),
+                component: here,
+                kind: n.tag_name().name().to_string(),
+                line: line_of(n),
+            });
+        }
+        self.model.frames.insert(here, frame);
+        Ok(())
+    }
+
     /// One `PhysicalOffsetFrame` element at component path `here`: its parent and its pose
     /// there (m, rad).
     fn offset_frame(&self, n: roxmltree::Node, here: &str) -> Result<FrameKind, OsimError> {
@@ -373,7 +475,11 @@ impl ModelParser<'_> {
             elastic_modulus_pa: opt("elastic_modulus")?,
             poissons_ratio: opt("poissons_ratio")?,
             thickness_m: opt("thickness")?,
-            scale_factors: self.vec3(text(n, "scale_factors"), here, [1.0; 3])?,
+            scale_factors: self.vec3(
+                text(n, "scale_factors"),
+                &format!("{here} <scale_factors>"),
+                [1.0; 3],
+            )?,
         })
     }
 
@@ -433,12 +539,10 @@ impl ModelParser<'_> {
     fn transform_axis(&self, ta: roxmltree::Node, here: &str) -> Result<TransformAxis, OsimError> {
         let name = ta.attribute("name").unwrap_or_default().to_string();
         let what = format!("{here} TransformAxis {name}");
-        let nums = |s: &str| -> Result<Vec<f64>, OsimError> {
-            s.split_whitespace()
-                .map(|t| self.number(t, &what))
-                .collect()
-        };
-        let axis = nums(text(ta, "axis").unwrap_or("0 0 0"))?;
+        let axis = self.numbers(
+            text(ta, "axis").unwrap_or("0 0 0"),
+            &format!("{what} <axis>"),
+        )?;
         let axis = <[f64; 3]>::try_from(axis)
             .map_err(|_| self.err(format!("{what}: <axis> is not three numbers")))?;
         let coordinate = text(ta, "coordinates")
@@ -447,7 +551,7 @@ impl ModelParser<'_> {
         let function = ta
             .children()
             .filter(|c| c.is_element() && !matches!(c.tag_name().name(), "coordinates" | "axis"))
-            .find_map(|f| OsimModel::function(f, &nums).transpose())
+            .find_map(|f| self.function(f, &what).transpose())
             .transpose()?;
         let function = match function {
             Some(f) => f,
@@ -472,6 +576,89 @@ impl ModelParser<'_> {
             axis: Vector3::from(axis),
             function,
         })
+    }
+
+    /// One OpenSim function element of `owner` (a `TransformAxis`, or the
+    /// `MultiplierFunction` around it); `None` for an element that is not a known function.
+    /// Its numbers are checked ([`Self::number`]); the points of a piecewise-linear function
+    /// or spline must pair up and their abscissae increase strictly. Nested
+    /// `MultiplierFunction`s recurse at most [`MAX_XML_DEPTH`] / 2 deep (the document's depth
+    /// is checked before).
+    fn function(
+        &self,
+        f: roxmltree::Node,
+        owner: &str,
+    ) -> Result<Option<TransformFunction>, OsimError> {
+        let tag = f.tag_name().name();
+        let what = format!("{owner} <{tag}> (line {})", line_of(f));
+        let list = |p: &str| self.numbers(text(f, p).unwrap_or(""), &format!("{what} <{p}>"));
+        Ok(Some(match tag {
+            "LinearFunction" => {
+                let c = list("coefficients")?;
+                TransformFunction::Linear {
+                    slope: c.first().copied().unwrap_or(1.0),
+                    intercept: c.get(1).copied().unwrap_or(0.0),
+                }
+            }
+            "Constant" => {
+                TransformFunction::Constant(list("value")?.first().copied().unwrap_or(0.0))
+            }
+            "PiecewiseLinearFunction" => {
+                let (x, y) = self.points(list("x")?, list("y")?, &what)?;
+                TransformFunction::PiecewiseLinear { x, y }
+            }
+            "SimmSpline" | "NaturalCubicSpline" => {
+                let (x, y) = self.points(list("x")?, list("y")?, &what)?;
+                TransformFunction::NaturalCubic { x, y }
+            }
+            "PolynomialFunction" => TransformFunction::Polynomial(list("coefficients")?),
+            "MultiplierFunction" => {
+                let scale = list("scale")?.first().copied().unwrap_or(1.0);
+                let inner = child(f, "function")
+                    .into_iter()
+                    .flat_map(|c| c.children())
+                    .chain(f.children())
+                    .filter(|c| c.is_element())
+                    .find_map(|c| self.function(c, &what).transpose())
+                    .transpose()?;
+                match inner {
+                    Some(inner) => TransformFunction::Multiplier {
+                        scale,
+                        function: Box::new(inner),
+                    },
+                    None => return Ok(None),
+                }
+            }
+            _ => return Ok(None),
+        }))
+    }
+
+    /// The points of a piecewise-linear function or spline `what`: as many ordinates as
+    /// abscissae (at least one), the abscissae strictly increasing.
+    fn points(
+        &self,
+        x: Vec<f64>,
+        y: Vec<f64>,
+        what: &str,
+    ) -> Result<(Vec<f64>, Vec<f64>), OsimError> {
+        if x.len() != y.len() || x.is_empty() {
+            return Err(OsimError::PointCountMismatch {
+                path: self.path.to_path_buf(),
+                element: what.to_string(),
+                x: x.len(),
+                y: y.len(),
+            });
+        }
+        if let Some(i) = (1..x.len()).find(|&i| !(x[i] > x[i - 1])) {
+            return Err(OsimError::AbscissaeNotIncreasing {
+                path: self.path.to_path_buf(),
+                element: what.to_string(),
+                index: i,
+                previous: x[i - 1],
+                next: x[i],
+            });
+        }
+        Ok((x, y))
     }
 }
 

@@ -15,7 +15,9 @@ pub enum TransformFunction {
     },
     /// `Constant`: `value`, whatever `q`.
     Constant(f64),
-    /// `PiecewiseLinearFunction`: straight lines between the points (constant beyond).
+    /// `PiecewiseLinearFunction`: straight lines between the points (constant beyond). `x`
+    /// and `y` have one entry per point (the import refuses lists of unequal length; built by
+    /// hand, the longer list's extra entries are ignored).
     PiecewiseLinear {
         /// Abscissae, increasing.
         x: Vec<f64>,
@@ -23,7 +25,8 @@ pub enum TransformFunction {
         y: Vec<f64>,
     },
     /// `SimmSpline` and `NaturalCubicSpline`: the natural cubic spline through the points
-    /// (second derivative 0 at the ends), evaluated by its own cubic beyond the ends.
+    /// (second derivative 0 at the ends), evaluated by its own cubic beyond the ends. One
+    /// entry of `x` and `y` per point, as for `PiecewiseLinear`.
     NaturalCubic {
         /// Abscissae, increasing.
         x: Vec<f64>,
@@ -62,8 +65,12 @@ impl TransformFunction {
     }
 }
 
+/// Straight lines between the points; only the points with both an abscissa and an ordinate
+/// count (the import refuses lists of unequal length, so this never drops one of a model's).
 fn piecewise_linear(x: &[f64], y: &[f64], q: f64) -> f64 {
-    match x.len() {
+    let n = x.len().min(y.len());
+    let (x, y) = (&x[..n], &y[..n]);
+    match n {
         0 => 0.0,
         1 => y[0],
         n => {
@@ -83,7 +90,8 @@ fn piecewise_linear(x: &[f64], y: &[f64], q: f64) -> f64 {
 /// Natural cubic spline: second derivatives `m` from the tridiagonal system (Thomas
 /// algorithm), then the cubic of the interval holding `q` (the end intervals' cubics beyond).
 fn natural_cubic(x: &[f64], y: &[f64], q: f64) -> f64 {
-    let n = x.len();
+    let n = x.len().min(y.len());
+    let (x, y) = (&x[..n], &y[..n]);
     if n < 3 {
         return piecewise_linear(x, y, q);
     }
@@ -144,6 +152,27 @@ mod tests {
             function: Box::new(TransformFunction::Constant(0.25)),
         };
         assert_eq!(m.value(7.0), 0.5);
+    }
+
+    /// Lists of unequal length built by hand (the import refuses them) do not panic: only
+    /// the points with both coordinates count.
+    #[test]
+    fn unequal_point_lists_do_not_panic() {
+        let pl = TransformFunction::PiecewiseLinear {
+            x: vec![0.0, 1.0, 2.0],
+            y: vec![0.0],
+        };
+        assert_eq!(pl.value(1.5), 0.0);
+        let spline = TransformFunction::NaturalCubic {
+            x: vec![0.0],
+            y: vec![1.0, 2.0, 3.0, 4.0],
+        };
+        assert_eq!(spline.value(0.5), 1.0);
+        let empty = TransformFunction::NaturalCubic {
+            x: vec![],
+            y: vec![1.0],
+        };
+        assert_eq!(empty.value(0.5), 0.0);
     }
 
     #[test]
