@@ -119,6 +119,60 @@ pub(crate) fn comment_safe(text: &str) -> String {
     out
 }
 
+/// `text` as a TOML basic string on one line: `"` and `\` escaped, and every control
+/// character (`\n`, `\r`, `\t`, DEL …) written as an escape.
+fn basic_string(text: &str) -> String {
+    let mut out = String::with_capacity(text.len() + 2);
+    out.push('"');
+    for c in text.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\t' => out.push_str("\\t"),
+            c if c.is_control() => out.push_str(&format!("\\u{:04X}", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// `toml_text` (as the `toml` serialiser wrote it) with every string value rewritten as a
+/// one-line basic string ([`basic_string`]). The serialiser writes a string holding a newline
+/// (a model's name with `&#10;`) as a multi-line string, whose lines would read like TOML
+/// keys and tables to a person or a line-based tool; the strings' spans come from parsing
+/// the text back, so nothing else changes.
+fn one_line_strings(toml_text: &str) -> String {
+    fn walk(v: &toml::Spanned<toml::de::DeValue>, out: &mut Vec<(std::ops::Range<usize>, String)>) {
+        match v.get_ref() {
+            toml::de::DeValue::String(s) => out.push((v.span(), basic_string(s))),
+            toml::de::DeValue::Array(a) => a.iter().for_each(|x| walk(x, out)),
+            toml::de::DeValue::Table(t) => t.values().for_each(|x| walk(x, out)),
+            _ => {}
+        }
+    }
+    let Ok(doc) = toml::de::DeTable::parse(toml_text) else {
+        return toml_text.to_string();
+    };
+    let mut strings = Vec::new();
+    doc.get_ref().values().for_each(|v| walk(v, &mut strings));
+    strings.sort_by_key(|(span, _)| span.start);
+    let mut out = String::with_capacity(toml_text.len());
+    let mut at = 0;
+    for (span, string) in strings {
+        if span.start < at || span.end > toml_text.len() {
+            return toml_text.to_string();
+        }
+        out.push_str(&toml_text[at..span.start]);
+        out.push_str(&string);
+        at = span.end;
+    }
+    out.push_str(&toml_text[at..]);
+    out
+}
+
 /// Whether two paths are one file: the same device and inode (links and hard links
 /// included) on Unix, the same canonical path elsewhere.
 fn same_file(a: &Path, b: &Path) -> bool {
@@ -907,8 +961,9 @@ impl KneeImport {
             s += &format!("# {}\n", comment_safe(n));
         }
         // Inline arrays (`translation = [0.0, 0.008, -0.02]`) read better than the pretty
-        // printer's one number per line; serialising plain data cannot fail.
-        s + &toml::to_string(&self.manifest(manifest_dir)).unwrap_or_default()
+        // printer's one number per line; serialising plain data cannot fail. Every string
+        // (names and paths from the model) one basic string on one line.
+        s + &one_line_strings(&toml::to_string(&self.manifest(manifest_dir)).unwrap_or_default())
     }
 
     /// Writes the manifest to `path` atomically ([`kneesim_io::write_atomically`]): an error
