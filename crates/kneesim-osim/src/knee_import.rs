@@ -568,7 +568,7 @@ impl KneeImport {
                 let stl = read_stl_file(&file).map_err(|error| OsimError::Mesh {
                     path: model.path.clone(),
                     mesh: mesh.path.clone(),
-                    error,
+                    error: Box::new(error),
                 })?;
                 let mut merged = stl.merged_mesh();
                 merged.transform(&placement);

@@ -198,8 +198,8 @@ pub enum OsimError {
         path: PathBuf,
         /// The `Smith2018ContactMesh`'s component path.
         mesh: String,
-        /// Why its file was refused (naming the file).
-        error: MeshError,
+        /// Why its file was refused (naming the file); boxed, as `MeshError` is large.
+        error: Box<MeshError>,
     },
     /// Two of the knee's bodies whose contact meshes are the same file (the femur's STL given
     /// as the tibia's).

@@ -319,7 +319,8 @@ fn a_fifo_as_the_model_is_refused_without_blocking() {
 
 #[test]
 fn a_fifo_device_or_directory_as_a_mesh_is_named_for_what_it_is_not_missing() {
-    let cases: [(&str, fn(&Path) -> bool); 3] = [
+    type Make = fn(&Path) -> bool;
+    let cases: [(&str, Make); 3] = [
         ("FIFO", mkfifo),
         ("character device", |p| {
             std::os::unix::fs::symlink("/dev/zero", p).is_ok()
