@@ -2,6 +2,8 @@
 //! `[ligaments]` table, with every bundle that cannot be represented and why
 //! ([`SkippedBundle`]).
 
+use std::collections::{HashMap, HashSet};
+
 use kneesim_ligament::{
     BundleEntry, DEFAULT_DAMPING_COEFFICIENT, DEFAULT_TRANSITION_STRAIN, KneeBody, LigamentsTable,
     PointEntry, WrapEntry, WrapQuadrant, WrapShapeName,
@@ -66,7 +68,7 @@ pub(crate) struct KneeBodyFrame {
     /// Body ← mesh (STL) coordinates.
     pub(crate) in_body: Isometry3<f64>,
     /// The bodies fixed to it (itself included), by absolute path.
-    attached: Vec<String>,
+    attached: HashSet<String>,
 }
 
 impl KneeBodyFrame {
@@ -74,7 +76,7 @@ impl KneeBodyFrame {
     pub(crate) fn new(knee_body: KneeBody, mesh: &ImportedMesh) -> Self {
         Self {
             knee_body,
-            attached: vec![mesh.body_path.clone()],
+            attached: HashSet::from([mesh.body_path.clone()]),
             body: mesh.body_path.clone(),
             placement: mesh.placement,
             in_body: mesh.in_body,
@@ -125,32 +127,35 @@ impl LigamentImport {
     /// documentation). A bundle that cannot be represented is skipped with its reason; the
     /// import itself does not fail.
     pub(crate) fn new(poser: &Poser, mut bodies: Vec<KneeBodyFrame>) -> Self {
-        let links = Self::rigid_links(poser);
+        // The bodies fixed to each knee body: a breadth-first walk over the rigid links
+        // (linear in their number, whatever their order in the file).
+        let mut links: HashMap<String, Vec<String>> = HashMap::new();
+        for (p, c) in Self::rigid_links(poser) {
+            links.entry(p.clone()).or_default().push(c.clone());
+            links.entry(c).or_default().push(p);
+        }
         for b in &mut bodies {
-            loop {
-                let before = b.attached.len();
-                for (p, c) in &links {
-                    if b.attached.contains(p) && !b.attached.contains(c) {
-                        b.attached.push(c.clone());
-                    } else if b.attached.contains(c) && !b.attached.contains(p) {
-                        b.attached.push(p.clone());
+            let mut queue: Vec<String> = b.attached.iter().cloned().collect();
+            while let Some(body) = queue.pop() {
+                for next in links.get(&body).into_iter().flatten() {
+                    if b.attached.insert(next.clone()) {
+                        queue.push(next.clone());
                     }
-                }
-                if b.attached.len() == before {
-                    break;
                 }
             }
         }
         let reader = Reader { poser, bodies };
         let mut out = Self::default();
+        let mut names: HashSet<&str> = HashSet::new();
         for lig in &poser.model.ligaments {
-            let result = if out.table.bundle.iter().any(|b| b.name == lig.name) {
+            let result = if names.contains(lig.name.as_str()) {
                 Err("a bundle of that name is already imported: names must be unique".into())
             } else {
                 reader.bundle(lig, &out.table.wrap)
             };
             match result {
                 Ok((bundle, wraps)) => {
+                    names.insert(&lig.name);
                     out.table.bundle.push(bundle);
                     out.table.wrap.extend(wraps);
                 }
