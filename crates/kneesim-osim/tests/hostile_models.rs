@@ -562,3 +562,37 @@ fn strings_from_the_model_are_escaped_in_the_manifest() {
         assert!(!line.contains("'''") && !line.contains("\"\"\""), "{text}");
     }
 }
+
+#[test]
+fn two_thousand_weld_joints_in_reverse_order_import_in_linear_time() {
+    // A chain of bodies welded to the femur, written child-first: the walk that finds the
+    // bodies fixed to the femur was cubic in this order (1 000 took 4.6 s).
+    let n = 2_000;
+    let bodies: String = (0..n).map(|i| format!("<Body name=\"b{i}\"/>")).collect();
+    let welds: String = (0..n)
+        .rev()
+        .map(|i| {
+            let parent = if i == 0 {
+                "femur_r".to_string()
+            } else {
+                format!("b{}", i - 1)
+            };
+            format!(
+                "<WeldJoint name=\"w{i}\"><socket_parent_frame>/bodyset/{parent}</socket_parent_frame><socket_child_frame>/bodyset/b{i}</socket_child_frame></WeldJoint>"
+            )
+        })
+        .collect();
+    let text = BASE
+        .replace(
+            "<BodySet name=\"bodyset\"><objects>",
+            &format!("<BodySet name=\"bodyset\"><objects>{bodies}"),
+        )
+        .replace(
+            "<JointSet name=\"jointset\"><objects>",
+            &format!("<JointSet name=\"jointset\"><objects>{welds}"),
+        );
+    let (_dir, model) = model_dir(&text);
+    let start = Instant::now();
+    import(&model).unwrap();
+    assert!(start.elapsed() < Duration::from_secs(1), "{:?}", start.elapsed());
+}
