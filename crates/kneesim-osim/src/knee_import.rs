@@ -387,7 +387,11 @@ impl Poser<'_> {
 }
 
 impl KneeImport {
-    /// Reads a `.osim` file and finds its knee.
+    /// Reads a `.osim` file ([`OsimModel::read`]) and finds its knee ([`Self::from_model`]).
+    ///
+    /// # Errors
+    /// Every [`OsimError`]: the file refused or unreadable, the model malformed or hostile
+    /// (each message names the element and the fix), or no knee the import can place.
     pub fn read(path: &Path) -> Result<Self, OsimError> {
         Self::from_model(&OsimModel::read(path)?)
     }
