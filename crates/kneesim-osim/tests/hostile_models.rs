@@ -594,5 +594,9 @@ fn two_thousand_weld_joints_in_reverse_order_import_in_linear_time() {
     let (_dir, model) = model_dir(&text);
     let start = Instant::now();
     import(&model).unwrap();
-    assert!(start.elapsed() < Duration::from_secs(1), "{:?}", start.elapsed());
+    assert!(
+        start.elapsed() < Duration::from_secs(1),
+        "{:?}",
+        start.elapsed()
+    );
 }
