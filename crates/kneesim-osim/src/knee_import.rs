@@ -272,6 +272,40 @@ pub const MAX_PLACEMENT_M: f64 = 100.0;
 pub(crate) struct Poser<'a> {
     pub(crate) model: &'a OsimModel,
     pub(crate) defaults: HashMap<String, f64>,
+    /// For each body, the first joint (index, file order) whose child frame is on it.
+    child_joint: HashMap<String, usize>,
+    /// The error of the first joint whose child frame leads to no body, reported for a body
+    /// that no joint reaches.
+    child_error: Option<String>,
+}
+
+impl<'a> Poser<'a> {
+    /// The poser of `model`: its coordinates' defaults and, once, the joint of each body
+    /// (so a walk up the joint tree costs one look-up per joint, not a scan of every joint).
+    pub(crate) fn new(model: &'a OsimModel) -> Self {
+        let defaults = model
+            .joints
+            .iter()
+            .flat_map(|j| j.coordinates.iter().cloned())
+            .collect();
+        let mut poser = Self {
+            model,
+            defaults,
+            child_joint: HashMap::new(),
+            child_error: None,
+        };
+        for (i, j) in model.joints.iter().enumerate() {
+            match poser.on_body(&j.child_frame) {
+                Ok((body, _)) => {
+                    poser.child_joint.entry(body).or_insert(i);
+                }
+                Err(e) => {
+                    poser.child_error.get_or_insert(e.detail());
+                }
+            }
+        }
+        poser
+    }
 }
 
 impl Poser<'_> {
@@ -369,20 +403,19 @@ impl Poser<'_> {
         }
     }
 
-    /// The joint whose child frame is on `body`.
+    /// The joint whose child frame is on `body` (the first in file order).
     fn joint_of(&self, body: &str) -> Result<&Joint, OsimError> {
-        let mut found = None;
-        for j in &self.model.joints {
-            if self.on_body(&j.child_frame)?.0 == body {
-                found = Some(j);
-                break;
-            }
+        if let Some(&i) = self.child_joint.get(body) {
+            return Ok(&self.model.joints[i]);
         }
-        found.ok_or_else(|| {
-            self.err(format!(
+        Err(self.err(match &self.child_error {
+            Some(e) => format!(
+                "no joint has `{body}` as its child, so its pose is unknown; a joint's child frame leads to no body: {e}"
+            ),
+            None => format!(
                 "no joint has `{body}` as its child, so its pose is unknown: connect it to the model"
-            ))
-        })
+            ),
+        }))
     }
 }
 
@@ -398,12 +431,7 @@ impl KneeImport {
 
     /// Finds the knee of a parsed model (see the type's documentation).
     pub fn from_model(model: &OsimModel) -> Result<Self, OsimError> {
-        let defaults = model
-            .joints
-            .iter()
-            .flat_map(|j| j.coordinates.iter().cloned())
-            .collect();
-        let poser = Poser { model, defaults };
+        let poser = Poser::new(model);
         Self::check_joint_values(&poser)?;
         let mut notes = Vec::new();
         let femur = Self::body_mesh(&poser, "femur")?

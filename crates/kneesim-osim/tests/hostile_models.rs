@@ -600,3 +600,55 @@ fn two_thousand_weld_joints_in_reverse_order_import_in_linear_time() {
         start.elapsed()
     );
 }
+
+#[test]
+fn five_thousand_welded_bodies_with_a_ligament_each_import_in_linear_time() {
+    // Each body welded to the femur carries one ligament's origin: every point is posed up
+    // the joint tree, which scanned every joint at each step (quadratic in the joints).
+    let n = 5_000;
+    let bodies: String = (0..n).map(|i| format!("<Body name=\"b{i}\"/>")).collect();
+    let welds: String = (0..n)
+        .map(|i| {
+            format!(
+                "<WeldJoint name=\"w{i}\"><socket_parent_frame>/bodyset/femur_r</socket_parent_frame><socket_child_frame>/bodyset/b{i}</socket_child_frame></WeldJoint>"
+            )
+        })
+        .collect();
+    let ligaments: String = (0..n)
+        .map(|i| {
+            format!(
+                "<Blankevoort1991Ligament name=\"L{i}\"><GeometryPath><PathPointSet><objects>\
+                 <PathPoint name=\"p1\"><socket_parent_frame>/bodyset/b{i}</socket_parent_frame><location>0 0.01 0</location></PathPoint>\
+                 <PathPoint name=\"p2\"><socket_parent_frame>/bodyset/tibia_r</socket_parent_frame><location>0 -0.01 0</location></PathPoint>\
+                 </objects></PathPointSet></GeometryPath><linear_stiffness>800</linear_stiffness><slack_length>0.03</slack_length></Blankevoort1991Ligament>"
+            )
+        })
+        .collect();
+    let text = BASE
+        .replace(
+            "<BodySet name=\"bodyset\"><objects>",
+            &format!("<BodySet name=\"bodyset\"><objects>{bodies}"),
+        )
+        .replace(
+            "<JointSet name=\"jointset\"><objects>",
+            &format!("<JointSet name=\"jointset\"><objects>{welds}"),
+        )
+        .replace(
+            "</ContactGeometrySet>",
+            &format!("</ContactGeometrySet><ForceSet name=\"forceset\"><objects>{ligaments}</objects></ForceSet>"),
+        );
+    let (_dir, model) = model_dir(&text);
+    let start = Instant::now();
+    let knee = import(&model).unwrap();
+    assert!(
+        start.elapsed() < Duration::from_secs(1),
+        "{:?}",
+        start.elapsed()
+    );
+    assert_eq!(
+        knee.ligaments.table.bundle.len(),
+        n,
+        "{:?}",
+        knee.ligaments.skipped.first()
+    );
+}
