@@ -131,9 +131,29 @@ fn bad_trajectories_are_refused_before_anything_is_rewritten() {
     backwards.samples[n / 2].time_s = backwards.samples[n / 2 - 2].time_s;
     let mut weightless = done.trajectory.clone();
     weightless.body_weight_n = 0.0;
+    // No samples (issue 25: exit 0 and the earlier report rewritten empty).
+    let mut empty = done.trajectory.clone();
+    empty.samples.clear();
+    // 1e300 N and a pulling contact (issue 25: `inf` in forces.csv).
+    let mut huge = done.trajectory.clone();
+    let k = huge.samples.len() / 2;
+    huge.samples[k].quadriceps.force_n = 1e300;
+    let mut pulling = done.trajectory.clone();
+    let point = pulling.samples[k]
+        .medial
+        .points
+        .first_mut()
+        .expect("the medial condyle is loaded");
+    point.normal_force_n = -point.normal_force_n;
     for (bad, expected) in [
         (backwards, "time goes backwards"),
         (weightless, "body_weight_n = 0 N"),
+        (empty, "0 samples: nothing to analyse"),
+        (
+            huge,
+            "quadriceps force_n = 1e300 N, beyond 1000 body weights (8e5 N)",
+        ),
+        (pulling, "medial normal_force_n"),
     ] {
         bad.write_json(&path).unwrap();
         let before = files(&out);

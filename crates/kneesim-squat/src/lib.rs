@@ -68,7 +68,7 @@ pub use ligament_choice::LigamentChoice;
 pub use ligament_forces::PATELLAR_TENDON_GROUP;
 pub use solver_settings::SolverSettings;
 pub use squat_error::SquatError;
-pub use squat_settings::SquatSettings;
+pub use squat_settings::{MAX_RECORDED_SAMPLES, SquatSettings};
 pub use squat_simulation::{
     PRESSURE_MAP_FLEXIONS_DEG, Progress, RunSummary, SquatRun, SquatSimulation,
 };

@@ -91,6 +91,15 @@ impl Default for SquatSettings {
     }
 }
 
+/// Upper bound of `solver.solver_iterations` and `solver.pgs_iterations` (defaults 8 and 3):
+/// 10⁹ hung a run without a progress line.
+const MAX_SOLVER_ITERATIONS: f64 = 1000.0;
+
+/// Most samples a run may record over `max_time_s` (about 1–2 kB each in memory; the default
+/// squat records 8 678): `solver.dt_s = 1e-6` with `record_every = 1` would record 10⁷ and ran
+/// out of memory.
+pub const MAX_RECORDED_SAMPLES: f64 = 1e6;
+
 impl SquatSettings {
     /// Parses settings from a TOML table (a manifest's `[squat]`, or a settings file).
     /// Deserialised from the table itself (no text copy), so an error names the key path
@@ -144,7 +153,33 @@ impl SquatSettings {
                 name: "solver.pgs_iterations",
             });
         }
-        Ok(())
+        for (name, n) in [
+            ("solver.solver_iterations", self.solver.solver_iterations),
+            ("solver.pgs_iterations", self.solver.pgs_iterations),
+        ] {
+            check_ranges(&[(name, n as f64, 1.0, MAX_SOLVER_ITERATIONS)])?;
+        }
+        self.check_recording()
+    }
+
+    /// The recording must resolve the squat and fit in memory: a sample at least every tenth
+    /// of `max_time_s` and, in a controlled descent, every degree of flexion
+    /// (`record_every · dt_s · flexion_rate_deg_s ≤ 1°`); at most [`MAX_RECORDED_SAMPLES`]
+    /// samples over `max_time_s`.
+    fn check_recording(&self) -> Result<(), SquatError> {
+        let dt = self.solver.dt_s;
+        let mut longest_s = self.max_time_s / 10.0;
+        if let Drive::Controlled {
+            flexion_rate_deg_s, ..
+        } = self.drive
+        {
+            longest_s = longest_s.min(1.0 / flexion_rate_deg_s);
+        }
+        let fewest = (self.max_time_s / (dt * MAX_RECORDED_SAMPLES))
+            .ceil()
+            .max(1.0);
+        let most = (longest_s / dt).floor();
+        check_ranges(&[("record_every", self.record_every as f64, fewest, most)])
     }
 
     /// (name, value, min, max) of the top-level settings.

@@ -94,3 +94,52 @@ fn out_of_range_settings_are_refused() {
         Err(SquatError::Settings(_))
     ));
 }
+
+#[test]
+fn recordings_that_resolve_nothing_or_exhaust_memory_are_refused_before_simulating() {
+    // Issue 25: `record_every = 1e9` ran with zero samples; `solver.dt_s = 1e-6` recorded 10⁷
+    // samples (1.7 GB) and ran out of memory; `pgs_iterations = 1e9` hung without a line.
+    let d = SquatSettings::default();
+    let refused = |s: SquatSettings, name: &str| match s.validate() {
+        Err(e @ SquatError::SettingOutOfRange { .. }) => {
+            let m = e.to_string();
+            assert!(m.contains(name), "{m}");
+        }
+        other => panic!("{name}: {other:?}"),
+    };
+    refused(
+        SquatSettings {
+            record_every: 1_000_000_000,
+            ..d
+        },
+        "record_every",
+    );
+    // At 50 °/s and 0.25 ms a step, a sample every degree is every 80 steps.
+    assert!(
+        SquatSettings {
+            record_every: 80,
+            ..d
+        }
+        .validate()
+        .is_ok()
+    );
+    refused(
+        SquatSettings {
+            record_every: 81,
+            ..d
+        },
+        "record_every",
+    );
+    let mut fine = d;
+    fine.solver.dt_s = 1e-6;
+    refused(fine, "record_every");
+    // 10 s at 1 µs with a sample every 10 steps is 10⁶ samples: allowed.
+    fine.record_every = 10;
+    assert!(fine.validate().is_ok());
+    let mut slow = d;
+    slow.solver.pgs_iterations = 1_000_000_000;
+    refused(slow, "solver.pgs_iterations");
+    let mut slow = d;
+    slow.solver.solver_iterations = 1001;
+    refused(slow, "solver.solver_iterations");
+}

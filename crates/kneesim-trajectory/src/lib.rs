@@ -37,6 +37,6 @@ pub use force_table::ForceRow;
 pub use health_problem::HealthProblem;
 pub use ligament_bundle_info::LigamentBundleInfo;
 pub use pressure_map::{PressureElement, PressureMap};
-pub use sample::Sample;
+pub use sample::{MAX_SAMPLE_FORCE_BW, Sample};
 pub use trajectory::{BodyMasses, MAX_TRAJECTORY_BYTES, TRAJECTORY_FORMAT, Trajectory};
 pub use trajectory_error::TrajectoryError;

@@ -50,7 +50,73 @@ pub struct Sample {
     pub ankle_reaction: Vector3<f64>,
 }
 
+/// The largest force a recorded sample may carry, in body weights: far above any squat (peak
+/// tibiofemoral forces are 3–9 BW) and far below where sums and ratios overflow.
+pub const MAX_SAMPLE_FORCE_BW: f64 = 1e3;
+
+/// The deepest penetration a recorded contact point may report (m).
+const MAX_PENETRATION_M: f64 = 0.1;
+
 impl Sample {
+    /// Checks that the forces the post-processor sums are physical: every force finite and
+    /// within [`MAX_SAMPLE_FORCE_BW`] × `body_weight_n` (N), contact normal forces not
+    /// negative (a contact only pushes), penetrations finite and below 0.1 m.
+    ///
+    /// # Errors
+    /// The first bad value, with its place in the sample.
+    pub fn check_forces(&self, body_weight_n: f64) -> Result<(), String> {
+        let limit = MAX_SAMPLE_FORCE_BW * body_weight_n;
+        let within = |what: &str, v: f64| {
+            if v.is_finite() && v.abs() <= limit {
+                Ok(())
+            } else {
+                Err(format!(
+                    "{what} = {v:e} N, beyond {MAX_SAMPLE_FORCE_BW} body weights ({limit:e} N)"
+                ))
+            }
+        };
+        let vector = |what: &str, v: &Vector3<f64>| v.iter().try_for_each(|c| within(what, *c));
+        let sets = [
+            ("medial", &self.medial),
+            ("lateral", &self.lateral),
+            ("cam_post", &self.cam_post),
+            ("patellofemoral", &self.patellofemoral),
+        ];
+        for (name, set) in sets {
+            for p in &set.points {
+                within(&format!("{name} normal_force_n"), p.normal_force_n)?;
+                if p.normal_force_n < 0.0 {
+                    return Err(format!(
+                        "{name} normal_force_n = {} N is negative: a contact only pushes",
+                        p.normal_force_n
+                    ));
+                }
+                vector(&format!("{name} friction_force_n"), &p.friction_force_n)?;
+                if !(p.penetration_m.is_finite() && p.penetration_m.abs() <= MAX_PENETRATION_M) {
+                    return Err(format!(
+                        "{name} penetration_m = {} m (at most {MAX_PENETRATION_M} m)",
+                        p.penetration_m
+                    ));
+                }
+            }
+        }
+        let elements = [
+            Some(("quadriceps", &self.quadriceps)),
+            Some(("patellar_tendon", &self.patellar_tendon)),
+            self.mcl.as_ref().map(|m| ("mcl", m)),
+            self.lcl.as_ref().map(|l| ("lcl", l)),
+        ];
+        for (name, e) in elements.into_iter().flatten() {
+            within(&format!("{name} force_n"), e.force_n)?;
+        }
+        for (i, l) in self.ligaments.iter().enumerate() {
+            within(&format!("ligament bundle {i} force_n"), l.force_n)?;
+        }
+        vector("applied_load", &self.applied_load)?;
+        vector("hip_reaction", &self.hip_reaction)?;
+        vector("ankle_reaction", &self.ankle_reaction)
+    }
+
     /// The femur–tibia contact of a compartment.
     pub fn compartment(&self, c: Compartment) -> &ContactSet {
         match c {

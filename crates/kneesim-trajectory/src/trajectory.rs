@@ -220,7 +220,8 @@ impl Trajectory {
     }
 
     /// Checks what the post-processor relies on: a finite, positive body weight and time
-    /// step, and sample times that are finite and strictly increasing.
+    /// step, at least two samples, sample times that are finite and strictly increasing, and
+    /// physical forces in every sample ([`Sample::check_forces`]).
     ///
     /// # Errors
     /// What is wrong, with the sample index and times.
@@ -255,6 +256,16 @@ impl Trajectory {
             .find(|(_, s)| !s.time_s.is_finite())
         {
             return Err(format!("sample {i} has time {} s", s.time_s));
+        }
+        if self.samples.len() < 2 {
+            return Err(format!(
+                "{} samples: nothing to analyse (a squat records one every `record_every` steps); re-run the squat",
+                self.samples.len()
+            ));
+        }
+        for (i, s) in self.samples.iter().enumerate() {
+            s.check_forces(self.body_weight_n)
+                .map_err(|e| format!("sample {i} (t = {} s): {e}", s.time_s))?;
         }
         Ok(())
     }
