@@ -3,6 +3,8 @@
 //! - [`write_atomically`] / [`write_atomically_with`]: whole-file writes that a crash or an
 //!   error cannot leave half done, through one temporary-file naming scheme
 //!   ([`TemporaryName`]) that the leftover sweep of `kneesim-job` recognises;
+//! - [`OutputMarker`]: the marker by which a tool recognises its own earlier output directory
+//!   (and refuses, [`OutputRefusal`], any other that holds files);
 //! - [`read_regular_file`]: a whole regular file of bounded size (never a FIFO or device);
 //! - [`with_key_suggestion`], [`nearest_name`], [`elide`]: "did you mean `dt_s`?" for serde's
 //!   unknown-field errors, and long values cut short in messages.
@@ -26,6 +28,7 @@
 
 mod atomic_write;
 mod key_suggestion;
+mod output_marker;
 mod read_refusal;
 mod regular_file;
 mod temporary_name;
@@ -33,6 +36,7 @@ mod write_error;
 
 pub use atomic_write::{write_atomically, write_atomically_with};
 pub use key_suggestion::{MAX_MESSAGE_CHARS, elide, nearest_name, with_key_suggestion};
+pub use output_marker::{OutputMarker, OutputRefusal};
 pub use read_refusal::ReadRefusal;
 pub use regular_file::read_regular_file;
 pub use temporary_name::TemporaryName;
