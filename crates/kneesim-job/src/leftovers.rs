@@ -5,6 +5,8 @@
 //! - `.<name>.staging-<host>-<pid>-<n>/`, `.<name>.old-<host>-<pid>-<n>/`: an
 //!   [`OutputDirectory`](crate::OutputDirectory)'s staging directory and the earlier output it
 //!   moves aside while publishing;
+//! - `.<name>.kneesim-lock`: an [`OutputLock`](crate::OutputLock), whose owner (host and pid)
+//!   is read from the file and treated as a staging directory's;
 //! - `.<file>.<pid>.<n>.tmp`: a temporary file of an atomic write (every output file is written
 //!   through `kneesim_io::write_atomically`, whose [`TemporaryName`](kneesim_io::TemporaryName)
 //!   this module reads back).
@@ -64,7 +66,7 @@ fn classify(name: &str) -> Option<Leftover> {
 }
 
 /// Whether process `pid` runs on this machine (`false` only when `/proc` says so).
-fn running_here(pid: u32) -> bool {
+pub(crate) fn running_here(pid: u32) -> bool {
     if !Path::new("/proc/self").exists() {
         return true;
     }
@@ -136,7 +138,16 @@ impl Leftovers {
             };
             for entry in entries.flatten() {
                 let name = entry.file_name();
-                let Some(kind) = name.to_str().and_then(classify) else {
+                let lock = name
+                    .to_str()
+                    .is_some_and(|n| n.starts_with('.') && n.ends_with(crate::output_lock::LOCK_SUFFIX));
+                let kind = if lock {
+                    crate::OutputLock::owner(&entry.path())
+                        .map(|(host, pid)| Leftover::Staging { host, pid })
+                } else {
+                    name.to_str().and_then(classify)
+                };
+                let Some(kind) = kind else {
                     continue;
                 };
                 if pick(&entry, &kind) && remove(&entry.path()) {

@@ -4,28 +4,37 @@
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use crate::JobError;
+use crate::{JobError, OutputLock};
+use kneesim_io::OutputMarker;
 
-/// The file every complete or stopped job writes; a directory holding it is a previous job's
-/// output and may be replaced.
+/// The file every complete or stopped job writes. It does not make a directory a job's
+/// output: only the marker does ([`OUTPUT_TOOL`]).
 pub const SUMMARY_FILE: &str = "summary.json";
+
+/// The tool named in the [`kneesim_io::OutputMarker`] of a job's output directory.
+pub const OUTPUT_TOOL: &str = "squat";
 
 /// Where a job writes: the final directory `dir` and a staging directory beside it
 /// (`.<name>.staging-<host>-<pid>-<n>` in the same parent, so the final rename stays on one
 /// file system). Preparing sweeps the parent of the staging directories of runs that were
 /// killed ([`Leftovers::sweep_stale`](crate::Leftovers::sweep_stale)).
 ///
-/// [`prepare`](Self::prepare) checks `dir` before anything is simulated: it must not exist, be
-/// an empty directory, or be a previous job's output (it holds `summary.json`); anything else
-/// (a file, a directory of other files) is refused rather than overwritten.
-/// [`publish`](Self::publish) replaces `dir` by the staging directory, so `dir` never mixes
-/// the files of two runs; [`discard`](Self::discard) (also on drop) removes the staging
-/// directory.
+/// [`prepare`](Self::prepare) claims `dir` ([`OutputLock`]: a second run on the same
+/// directory is refused while the first goes on) and checks it before anything is simulated:
+/// it must not exist, be an empty directory, or be a previous job's output — recognised by
+/// the [`kneesim_io::OutputMarker`] a job writes into it (not by `summary.json`, which a
+/// user's directory may hold too), holding nothing but the entries that marker lists.
+/// Anything else (a file, a directory of other files, an earlier output the user added
+/// files to) is refused rather than overwritten. [`publish`](Self::publish) writes the
+/// marker and replaces `dir` by the staging directory, so `dir` never mixes the files of two
+/// runs; [`discard`](Self::discard) (also on drop) removes the staging directory. The lock
+/// is released when the value is dropped.
 #[derive(Debug)]
 pub struct OutputDirectory {
     dir: PathBuf,
     staging: PathBuf,
     published: bool,
+    _lock: OutputLock,
 }
 
 /// Distinguishes the staging directories of concurrent jobs in one process.
@@ -36,6 +45,28 @@ fn io_error(path: &Path) -> impl FnOnce(std::io::Error) -> JobError + '_ {
         path: path.to_path_buf(),
         source,
     }
+}
+
+/// An [`OutputMarker::check_dir`] refusal as a job error.
+fn refusal(r: kneesim_io::OutputRefusal) -> JobError {
+    JobError::OutputDirectory {
+        path: r.path,
+        reason: r.reason,
+    }
+}
+
+/// `create_dir_all`, tried again a few times: another job finishing may remove an empty
+/// parent it made between the mkdirs.
+fn create_parent(dir: &Path) -> std::io::Result<()> {
+    let mut made = std::fs::create_dir_all(dir);
+    for _ in 0..3 {
+        if made.is_ok() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        made = std::fs::create_dir_all(dir);
+    }
+    made
 }
 
 /// Longest file name [`OutputDirectory::file_name_for`] gives (characters).
@@ -75,23 +106,37 @@ impl OutputDirectory {
         }
     }
 
-    /// Checks `dir` and creates an empty staging directory beside it (creating the parent
-    /// directories).
+    /// Claims and checks `dir` and creates an empty staging directory beside it (creating
+    /// the parent directories).
     ///
     /// # Errors
-    /// [`JobError::OutputDirectory`] if `dir` is a file, a directory that is neither empty nor
-    /// a previous job's output, or has no final component; [`JobError::Io`] if the staging
-    /// directory cannot be made.
+    /// [`JobError::OutputDirectory`], naming `dir`, if `dir` is a file, a directory that is
+    /// neither empty nor a previous job's output (or holds entries that output did not),
+    /// has no final component, is being written by another run, or cannot be made (its
+    /// parent is not writable).
     pub fn prepare(dir: &Path) -> Result<Self, JobError> {
-        Self::check(dir)?;
-        let name = dir.file_name().ok_or_else(|| JobError::OutputDirectory {
+        let refuse = |reason: String| JobError::OutputDirectory {
             path: dir.to_path_buf(),
-            reason: "has no final component; name the directory, e.g. results/knee".into(),
+            reason,
+        };
+        let name = dir.file_name().ok_or_else(|| {
+            refuse("has no final component; name the directory, e.g. results/knee".into())
         })?;
         let parent = match dir.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         };
+        // A file in the way is named as such before anything is made.
+        OutputMarker::check_dir(dir, OUTPUT_TOOL, true).map_err(refusal)?;
+        create_parent(&parent).map_err(|e| {
+            refuse(format!(
+                "cannot be made: its parent directory {} cannot be created ({e}); choose another --out",
+                parent.display()
+            ))
+        })?;
+        let lock = OutputLock::acquire(dir)?;
+        // Again under the lock: another run may have published in between.
+        OutputMarker::check_dir(dir, OUTPUT_TOOL, true).map_err(refusal)?;
         // Leftovers of interrupted runs beside it (of processes gone from this machine).
         crate::Leftovers::in_dirs([parent.clone()]).sweep_stale();
         let staging = parent.join(format!(
@@ -102,44 +147,18 @@ impl OutputDirectory {
             STAGING_COUNTER.fetch_add(1, Ordering::Relaxed)
         ));
         let _ = std::fs::remove_dir_all(&staging);
-        // Another job finishing may remove an empty parent it made between the mkdirs of
-        // create_dir_all; try again a few times.
-        let mut made = std::fs::create_dir_all(&staging);
-        for _ in 0..3 {
-            if made.is_ok() {
-                break;
-            }
-            std::thread::sleep(std::time::Duration::from_millis(20));
-            made = std::fs::create_dir_all(&staging);
-        }
-        made.map_err(io_error(&staging))?;
+        create_parent(&staging).map_err(|e| {
+            refuse(format!(
+                "cannot be written: no directory can be made in its parent {} ({e}); choose a writable --out",
+                parent.display()
+            ))
+        })?;
         Ok(Self {
             dir: dir.to_path_buf(),
             staging,
             published: false,
+            _lock: lock,
         })
-    }
-
-    fn check(dir: &Path) -> Result<(), JobError> {
-        let refuse = |reason: &str| JobError::OutputDirectory {
-            path: dir.to_path_buf(),
-            reason: reason.into(),
-        };
-        if !dir.exists() {
-            return Ok(());
-        }
-        if !dir.is_dir() {
-            return Err(refuse(
-                "is a file, not a directory; give a new or empty directory",
-            ));
-        }
-        let mut entries = std::fs::read_dir(dir).map_err(io_error(dir))?;
-        if entries.next().is_none() || dir.join(SUMMARY_FILE).is_file() {
-            return Ok(());
-        }
-        Err(refuse(
-            "holds other files and no summary.json of an earlier squat, so it would be overwritten; give a new or empty directory",
-        ))
     }
 
     /// The final directory.
@@ -152,8 +171,8 @@ impl OutputDirectory {
         &self.staging
     }
 
-    /// Replaces the final directory by the staging directory: an earlier output there is
-    /// moved aside, the staging directory renamed into place, and the earlier one removed.
+    /// Writes the marker listing the staging directory's entries, then replaces the final
+    /// directory by the staging directory: an earlier output there is moved aside, the staging directory renamed into place, and the earlier one removed.
     ///
     /// # Errors
     /// [`JobError::Io`] if a rename fails (the earlier output is then put back).
@@ -164,6 +183,19 @@ impl OutputDirectory {
                 .map(|n| n.to_string_lossy().replace(".staging-", ".old-"))
                 .unwrap_or_default(),
         );
+        let mut entries: Vec<String> = std::fs::read_dir(&self.staging)
+            .map_err(io_error(&self.staging))?
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .filter(|n| n != OutputMarker::FILE)
+            .collect();
+        entries.sort();
+        OutputMarker::new(OUTPUT_TOOL, entries)
+            .write(&self.staging)
+            .map_err(|e| JobError::Io {
+                path: e.path,
+                source: e.source,
+            })?;
         let had_old = self.dir.exists();
         if had_old {
             let _ = std::fs::remove_dir_all(&old);
@@ -218,7 +250,10 @@ mod tests {
             .map(|e| e.unwrap().file_name().into_string().unwrap())
             .collect();
         names.sort();
-        assert_eq!(names, ["summary.json", "trajectory-partial.json"]);
+        assert_eq!(
+            names,
+            [OutputMarker::FILE, "summary.json", "trajectory-partial.json"]
+        );
         // Nothing left beside it but the output directory.
         assert_eq!(std::fs::read_dir(tmp.path()).unwrap().count(), 1);
     }
@@ -244,7 +279,7 @@ mod tests {
         ));
         assert!(matches!(
             OutputDirectory::prepare(&file.join("below")),
-            Err(JobError::Io { .. })
+            Err(JobError::OutputDirectory { .. })
         ));
         assert_eq!(std::fs::read(dir.join("notes.txt")).unwrap(), b"mine");
     }

@@ -62,6 +62,14 @@ fn stale_leftovers_are_swept_at_the_next_start_and_live_ones_kept() {
     mk_dir(&other_host);
     // Someone's own hidden file: kept.
     std::fs::write(dir.join(".notes"), b"mine").unwrap();
+    // A killed run's lock: swept; another host's: kept.
+    std::fs::write(
+        dir.join(".dead.kneesim-lock"),
+        format!("{host} {DEAD_PID}\n"),
+    )
+    .unwrap();
+    let far_lock = ".far.kneesim-lock".to_string();
+    std::fs::write(dir.join(&far_lock), format!("{host}x {DEAD_PID}\n")).unwrap();
 
     let out = OutputDirectory::prepare(&dir.join("knee")).unwrap();
     let staging = out
@@ -77,16 +85,22 @@ fn stale_leftovers_are_swept_at_the_next_start_and_live_ones_kept() {
         other_host,
         ".notes".into(),
         staging,
+        far_lock,
+        // The job's own lock, while it holds the directory.
+        ".knee.kneesim-lock".into(),
     ];
     want.sort();
     assert_eq!(hidden(dir), want);
     out.discard();
+    assert!(!hidden(dir).contains(&".knee.kneesim-lock".to_string()));
 
     // This process's own, when it is interrupted: all of them, and nothing else.
     let own_tmp = format!(".forces.csv.{me}.7.tmp");
     std::fs::write(dir.join(&own_tmp), b"x").unwrap();
+    std::fs::write(dir.join(".mine.kneesim-lock"), format!("{host} {me}\n")).unwrap();
     let removed = Leftovers::in_dirs([dir.to_path_buf()]).remove_own();
-    assert_eq!(removed.len(), 2, "{removed:?}");
+    assert_eq!(removed.len(), 3, "{removed:?}");
+    assert!(!hidden(dir).contains(&".mine.kneesim-lock".to_string()));
     assert!(!hidden(dir).contains(&live) && !hidden(dir).contains(&own_tmp));
     assert!(hidden(dir).contains(&".notes".to_string()));
 }
