@@ -106,7 +106,10 @@ fn an_unusable_output_directory_is_refused_before_simulating() {
     assert!(matches!(e, JobError::OutputDirectory { .. }), "{e}");
     let e = job.run(tmp.path(), &mut |_| steps += 1).unwrap_err();
     assert!(matches!(e, JobError::OutputDirectory { .. }), "{e}");
-    assert!(e.to_string().contains("new or empty directory"), "{e}");
+    assert!(
+        e.to_string().contains("did not write") && e.to_string().contains("--out"),
+        "{e}"
+    );
     assert_eq!(steps, 0, "simulated before refusing");
 }
 
