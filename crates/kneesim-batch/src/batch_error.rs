@@ -69,6 +69,10 @@ pub enum BatchError {
         /// The parse error.
         source: serde_json::Error,
     },
+    /// The output directory holds files that are not a batch's (a user's `report.md`, a
+    /// squat's output): writing there would lose them.
+    #[error(transparent)]
+    Output(#[from] kneesim_io::OutputRefusal),
     /// A figure could not be drawn or written.
     #[error(transparent)]
     Plot(#[from] kneesim_plot::PlotError),

@@ -137,8 +137,11 @@ impl FigureSink<'_> {
 
 impl BatchReport<'_> {
     /// Writes `summary.csv`, `average.json`, `report.md` and `figures/*.svg|png` into `out`
-    /// (every file atomically) and returns the outcome.
+    /// (every file atomically) and returns the outcome. `out` must be absent, empty or a
+    /// batch's output directory ([`claim_output`](crate::claim_output)): a user's
+    /// `report.md` or `summary.csv` is never overwritten.
     pub fn write(&self, out: &Path) -> Result<BatchOutcome, BatchError> {
+        crate::claim_output(out)?;
         let (plan, records) = (self.plan, self.records);
         let figures_dir = out.join("figures");
         std::fs::create_dir_all(&figures_dir).map_err(BatchError::io(&figures_dir))?;

@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use kneesim_io::OutputMarker;
 use rayon::prelude::*;
 
 use crate::{BatchError, Plan, RunObserver, RunRecord, RunSpec, Shard, run_one};
@@ -24,7 +25,8 @@ pub struct BatchRunner {
 
 impl BatchRunner {
     /// Refuses a shard that holds no run ([`BatchError::EmptyShard`]: `--shard 3/5` of a
-    /// 2-run plan), then writes `out/plan.json`, runs this shard's runs (outputs in `out/<id>/`, records in
+    /// 2-run plan) and an output directory that is not a batch's ([`claim_output`]), then
+    /// writes `out/plan.json`, runs this shard's runs (outputs in `out/<id>/`, records in
     /// `out/records/`) and returns their records in plan order. A failing run is a record
     /// with [`RunStatus::Failed`](crate::RunStatus), not an error.
     pub fn run(
@@ -44,7 +46,7 @@ impl BatchRunner {
                 runs: plan.runs.len(),
             });
         }
-        std::fs::create_dir_all(out).map_err(BatchError::io(out))?;
+        claim_output(out)?;
         // Leftovers of killed batches (staging directories, temporary files) of processes
         // gone from this machine.
         kneesim_job::Leftovers::in_dirs(leftover_dirs(out)).sweep_stale();
@@ -70,6 +72,26 @@ impl BatchRunner {
         });
         Ok(records)
     }
+}
+
+/// The tool named in the [`OutputMarker`] of a batch's output directory.
+pub const BATCH_TOOL: &str = "batch";
+
+/// Makes `out` a batch's output directory: refuses it unless it is absent, empty or already
+/// a batch's (its [`OutputMarker`] says so: a `report.md` or `summary.csv` alone does not),
+/// then creates it and writes the marker if it has none. Shards of one batch share the
+/// directory, so this takes no lock; each run's own directory is locked by its job.
+///
+/// # Errors
+/// [`BatchError::Output`] naming `out` and the files in the way; [`BatchError::Io`] or
+/// [`BatchError::Write`] if it cannot be made.
+pub fn claim_output(out: &Path) -> Result<(), BatchError> {
+    OutputMarker::check_dir(out, BATCH_TOOL, false)?;
+    std::fs::create_dir_all(out).map_err(BatchError::io(out))?;
+    if OutputMarker::read(out).is_none() {
+        OutputMarker::new(BATCH_TOOL, std::iter::empty::<String>()).write(out)?;
+    }
+    Ok(())
 }
 
 /// Reads the plan of `out` and the record of each of its runs, looking in `out/records/`

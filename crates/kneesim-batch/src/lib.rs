@@ -49,7 +49,7 @@ mod toml_paths;
 pub use average_options::AverageOptions;
 pub use batch_error::BatchError;
 pub use batch_report::{AverageFile, BatchOutcome, BatchReport};
-pub use batch_runner::{BatchRunner, collect_records, leftover_dirs};
+pub use batch_runner::{BATCH_TOOL, BatchRunner, claim_output, collect_records, leftover_dirs};
 pub use chi_definition::ChiDefinition;
 pub use cubic_least_squares::{evaluate as evaluate_cubic, fit_cubic};
 pub use group_average::{BandPoint, DefinitionAverage, Exclusion, GroupAverage};
