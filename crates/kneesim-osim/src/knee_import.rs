@@ -102,6 +102,10 @@ pub struct KneeImport {
     pub notes: Vec<String>,
 }
 
+/// How the first line of a manifest written by [`KneeImport::write_manifest`] starts: an
+/// existing file at the manifest's path is replaced only if it starts so.
+pub const MANIFEST_HEADER: &str = "# Written by import_osim from ";
+
 /// `text` with its control characters escaped (`\n` as the two characters `\` `n`): safe
 /// on one line of a TOML comment, where a newline from a model's names would start live TOML.
 pub(crate) fn comment_safe(text: &str) -> String {
@@ -684,7 +688,7 @@ impl KneeImport {
     /// the TOML.
     pub fn manifest_text(&self, manifest_dir: &Path) -> String {
         let mut s = comment_safe(&format!(
-            "# Written by import_osim from {} (model `{}`).",
+            "{MANIFEST_HEADER}{} (model `{}`).",
             self.source.display(),
             self.model
         )) + "\n";
@@ -697,11 +701,15 @@ impl KneeImport {
     }
 
     /// Writes the manifest to `path` atomically ([`kneesim_io::write_atomically`]): an error
-    /// leaves no partial file.
+    /// leaves no partial file. An existing `path` is replaced only if it is an earlier
+    /// import's manifest (its first line starts with [`MANIFEST_HEADER`]): never an input of
+    /// this import (the model, a mesh) nor a hand-written manifest.
     ///
     /// # Errors
-    /// [`OsimError::Io`] naming the file.
+    /// [`OsimError::Output`] naming the file if it exists and is not an earlier import's
+    /// manifest; [`OsimError::Io`] naming the file if it cannot be written.
     pub fn write_manifest(&self, path: &Path) -> Result<(), OsimError> {
+        self.check_manifest_destination(path)?;
         let dir = path
             .parent()
             .filter(|d| !d.as_os_str().is_empty())
@@ -713,6 +721,77 @@ impl KneeImport {
                 source: e.source,
             }
         })
+    }
+}
+
+/// Whether `a` and `b` are one file (the same path after links, or hard links of one file).
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(x), Ok(y)) if x == y => return true,
+        _ => {}
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if let (Ok(x), Ok(y)) = (std::fs::metadata(a), std::fs::metadata(b)) {
+            return x.dev() == y.dev() && x.ino() == y.ino();
+        }
+    }
+    false
+}
+
+impl KneeImport {
+    /// The input files of the import: the model and the meshes it names that were found.
+    fn input_files(&self) -> Vec<(&'static str, &Path)> {
+        let mut inputs = vec![("the OpenSim model", self.source.as_path())];
+        for (what, mesh) in [
+            ("the femoral mesh", Some(&self.femur)),
+            ("the tibial mesh", Some(&self.tibia)),
+            ("the patellar mesh", self.patella.as_ref()),
+        ] {
+            if let Some(m) = mesh.filter(|m| m.file_found) {
+                inputs.push((what, m.file.as_path()));
+            }
+        }
+        inputs
+    }
+
+    /// Refuses a manifest path that exists and is not an earlier import's manifest.
+    fn check_manifest_destination(&self, path: &Path) -> Result<(), OsimError> {
+        let refuse = |message: String| OsimError::Output {
+            path: path.to_path_buf(),
+            message,
+        };
+        let Ok(meta) = std::fs::metadata(path) else {
+            // Absent (or a dangling link, which the write replaces): nothing to lose.
+            return Ok(());
+        };
+        if let Some((what, _)) = self.input_files().into_iter().find(|(_, f)| same_file(path, f)) {
+            return Err(refuse(format!(
+                "is {what} of this import, which the manifest would replace; give the manifest another name with --out, e.g. --out prosthesis.toml"
+            )));
+        }
+        if !meta.is_file() {
+            return Err(refuse(
+                "exists and is not a regular file; give the manifest another name with --out".into(),
+            ));
+        }
+        if !Self::is_earlier_manifest(path) {
+            return Err(refuse(format!(
+                "exists and was not written by import_osim (its first line does not start with `{}`), so it would be lost; give the manifest another name with --out, or delete the file if it may go",
+                MANIFEST_HEADER.trim_end()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Whether the regular file `path` starts with an import's header line.
+    fn is_earlier_manifest(path: &Path) -> bool {
+        use std::io::Read;
+        let mut head = Vec::new();
+        std::fs::File::open(path)
+            .and_then(|f| f.take(MANIFEST_HEADER.len() as u64).read_to_end(&mut head))
+            .is_ok_and(|_| head == MANIFEST_HEADER.as_bytes())
     }
 }
 

@@ -27,7 +27,7 @@ mod osim_model;
 mod spatial_transform;
 mod transform_function;
 
-pub use knee_import::{ImportedMesh, KneeImport};
+pub use knee_import::{ImportedMesh, KneeImport, MANIFEST_HEADER};
 pub use ligament_import::{LigamentImport, SkippedBundle, bundle_group};
 pub use osim_error::OsimError;
 pub use osim_ligament::{OsimLigament, OsimPathPoint, OsimPathWrap, OsimWrapObject};

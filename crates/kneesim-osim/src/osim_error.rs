@@ -16,6 +16,15 @@ pub enum OsimError {
         /// The I/O error.
         source: std::io::Error,
     },
+    /// The manifest would replace a file that is not an earlier import's manifest (an input
+    /// of the import, a hand-written manifest): nothing is written.
+    #[error("{}: {message}", path.display())]
+    Output {
+        /// The manifest path given.
+        path: PathBuf,
+        /// Why, and what to do.
+        message: String,
+    },
     /// The file is not well-formed XML.
     #[error("{}: not a well-formed XML file: {source}", path.display())]
     Xml {

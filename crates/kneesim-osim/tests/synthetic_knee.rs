@@ -210,3 +210,88 @@ fn a_model_without_a_tibia_mesh_says_what_is_missing() {
         "{e}"
     );
 }
+
+/// The bytes of every file below `dir` (relative path → bytes).
+fn files_below(dir: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel = p.strip_prefix(dir).unwrap().to_string_lossy().into_owned();
+                out.push((rel, std::fs::read(&p).unwrap()));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+fn assert_output_refusal(e: kneesim_osim::OsimError, path: &std::path::Path, says: &str) {
+    assert!(matches!(e, kneesim_osim::OsimError::Output { .. }), "{e}");
+    let message = e.to_string();
+    assert!(
+        message.starts_with(&path.display().to_string())
+            && message.contains(says)
+            && message.contains("--out"),
+        "{message}"
+    );
+}
+
+#[test]
+fn import_osim_out_naming_the_model_or_a_mesh_is_refused() {
+    let dir = model_dir(MODEL);
+    let model = dir.path().join("knee.osim");
+    let knee = KneeImport::read(&model).unwrap();
+    let before = files_below(dir.path());
+    for (out, what) in [
+        (model.clone(), "the OpenSim model"),
+        (dir.path().join("Geometry/tibia.stl"), "the tibial mesh"),
+        (dir.path().join("Geometry/femur.stl"), "the femoral mesh"),
+        (dir.path().join("Geometry/patella.stl"), "the patellar mesh"),
+        // The same file by another path.
+        (dir.path().join("Geometry/../knee.osim"), "the OpenSim model"),
+    ] {
+        let e = knee.write_manifest(&out).unwrap_err();
+        assert_output_refusal(e, &out, what);
+    }
+    #[cfg(unix)]
+    {
+        // A link to the model.
+        let link = dir.path().join("link.toml");
+        std::os::unix::fs::symlink(&model, &link).unwrap();
+        let e = knee.write_manifest(&link).unwrap_err();
+        assert_output_refusal(e, &link, "the OpenSim model");
+        std::fs::remove_file(&link).unwrap();
+    }
+    assert_eq!(files_below(dir.path()), before, "an input changed");
+}
+
+#[test]
+fn import_osim_without_out_does_not_replace_a_hand_written_prosthesis_toml() {
+    let dir = model_dir(MODEL);
+    let model = dir.path().join("knee.osim");
+    let knee = KneeImport::read(&model).unwrap();
+    // The example's default: prosthesis.toml beside the model.
+    let manifest = dir.path().join("prosthesis.toml");
+    let mine = b"# my own settings\nname = \"mine\"\nstl = \"Geometry/tibia.stl\"\n";
+    std::fs::write(&manifest, mine).unwrap();
+    let e = knee.write_manifest(&manifest).unwrap_err();
+    assert_output_refusal(e, &manifest, "not written by import_osim");
+    assert_eq!(std::fs::read(&manifest).unwrap(), mine);
+    // An earlier import's manifest is replaced.
+    let imported = dir.path().join("imported.toml");
+    knee.write_manifest(&imported).unwrap();
+    let text = std::fs::read_to_string(&imported).unwrap();
+    assert!(text.starts_with(kneesim_osim::MANIFEST_HEADER), "{text}");
+    std::fs::write(&imported, text.replace("synthetic_knee", "older")).unwrap();
+    knee.write_manifest(&imported).unwrap();
+    assert_eq!(std::fs::read_to_string(&imported).unwrap(), text);
+    // A directory in the way is refused too.
+    let sub = dir.path().join("Geometry");
+    let e = knee.write_manifest(&sub).unwrap_err();
+    assert_output_refusal(e, &sub, "not a regular file");
+}
