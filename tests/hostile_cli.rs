@@ -189,3 +189,44 @@ fn an_interrupted_squat_leaves_nothing_hidden_behind() {
     assert!(hidden().is_empty(), "left {:?}", hidden());
     assert!(!out.exists());
 }
+
+#[test]
+fn squat_out_holding_a_summary_json_and_user_files_is_refused_by_the_cli() {
+    let Some(bin) = example_binary("squat") else {
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let mydata = tmp.path().join("mydata");
+    std::fs::create_dir_all(mydata.join("sub")).unwrap();
+    let files: [(&str, &[u8]); 3] = [
+        ("summary.json", b"{\"mine\": 1}"),
+        ("notes.txt", b"my notes"),
+        ("sub/data.csv", b"1,2"),
+    ];
+    for (name, bytes) in files {
+        std::fs::write(mydata.join(name), bytes).unwrap();
+    }
+    let start = std::time::Instant::now();
+    let (o, stderr) = run(
+        &bin,
+        &[
+            shipped_stl().as_os_str(),
+            "--out".as_ref(),
+            mydata.as_os_str(),
+        ],
+    );
+    assert!(!o.status.success(), "{stderr}");
+    assert!(
+        stderr.contains(&mydata.display().to_string()) && stderr.contains("notes.txt"),
+        "{stderr}"
+    );
+    assert!(
+        !String::from_utf8_lossy(&o.stdout).contains("results in"),
+        "claimed results"
+    );
+    assert!(start.elapsed().as_secs() < 30, "simulated before refusing");
+    for (name, bytes) in files {
+        assert_eq!(std::fs::read(mydata.join(name)).unwrap(), bytes, "{name}");
+    }
+    assert_eq!(std::fs::read_dir(tmp.path()).unwrap().count(), 1, "left something beside");
+}

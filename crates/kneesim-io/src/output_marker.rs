@@ -128,7 +128,11 @@ impl OutputMarker {
         let meta = match std::fs::metadata(dir) {
             Ok(m) => m,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
-            Err(e) => return Err(refuse(format!("cannot be inspected ({e})"))),
+            Err(e) => {
+                return Err(refuse(format!(
+                    "cannot be inspected ({e}); choose another --out"
+                )));
+            }
         };
         if !meta.is_dir() {
             return Err(refuse(
@@ -136,7 +140,7 @@ impl OutputMarker {
             ));
         }
         let mut names: Vec<String> = std::fs::read_dir(dir)
-            .map_err(|e| refuse(format!("cannot be listed ({e})")))?
+            .map_err(|e| refuse(format!("cannot be listed ({e}); choose another --out")))?
             .flatten()
             .map(|e| e.file_name().to_string_lossy().into_owned())
             .collect();

@@ -8,7 +8,20 @@ use kneesim_slideroll::SlideRollSettings;
 use kneesim_squat::SquatSettings;
 use kneesim_trajectory::Trajectory;
 
-use crate::{JobError, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};
+use kneesim_io::{OutputMarker, TemporaryName};
+
+use crate::{JobError, OUTPUT_TOOL, OutputLock, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};
+
+/// The names in `dir` (none if it cannot be listed).
+fn entries(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .map(|d| {
+            d.flatten()
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default()
+}
 
 /// Re-analyses the trajectory of an earlier job's output directory (`trajectory.json`, else
 /// `trajectory-partial.json`) without simulating, and rewrites the report there (each file
@@ -34,12 +47,42 @@ impl Reanalysis<'_> {
         }
     }
 
-    /// Reads the trajectory and writes the report; returns its summary.
+    /// Reads the trajectory and writes the report; returns its summary. Holds the
+    /// directory's [`OutputLock`] meanwhile, and adds the files it wrote that the earlier
+    /// report had not to the directory's marker.
     ///
     /// # Errors
+    /// [`JobError::OutputDirectory`] if another run writes the directory,
     /// [`JobError::Trajectory`] if no trajectory can be read, [`JobError::Report`] if the
     /// report cannot be written.
     pub fn run(&self) -> Result<ReportSummary, JobError> {
+        // Not while a job writes the same directory.
+        let _lock = OutputLock::acquire(self.dir)?;
+        let before = entries(self.dir);
+        let summary = self.write_report()?;
+        // Files this report has and the earlier one had not become the job's: the marker
+        // lists them, so the next job may replace the directory.
+        if let Some(mut marker) = OutputMarker::read(self.dir)
+            && marker.tool == OUTPUT_TOOL
+        {
+            let added: Vec<String> = entries(self.dir)
+                .into_iter()
+                .filter(|n| !before.contains(n) && !marker.entries.contains(n))
+                .filter(|n| n != OutputMarker::FILE && TemporaryName::owner(n).is_none())
+                .collect();
+            if !added.is_empty() {
+                marker.entries.extend(added);
+                marker.entries.sort();
+                marker.write(self.dir).map_err(|e| JobError::Io {
+                    path: e.path,
+                    source: e.source,
+                })?;
+            }
+        }
+        Ok(summary)
+    }
+
+    fn write_report(&self) -> Result<ReportSummary, JobError> {
         let path = self.trajectory_path();
         let trajectory = Trajectory::read_json(&path)?;
         // The descent start from the settings recorded with the trajectory.

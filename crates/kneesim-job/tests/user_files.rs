@@ -207,3 +207,53 @@ fn chattr(flag: &str, path: &Path) -> bool {
         .status()
         .is_ok_and(|s| s.success())
 }
+
+#[test]
+fn a_reanalysed_output_stays_replaceable_and_is_not_reanalysed_while_a_run_writes_it() {
+    use kneesim_design::{ProsthesisDesign, Resolution};
+    use kneesim_job::{Reanalysis, SquatJob};
+    use kneesim_squat::SquatSettings;
+    let tmp = tempfile::tempdir().unwrap();
+    let g = ProsthesisDesign::multi_radius_primary()
+        .generate(Resolution::Coarse)
+        .unwrap();
+    g.write(tmp.path()).unwrap();
+    let p = kneesim_prosthesis::Prosthesis::load(&tmp.path().join(format!("{}.stl", g.name)))
+        .unwrap();
+    let out = tmp.path().join("out");
+    // The coarse stand-in for 0.06 s of simulated time, as in reanalysis_inputs.rs.
+    let settings = SquatSettings {
+        max_time_s: 0.06,
+        ..SquatSettings::default()
+    };
+    SquatJob::new(p, settings).run(&out, &mut |_| {}).unwrap();
+    let reanalyse = || {
+        Reanalysis {
+            dir: &out,
+            post_processing: kneesim_slideroll::SlideRollSettings::default(),
+            tibia_mesh: None,
+        }
+        .run()
+    };
+    // A file the report writes now but the run did not: listed by the re-analysis.
+    let marker = OutputMarker::read(&out).unwrap();
+    let dropped = marker.entries.iter().find(|n| n.ends_with(".svg")).unwrap();
+    std::fs::remove_file(out.join(dropped)).unwrap();
+    OutputMarker::new(
+        "squat",
+        marker.entries.iter().filter(|n| *n != dropped).cloned(),
+    )
+    .write(&out)
+    .unwrap();
+    reanalyse().unwrap();
+    assert!(out.join(dropped).is_file());
+    assert!(OutputMarker::read(&out).unwrap().entries.contains(dropped));
+    OutputDirectory::prepare(&out).unwrap().discard();
+    // While a run holds the directory, a re-analysis is refused and writes nothing.
+    let summary = std::fs::read(out.join(SUMMARY_FILE)).unwrap();
+    let held = OutputDirectory::prepare(&out).unwrap();
+    let message = refusal(reanalyse().unwrap_err());
+    assert!(message.contains("another run"), "{message}");
+    assert_eq!(std::fs::read(out.join(SUMMARY_FILE)).unwrap(), summary);
+    held.discard();
+}
