@@ -228,5 +228,9 @@ fn squat_out_holding_a_summary_json_and_user_files_is_refused_by_the_cli() {
     for (name, bytes) in files {
         assert_eq!(std::fs::read(mydata.join(name)).unwrap(), bytes, "{name}");
     }
-    assert_eq!(std::fs::read_dir(tmp.path()).unwrap().count(), 1, "left something beside");
+    assert_eq!(
+        std::fs::read_dir(tmp.path()).unwrap().count(),
+        1,
+        "left something beside"
+    );
 }

@@ -38,7 +38,12 @@ fn assert_untouched(dir: &Path, files: &[(&str, &[u8])]) {
         assert_eq!(&std::fs::read(dir.join(name)).unwrap(), bytes, "{name}");
     }
     let count = std::fs::read_dir(dir).unwrap().count();
-    assert_eq!(count, files.len(), "something was added to {}", dir.display());
+    assert_eq!(
+        count,
+        files.len(),
+        "something was added to {}",
+        dir.display()
+    );
 }
 
 fn assert_refusal(e: BatchError, dir: &Path) {

@@ -66,7 +66,9 @@ impl OutputMarker {
 
     /// The header line of `tool`'s marker.
     fn header(tool: &str) -> String {
-        format!("# kneesim {tool} output: written by kneesim {tool}, which may replace this directory")
+        format!(
+            "# kneesim {tool} output: written by kneesim {tool}, which may replace this directory"
+        )
     }
 
     /// The marker's text: the header, a comment, then one entry a line.

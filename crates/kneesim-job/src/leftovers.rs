@@ -138,9 +138,9 @@ impl Leftovers {
             };
             for entry in entries.flatten() {
                 let name = entry.file_name();
-                let lock = name
-                    .to_str()
-                    .is_some_and(|n| n.starts_with('.') && n.ends_with(crate::output_lock::LOCK_SUFFIX));
+                let lock = name.to_str().is_some_and(|n| {
+                    n.starts_with('.') && n.ends_with(crate::output_lock::LOCK_SUFFIX)
+                });
                 let kind = if lock {
                     crate::OutputLock::owner(&entry.path())
                         .map(|(host, pid)| Leftover::Staging { host, pid })

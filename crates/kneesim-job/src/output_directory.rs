@@ -252,7 +252,11 @@ mod tests {
         names.sort();
         assert_eq!(
             names,
-            [OutputMarker::FILE, "summary.json", "trajectory-partial.json"]
+            [
+                OutputMarker::FILE,
+                "summary.json",
+                "trajectory-partial.json"
+            ]
         );
         // Nothing left beside it but the output directory.
         assert_eq!(std::fs::read_dir(tmp.path()).unwrap().count(), 1);

@@ -63,7 +63,10 @@ impl OutputLock {
                     let written = f.write_all(me.as_bytes()).and_then(|()| f.sync_all());
                     let lock = Self { path };
                     written.map_err(|e| {
-                        refuse(format!("cannot write its lock file {} ({e})", lock.path.display()))
+                        refuse(format!(
+                            "cannot write its lock file {} ({e})",
+                            lock.path.display()
+                        ))
                     })?;
                     return Ok(lock);
                 }

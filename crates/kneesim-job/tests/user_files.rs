@@ -64,7 +64,11 @@ fn squat_out_holding_a_summary_json_and_user_files_is_refused() {
     assert!(message.contains("notes.txt"), "{message}");
     assert!(message.contains("--out"), "{message}");
     assert_eq!(files_below(&mydata), before, "the user's files changed");
-    assert!(hidden(tmp.path()).is_empty(), "left {:?}", hidden(tmp.path()));
+    assert!(
+        hidden(tmp.path()).is_empty(),
+        "left {:?}",
+        hidden(tmp.path())
+    );
 }
 
 #[test]
@@ -134,7 +138,11 @@ fn two_concurrent_squats_on_one_out_the_second_is_refused() {
     // Once the first is done, the next run may replace its output; nothing is left beside.
     let next = OutputDirectory::prepare(&out).unwrap();
     next.discard();
-    assert!(hidden(tmp.path()).is_empty(), "left {:?}", hidden(tmp.path()));
+    assert!(
+        hidden(tmp.path()).is_empty(),
+        "left {:?}",
+        hidden(tmp.path())
+    );
     assert_eq!(std::fs::read(out.join(SUMMARY_FILE)).unwrap(), b"first");
 }
 
@@ -218,8 +226,8 @@ fn a_reanalysed_output_stays_replaceable_and_is_not_reanalysed_while_a_run_write
         .generate(Resolution::Coarse)
         .unwrap();
     g.write(tmp.path()).unwrap();
-    let p = kneesim_prosthesis::Prosthesis::load(&tmp.path().join(format!("{}.stl", g.name)))
-        .unwrap();
+    let p =
+        kneesim_prosthesis::Prosthesis::load(&tmp.path().join(format!("{}.stl", g.name))).unwrap();
     let out = tmp.path().join("out");
     // The coarse stand-in for 0.06 s of simulated time, as in reanalysis_inputs.rs.
     let settings = SquatSettings {

@@ -766,14 +766,19 @@ impl KneeImport {
             // Absent (or a dangling link, which the write replaces): nothing to lose.
             return Ok(());
         };
-        if let Some((what, _)) = self.input_files().into_iter().find(|(_, f)| same_file(path, f)) {
+        if let Some((what, _)) = self
+            .input_files()
+            .into_iter()
+            .find(|(_, f)| same_file(path, f))
+        {
             return Err(refuse(format!(
                 "is {what} of this import, which the manifest would replace; give the manifest another name with --out, e.g. --out prosthesis.toml"
             )));
         }
         if !meta.is_file() {
             return Err(refuse(
-                "exists and is not a regular file; give the manifest another name with --out".into(),
+                "exists and is not a regular file; give the manifest another name with --out"
+                    .into(),
             ));
         }
         if !Self::is_earlier_manifest(path) {

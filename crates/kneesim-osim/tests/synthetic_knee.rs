@@ -253,7 +253,10 @@ fn import_osim_out_naming_the_model_or_a_mesh_is_refused() {
         (dir.path().join("Geometry/femur.stl"), "the femoral mesh"),
         (dir.path().join("Geometry/patella.stl"), "the patellar mesh"),
         // The same file by another path.
-        (dir.path().join("Geometry/../knee.osim"), "the OpenSim model"),
+        (
+            dir.path().join("Geometry/../knee.osim"),
+            "the OpenSim model",
+        ),
     ] {
         let e = knee.write_manifest(&out).unwrap_err();
         assert_output_refusal(e, &out, what);
