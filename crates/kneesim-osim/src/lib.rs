@@ -27,7 +27,9 @@ mod osim_model;
 mod spatial_transform;
 mod transform_function;
 
-pub use knee_import::{ImportedMesh, KneeImport, MAX_OFFSET_CHAIN, MAX_PLACEMENT_M};
+pub use knee_import::{
+    ImportedMesh, KneeImport, MANIFEST_HEADER, MAX_OFFSET_CHAIN, MAX_PLACEMENT_M,
+};
 pub use ligament_import::{LigamentImport, SkippedBundle, bundle_group};
 pub use osim_error::OsimError;
 pub use osim_ligament::{OsimLigament, OsimPathPoint, OsimPathWrap, OsimWrapObject};

@@ -61,6 +61,15 @@ pub enum OsimError {
         /// Its column (1-based, in bytes).
         column: usize,
     },
+    /// The manifest would replace a file that is not an earlier import's manifest (an input
+    /// of the import, a hand-written manifest): nothing is written.
+    #[error("{}: {message}", path.display())]
+    Output {
+        /// The manifest path given.
+        path: PathBuf,
+        /// Why, and what to do.
+        message: String,
+    },
     /// The file is not well-formed XML.
     #[error("{}: not a well-formed XML file: {source}", path.display())]
     Xml {
@@ -262,6 +271,7 @@ impl OsimError {
             | Self::Mesh { path, .. }
             | Self::SameMeshFile { path, .. }
             | Self::InvalidMaterial { path, .. }
+            | Self::Output { path, .. }
             | Self::Model { path, .. } => path,
         }
     }
