@@ -76,6 +76,8 @@ pub use joint_coordinate_system::JointCoordinateSystem;
 pub use monotonic_descent::MonotonicDescent;
 pub use slide_roll_analysis::SlideRollAnalysis;
 pub use slide_roll_error::SlideRollError;
-pub use slide_roll_settings::{MIN_BIN_WIDTH_DEG, SlideRollSettings};
+pub use slide_roll_settings::{
+    MAX_BIN_WIDTH_DEG, MAX_SMOOTHING_HALF_WINDOW_S, MIN_BIN_WIDTH_DEG, SlideRollSettings,
+};
 pub use tolerances::{MIN_DIRECTION_NORM, MIN_FLOATING_AXIS_NORM, MIN_TANGENT_NORM};
 pub use track_point::TrackPoint;

@@ -89,7 +89,7 @@ impl SlideRollSettings {
             "smoothing_half_window_s",
             self.smoothing_half_window_s,
             0.0,
-            f64::INFINITY,
+            MAX_SMOOTHING_HALF_WINDOW_S,
         )
     }
 
@@ -112,8 +112,16 @@ impl SlideRollSettings {
     }
 }
 
-/// Smallest χ bin width (°).
-pub const MIN_BIN_WIDTH_DEG: f64 = 1e-6;
+/// Smallest χ bin width (°): a hundredth of a degree, about the flexion between two samples
+/// of the default squat (0.0125°); narrower bins hold no sample.
+pub const MIN_BIN_WIDTH_DEG: f64 = 0.01;
+
+/// Widest χ bin (°): one bin over any run.
+pub const MAX_BIN_WIDTH_DEG: f64 = 360.0;
+
+/// Largest smoothing half-window (s): the whole default descent takes about 2 s, so a
+/// half-window of 1 s already averages most of it into one point.
+pub const MAX_SMOOTHING_HALF_WINDOW_S: f64 = 1.0;
 
 /// `value` finite and within `[min, max]`, else [`SlideRollError::SettingOutOfRange`].
 fn check_range(name: &'static str, value: f64, min: f64, max: f64) -> Result<(), SlideRollError> {
@@ -131,5 +139,5 @@ fn check_range(name: &'static str, value: f64, min: f64, max: f64) -> Result<(),
 
 /// Checks a bin width (°): finite, at least [`MIN_BIN_WIDTH_DEG`].
 pub(crate) fn check_bin_width(w: f64) -> Result<(), SlideRollError> {
-    check_range("bin_width_deg", w, MIN_BIN_WIDTH_DEG, f64::INFINITY)
+    check_range("bin_width_deg", w, MIN_BIN_WIDTH_DEG, MAX_BIN_WIDTH_DEG)
 }

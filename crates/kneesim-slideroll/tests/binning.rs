@@ -299,6 +299,45 @@ fn invalid_input_is_a_typed_error() {
             ..
         })
     ));
+    // Issue 25: 1e-6° (no sample in a bin), 1e9° (one 5·10⁸° bin) and a smoothing window
+    // longer than the squat are refused by the settings' own check, before any run.
+    for (bad, name) in [
+        (
+            SlideRollSettings {
+                bin_width_deg: 1e-6,
+                ..SlideRollSettings::default()
+            },
+            "bin_width_deg",
+        ),
+        (
+            SlideRollSettings {
+                bin_width_deg: 1e9,
+                ..SlideRollSettings::default()
+            },
+            "bin_width_deg",
+        ),
+        (
+            SlideRollSettings {
+                smoothing_half_window_s: 1e6,
+                ..SlideRollSettings::default()
+            },
+            "smoothing_half_window_s",
+        ),
+    ] {
+        assert!(
+            matches!(bad.validate(), Err(SlideRollError::SettingOutOfRange { name: n, .. }) if n == name),
+            "{name}"
+        );
+    }
+    assert!(
+        SlideRollSettings {
+            bin_width_deg: 360.0,
+            smoothing_half_window_s: 1.0,
+            ..SlideRollSettings::default()
+        }
+        .validate()
+        .is_ok()
+    );
 }
 
 #[test]
