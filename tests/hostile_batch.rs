@@ -188,6 +188,16 @@ fn sweep_keys_are_checked_against_the_real_settings_with_the_nearest_name() {
             "{sweep}: {e}"
         );
     }
+    // The layer's material is not a squat setting (issue 25: "`contact` … is a value, not a
+    // table").
+    let e = plan_error("\"squat.contact.elastic_modulus_pa\" = [4e8, 6e8]");
+    assert!(
+        e.contains("study.toml")
+            && e.contains("`squat.contact.elastic_modulus_pa`")
+            && e.contains("manifest's [contact] table")
+            && !e.contains("not a table"),
+        "{e}"
+    );
     // A typo in the study's own [squat] table, at depth, is named too.
     std::fs::write(
         &path,

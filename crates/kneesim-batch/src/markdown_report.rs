@@ -119,7 +119,7 @@ fn runs(s: &mut String, records: &[RunRecord]) {
             s,
             "| {} | {} | {} | {} | {} ({}) | {} |",
             r.id,
-            r.prosthesis,
+            cell(&r.prosthesis),
             r.status.label(),
             f3(r.max_flexion_deg()),
             f3(r.peak_ftf_bw),
@@ -265,5 +265,36 @@ fn figures(s: &mut String, outcome: &BatchOutcome, skipped: &[String]) {
     }
     if !skipped.is_empty() {
         let _ = writeln!(s, "\nNot drawn (nothing to plot): {}.", skipped.join(", "));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_name_with_a_bar_or_a_newline_stays_in_its_cell() {
+        // Issue 25: a newline or `|` in a prosthesis name broke report.md's table.
+        let spec = crate::RunSpec {
+            index: 0,
+            id: "knee".into(),
+            prosthesis: "knee.stl".into(),
+            stem: "knee".into(),
+            parameters: Vec::new(),
+            squat: toml::Table::new(),
+            segments: Default::default(),
+            friction_ratio: None,
+            ligaments: None,
+        };
+        let mut r = RunRecord::failed("hash", &spec, "bad\nmesh | here".into());
+        r.prosthesis = "left | right\n| injected | row |".into();
+        let mut s = String::new();
+        runs(&mut s, std::slice::from_ref(&r));
+        let rows: Vec<&str> = s.lines().filter(|l| l.starts_with('|')).collect();
+        // Header, rule and exactly one row, of the header's six cells.
+        assert_eq!(rows.len(), 3, "{s}");
+        let cells = |l: &str| l.replace("\\|", "").matches('|').count() - 1;
+        assert_eq!(cells(rows[2]), cells(rows[0]), "{s}");
+        assert!(rows[2].contains("left \\| right"), "{s}");
     }
 }

@@ -229,6 +229,11 @@ impl Study {
             toml::Table::try_from(&self.segments).map_err(|e| err(format!("[segments]: {e}")))?;
         for (key, values) in &self.sweep {
             let first = &values[0];
+            if key.starts_with("squat.contact.") {
+                return Err(err(format!(
+                    "[sweep] `{key}`: `squat.contact` is the contact model (\"elastic-foundation\" or \"rapier\"), and the elastic layer's material is the manifest's [contact] table, which a study does not sweep: make one manifest per material and list them in `prostheses`"
+                )));
+            }
             if let Some(k) = key.strip_prefix("squat.") {
                 squat_with(Some((k, first))).map_err(|e| {
                     err(format!("[sweep] `{key}`: {}", qualify_suggestion(&e, key)))

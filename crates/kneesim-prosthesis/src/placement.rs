@@ -59,6 +59,17 @@ pub enum PlacementError {
     /// A number is NaN or infinite.
     #[error("has a non-finite number: give finite values")]
     NonFinite,
+    /// An `xyz_body_rotation` angle is more than a full turn: almost surely degrees given
+    /// where radians are expected (`[0, 0, 90]` meant 90°).
+    #[error(
+        "`xyz_body_rotation` holds {value}, more than a full turn (2π = 6.283 rad): the angles are radians; if you meant {value}°, write {radians:.6}"
+    )]
+    AngleBeyondFullTurn {
+        /// The angle given.
+        value: f64,
+        /// That angle read as degrees, in radians.
+        radians: f64,
+    },
     /// The matrix is not a proper rotation.
     #[error(
         "`matrix` is not a proper rotation (|RᵀR − I| = {orthogonality_error:.3e}, det = {determinant:.4}): give orthonormal rows with determinant +1"
@@ -98,11 +109,16 @@ impl Placement {
             (Some(_), Some(_)) => Err(PlacementError::TwoRotations),
             (None, None) => Ok(Rotation3::identity()),
             (None, Some(e)) => {
-                if e.iter().all(|v| v.is_finite()) {
-                    Ok(xyz_body_fixed(e))
-                } else {
-                    Err(PlacementError::NonFinite)
+                if !e.iter().all(|v| v.is_finite()) {
+                    return Err(PlacementError::NonFinite);
                 }
+                if let Some(&value) = e.iter().find(|v| v.abs() > std::f64::consts::TAU) {
+                    return Err(PlacementError::AngleBeyondFullTurn {
+                        value,
+                        radians: value.to_radians(),
+                    });
+                }
+                Ok(xyz_body_fixed(e))
             }
             (Some(r), None) => {
                 let m = Matrix3::from_fn(|i, j| r[i][j]);
@@ -227,6 +243,26 @@ mod tests {
             ..Placement::default()
         };
         assert_eq!(nan.isometry(), Err(PlacementError::NonFinite));
+        // Degrees where radians are expected (issue 25: the insert turned round, "no
+        // problems found"); a full turn is still allowed.
+        let degrees = Placement {
+            xyz_body_rotation: Some([0.0, 0.0, 90.0]),
+            ..Placement::default()
+        };
+        let e = degrees.rotation().unwrap_err();
+        assert_eq!(
+            e,
+            PlacementError::AngleBeyondFullTurn {
+                value: 90.0,
+                radians: 90f64.to_radians()
+            }
+        );
+        assert!(e.to_string().contains("write 1.570796"), "{e}");
+        let turn = Placement {
+            xyz_body_rotation: Some([0.0, -std::f64::consts::TAU, 0.0]),
+            ..Placement::default()
+        };
+        assert!(turn.rotation().is_ok());
     }
 
     #[test]
