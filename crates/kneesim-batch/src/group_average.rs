@@ -120,26 +120,7 @@ fn degrees(range: [f64; 2]) -> impl Iterator<Item = f64> {
 impl DefinitionAverage {
     /// Averages the medial cubics of `records` (in their order) under `options`.
     pub fn of(records: &[&RunRecord], def: ChiDefinition, options: &AverageOptions) -> Self {
-        let mut included = Vec::new();
-        let mut excluded = Vec::new();
-        let mut cubics: Vec<(CubicFit, [f64; 2])> = Vec::new();
-        for r in records {
-            match exclusion_reason(r, def, options) {
-                Some(reason) => excluded.push(Exclusion {
-                    run: r.id.clone(),
-                    reason,
-                }),
-                None => {
-                    let s = r.medial.as_ref();
-                    if let Some((c, range)) =
-                        s.and_then(|s| Some((*def.cubic(s)?, def.fit_range(s)?)))
-                    {
-                        included.push(r.id.clone());
-                        cubics.push((c, range));
-                    }
-                }
-            }
-        }
+        let (included, excluded, cubics) = Self::partition(records, def, options);
         let mut avg = DefinitionAverage {
             definition: def,
             included,
@@ -198,6 +179,46 @@ impl DefinitionAverage {
         avg.cubic = Some(cubic);
         avg
     }
+
+    /// The runs averaged (their ids and medial cubics with fit ranges) and those left out
+    /// with why: by [`exclusion_reason`], or because an earlier averaged run had the same
+    /// input file (the same prosthesis listed twice under two names is averaged once).
+    fn partition(
+        records: &[&RunRecord],
+        def: ChiDefinition,
+        options: &AverageOptions,
+    ) -> (Vec<String>, Vec<Exclusion>, Vec<(CubicFit, [f64; 2])>) {
+        let mut included = Vec::new();
+        let mut excluded = Vec::new();
+        let mut cubics = Vec::new();
+        let mut inputs: Vec<(&str, &str)> = Vec::new();
+        for r in records {
+            let twin = r.input_sha256.as_deref().and_then(|sha| {
+                inputs.iter().find(|(s, _)| *s == sha).map(|(_, id)| {
+                    format!(
+                        "the same input as `{id}` (sha256 {}…): averaged once",
+                        &sha[..sha.len().min(12)]
+                    )
+                })
+            });
+            if let Some(reason) = twin.or_else(|| exclusion_reason(r, def, options)) {
+                excluded.push(Exclusion {
+                    run: r.id.clone(),
+                    reason,
+                });
+                continue;
+            }
+            let s = r.medial.as_ref();
+            if let Some((c, range)) = s.and_then(|s| Some((*def.cubic(s)?, def.fit_range(s)?))) {
+                included.push(r.id.clone());
+                cubics.push((c, range));
+                if let Some(sha) = r.input_sha256.as_deref() {
+                    inputs.push((sha, &r.id));
+                }
+            }
+        }
+        (included, excluded, cubics)
+    }
 }
 
 #[cfg(test)]
@@ -232,6 +253,39 @@ mod tests {
             peak_ftf_flexion_deg: None,
             curve: vec![],
         }
+    }
+
+    #[test]
+    fn the_same_input_under_two_names_is_averaged_once() {
+        // Issue 25: one prosthesis listed twice weighed twice in the mean.
+        let sha = Some("ab".repeat(32));
+        let a = RunRecord {
+            input_sha256: sha.clone(),
+            ..record("knee", 0.2, 120.0, RunStatus::Complete)
+        };
+        let twin = RunRecord {
+            input_sha256: sha,
+            ..record("knee-copy", 0.2, 120.0, RunStatus::Complete)
+        };
+        let b = RunRecord {
+            input_sha256: Some("cd".repeat(32)),
+            ..record("other", 0.4, 120.0, RunStatus::Complete)
+        };
+        let avg = DefinitionAverage::of(
+            &[&a, &twin, &b],
+            ChiDefinition::ChiPath,
+            &AverageOptions::default(),
+        );
+        assert_eq!(avg.included, ["knee", "other"]);
+        assert_eq!(avg.excluded.len(), 1);
+        assert_eq!(avg.excluded[0].run, "knee-copy");
+        assert!(
+            avg.excluded[0].reason.contains("the same input as `knee`"),
+            "{}",
+            avg.excluded[0].reason
+        );
+        // The mean of 0.2 and 0.4, not of 0.2, 0.2 and 0.4.
+        assert!((avg.cubic.unwrap().c1 - 0.3).abs() < 1e-12);
     }
 
     /// Mean and SD by hand: cubics 0.2 + 0.001α and 0.4 + 0.001α give the mean
