@@ -143,9 +143,10 @@ fn main() -> anyhow::Result<()> {
     };
     clean_up_when_interrupted(vec![parent, out.clone()])?;
     eprintln!(
-        "{}: {} triangles, simulating…",
+        "{}: {} triangles, simulating… (expected: {})",
         job.prosthesis.name,
-        job.prosthesis.triangle_count()
+        job.prosthesis.triangle_count(),
+        kneesim::squat::RunEstimate::of(&job.settings)
     );
     let output = job.run(&out, &mut print_progress);
     eprintln!();

@@ -117,6 +117,10 @@ fn degrees(range: [f64; 2]) -> impl Iterator<Item = f64> {
     (lo..=hi).map(|a| a as f64)
 }
 
+/// The averaged runs' ids, the runs left out, and the averaged medial cubics with their fit
+/// ranges (°).
+type Partition = (Vec<String>, Vec<Exclusion>, Vec<(CubicFit, [f64; 2])>);
+
 impl DefinitionAverage {
     /// Averages the medial cubics of `records` (in their order) under `options`.
     pub fn of(records: &[&RunRecord], def: ChiDefinition, options: &AverageOptions) -> Self {
@@ -187,7 +191,7 @@ impl DefinitionAverage {
         records: &[&RunRecord],
         def: ChiDefinition,
         options: &AverageOptions,
-    ) -> (Vec<String>, Vec<Exclusion>, Vec<(CubicFit, [f64; 2])>) {
+    ) -> Partition {
         let mut included = Vec::new();
         let mut excluded = Vec::new();
         let mut cubics = Vec::new();
