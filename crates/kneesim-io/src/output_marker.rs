@@ -163,6 +163,10 @@ impl OutputMarker {
             s
         };
         match Self::read(dir) {
+            // Only temporary files of atomic writes (another process of the same output
+            // writing its marker at this moment, as the shards of a SLURM array do, or a
+            // killed run's leftovers): as good as empty.
+            None if names.iter().all(|n| TemporaryName::owner(n).is_some()) => Ok(()),
             None => Err(refuse(format!(
                 "holds files that kneesim {tool} did not write ({}; it has no {} marker of an earlier {tool} output), so they would be lost; choose another --out, or move them out of it",
                 shown(&names),
@@ -245,5 +249,20 @@ mod tests {
         assert!(e.reason.contains("`mine`"), "{e}");
         // A tool that only adds and overwrites its own files does not mind them.
         OutputMarker::check_dir(dir.path(), "squat", false).unwrap();
+    }
+
+    #[test]
+    fn a_marker_being_written_by_another_shard_is_not_a_users_file() {
+        // A SLURM array's shards claim one directory at once: one of them may be writing the
+        // marker (its temporary name) while another looks.
+        let dir = tempfile::tempdir().unwrap();
+        let writing = dir
+            .path()
+            .join(format!("..kneesim-output.{}.0.tmp", u32::MAX));
+        std::fs::write(&writing, "# kneesim batch output: …").unwrap();
+        OutputMarker::check_dir(dir.path(), "batch", false).unwrap();
+        std::fs::write(dir.path().join("notes.txt"), "mine").unwrap();
+        let e = OutputMarker::check_dir(dir.path(), "batch", false).unwrap_err();
+        assert!(e.reason.contains("`notes.txt`"), "{e}");
     }
 }
