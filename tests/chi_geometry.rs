@@ -38,26 +38,7 @@ fn run() -> &'static Run {
         g.write(dir.path()).unwrap();
         let prosthesis = Prosthesis::load(&dir.path().join(format!("{}.stl", g.name))).unwrap();
         let settings = SquatSettings {
-            drive: match Drive::default() {
-                Drive::Controlled {
-                    flexion_rate_deg_s,
-                    settle_s,
-                    gain_mm_per_deg,
-                    integral_time_s,
-                    derivative_time_s,
-                    derivative_filter_hz,
-                    ..
-                } => Drive::Controlled {
-                    flexion_rate_deg_s,
-                    final_flexion_deg: 45.0,
-                    settle_s,
-                    gain_mm_per_deg,
-                    integral_time_s,
-                    derivative_time_s,
-                    derivative_filter_hz,
-                },
-                d => d,
-            },
+            drive: Drive::controlled_to(45.0, 0.15),
             ..SquatSettings::default()
         };
         let trajectory = SquatSimulation::run(&prosthesis, &settings, &mut |_| {})

@@ -740,18 +740,10 @@ impl KneeImport {
     /// Refuses a manifest with a number that is not finite: a last check that nothing the
     /// model gave reaches the file as NaN or infinity, naming the manifest key.
     fn check_manifest_numbers(&self) -> Result<(), OsimError> {
-        fn walk(v: &toml::Value, key: &str) -> Option<(String, f64)> {
-            match v {
-                toml::Value::Float(f) if !f.is_finite() => Some((key.to_string(), *f)),
-                toml::Value::Array(a) => a.iter().find_map(|x| walk(x, key)),
-                toml::Value::Table(t) => t.iter().find_map(|(k, x)| walk(x, &format!("{key}.{k}"))),
-                _ => None,
-            }
-        }
         let Ok(value) = toml::Value::try_from(self.manifest(Path::new("."))) else {
             return Ok(());
         };
-        match walk(&value, "manifest") {
+        match kneesim_prosthesis::first_non_finite(&value, "manifest") {
             Some((key, v)) => Err(OsimError::InvalidNumber {
                 path: self.source.clone(),
                 element: format!("`{key}` of the manifest it would write"),

@@ -72,7 +72,7 @@ pub use landmark_detection::{
 };
 pub use manifest::{
     ComponentFiles, FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides,
-    PatellaSource, SegmentOverrides, TibiaLandmarkOverrides,
+    PatellaSource, SegmentOverrides, TibiaLandmarkOverrides, first_non_finite,
 };
 pub use manifest_input::ManifestInput;
 pub use manifest_problem::ManifestProblem;

@@ -219,21 +219,16 @@ impl Manifest {
 
     /// Errors on the first NaN or infinite number among the landmarks and placements.
     fn check_finite(&self, origin: &Path) -> Result<(), ProsthesisError> {
-        fn walk(v: &toml::Value, key: &str) -> Option<(String, f64)> {
-            match v {
-                toml::Value::Float(f) if !f.is_finite() => Some((key.to_string(), *f)),
-                toml::Value::Array(a) => a.iter().find_map(|x| walk(x, key)),
-                toml::Value::Table(t) => t.iter().find_map(|(k, x)| walk(x, &format!("{key}.{k}"))),
-                _ => None,
-            }
-        }
         // Plain data with string keys: serialising to a TOML value cannot fail.
         let Ok(landmarks) = toml::Value::try_from(&self.landmarks) else {
             return Ok(());
         };
         let placement = toml::Value::try_from(self.placement).ok();
-        let found = walk(&landmarks, "landmarks")
-            .or_else(|| placement.as_ref().and_then(|v| walk(v, "placement")));
+        let found = first_non_finite(&landmarks, "landmarks").or_else(|| {
+            placement
+                .as_ref()
+                .and_then(|v| first_non_finite(v, "placement"))
+        });
         match found {
             Some((key, value)) => Err(ProsthesisError::NonFiniteValue {
                 path: origin.to_path_buf(),
@@ -279,5 +274,19 @@ impl Manifest {
     pub fn to_toml(&self) -> String {
         // Serialising plain data with no maps keyed by non-strings cannot fail.
         toml::to_string_pretty(self).unwrap_or_default()
+    }
+}
+
+/// The first NaN or infinite number in `value` (depth first), with its dotted key below `key`
+/// (`landmarks.tibia.medial_dwell`): a check that a manifest, read or about to be written,
+/// holds only finite numbers.
+pub fn first_non_finite(value: &toml::Value, key: &str) -> Option<(String, f64)> {
+    match value {
+        toml::Value::Float(f) if !f.is_finite() => Some((key.to_string(), *f)),
+        toml::Value::Array(a) => a.iter().find_map(|x| first_non_finite(x, key)),
+        toml::Value::Table(t) => t
+            .iter()
+            .find_map(|(k, x)| first_non_finite(x, &format!("{key}.{k}"))),
+        _ => None,
     }
 }

@@ -62,25 +62,16 @@ impl Drive {
     /// The default controlled descent, stopping at `final_flexion_deg` (°) after holding the
     /// initial flexion for `settle_s` (s) once the load is on; every other field its default.
     pub fn controlled_to(final_flexion_deg: f64, settle_s: f64) -> Self {
-        match Self::default() {
-            Drive::Controlled {
-                flexion_rate_deg_s,
-                gain_mm_per_deg,
-                integral_time_s,
-                derivative_time_s,
-                derivative_filter_hz,
-                ..
-            } => Drive::Controlled {
-                flexion_rate_deg_s,
-                final_flexion_deg,
-                settle_s,
-                gain_mm_per_deg,
-                integral_time_s,
-                derivative_time_s,
-                derivative_filter_hz,
-            },
-            load_driven => load_driven,
+        let mut drive = Self::default();
+        if let Drive::Controlled {
+            final_flexion_deg: f,
+            settle_s: s,
+            ..
+        } = &mut drive
+        {
+            (*f, *s) = (final_flexion_deg, settle_s);
         }
+        drive
     }
 
     fn default_derivative_filter_hz() -> f64 {
