@@ -585,6 +585,38 @@ impl KneeImport {
                 mesh.path, mesh.scale_factors
             )));
         }
+        let placement = poser.pose(&mesh.frame)? * mesh.offset;
+        Self::check_placement(poser, mesh, &placement)?;
+        let in_body = poser.on_body(&mesh.frame)?.1 * mesh.offset;
+        let (file, centre, file_found) = Self::mesh_file(poser, mesh, &placement)?;
+        let d = ContactMaterial::default();
+        Ok(Some(ImportedMesh {
+            body: body.rsplit('/').next().unwrap_or_default().to_string(),
+            mesh: mesh.name.clone(),
+            mesh_path: mesh.path.clone(),
+            file_found,
+            file,
+            body_path: body,
+            placement,
+            in_body,
+            material: ContactMaterial {
+                elastic_modulus_pa: mesh.elastic_modulus_pa.unwrap_or(d.elastic_modulus_pa),
+                poissons_ratio: mesh.poissons_ratio.unwrap_or(d.poissons_ratio),
+                thickness_m: mesh.thickness_m.unwrap_or(d.thickness_m),
+            },
+            centre,
+        }))
+    }
+
+    /// Where the mesh file of `mesh` is (beside the model or in its `Geometry/` folder, as
+    /// OpenSim looks), the centre of its triangles placed by `placement` (or the placement's
+    /// origin when the file is missing), and whether it was found.
+    fn mesh_file(
+        poser: &Poser,
+        mesh: &ContactMesh,
+        placement: &Isometry3<f64>,
+    ) -> Result<(PathBuf, Point3<f64>, bool), OsimError> {
+        let model = poser.model;
         let dir = model.path.parent().unwrap_or(Path::new("."));
         let geometry = dir.join("Geometry");
         let candidates = [dir.join(&mesh.mesh_file), geometry.join(&mesh.mesh_file)];
@@ -595,11 +627,8 @@ impl KneeImport {
             .find(|p| p.is_file())
             .or_else(|| candidates.iter().find(|p| std::fs::metadata(p).is_ok()))
             .cloned();
-        let placement = poser.pose(&mesh.frame)? * mesh.offset;
-        Self::check_placement(poser, mesh, &placement)?;
-        let in_body = poser.on_body(&mesh.frame)?.1 * mesh.offset;
         let file_found = found.is_some();
-        let (file, centre) = match found {
+        let centre_and_file = match found {
             Some(file) => {
                 let stl = read_stl_file(&file).map_err(|error| OsimError::Mesh {
                     path: model.path.clone(),
@@ -607,7 +636,7 @@ impl KneeImport {
                     error: Box::new(error),
                 })?;
                 let mut merged = stl.merged_mesh();
-                merged.transform(&placement);
+                merged.transform(placement);
                 let centre = merged.aabb().map(|b| b.center()).ok_or_else(|| {
                     poser.err(format!(
                         "{}: {} has no triangles",
@@ -626,23 +655,8 @@ impl KneeImport {
                 Point3::from(placement.translation.vector),
             ),
         };
-        let d = ContactMaterial::default();
-        Ok(Some(ImportedMesh {
-            body: body.rsplit('/').next().unwrap_or_default().to_string(),
-            mesh: mesh.name.clone(),
-            mesh_path: mesh.path.clone(),
-            file_found,
-            file,
-            body_path: body,
-            placement,
-            in_body,
-            material: ContactMaterial {
-                elastic_modulus_pa: mesh.elastic_modulus_pa.unwrap_or(d.elastic_modulus_pa),
-                poissons_ratio: mesh.poissons_ratio.unwrap_or(d.poissons_ratio),
-                thickness_m: mesh.thickness_m.unwrap_or(d.thickness_m),
-            },
-            centre,
-        }))
+        let (file, centre) = centre_and_file;
+        Ok((file, centre, file_found))
     }
 
     /// Refuses a mesh placement that is not finite or farther than [`MAX_PLACEMENT_M`] from
