@@ -96,14 +96,61 @@ impl Reanalysis<'_> {
             &[path],
         )
         .map_err(JobError::Report)?;
-        SquatReport {
+        let report = SquatReport {
             trajectory: &trajectory,
             settings: self.post_processing.clone(),
             descent_from_s: recorded
                 .as_ref()
                 .map_or(0.0, SquatSettings::descent_start_s),
+        };
+        // The whole report is written into a staging directory first and moved into place
+        // only when every file is there, so a failed write leaves the earlier report whole
+        // (not χ in the new bins beside a summary.json in the old ones).
+        let io = |path: &Path| {
+            let path = path.to_path_buf();
+            move |source| JobError::Io { path, source }
+        };
+        let staging = TemporaryName::fresh()
+            .path_for(&self.dir.join("reanalysis"))
+            .ok_or_else(|| io(self.dir)(std::io::ErrorKind::InvalidInput.into()))?;
+        std::fs::create_dir(&staging).map_err(io(&staging))?;
+        let written = report
+            .write_with_provenance(&staging, None, self.tibia_mesh, Some(provenance))
+            .map_err(JobError::Report)
+            .and_then(|summary| Self::move_into_place(&staging, self.dir).map(|()| summary));
+        let _ = std::fs::remove_dir_all(&staging);
+        written
+    }
+
+    /// Moves every file of `staging` into `dir`, replacing the files of the same names, after
+    /// checking that each destination is absent or a regular file (so that no rename fails
+    /// half-way through on a directory in the way).
+    fn move_into_place(staging: &Path, dir: &Path) -> Result<(), JobError> {
+        let io = |path: &Path| {
+            let path = path.to_path_buf();
+            move |source| JobError::Io { path, source }
+        };
+        let mut names: Vec<_> = std::fs::read_dir(staging)
+            .map_err(io(staging))?
+            .map(|e| e.map(|e| e.file_name()))
+            .collect::<Result<_, _>>()
+            .map_err(io(staging))?;
+        names.sort();
+        for name in &names {
+            let to = dir.join(name);
+            if std::fs::symlink_metadata(&to).is_ok_and(|m| !m.is_file()) {
+                return Err(JobError::Io {
+                    path: to,
+                    source: std::io::Error::other(
+                        "is in the way of a report file and not a regular file: move it away and re-analyse; the earlier report is unchanged",
+                    ),
+                });
+            }
         }
-        .write_with_provenance(self.dir, None, self.tibia_mesh, Some(provenance))
-        .map_err(JobError::Report)
+        for name in &names {
+            let to = dir.join(name);
+            std::fs::rename(staging.join(name), &to).map_err(io(&to))?;
+        }
+        Ok(())
     }
 }

@@ -11,6 +11,14 @@ use kneesim_prosthesis::Prosthesis;
 use kneesim_squat::{Drive, SquatSettings};
 use kneesim_trajectory::{Trajectory, TrajectoryError};
 
+/// The names of `dir`'s entries.
+fn names_of(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect()
+}
+
 /// Every file of `dir` and its bytes.
 fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
     std::fs::read_dir(dir)
@@ -172,6 +180,35 @@ fn bad_trajectories_are_refused_before_anything_is_rewritten() {
             "{expected}: the earlier report was rewritten"
         );
     }
+
+    // A write that fails part-way (issue 25: χ in the new 1° bins beside a summary.json in
+    // the old 5°): with a directory where summary.json goes, nothing of the earlier report
+    // changes.
+    done.trajectory.write_json(&path).unwrap();
+    reanalyse(&out).unwrap();
+    std::fs::remove_file(out.join("summary.json")).unwrap();
+    std::fs::create_dir(out.join("summary.json")).unwrap();
+    let before = files(&out);
+    let e = Reanalysis {
+        dir: &out,
+        post_processing: kneesim_slideroll::SlideRollSettings {
+            bin_width_deg: 1.0,
+            ..kneesim_slideroll::SlideRollSettings::default()
+        },
+        tibia_mesh: None,
+    }
+    .run()
+    .unwrap_err();
+    assert!(e.to_string().contains("summary.json"), "{e}");
+    assert!(
+        files(&out) == before,
+        "the earlier report was partly rewritten"
+    );
+    assert!(
+        !names_of(&out).iter().any(|n| n.starts_with(".reanalysis.")),
+        "the staging directory was left behind"
+    );
+    std::fs::remove_dir(out.join("summary.json")).unwrap();
 
     // Above a size limit: refused from the file's size.
     done.trajectory.write_json(&path).unwrap();
