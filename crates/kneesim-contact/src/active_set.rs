@@ -10,6 +10,13 @@ use crate::{CullStatistics, ElasticFoundationSettings, GridSample, HeightField, 
 /// closed this fraction of the search margin.
 const RECULL_FRACTION: f64 = 1.0 / 3.0;
 
+/// The candidates are rebuilt at least every [`RECULL_FRACTION`] of this motion (m), however
+/// large the search margin: an element off the height field's grid at a rebuild is no
+/// candidate and can join only at the next one. With the rebuilds a third of a 0.1 m margin
+/// apart, the posterior condyles rotating onto the insert in deep flexion were missed, the
+/// femur sank 2.5 mm and the squat stopped at 57–83° (issue 25). The default margin.
+const MAX_RECULL_MARGIN_M: f64 = 1e-3;
+
 /// An active element found farther than this many active margins from the surface leaves the
 /// active set (hysteresis, so that an element hovering at the margin does not come and go).
 const RETIRE_MARGINS: f64 = 2.0;
@@ -186,7 +193,8 @@ impl ActiveSet {
     ) {
         let whole = (&elements.centre, elements.radius_m);
         let stale = self.culled_at.as_ref().is_none_or(|at| {
-            moved_between(relative, at, whole) >= RECULL_FRACTION * self.search_margin_m
+            moved_between(relative, at, whole)
+                >= RECULL_FRACTION * self.search_margin_m.min(MAX_RECULL_MARGIN_M)
         });
         if stale {
             self.rebuild(elements, surface, grid);

@@ -319,3 +319,44 @@ fn a_plate_sliding_over_the_layer_ripples_little() {
     let finer = sliding_ripple(0.06e-6, 0.05e-3);
     assert!(finer.0 < fine.0, "{finer:?} vs {fine:?}");
 }
+
+#[test]
+fn the_search_margin_changes_the_cost_not_the_loads() {
+    // Issue 25: a search margin of 0.1 m or 1 m changed the squat (it stopped at 57–83°):
+    // the candidates were rebuilt only after a third of the margin of motion, and an element
+    // off the surface's grid at a rebuild cannot be a candidate, so the condyles rotating
+    // onto the insert were missed. Here the sphere slides onto the plate from beyond its
+    // edge (|z| ≤ 15 mm) and presses it: the loads are the same, bit for bit, at any margin.
+    let with_margin = |search_margin_m: f64| {
+        plate_contact_with(
+            40,
+            0.04e-6,
+            ElasticFoundationSettings {
+                search_margin_m,
+                ..ElasticFoundationSettings::default()
+            },
+        )
+    };
+    let default_margin = ElasticFoundationSettings::default().search_margin_m;
+    let mut contacts: Vec<ArticularContact> = [default_margin, 0.1, 1.0]
+        .into_iter()
+        .map(with_margin)
+        .collect();
+    let ground = at_rest(Isometry3::identity());
+    let mut loaded = 0;
+    for k in 0..300 {
+        // From z = −25 mm (the whole cap off the plate) to z = +5 mm, 0.1 mm a step.
+        let z = -0.025 + 1e-4 * k as f64;
+        let pose = Isometry3::translation(0.0, R - 5e-5, z);
+        let loads: Vec<_> = contacts
+            .iter_mut()
+            .map(|c| c.evaluate(&at_rest(pose), &ground, None))
+            .collect();
+        if loads[0].force_n.y > 0.0 {
+            loaded += 1;
+        }
+        assert_eq!(loads[0], loads[1], "margin 0.1 m, step {k}");
+        assert_eq!(loads[0], loads[2], "margin 1 m, step {k}");
+    }
+    assert!(loaded > 100, "loaded in {loaded} of 300 steps");
+}
