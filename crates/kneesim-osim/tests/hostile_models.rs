@@ -145,6 +145,18 @@ fn mkfifo(path: &Path) -> bool {
         .is_ok_and(|s| s.success())
 }
 
+/// [`BASE`] with `bodies` added to its body set and `joints` to its joint set (XML).
+fn with_bodies_and_joints(bodies: &str, joints: &str) -> String {
+    BASE.replace(
+        "<BodySet name=\"bodyset\"><objects>",
+        &format!("<BodySet name=\"bodyset\"><objects>{bodies}"),
+    )
+    .replace(
+        "<JointSet name=\"jointset\"><objects>",
+        &format!("<JointSet name=\"jointset\"><objects>{joints}"),
+    )
+}
+
 #[test]
 fn the_base_model_imports_and_its_manifest_loads() {
     let (dir, model) = model_dir(BASE);
@@ -582,15 +594,7 @@ fn two_thousand_weld_joints_in_reverse_order_import_in_linear_time() {
             )
         })
         .collect();
-    let text = BASE
-        .replace(
-            "<BodySet name=\"bodyset\"><objects>",
-            &format!("<BodySet name=\"bodyset\"><objects>{bodies}"),
-        )
-        .replace(
-            "<JointSet name=\"jointset\"><objects>",
-            &format!("<JointSet name=\"jointset\"><objects>{welds}"),
-        );
+    let text = with_bodies_and_joints(&bodies, &welds);
     let (_dir, model) = model_dir(&text);
     let start = Instant::now();
     import(&model).unwrap();
@@ -624,16 +628,7 @@ fn five_thousand_welded_bodies_with_a_ligament_each_import_in_linear_time() {
             )
         })
         .collect();
-    let text = BASE
-        .replace(
-            "<BodySet name=\"bodyset\"><objects>",
-            &format!("<BodySet name=\"bodyset\"><objects>{bodies}"),
-        )
-        .replace(
-            "<JointSet name=\"jointset\"><objects>",
-            &format!("<JointSet name=\"jointset\"><objects>{welds}"),
-        )
-        .replace(
+    let text = with_bodies_and_joints(&bodies, &welds).replace(
             "</ContactGeometrySet>",
             &format!("</ContactGeometrySet><ForceSet name=\"forceset\"><objects>{ligaments}</objects></ForceSet>"),
         );
