@@ -148,6 +148,9 @@ fn main() -> anyhow::Result<()> {
         job.prosthesis.triangle_count(),
         kneesim::squat::RunEstimate::of(&job.settings)
     );
+    for warning in &job.prosthesis.warnings {
+        eprintln!("warning: {warning}");
+    }
     let output = job.run(&out, &mut print_progress);
     eprintln!();
     let output = output?;

@@ -47,6 +47,10 @@ fn main() -> anyhow::Result<()> {
             println!("  {:<8} {r}", kind.name());
         }
     }
+    // At once, on stderr: seating an upside-down part usually fails before the check below.
+    for w in &p.warnings {
+        eprintln!("warning: {w}");
+    }
     let mm = |v: nalgebra::Point3<f64>| {
         format!(
             "({:7.2}, {:7.2}, {:7.2}) mm",

@@ -204,10 +204,16 @@ impl SquatJob {
             &self.inputs,
         )
         .map_err(JobError::Report)?;
-        let analysed = self
+        let mut analysed = self
             .report(&trajectory)
             .analyse(simulation, Some(provenance))
             .map_err(JobError::Report)?;
+        analysed.summary.warnings = self
+            .prosthesis
+            .warnings
+            .iter()
+            .map(ToString::to_string)
+            .collect();
         Ok(SquatOutcome {
             status,
             settings: self.settings,

@@ -29,6 +29,7 @@ mod frame;
 mod generated_patella;
 mod landmark_detection;
 mod ligament_placement;
+mod load_warning;
 mod manifest;
 mod manifest_context;
 mod manifest_input;
@@ -70,6 +71,7 @@ pub use landmark_detection::{
     QUADRICEPS_ORIGIN_HEIGHT, QUADRICEPS_TENDON_HALF_THICKNESS, TUBEROSITY_ANTERIOR,
     TUBEROSITY_DEPTH, ToModel, resolve_landmarks,
 };
+pub use load_warning::{LoadWarning, UPSIDE_DOWN_TILT_RAD};
 pub use manifest::{
     ComponentFiles, FemurLandmarkOverrides, LandmarkOverrides, Manifest, PatellaLandmarkOverrides,
     PatellaSource, SegmentOverrides, TibiaLandmarkOverrides, first_non_finite,
@@ -80,6 +82,7 @@ pub use model_check::ModelCheck;
 pub use multibody_layout::{ContactSpec, ForceElementSpec, JointSpec, MultibodyLayout};
 pub use patella_balance::PatellaBalance;
 pub use placement::{Placement, PlacementError, Placements, xyz_body_fixed};
+pub use plausibility_checks::MAX_ASSEMBLY_DISTANCE_M;
 pub use prosthesis::Prosthesis;
 pub use prosthesis_error::ProsthesisError;
 pub use raw_squat_table::RawSquatTable;

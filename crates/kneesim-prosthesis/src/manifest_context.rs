@@ -5,8 +5,9 @@
 use std::path::Path;
 
 use kneesim_mesh::{RepairReport, RepairSettings, StlDocument, SurfaceMesh, repair, split_shells};
-use nalgebra::{Isometry3, Point3, Rotation3, Vector3};
+use nalgebra::{Isometry3, Point3, Rotation3};
 
+use crate::load_warning::own_superior_axis;
 use crate::plausibility_checks::check_units;
 use crate::raw_components::{RawComponents, stray_vertex};
 use crate::{
@@ -125,7 +126,7 @@ impl<'m> ManifestContext<'m> {
             overrides: &manifest.landmarks,
             to_model: &to_model,
             path: self.source,
-            tibia_up: tibia_superior(
+            tibia_up: own_superior_axis(
                 &self.placements[ComponentKind::Tibia as usize],
                 &self.rotation,
             ),
@@ -147,17 +148,6 @@ impl<'m> ManifestContext<'m> {
         };
         Ok((patella, landmarks))
     }
-}
-
-/// The tibia's own superior axis in the model frame: the file frame's superior axis turned by
-/// the tibia's placement, `R_frame · R_placement · R_frameᵀ · y`; exactly `y` without a
-/// placement rotation.
-fn tibia_superior(placement: &Isometry3<f64>, frame: &Rotation3<f64>) -> Vector3<f64> {
-    if placement.rotation == nalgebra::UnitQuaternion::identity() {
-        return Vector3::y();
-    }
-    let r = placement.rotation.to_rotation_matrix();
-    (frame * r * frame.inverse() * Vector3::y()).normalize()
 }
 
 /// The generated patella the manifest asks for, checked; `None` for a patella file.

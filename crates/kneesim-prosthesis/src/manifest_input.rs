@@ -7,7 +7,7 @@ use kneesim_mesh::StlDocument;
 
 use crate::manifest_context::{ManifestContext, generated_patella};
 use crate::plausibility_checks::{check_assembled, check_plausible};
-use crate::{Anthropometry, Manifest, Prosthesis, ProsthesisError, RawSquatTable};
+use crate::{Anthropometry, LoadWarning, Manifest, Prosthesis, ProsthesisError, RawSquatTable};
 
 /// A parsed manifest and the paths it is read against, for [`Prosthesis::from_manifest`].
 #[derive(Debug, Clone)]
@@ -154,7 +154,7 @@ impl Prosthesis {
         let generated = generated_patella(&manifest, manifest_path)?;
         let raw = context.raw(base, combined)?;
         let (femur, tibia, patella_file) = context.components(&raw, generated.is_some())?;
-        check_assembled(&femur, &tibia, patella_file.as_ref(), source)?;
+        check_assembled(&femur, &tibia, patella_file.as_ref(), source, &manifest)?;
         check_plausible(&femur, &tibia, patella_file.as_ref(), source, &manifest)?;
         let anthropometry = Anthropometry::from_overrides(&manifest.segments, manifest_path)?;
         if let Some(problem) = manifest.contact.problem() {
@@ -187,6 +187,7 @@ impl Prosthesis {
             contact_material: manifest.contact,
             squat_settings: manifest.squat.clone().map(RawSquatTable::from),
             ligaments,
+            warnings: LoadWarning::of_placements(&manifest, &context.placements, &context.rotation),
         })
     }
 }

@@ -6,7 +6,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::parry_bridge::{to_pose, to_trimesh};
 use crate::{
-    ComponentKind, ContactSurfaces, MultibodyLayout, Prosthesis, ProsthesisError, SeatedPose,
+    ComponentKind, ContactSurfaces, LoadWarning, MultibodyLayout, Prosthesis, ProsthesisError,
+    SeatedPose,
 };
 
 /// What `verify` found.
@@ -26,6 +27,8 @@ pub struct ModelCheck {
     pub initial_penetrations: Vec<String>,
     /// Contacts whose surfaces are farther apart than the tolerance at the seated pose.
     pub missing_contacts: Vec<(String, f64)>,
+    /// What the prosthesis loaded with but is probably a mistake ([`Prosthesis::warnings`]).
+    pub warnings: Vec<LoadWarning>,
 }
 
 impl ModelCheck {
@@ -35,6 +38,7 @@ impl ModelCheck {
             && self.massless_bodies.is_empty()
             && self.initial_penetrations.is_empty()
             && self.missing_contacts.is_empty()
+            && self.warnings.is_empty()
     }
 
     /// Checks a layout at a seated pose; contacts farther apart than `tolerance` (m) are
@@ -55,6 +59,7 @@ impl ModelCheck {
             massless_bodies: massless_bodies(p),
             initial_penetrations: initial_penetrations(p, seated)?,
             missing_contacts: missing_contacts(surfaces, seated, tolerance)?,
+            warnings: p.warnings.clone(),
         })
     }
 }
@@ -190,6 +195,9 @@ impl std::fmt::Display for ModelCheck {
         }
         for (c, d) in &self.missing_contacts {
             writeln!(f, "  missing contact: {c} ({:.3} mm apart)", d * 1e3)?;
+        }
+        for w in &self.warnings {
+            writeln!(f, "  warning: {w}")?;
         }
         if self.is_ok() {
             writeln!(f, "  no problems found")?;

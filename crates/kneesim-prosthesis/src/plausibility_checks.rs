@@ -21,6 +21,7 @@ pub(crate) fn check_assembled(
     tibia: &Component,
     patella: Option<&Component>,
     path: &Path,
+    manifest: &Manifest,
 ) -> Result<(), ProsthesisError> {
     let (Some(fb), Some(tb)) = (femur.mesh.aabb(), tibia.mesh.aabb()) else {
         return Ok(());
@@ -60,12 +61,69 @@ pub(crate) fn check_assembled(
             .fold(f64::INFINITY, f64::min);
         if nearest > STRAY_SHELL_GAP_RELATIVE * largest {
             return Err(err(format!(
-                "the {name} is {:.1} mm from the other components (an assembled knee's components touch)",
-                nearest * 1e3
+                "the {name} is {:.1} mm from the other components (an assembled knee's components touch){}",
+                nearest * 1e3,
+                placement_hint(manifest, name)
             )));
         }
     }
-    Ok(())
+    check_near_origin(&boxes, path, manifest)
+}
+
+/// The farthest a component's bounding-box centre may lie from the origin of the model frame:
+/// 100 m. The contact's height lookups and the solver lose precision far out (an assembly
+/// 10⁶ m out stopped at once with "kinetic energy grows"; at 10³ m it still ran); no scanner or
+/// CAD frame puts a knee farther than a few metres from its origin.
+pub const MAX_ASSEMBLY_DISTANCE_M: f64 = 100.0;
+
+/// Errors if any component's bounding-box centre is farther than [`MAX_ASSEMBLY_DISTANCE_M`]
+/// from the origin (units or placements wrong), naming it and its placement.
+fn check_near_origin(
+    boxes: &[(&str, kneesim_mesh::Aabb)],
+    path: &Path,
+    manifest: &Manifest,
+) -> Result<(), ProsthesisError> {
+    let Some((name, b)) = boxes
+        .iter()
+        .max_by(|a, b| a.1.center().coords.norm().total_cmp(&b.1.center().coords.norm()))
+    else {
+        return Ok(());
+    };
+    let c = b.center();
+    let distance = c.coords.norm();
+    if distance <= MAX_ASSEMBLY_DISTANCE_M {
+        return Ok(());
+    }
+    Err(ProsthesisError::Implausible {
+        path: path.to_path_buf(),
+        problem: format!(
+            "the {name} lies {distance:.4e} m from the origin (its centre at [{:.4e}, {:.4e}, {:.4e}] m), farther than the {MAX_ASSEMBLY_DISTANCE_M} m the simulation keeps its precision in{}",
+            c.x,
+            c.y,
+            c.z,
+            placement_hint(manifest, name)
+        ),
+        fix: format!(
+            "check the manifest's `units` (\"{}\": every coordinate and translation is read in it) and the [placement.…] translations, or move the meshes near the origin",
+            manifest.units.name()
+        ),
+    })
+}
+
+/// "; [placement.name] translates it by […] unit" when the manifest moves that component, so
+/// a refusal names the part that was moved and the unit its numbers were read in.
+fn placement_hint(manifest: &Manifest, name: &str) -> String {
+    let kind = ComponentKind::ALL.into_iter().find(|k| k.name() == name);
+    match kind.and_then(|k| manifest.placement.of(k)) {
+        Some(p) if p.translation != [0.0; 3] => format!(
+            "; [placement.{name}] translates it by [{}, {}, {}] {} (the manifest's `units`)",
+            p.translation[0],
+            p.translation[1],
+            p.translation[2],
+            manifest.units.name()
+        ),
+        _ => String::new(),
+    }
 }
 
 /// Gap between two bounding boxes (0 if they overlap).

@@ -8,7 +8,8 @@ use kneesim_mesh::RepairReport;
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    Anthropometry, Component, ComponentKind, ContactMaterial, Landmarks, RawSquatTable, Side,
+    Anthropometry, Component, ComponentKind, ContactMaterial, Landmarks, LoadWarning, RawSquatTable,
+    Side,
 };
 
 /// A prosthesis ready to simulate: three components in metres in the project frame (x
@@ -42,6 +43,10 @@ pub struct Prosthesis {
     /// Ligament bundles of the manifest's `[ligaments]` (m, the bodies' model frames; empty
     /// without one). The squat models them with `[squat] ligaments = "full"`.
     pub ligaments: kneesim_ligament::LigamentModel,
+    /// What the prosthesis loaded with but is probably a mistake (an upside-down placement);
+    /// `verify` reports them as problems (empty for the shipped designs).
+    #[serde(default)]
+    pub warnings: Vec<LoadWarning>,
 }
 
 impl Prosthesis {

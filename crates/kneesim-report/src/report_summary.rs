@@ -55,4 +55,8 @@ pub struct ReportSummary {
     /// ([`crate::SquatReport::write_with_provenance`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub provenance: Option<Provenance>,
+    /// What the prosthesis loaded with but is probably a mistake, as printed (an upside-down
+    /// placement; `kneesim_prosthesis::LoadWarning`); omitted when there is none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }

@@ -350,6 +350,7 @@ impl SquatReport<'_> {
             bin_width_deg: table.bin_width_deg,
             simulation,
             provenance,
+            warnings: Vec::new(),
         }
     }
 }
