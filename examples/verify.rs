@@ -51,30 +51,7 @@ fn main() -> anyhow::Result<()> {
     for w in &p.warnings {
         eprintln!("warning: {w}");
     }
-    let mm = |v: nalgebra::Point3<f64>| {
-        format!(
-            "({:7.2}, {:7.2}, {:7.2}) mm",
-            v.x * 1e3,
-            v.y * 1e3,
-            v.z * 1e3
-        )
-    };
-    let lm = &p.landmarks;
-    println!("landmarks (model frame):");
-    for (name, v) in [
-        ("knee centre", lm.femur.knee_centre()),
-        ("medial condyle", lm.femur.medial_condyle),
-        ("lateral condyle", lm.femur.lateral_condyle),
-        ("trochlear groove", lm.femur.trochlear_groove),
-        ("medial dwell point", lm.tibia.medial_dwell),
-        ("lateral dwell point", lm.tibia.lateral_dwell),
-        ("tibial tuberosity", lm.tibia.tuberosity),
-        ("patellar dome apex", lm.patella.dome_apex),
-        ("hip", lm.femur.hip),
-        ("ankle", lm.tibia.ankle),
-    ] {
-        println!("  {name:<20} {}", mm(v));
-    }
+    print_landmarks(&p);
     let surfaces = ContactSurfaces::new(&p, &CropSettings::default());
     let t_seat = std::time::Instant::now();
     let seated = SeatedPose::seat(
@@ -104,4 +81,32 @@ fn main() -> anyhow::Result<()> {
     print!("{check}");
     anyhow::ensure!(check.is_ok(), "the model has problems (see above)");
     Ok(())
+}
+
+/// The landmarks the squat uses (mm, model frame).
+fn print_landmarks(p: &Prosthesis) {
+    let mm = |v: nalgebra::Point3<f64>| {
+        format!(
+            "({:7.2}, {:7.2}, {:7.2}) mm",
+            v.x * 1e3,
+            v.y * 1e3,
+            v.z * 1e3
+        )
+    };
+    let lm = &p.landmarks;
+    println!("landmarks (model frame):");
+    for (name, v) in [
+        ("knee centre", lm.femur.knee_centre()),
+        ("medial condyle", lm.femur.medial_condyle),
+        ("lateral condyle", lm.femur.lateral_condyle),
+        ("trochlear groove", lm.femur.trochlear_groove),
+        ("medial dwell point", lm.tibia.medial_dwell),
+        ("lateral dwell point", lm.tibia.lateral_dwell),
+        ("tibial tuberosity", lm.tibia.tuberosity),
+        ("patellar dome apex", lm.patella.dome_apex),
+        ("hip", lm.femur.hip),
+        ("ankle", lm.tibia.ankle),
+    ] {
+        println!("  {name:<20} {}", mm(v));
+    }
 }

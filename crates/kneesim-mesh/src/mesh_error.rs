@@ -8,13 +8,12 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum MeshError {
     /// The file could not be read from disk.
-    #[error("{origin}: cannot read file: {source} (check the path and permissions)")]
+    #[error("{origin}: cannot read file: {cause} (check the path and permissions)")]
     Io {
         /// File name.
         origin: String,
         /// Underlying I/O error.
-        #[source]
-        source: std::io::Error,
+        cause: std::io::Error,
     },
 
     /// The path is not a regular file (a FIFO, a device, a socket, a directory): reading it

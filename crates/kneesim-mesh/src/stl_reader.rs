@@ -166,6 +166,9 @@ fn refusal_error(refusal: ReadRefusal, origin: String) -> MeshError {
             bytes,
             limit,
         },
-        ReadRefusal::Io(source) => MeshError::Io { origin, source },
+        ReadRefusal::Io(source) => MeshError::Io {
+            origin,
+            cause: source,
+        },
     }
 }

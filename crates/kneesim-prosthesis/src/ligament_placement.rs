@@ -42,6 +42,6 @@ pub(crate) fn ligament_model(
         .resolve(to_model, scale)
         .map_err(|source| ProsthesisError::Ligaments {
             path: manifest_path.to_path_buf(),
-            source,
+            cause: source,
         })
 }

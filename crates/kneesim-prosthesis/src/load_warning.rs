@@ -55,7 +55,10 @@ impl LoadWarning {
 /// A component's own superior axis in the model frame: the file frame's superior axis turned
 /// by its placement, `R_frame · R_placement · R_frameᵀ · y` (exactly `y` without a placement
 /// rotation).
-pub(crate) fn own_superior_axis(placement: &Isometry3<f64>, frame: &Rotation3<f64>) -> Vector3<f64> {
+pub(crate) fn own_superior_axis(
+    placement: &Isometry3<f64>,
+    frame: &Rotation3<f64>,
+) -> Vector3<f64> {
     if placement.rotation == nalgebra::UnitQuaternion::identity() {
         return Vector3::y();
     }
@@ -121,7 +124,10 @@ mod tests {
         let text = w[0].to_string();
         assert!(text.contains("[placement.tibia]"), "{text}");
         assert!(text.contains("171.9°"), "{text}");
-        assert!(text.contains("[0, 0, 3]° would be [0.000000, 0.000000, 0.052360]"), "{text}");
+        assert!(
+            text.contains("[0, 0, 3]° would be [0.000000, 0.000000, 0.052360]"),
+            "{text}"
+        );
     }
 
     #[test]

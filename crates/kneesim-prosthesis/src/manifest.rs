@@ -255,7 +255,7 @@ impl Manifest {
             };
             ProsthesisError::Io {
                 path: path.to_path_buf(),
-                source,
+                cause: source,
             }
         })?;
         let text = String::from_utf8(bytes).map_err(|e| {

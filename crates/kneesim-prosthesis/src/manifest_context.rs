@@ -42,7 +42,7 @@ impl<'m> ManifestContext<'m> {
             .rotation()
             .map_err(|e| ProsthesisError::Frame {
                 path: manifest_path.to_path_buf(),
-                source: e,
+                cause: e,
             })?;
         let placements =
             manifest
@@ -51,7 +51,7 @@ impl<'m> ManifestContext<'m> {
                 .map_err(|(kind, e)| ProsthesisError::Placement {
                     path: manifest_path.to_path_buf(),
                     component: kind.name(),
-                    source: e,
+                    cause: e,
                 })?;
         Ok(Self {
             manifest,

@@ -89,7 +89,7 @@ impl Prosthesis {
                 if let Err(source) = std::fs::metadata(path) {
                     return Err(ProsthesisError::Io {
                         path: path.to_path_buf(),
-                        source,
+                        cause: source,
                     });
                 }
                 let sidecar = path.with_extension("toml");

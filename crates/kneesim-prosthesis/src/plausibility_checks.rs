@@ -83,10 +83,12 @@ fn check_near_origin(
     path: &Path,
     manifest: &Manifest,
 ) -> Result<(), ProsthesisError> {
-    let Some((name, b)) = boxes
-        .iter()
-        .max_by(|a, b| a.1.center().coords.norm().total_cmp(&b.1.center().coords.norm()))
-    else {
+    let Some((name, b)) = boxes.iter().max_by(|a, b| {
+        a.1.center()
+            .coords
+            .norm()
+            .total_cmp(&b.1.center().coords.norm())
+    }) else {
         return Ok(());
     };
     let c = b.center();

@@ -8,8 +8,8 @@ use kneesim_mesh::RepairReport;
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    Anthropometry, Component, ComponentKind, ContactMaterial, Landmarks, LoadWarning, RawSquatTable,
-    Side,
+    Anthropometry, Component, ComponentKind, ContactMaterial, Landmarks, LoadWarning,
+    RawSquatTable, Side,
 };
 
 /// A prosthesis ready to simulate: three components in metres in the project frame (x

@@ -11,20 +11,20 @@ use crate::{FrameError, ManifestProblem, PlacementError};
 #[derive(Debug, thiserror::Error)]
 pub enum ProsthesisError {
     /// The manifest's `[ligaments]` cannot be used.
-    #[error("{}: [ligaments]: {source}", path.display())]
+    #[error("{}: [ligaments]: {cause}", path.display())]
     Ligaments {
         /// The manifest.
         path: PathBuf,
         /// What is wrong, naming the bundle or wrap surface.
-        source: kneesim_ligament::LigamentError,
+        cause: kneesim_ligament::LigamentError,
     },
     /// The file could not be read.
-    #[error("{}: cannot read: {source}", path.display())]
+    #[error("{}: cannot read: {cause}", path.display())]
     Io {
         /// The file.
         path: PathBuf,
         /// The I/O error.
-        source: std::io::Error,
+        cause: std::io::Error,
     },
     /// The input is a directory, not a file.
     #[error("{}: is a directory; give the path of a .stl or .toml file", path.display())]
@@ -98,22 +98,22 @@ pub enum ProsthesisError {
         message: String,
     },
     /// The frame given in the manifest is not a rotation.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {cause}", path.display())]
     Frame {
         /// The manifest.
         path: PathBuf,
         /// What is wrong with the rotation.
-        source: FrameError,
+        cause: FrameError,
     },
     /// A `[placement.…]` of the manifest is not a rigid motion.
-    #[error("{}: [placement.{component}] {source}", path.display())]
+    #[error("{}: [placement.{component}] {cause}", path.display())]
     Placement {
         /// The manifest.
         path: PathBuf,
         /// Component name.
         component: &'static str,
         /// What is wrong.
-        source: PlacementError,
+        cause: PlacementError,
     },
     /// The manifest asks for a generated patella with impossible sizes, or places it.
     #[error("{}: {problem}", path.display())]

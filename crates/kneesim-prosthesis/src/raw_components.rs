@@ -234,7 +234,7 @@ pub(crate) fn check_named_file(
         // A symbolic-link loop or no permission: the OS's reason, not "does not exist".
         Err(source) => Err(ProsthesisError::Io {
             path: path.to_path_buf(),
-            source,
+            cause: source,
         }),
     }
 }

@@ -46,7 +46,10 @@ fn radians_meant_as_degrees_turn_the_insert_upside_down_with_a_warning_naming_th
         assert!((tilt_rad - 3.0).abs() < 1e-9 && *tilt_rad > UPSIDE_DOWN_TILT_RAD);
         assert_eq!(xyz_body_rotation.unwrap()[axis], 3.0);
         let text = p.warnings[0].to_string();
-        assert!(text.contains("[placement.tibia]") && text.contains("0.052360"), "{text}");
+        assert!(
+            text.contains("[placement.tibia]") && text.contains("0.052360"),
+            "{text}"
+        );
     }
 }
 
@@ -68,7 +71,10 @@ fn the_shipped_default_and_a_sloped_insert_load_without_warnings() {
 fn a_part_moved_far_away_is_refused_naming_it_its_placement_and_the_unit() {
     let dir = tempfile::tempdir().unwrap();
     // 20 m meant as 20 mm: the patella, not the femur, is named.
-    let path = default_with(dir.path(), "[placement.patella]\ntranslation = [0, 0, 20000]\n");
+    let path = default_with(
+        dir.path(),
+        "[placement.patella]\ntranslation = [0, 0, 20000]\n",
+    );
     let text = Prosthesis::load(&path).unwrap_err().to_string();
     assert!(
         text.contains("the patella is")
@@ -105,4 +111,38 @@ fn an_assembly_a_million_metres_from_the_origin_is_refused_before_seating() {
         ),
     );
     Prosthesis::load(&path).unwrap();
+}
+
+/// Each message of an error's chain, outermost first.
+fn chain(e: &dyn std::error::Error) -> Vec<String> {
+    let mut out = vec![e.to_string()];
+    let mut next = e.source();
+    while let Some(s) = next {
+        out.push(s.to_string());
+        next = s.source();
+    }
+    out
+}
+
+#[test]
+fn a_refused_placement_or_a_missing_file_is_said_once_in_the_error_chain() {
+    // `{:#}` / anyhow's "Caused by" print the chain: a cause the message already quotes
+    // appeared twice ("… holds 90 … / 1: `xyz_body_rotation` holds 90 …").
+    let dir = tempfile::tempdir().unwrap();
+    let path = default_with(
+        dir.path(),
+        "[placement.tibia]\nxyz_body_rotation = [0, 0, 90]\n",
+    );
+    let placement = Prosthesis::load(&path).unwrap_err();
+    let missing = Prosthesis::load(&dir.path().join("absent.toml")).unwrap_err();
+    for e in [placement, missing] {
+        let messages = chain(&e);
+        assert!(messages[0].contains("90") || messages[0].contains("absent.toml"));
+        for (i, later) in messages.iter().enumerate().skip(1) {
+            assert!(
+                !messages[..i].iter().any(|m| m.contains(later.as_str())),
+                "said twice: {messages:?}"
+            );
+        }
+    }
 }

@@ -100,7 +100,7 @@ impl ChiTable {
         kneesim_io::write_atomically(path, self.csv_string().as_bytes()).map_err(|e| {
             SlideRollError::Io {
                 path: e.path,
-                source: e.source,
+                cause: e.source,
             }
         })
     }

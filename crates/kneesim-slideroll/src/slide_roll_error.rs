@@ -52,11 +52,11 @@ pub enum SlideRollError {
         width_deg: f64,
     },
     /// Writing the CSV failed.
-    #[error("{}: {source}", path.display())]
+    #[error("{}: {cause}", path.display())]
     Io {
         /// The file.
         path: PathBuf,
         /// The error.
-        source: std::io::Error,
+        cause: std::io::Error,
     },
 }

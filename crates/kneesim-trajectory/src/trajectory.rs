@@ -157,7 +157,7 @@ impl Trajectory {
         })
         .map_err(|e| TrajectoryError::Io {
             path: e.path,
-            source: e.source,
+            cause: e.source,
         })
     }
 
@@ -182,7 +182,7 @@ impl Trajectory {
         use std::io::Read;
         let io = |e: std::io::Error| TrajectoryError::Io {
             path: path.to_path_buf(),
-            source: e,
+            cause: e,
         };
         let format = |message: String| TrajectoryError::Format {
             path: path.to_path_buf(),
