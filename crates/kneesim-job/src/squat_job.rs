@@ -1,6 +1,8 @@
 //! [`SquatJob`]: load → simulate → report, into one output directory.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
 
 use kneesim_prosthesis::Prosthesis;
 use kneesim_report::{Provenance, SquatReport, split_wall_clock};
@@ -51,6 +53,9 @@ pub struct SquatJob {
     /// The files whose SHA-256 the provenance records (default:
     /// [`Prosthesis::input_files`]).
     pub inputs: Vec<PathBuf>,
+    /// Set from another thread to stop the simulation at its next step
+    /// ([`SquatError::Cancelled`] inside [`JobError::Squat`]); none by default.
+    pub cancel: Option<Arc<AtomicBool>>,
 }
 
 impl SquatJob {
@@ -63,6 +68,7 @@ impl SquatJob {
             settings,
             post_processing: SlideRollSettings::default(),
             write_trajectory: true,
+            cancel: None,
         }
     }
 
@@ -257,7 +263,9 @@ impl SquatJob {
         &self,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<(Trajectory, JobStatus, Option<RunSummary>), JobError> {
-        match SquatSimulation::run(&self.prosthesis, &self.settings, progress) {
+        let never = AtomicBool::new(false);
+        let cancel = self.cancel.as_deref().unwrap_or(&never);
+        match SquatSimulation::run_cancellable(&self.prosthesis, &self.settings, progress, cancel) {
             Ok(SquatRun {
                 mut trajectory,
                 summary,
@@ -292,8 +300,9 @@ impl SquatJob {
         }
     }
 
-    /// The report of `trajectory` with this job's post-processing.
-    fn report<'t>(&self, trajectory: &'t Trajectory) -> SquatReport<'t> {
+    /// The report of `trajectory` (one this job simulated) with this job's post-processing
+    /// and descent start: its [`SquatReport::forces_csv`], figures and tables.
+    pub fn report<'t>(&self, trajectory: &'t Trajectory) -> SquatReport<'t> {
         SquatReport {
             trajectory,
             settings: self.post_processing.clone(),

@@ -208,18 +208,15 @@ impl SquatReport<'_> {
         Ok(())
     }
 
-    /// The descent's rows (the load ramp and hold left out).
-    fn descent<'r>(&self, rows: &'r [ForceRow]) -> Vec<&'r ForceRow> {
-        rows.iter()
-            .filter(|r| r.time_s >= self.descent_from_s)
-            .collect()
+    /// The text of `forces.csv`: one line per sample, [`ForceRow::CSV_HEADER`]'s columns
+    /// (units in their names) and, with ligament bundles, each group's tension (`pcl_n` …).
+    pub fn forces_csv(&self) -> String {
+        self.forces_csv_of(&ForceRow::table(self.trajectory))
     }
 
-    /// `forces.csv` (every sample) and `forces.svg`/`.png` (the descent over the analytical
-    /// model).
-    fn write_forces(&self, dir: &Path, rows: &[ForceRow]) -> Result<(), ReportError> {
+    /// [`forces_csv`](Self::forces_csv) of the rows of this trajectory's samples.
+    fn forces_csv_of(&self, rows: &[ForceRow]) -> String {
         let tr = self.trajectory;
-        // With ligament bundles, each group's total tension after the forces (`pcl_n` …).
         let columns = tr.ligament_group_columns();
         let mut csv = String::from(ForceRow::CSV_HEADER);
         for c in &columns {
@@ -236,6 +233,20 @@ impl SquatReport<'_> {
             }
             csv.push('\n');
         }
+        csv
+    }
+
+    /// The descent's rows (the load ramp and hold left out).
+    fn descent<'r>(&self, rows: &'r [ForceRow]) -> Vec<&'r ForceRow> {
+        rows.iter()
+            .filter(|r| r.time_s >= self.descent_from_s)
+            .collect()
+    }
+
+    /// `forces.csv` (every sample) and `forces.svg`/`.png` (the descent over the analytical
+    /// model).
+    fn write_forces(&self, dir: &Path, rows: &[ForceRow]) -> Result<(), ReportError> {
+        let csv = self.forces_csv_of(rows);
         write_atomically(&dir.join("forces.csv"), csv.as_bytes())?;
         let descent = self.descent(rows);
         let pick = |f: fn(&ForceRow) -> f64| {

@@ -1,6 +1,7 @@
 //! [`Descent`]: the descent loop of a squat run — time, the drive, the health checks and the
 //! recording — and the run's summary.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use kneesim_ligament::KneeBody;
@@ -102,15 +103,22 @@ impl Descent {
 
     /// Steps until the drive's duration is over or, for the controlled drive, the final
     /// flexion is reached; `progress` is called about every 0.05 s of simulated time, with
-    /// the steps per second since `wall`.
+    /// the steps per second since `wall`; stops with [`SquatError::Cancelled`] once `cancel`
+    /// is set.
     pub(crate) fn run(
         &mut self,
         world: &mut SquatWorld,
         p: &Prosthesis,
-        wall: &Instant,
+        (wall, cancel): (&Instant, &AtomicBool),
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<(), SquatError> {
         while self.t < self.duration_s {
+            if cancel.load(Ordering::Relaxed) {
+                return Err(SquatError::Cancelled {
+                    time_s: self.t,
+                    flexion_deg: self.flexion.to_degrees(),
+                });
+            }
             self.advance(world, p)?;
             self.report_progress(wall, progress);
             if self.reached_final_flexion() {

@@ -50,4 +50,13 @@ pub enum SquatError {
         /// Everything recorded until then.
         trajectory: Box<Trajectory>,
     },
+    /// The caller's cancel flag was raised ([`SquatSimulation::run_cancellable`](crate::SquatSimulation::run_cancellable)):
+    /// a Ctrl-C in a notebook, a GUI's stop button.
+    #[error("squat cancelled at t = {time_s:.4} s, flexion {flexion_deg:.1}°")]
+    Cancelled {
+        /// Simulated time (s).
+        time_s: f64,
+        /// Knee flexion at that time (°).
+        flexion_deg: f64,
+    },
 }

@@ -1,6 +1,7 @@
 //! [`SquatSimulation`]: seats a prosthesis, drives it through the squat and records the
 //! trajectory, checking its health every step.
 
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use kneesim_prosthesis::{ContactSurfaces, Prosthesis, SeatedPose, SeatingSettings};
@@ -152,6 +153,18 @@ impl SquatSimulation {
         settings: &SquatSettings,
         progress: &mut dyn FnMut(&Progress),
     ) -> Result<SquatRun, SquatError> {
+        Self::run_cancellable(p, settings, progress, &AtomicBool::new(false))
+    }
+
+    /// [`run`](Self::run), stopped with [`SquatError::Cancelled`] at the first step after
+    /// `cancel` is set (from another thread: a Ctrl-C handler, a notebook's interrupt).
+    /// Seating is not interrupted (0.1–0.5 s).
+    pub fn run_cancellable(
+        p: &Prosthesis,
+        settings: &SquatSettings,
+        progress: &mut dyn FnMut(&Progress),
+        cancel: &AtomicBool,
+    ) -> Result<SquatRun, SquatError> {
         settings.validate()?;
         let mut p = p.clone();
         if let Some(bw) = settings.body_weight_n {
@@ -183,7 +196,7 @@ impl SquatSimulation {
         }
         let mut descent = Descent::new(&p, settings, &start, trajectory);
         let wall = Instant::now();
-        descent.run(&mut world, &p, &wall, progress)?;
+        descent.run(&mut world, &p, (&wall, cancel), progress)?;
         let wall_time_s = wall.elapsed().as_secs_f64();
         let summary = descent.summary(RunCosts {
             wall_time_s,

@@ -388,3 +388,46 @@ fn a_non_finite_state_is_caught_before_anything_else() {
         Err(HealthProblem::NonFiniteState)
     );
 }
+
+/// A cancel flag raised while the squat runs (here from its own progress callback, as a
+/// notebook's interrupt or a GUI's stop button would from another thread) stops it at the next
+/// step with `SquatError::Cancelled`, at the time and flexion reached.
+#[test]
+fn a_raised_cancel_flag_stops_the_squat_at_the_next_step() {
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let p = coarse();
+    let settings = SquatSettings::default();
+    let cancel = AtomicBool::new(false);
+    let mut reports = 0;
+    let result = SquatSimulation::run_cancellable(
+        &p,
+        &settings,
+        &mut |progress| {
+            reports += 1;
+            if progress.time >= 0.1 {
+                cancel.store(true, Ordering::Relaxed);
+            }
+        },
+        &cancel,
+    );
+    match result {
+        Err(e @ SquatError::Cancelled { .. }) => {
+            let SquatError::Cancelled {
+                time_s,
+                flexion_deg,
+            } = e
+            else {
+                unreachable!()
+            };
+            // Progress comes every 0.05 s; the flag is seen at the very next step.
+            assert!(
+                time_s >= 0.1 && time_s < 0.1 + 2.0 * settings.solver.dt_s,
+                "{time_s}"
+            );
+            assert!((19.0..21.0).contains(&flexion_deg), "{flexion_deg}");
+            assert!(e.to_string().contains("cancelled"), "{e}");
+        }
+        other => panic!("not cancelled: {:?}", other.map(|r| r.summary)),
+    }
+    assert!(reports >= 3);
+}
