@@ -1,5 +1,8 @@
 //! [`RunObserver`]: how a batch reports its progress.
 
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
 use kneesim_squat::{Progress, SquatSettings};
 
 use crate::{RunRecord, RunSpec};
@@ -12,6 +15,12 @@ pub trait RunObserver: Sync {
     fn progress(&self, _spec: &RunSpec, _progress: &Progress) {}
     /// A run has ended (its outputs and record are written).
     fn finished(&self, _spec: &RunSpec, _record: &RunRecord) {}
+    /// A flag that, once set, cancels the running squats at their next step and the runs not
+    /// yet started (each a failed record saying so): a Python caller's Ctrl-C. None by
+    /// default.
+    fn cancel_flag(&self) -> Option<Arc<AtomicBool>> {
+        None
+    }
 }
 
 /// Reports nothing.

@@ -79,7 +79,15 @@ fn simulate(
     out: &Path,
     observer: &dyn RunObserver,
 ) -> Result<RunRecord, String> {
-    let (job, sha) = prepare(plan, spec)?;
+    let (mut job, sha) = prepare(plan, spec)?;
+    job.cancel = observer.cancel_flag();
+    if job
+        .cancel
+        .as_ref()
+        .is_some_and(|c| c.load(std::sync::atomic::Ordering::Relaxed))
+    {
+        return Err("cancelled before it started".into());
+    }
     observer.started(spec, &job.settings);
     let output = match job.run(&out.join(&spec.id), &mut |pr| observer.progress(spec, pr)) {
         Ok(output) => output,

@@ -1,0 +1,90 @@
+"""The analytical model against hand values, a batch's determinism, and the OpenSim import of
+the test CAMS model."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import kneesim
+from conftest import REPO, SHORT_DRIVE
+
+
+def test_analytic_forces_at_90_degrees_equal_the_thesis_equations_by_hand():
+    # Fekete 2013, Table 3.6 fits and Eqs. 3.3, 3.9, 3.12, 3.6–3.7 at α = 90°.
+    a = 90.0
+    l1, l3 = 0.492 + 0.0024 * a, 0.86 - 0.0022 * a
+    beta = math.radians(26.56 - 0.3861 * a)
+    gamma = math.radians((0.567 - 0.0026 * a) * a)
+    delta = math.radians(a) - gamma
+    fpt = l1 * math.sin(gamma) / (0.1475 * math.sin(beta) + 0.11 * math.cos(beta))
+    fq = l3 * math.sin(delta) / 0.164
+    t = analytic_row = kneesim.analytic([a])
+    assert float(np.asarray(t["fpt_bw"])[0]) == pytest.approx(fpt, rel=1e-9)
+    assert float(np.asarray(t["fq_bw"])[0]) == pytest.approx(fq, rel=1e-9)
+    assert float(np.asarray(t["ftf_bw"])[0]) == pytest.approx(4.967572842, rel=1e-8)
+    assert np.asarray(analytic_row["standard_fq_bw"])[0] > 0.0
+
+
+def test_analytic_default_sweep_and_range():
+    t = kneesim.analytic()
+    flexion = np.asarray(t["flexion_deg"])
+    assert flexion[0] == 20.0 and flexion[-1] == 120.0 and len(flexion) == 101
+    # Ftf grows with flexion over the squat.
+    assert np.all(np.diff(np.asarray(t["ftf_bw"])) > 0.0)
+    with pytest.raises(ValueError, match="130"):
+        kneesim.analytic([130.0])
+
+
+def short_designs(directory: Path) -> list:
+    paths = []
+    for name in ("multi-radius-primary", "single-radius-prototype"):
+        stl = kneesim.write_design(name, directory, resolution="coarse")
+        toml = stl.with_suffix(".toml")
+        toml.write_text(toml.read_text(encoding="utf-8") + SHORT_DRIVE, encoding="utf-8")
+        paths.append(toml)
+    return paths
+
+
+def test_a_batch_writes_its_report_and_does_not_depend_on_the_thread_count(tmp_path):
+    inputs = short_designs(tmp_path / "designs")
+    one = kneesim.batch(inputs, out=tmp_path / "one", threads=1)
+    two = kneesim.batch(inputs, out=tmp_path / "two", threads=2)
+    assert (one.complete, one.partial, one.failed) == (2, 0, 0)
+    for name in ("summary.csv", "report.md", "average.json"):
+        assert (one.out / name).is_file(), name
+    summary = one.summary
+    # One row per run and side (medial, lateral, …).
+    assert sorted(set(np.asarray(summary["run"]))) == [
+        "multi-radius-primary",
+        "single-radius-prototype",
+    ]
+    # Same input, same output, whatever the threads.
+    for r1, r2 in zip(one.records, two.records):
+        assert r1["chi_at"] == r2["chi_at"] and r1["peak_ftf_bw"] == r2["peak_ftf_bw"]
+    with pytest.raises(FileExistsError, match="report.md"):
+        mine = tmp_path / "mine"
+        mine.mkdir()
+        (mine / "report.md").write_text("my own report")
+        kneesim.batch(inputs, out=mine)
+
+
+def test_import_osim_reads_the_cams_model_and_its_six_collateral_bundles(tmp_path):
+    model = REPO / "tests" / "assets" / "cams" / "cams_Mplus_right_contact.osim"
+    result = kneesim.import_osim(model, out=tmp_path / "cams.toml")
+    assert result.manifest == tmp_path / "cams.toml" and result.manifest.is_file()
+    assert result.bundles == 6 and result.left_out == []
+    # The manifest loads and the imported knee squats a little with its bundles.
+    r = kneesim.squat(
+        result.manifest, ligaments="full", drive={"final_flexion_deg": 25.0}, max_time_s=3.0
+    )
+    assert r.status == "complete"
+    assert "mcl_n" in (r.forces.columns if hasattr(r.forces, "columns") else r.forces)
+
+
+def test_import_osim_of_a_missing_model_is_file_not_found(tmp_path):
+    with pytest.raises(FileNotFoundError, match="absent.osim"):
+        kneesim.import_osim(tmp_path / "absent.osim")
