@@ -15,21 +15,6 @@ use crate::{
 /// Flexion range (°) of the bins the cubics are fitted to: the thesis's active functional arc.
 pub const FIT_RANGE_DEG: [f64; 2] = [20.0, 120.0];
 
-/// An error and its causes, `outer: inner: …`.
-pub(crate) fn error_chain(e: &dyn std::error::Error) -> String {
-    let mut s = e.to_string();
-    let mut cur = e.source();
-    while let Some(c) = cur {
-        let t = c.to_string();
-        if !s.contains(&t) {
-            s.push_str(": ");
-            s.push_str(&t);
-        }
-        cur = c.source();
-    }
-    s
-}
-
 /// Simulates `spec` through a [`SquatJob`] and writes, into `out/<id>/`, the squat outputs
 /// (`forces.csv/.svg/.png`, `chi.csv/.svg/.png`, `contact_path.svg/.png`, `summary.json` with
 /// provenance and without wall-clock times, `timing.json` for a complete run) and, if the plan
@@ -59,9 +44,13 @@ pub fn run_one(plan: &Plan, spec: &RunSpec, out: &Path, observer: &dyn RunObserv
 /// SHA-256 of its input files.
 fn prepare(plan: &Plan, spec: &RunSpec) -> Result<(SquatJob, String), String> {
     let source = ProsthesisSource::new(&spec.prosthesis);
-    let prosthesis = source
-        .load(&spec.segments)
-        .map_err(|e| format!("loading {}: {}", spec.prosthesis.display(), error_chain(&e)))?;
+    let prosthesis = source.load(&spec.segments).map_err(|e| {
+        format!(
+            "loading {}: {}",
+            spec.prosthesis.display(),
+            kneesim_io::error_chain(&e)
+        )
+    })?;
     let settings = spec
         .settings(prosthesis.squat_settings.as_ref().map(|t| t.as_table()))
         .map_err(|e| format!("settings of {}: {e}", spec.prosthesis.display()))?;
@@ -92,7 +81,7 @@ fn simulate(
     let output = match job.run(&out.join(&spec.id), &mut |pr| observer.progress(spec, pr)) {
         Ok(output) => output,
         Err(e) => {
-            let mut failed = RunRecord::failed(&plan.hash, spec, error_chain(&e));
+            let mut failed = RunRecord::failed(&plan.hash, spec, kneesim_io::error_chain(&e));
             failed.prosthesis = job.prosthesis.name.clone();
             failed.input_sha256 = Some(sha);
             return Ok(failed);

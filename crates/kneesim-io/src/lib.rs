@@ -27,6 +27,7 @@
 #![warn(missing_docs)]
 
 mod atomic_write;
+mod error_chain;
 mod key_suggestion;
 mod output_marker;
 mod read_refusal;
@@ -35,6 +36,7 @@ mod temporary_name;
 mod write_error;
 
 pub use atomic_write::{write_atomically, write_atomically_with};
+pub use error_chain::error_chain;
 pub use key_suggestion::{MAX_MESSAGE_CHARS, elide, nearest_name, with_key_suggestion};
 pub use output_marker::{OutputMarker, OutputRefusal};
 pub use read_refusal::ReadRefusal;

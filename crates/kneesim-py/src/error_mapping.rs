@@ -18,17 +18,7 @@ use pyo3::exceptions::{
 
 /// The error's message followed by each cause the message does not already quote.
 pub(crate) fn message_chain(e: &dyn Error) -> String {
-    let mut out = e.to_string();
-    let mut next = e.source();
-    while let Some(cause) = next {
-        let text = cause.to_string();
-        if !out.contains(&text) {
-            out.push_str(": ");
-            out.push_str(&text);
-        }
-        next = cause.source();
-    }
-    out
+    kneesim::io::error_chain(e)
 }
 
 /// Whether loading failed because a file is not there.
