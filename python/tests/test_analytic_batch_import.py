@@ -88,3 +88,37 @@ def test_import_osim_reads_the_cams_model_and_its_six_collateral_bundles(tmp_pat
 def test_import_osim_of_a_missing_model_is_file_not_found(tmp_path):
     with pytest.raises(FileNotFoundError, match="absent.osim"):
         kneesim.import_osim(tmp_path / "absent.osim")
+
+
+def test_ctrl_c_cancels_a_batch_promptly_and_says_so_in_its_records(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "batch"
+    script = tmp_path / "long_batch.py"
+    script.write_text(
+        "import kneesim\n"
+        "print('started', flush=True)\n"
+        "try:\n"
+        f"    kneesim.batch(['multi-radius-primary', 'single-radius-prototype'], out={str(out)!r},\n"
+        "                  threads=2, max_time_s=60.0, drive={'flexion_rate_deg_s': 10.0})\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted', flush=True)\n"
+        "    raise SystemExit(130)\n"
+    )
+    p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "started"
+    time.sleep(2.0)  # both runs seated and squatting
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    stdout, _ = p.communicate(timeout=60)
+    assert p.returncode == 130 and "interrupted" in stdout, stdout
+    assert time.monotonic() - sent < 10.0
+    # Each run stopped at its next step and is recorded as cancelled, not as complete.
+    records = sorted((out / "records").glob("*.json"))
+    assert len(records) == 2
+    for r in records:
+        text = r.read_text(encoding="utf-8")
+        assert "cancelled" in text and '"Complete"' not in text, text[:300]

@@ -18,6 +18,13 @@ const PATELLA: usize = 2;
 /// Window over which the flexion rate is averaged for the collapse check (s).
 pub const FLEXION_RATE_WINDOW_S: f64 = 0.01;
 
+/// The collapse check's limit is never below this flexion rate (°/s), however slow the
+/// drive: the settling of the seated knee under the load ramp moves it by up to 17 °/s over
+/// 10 ms (measured on the shipped designs at a 2 °/s drive, whose 4 × 2 = 8 °/s limit stopped
+/// three of the five as "collapsed" at 0.02–0.04 s), while a knee giving way runs at hundreds
+/// of °/s. 50 °/s is the default drive's rate, so the default limit (200 °/s) is unchanged.
+pub const MIN_FLEXION_RUNAWAY_DEG_S: f64 = 50.0;
+
 /// Checks every step: finite state, penetration, sustained loss of a condyle's or the patella's
 /// contact once the load is on, femur leaving the tibia, patellar dislocation (medio-lateral
 /// offset from the femoral mid-plane), a controlled knee collapsing (flexion rate over 10 ms
@@ -122,8 +129,9 @@ impl HealthMonitor {
     }
 
     /// The flexion rate over consecutive [`FLEXION_RATE_WINDOW_S`] windows may not exceed
-    /// `health.max_flexion_rate_ratio` times a controlled drive's rate (load-driven runs have
-    /// no rate to compare with; their collapse is the energy check's).
+    /// `health.max_flexion_rate_ratio` times a controlled drive's rate, nor
+    /// [`MIN_FLEXION_RUNAWAY_DEG_S`] (load-driven runs have no rate to compare with; their
+    /// collapse is the energy check's).
     fn check_flexion_rate(&mut self, time: f64, flexion: f64) -> Result<(), HealthProblem> {
         let Drive::Controlled {
             flexion_rate_deg_s, ..
@@ -140,7 +148,8 @@ impl HealthMonitor {
         }
         self.rate_window = Some((time, flexion));
         let rate_deg_s = (flexion - a0).to_degrees() / (time - t0);
-        let limit_deg_s = self.settings.health.max_flexion_rate_ratio * flexion_rate_deg_s;
+        let limit_deg_s = (self.settings.health.max_flexion_rate_ratio * flexion_rate_deg_s)
+            .max(MIN_FLEXION_RUNAWAY_DEG_S);
         if rate_deg_s.abs() > limit_deg_s {
             return Err(HealthProblem::FlexionRunaway {
                 rate_deg_s,

@@ -30,8 +30,9 @@ pub struct HealthSettings {
     /// Kinetic energy may not exceed this fraction of the work done by the load plus 1 J. (default: 0.5)
     pub max_kinetic_to_work: f64,
     /// In a controlled descent, the flexion rate averaged over 10 ms may not exceed this
-    /// multiple of the drive's rate: a knee that collapses faster than the contact-loss window
-    /// would otherwise read as a complete run. (default: 4)
+    /// multiple of the drive's rate (nor 50 °/s, `MIN_FLEXION_RUNAWAY_DEG_S`, for slow
+    /// drives): a knee that collapses faster than the contact-loss window would otherwise
+    /// read as a complete run. (default: 4)
     pub max_flexion_rate_ratio: f64,
 }
 

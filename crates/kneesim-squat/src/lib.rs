@@ -60,7 +60,9 @@ pub use contact_reader::{ContactReference, read_contacts, read_contacts_against}
 pub use contact_readings::ContactReadings;
 pub use descent_controller::DescentController;
 pub use drive::Drive;
-pub use health_monitor::{ENERGY_ALLOWANCE_J, FLEXION_RATE_WINDOW_S, HealthMonitor};
+pub use health_monitor::{
+    ENERGY_ALLOWANCE_J, FLEXION_RATE_WINDOW_S, HealthMonitor, MIN_FLEXION_RUNAWAY_DEG_S,
+};
 pub use health_settings::HealthSettings;
 pub use kneesim_contact::{AdamsStep, CullStatistics};
 pub use kneesim_ligament::Blankevoort1991Ligament;

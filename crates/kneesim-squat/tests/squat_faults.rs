@@ -128,13 +128,22 @@ fn an_absurd_load_on_the_elastic_layer_stops_on_its_depth() {
 fn a_descent_faster_than_the_rate_limit_stops_as_a_collapse() {
     let p = coarse();
     let d = SquatSettings::default();
-    // The default descent at 50 °/s against a limit of half that rate: the check must fire
-    // once the descent is under way, with the measured rate between the two.
+    // A 150 °/s descent against a limit of a quarter of that rate, raised to the 50 °/s floor
+    // (MIN_FLEXION_RUNAWAY_DEG_S): the check must fire once the descent is under way, with
+    // the measured rate between the two.
+    let mut drive = d.drive;
+    if let kneesim_squat::Drive::Controlled {
+        flexion_rate_deg_s, ..
+    } = &mut drive
+    {
+        *flexion_rate_deg_s = 150.0;
+    }
     let s = SquatSettings {
         health: HealthSettings {
-            max_flexion_rate_ratio: 0.5,
+            max_flexion_rate_ratio: 0.25,
             ..d.health
         },
+        drive,
         max_time_s: 0.6,
         ..d
     };
@@ -147,8 +156,8 @@ fn a_descent_faster_than_the_rate_limit_stops_as_a_collapse() {
     else {
         panic!("{}", stop.message)
     };
-    assert_eq!(limit_deg_s, 25.0);
-    assert!(rate_deg_s > 25.0 && rate_deg_s < 200.0, "{}", stop.message);
+    assert_eq!(limit_deg_s, kneesim_squat::MIN_FLEXION_RUNAWAY_DEG_S);
+    assert!(rate_deg_s > 50.0 && rate_deg_s < 600.0, "{}", stop.message);
     assert!((window_s - kneesim_squat::FLEXION_RATE_WINDOW_S).abs() < 1e-3);
     assert!(stop.time > s.descent_start_s(), "{}", stop.message);
     // The recorded flexion over the last window gives the reported rate.
@@ -430,4 +439,35 @@ fn a_raised_cancel_flag_stops_the_squat_at_the_next_step() {
         other => panic!("not cancelled: {:?}", other.map(|r| r.summary)),
     }
     assert!(reports >= 3);
+}
+
+/// A slow rig (2 °/s) is not a collapse: the seated knee settling under the load ramp moves at
+/// up to 17 °/s over 10 ms, which the plain 4 × 2 °/s limit called "the knee collapsed" at
+/// 0.02 s on the shipped flat design; with the 50 °/s floor the run goes on until its time
+/// runs out, a stopped run for that reason.
+#[test]
+fn a_slow_drive_settling_under_the_load_is_not_a_collapse() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/multi-radius-flat.stl");
+    let p = Prosthesis::load(&path).unwrap();
+    let d = SquatSettings::default();
+    let mut drive = d.drive;
+    if let kneesim_squat::Drive::Controlled {
+        flexion_rate_deg_s, ..
+    } = &mut drive
+    {
+        *flexion_rate_deg_s = 2.0;
+    }
+    let s = SquatSettings {
+        drive,
+        max_time_s: 0.1,
+        ..d
+    };
+    let run = SquatSimulation::run(&p, &s, &mut |_| {})
+        .unwrap_or_else(|e| panic!("a slow drive stopped: {e}"));
+    assert!(run.trajectory.samples.last().unwrap().time_s > 0.099);
+    assert!(matches!(
+        run.summary.cut_short(&s),
+        Some(HealthProblem::FinalFlexionNotReached { .. })
+    ));
 }
