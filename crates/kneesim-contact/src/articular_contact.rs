@@ -136,7 +136,7 @@ impl Accumulator {
 /// (its area times the cosine between the normals; [`ElasticFoundation`]); friction
 /// ([`CoulombFriction`]) acts at the centre of pressure against the slip velocity there. The
 /// load comes with its linearisation (the normal stiffness and the material
-/// [`ContactStiffness`] for translations and rotations), so that a caller can integrate it implicitly. Only elements within the search
+/// [`ContactStiffness`](crate::ContactStiffness) for translations and rotations), so that a caller can integrate it implicitly. Only elements within the search
 /// margin are evaluated at each evaluation.
 #[derive(Debug, Clone)]
 pub struct ArticularContact {

@@ -80,7 +80,7 @@ pub struct SurfaceElements {
     pub centre: Point3<f64>,
     /// Radius of that sphere (m).
     pub radius_m: f64,
-    /// The elements in runs of nearby ones ([`CLUSTER_SIZE`] each; the elements are sorted
+    /// The elements in runs of nearby ones (`CLUSTER_SIZE` each; the elements are sorted
     /// along a space-filling curve so that each run is compact).
     pub clusters: Vec<ElementCluster>,
 }

@@ -217,7 +217,7 @@ impl OsimModel {
     ///
     /// Stages: the XML is parsed, its nesting checked against [`MAX_XML_DEPTH`] (one pass
     /// over the tree), the `<Model>` found, and every element below it read by
-    /// [`ModelParser::element`] in document order.
+    /// `ModelParser::element` in document order.
     ///
     /// # Errors
     /// [`OsimError::Xml`], [`OsimError::TooDeep`], and an error naming the element for

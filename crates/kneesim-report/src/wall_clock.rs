@@ -4,7 +4,7 @@
 /// which differ from run to run.
 const WALL_CLOCK_KEYS: [&str; 2] = ["wall_time_s", "seating_time_s"];
 
-/// Removes the [`WALL_CLOCK_KEYS`] from a JSON object and returns them as their own object
+/// Removes the `WALL_CLOCK_KEYS` from a JSON object and returns them as their own object
 /// (`timing.json`), so that what remains (`summary.json`) is byte-identical across runs on the
 /// same inputs. The timing object also states the run's cost: `steps` (copied; it stays in the
 /// summary too) and `us_per_step`, the simulation loop's wall time per step

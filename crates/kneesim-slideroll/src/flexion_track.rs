@@ -12,7 +12,7 @@ use crate::{FlexionMeasure, JointAngles, JointCoordinateSystem};
 /// positive in its own sense of flexion (in a squat femur and tibia turn in opposite senses about
 /// the common x axis). With one world x axis that is the relative angular velocity:
 /// `α(t) = α_0 + ∫(ω_T − ω_F)·x̂ dt`, trapezoid rule over the samples, α_0 =
-/// [`Trajectory::initial_flexion`]. A positive α turns the tibia about +x relative to the femur,
+/// [`Trajectory::initial_flexion_rad`]. A positive α turns the tibia about +x relative to the femur,
 /// which is flexion in the project frame for either leg.
 ///
 /// **Grood & Suntay.** [`JointCoordinateSystem::angles`] of the sample's poses.
