@@ -26,7 +26,7 @@ import json
 import math
 import os
 from pathlib import Path
-from typing import Any, Dict, Iterable, List, Optional, Sequence, Union
+from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence, Union
 
 import numpy as np
 
@@ -41,6 +41,7 @@ __all__ = [
     "batch",
     "analytic",
     "import_osim",
+    "reanalyse",
     "designs",
     "write_design",
     "__version__",
@@ -228,6 +229,7 @@ def squat(
     resolution: Optional[str] = None,
     post_processing: Optional[Dict[str, Any]] = None,
     allow_stopped: bool = False,
+    progress: Optional[Callable[[Dict[str, float]], Any]] = None,
     **settings: Any,
 ) -> SquatResult:
     """Simulates the squat of ``prosthesis`` and returns its results.
@@ -244,12 +246,25 @@ def squat(
 
     A squat a health check stops raises :class:`SquatStopped` with the partial result, unless
     ``allow_stopped`` (then the result's :attr:`SquatResult.status` is ``"stopped"``).
+
+    ``progress``, if given, is called about every 0.05 s of simulated time with a dict of
+    ``time_s``, ``flexion_deg``, ``target_flexion_deg``, ``steps`` and ``steps_per_second``
+    (``progress=lambda p: print(f"{p['flexion_deg']:.0f}°", end=" ")``); an exception it
+    raises stops the squat and propagates.
     """
+    callback = None
+    if progress is not None:
+        keys = ("time_s", "flexion_deg", "target_flexion_deg", "steps", "steps_per_second")
+
+        def callback(*values: float) -> None:
+            progress(dict(zip(keys, values)))
+
     native = _kneesim.squat(
         os.fspath(prosthesis),
         _settings_json(settings),
         _settings_json(post_processing or {}),
         resolution,
+        callback,
     )
     result = SquatResult(native)
     if result.status != "complete" and not allow_stopped:
@@ -312,6 +327,7 @@ def batch(
     study: Optional[PathLike] = None,
     threads: int = 0,
     write_trajectory: bool = False,
+    progress: Optional[Callable[[str, str], Any]] = None,
     **settings: Any,
 ) -> BatchResult:
     """Runs a batch into ``out`` and writes its report, as ``cargo run --example batch``.
@@ -320,7 +336,9 @@ def batch(
     ``study`` a study file (its ``prostheses``, ``[squat]``, sweeps and averaging), whose list
     ``prostheses`` replaces. ``settings`` are ``[squat]`` keys laid over the study's.
     ``threads=0`` uses every core; results do not depend on it. ``out`` must be absent, empty
-    or an earlier batch's output.
+    or an earlier batch's output. ``progress(run_id, status)``, if given, is called as each
+    run ends (``"complete"``, ``"partial"``, ``"failed"``); an exception it raises cancels the
+    batch.
     """
     names = None if prostheses is None else [os.fspath(p) for p in prostheses]
     out_dir, complete, partial, failed, records = _kneesim.batch(
@@ -330,6 +348,7 @@ def batch(
         threads,
         write_trajectory,
         _settings_json(settings),
+        progress,
     )
     return BatchResult(Path(out_dir), complete, partial, failed, records)
 
@@ -378,6 +397,25 @@ def import_osim(path: PathLike, out: Optional[PathLike] = None) -> ImportResult:
         os.fspath(path), None if out is None else os.fspath(out)
     )
     return ImportResult(Path(manifest), model, list(notes), list(left_out), bundles)
+
+
+def reanalyse(
+    directory: PathLike,
+    *,
+    prosthesis: Optional[PathLike] = None,
+    **post_processing: Any,
+) -> Dict[str, Any]:
+    """Analyses an earlier squat's output ``directory`` again — its ``trajectory.json``,
+    nothing simulated — with other post-processing settings (``bin_width_deg=1.0``,
+    ``smoothing_half_window_s=0.1``, …), as ``cargo run --example squat -- --reanalyse DIR``:
+    the report there is rewritten as a whole, or not at all. ``prosthesis`` (its file or
+    shipped design name) is drawn under the contact paths. Returns the new ``summary.json``."""
+    text = _kneesim.reanalyse(
+        os.fspath(directory),
+        None if prosthesis is None else os.fspath(prosthesis),
+        _settings_json(post_processing),
+    )
+    return json.loads(text)
 
 
 def designs() -> List[str]:

@@ -1,7 +1,7 @@
 """Type stubs of the native module ``kneesim._kneesim`` (PyO3). Use the wrappers in
 ``kneesim`` (``kneesim.squat`` …); these are their building blocks."""
 
-from typing import List, Optional, Sequence, Tuple
+from typing import Any, Callable, List, Optional, Sequence, Tuple
 
 __version__: str
 
@@ -30,6 +30,7 @@ def squat(
     settings_json: str = "{}",
     post_processing_json: str = "{}",
     resolution: Optional[str] = None,
+    progress: Optional[Callable[..., Any]] = None,
 ) -> SquatResult: ...
 def batch(
     out: str,
@@ -38,10 +39,14 @@ def batch(
     threads: int = 0,
     write_trajectory: bool = False,
     settings_json: str = "{}",
+    progress: Optional[Callable[[str, str], Any]] = None,
 ) -> Tuple[str, int, int, int, List[str]]: ...
 def analytic(flexion_deg: Sequence[float]) -> List[Tuple[str, List[float]]]: ...
 def import_osim(
     path: str, out: Optional[str] = None
 ) -> Tuple[str, str, List[str], List[str], int]: ...
+def reanalyse(
+    directory: str, prosthesis: Optional[str] = None, post_processing_json: str = "{}"
+) -> str: ...
 def designs() -> List[str]: ...
 def write_design(name: str, directory: str, resolution: Optional[str] = None) -> str: ...

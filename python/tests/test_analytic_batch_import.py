@@ -51,7 +51,14 @@ def short_designs(directory: Path) -> list:
 
 def test_a_batch_writes_its_report_and_does_not_depend_on_the_thread_count(tmp_path):
     inputs = short_designs(tmp_path / "designs")
-    one = kneesim.batch(inputs, out=tmp_path / "one", threads=1)
+    finished = []
+    one = kneesim.batch(
+        inputs, out=tmp_path / "one", threads=1, progress=lambda run, status: finished.append((run, status))
+    )
+    assert sorted(finished) == [
+        ("multi-radius-primary", "complete"),
+        ("single-radius-prototype", "complete"),
+    ]
     two = kneesim.batch(inputs, out=tmp_path / "two", threads=2)
     assert (one.complete, one.partial, one.failed) == (2, 0, 0)
     for name in ("summary.csv", "report.md", "average.json"):

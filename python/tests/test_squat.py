@@ -170,3 +170,38 @@ def test_ctrl_c_stops_a_squat_promptly_with_keyboard_interrupt(tmp_path):
     assert "interrupted after" in out
     # The run stops at its next step (the waiting thread looks every 50 ms).
     assert time.monotonic() - sent < 5.0
+
+
+def test_progress_reports_the_running_squat_and_an_exception_in_it_stops_the_squat():
+    seen = []
+    r = kneesim.squat(
+        "multi-radius-primary",
+        resolution="coarse",
+        drive={"final_flexion_deg": 30.0},
+        progress=seen.append,
+    )
+    times = [p["time_s"] for p in seen]
+    assert times == sorted(times) and len(seen) >= 5
+    # About every 0.05 s of simulated time, up to the end of the run.
+    assert np.allclose(np.diff(times), 0.05, atol=1e-3)
+    assert seen[-1]["flexion_deg"] > 25.0 and seen[-1]["steps"] > 0
+    assert r.status == "complete"
+
+    def stop(p):
+        if p["time_s"] > 0.1:
+            raise ValueError("enough")
+
+    with pytest.raises(ValueError, match="enough"):
+        kneesim.squat("multi-radius-primary", resolution="coarse", progress=stop)
+
+
+def test_reanalyse_rewrites_the_report_as_a_squat_with_those_settings_would(short_squat_manifest, tmp_path):
+    first = kneesim.squat(short_squat_manifest)
+    out = first.write(tmp_path / "out")
+    summary = kneesim.reanalyse(out, bin_width_deg=2.0)
+    assert summary["bin_width_deg"] == 2.0
+    fresh = kneesim.squat(short_squat_manifest, post_processing={"bin_width_deg": 2.0})
+    # The trajectory read back from trajectory.json gives the same χ, byte for byte.
+    assert (out / "chi.csv").read_text(encoding="utf-8") == fresh.chi_csv
+    with pytest.raises(FileNotFoundError):
+        kneesim.reanalyse(tmp_path / "nowhere")

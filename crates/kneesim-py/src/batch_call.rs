@@ -3,24 +3,47 @@
 //! directory, its report written; the GIL released, Ctrl-C cancelling the running squats.
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
+use std::sync::mpsc::Sender;
+use std::sync::{Arc, Mutex};
 
-use kneesim::batch::{BatchError, BatchReport, BatchRunner, RunObserver, Study, collect_records};
+use kneesim::batch::{
+    BatchError, BatchReport, BatchRunner, RunObserver, RunRecord, RunSpec, Study, collect_records,
+};
 use pyo3::exceptions::{PyFileExistsError, PyFileNotFoundError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::error_mapping::message_chain;
+use crate::interruptible::Message;
 use crate::{interruptible, prosthesis_choice, settings_overrides};
 
-/// Silent, with the caller's cancel flag.
-struct Cancellable(Arc<AtomicBool>);
+/// What a batch tells its Python caller: a run's id and its status when it ends.
+type RunFinished = (String, String);
+
+/// Sends each finished run to the waiting thread, and carries the caller's cancel flag.
+struct Cancellable {
+    cancel: Arc<AtomicBool>,
+    finished: Mutex<Sender<Message<BatchDone, RunFinished>>>,
+}
 
 impl RunObserver for Cancellable {
+    fn finished(&self, spec: &RunSpec, record: &RunRecord) {
+        if let Ok(tx) = self.finished.lock() {
+            let _ = tx.send(Message::Progress((
+                spec.id.clone(),
+                record.status.label().to_string(),
+            )));
+        }
+    }
+
     fn cancel_flag(&self) -> Option<Arc<AtomicBool>> {
-        Some(self.0.clone())
+        Some(self.cancel.clone())
     }
 }
+
+/// The batch's outcome: the counts of complete, partial and failed runs and the records as
+/// JSON.
+type BatchDone = Result<(usize, usize, usize, Vec<String>), BatchError>;
 
 /// Where the shipped designs are written for a batch (the files `assets/` holds):
 /// `$XDG_CACHE_HOME/kneesim/designs-<version>` or `~/.cache/…`, else the temporary directory.
@@ -59,10 +82,13 @@ fn batch_error(e: &BatchError) -> PyErr {
 /// figures). `study` is a study file; `prostheses` (files or shipped design names) replaces
 /// its list; with neither, the five shipped designs. `settings_json` (a JSON object of
 /// `[squat]` names) is laid over the study's `[squat]`. Returns the output directory, the
-/// counts of complete, partial and failed runs, and each run's record as JSON.
+/// counts of complete, partial and failed runs, and each run's record as JSON. `progress`, if
+/// given, is called with `(run_id, status)` as each run ends; an exception it raises cancels
+/// the batch.
 #[pyfunction]
-#[pyo3(signature = (out, prostheses=None, study=None, threads=0, write_trajectory=false, settings_json="{}"))]
-#[allow(clippy::type_complexity)]
+#[pyo3(signature = (out, prostheses=None, study=None, threads=0, write_trajectory=false, settings_json="{}", progress=None))]
+// The arguments are the Python call's keyword arguments, one each.
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 pub(crate) fn batch(
     py: Python<'_>,
     out: PathBuf,
@@ -71,6 +97,7 @@ pub(crate) fn batch(
     threads: usize,
     write_trajectory: bool,
     settings_json: &str,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<(PathBuf, usize, usize, usize, Vec<String>)> {
     let (mut study, origin) = match &study {
         Some(path) => (
@@ -100,9 +127,13 @@ pub(crate) fn batch(
         .plan(&origin, &[designs_dir()?])
         .map_err(|e| batch_error(&e))?;
     let cancel = Arc::new(AtomicBool::new(false));
-    let observer = Cancellable(cancel.clone());
+    let worker_cancel = cancel.clone();
     let worker_out = out.clone();
-    let ran = interruptible::run(py, cancel, move || -> Result<_, BatchError> {
+    let work = move |tx: Sender<Message<BatchDone, RunFinished>>| -> BatchDone {
+        let observer = Cancellable {
+            cancel: worker_cancel,
+            finished: Mutex::new(tx),
+        };
         BatchRunner {
             threads,
             ..BatchRunner::default()
@@ -119,6 +150,10 @@ pub(crate) fn batch(
             .map(|r| serde_json::to_string(r).unwrap_or_default())
             .collect::<Vec<_>>();
         Ok((outcome.complete, outcome.partial, outcome.failed, json))
+    };
+    let ran = interruptible::run(py, cancel, work, |py, finished| match &progress {
+        Some(callback) => callback.call1(py, finished).map(|_| ()),
+        None => Ok(()),
     })?;
     let (complete, partial, failed, records) = ran.map_err(|e| batch_error(&e))?;
     Ok((out, complete, partial, failed, records))

@@ -10,6 +10,7 @@ use kneesim::mesh::MeshError;
 use kneesim::osim::OsimError;
 use kneesim::prosthesis::ProsthesisError;
 use kneesim::squat::SquatError;
+use kneesim::trajectory::TrajectoryError;
 use pyo3::PyErr;
 use pyo3::exceptions::{
     PyFileExistsError, PyFileNotFoundError, PyKeyboardInterrupt, PyOSError, PyRuntimeError,
@@ -51,6 +52,12 @@ pub(crate) fn job_error(e: &JobError) -> PyErr {
         JobError::Settings { .. } | JobError::PostProcessing(_) => PyValueError::new_err(text),
         JobError::OutputDirectory { .. } => PyFileExistsError::new_err(text),
         JobError::Io { .. } => PyOSError::new_err(text),
+        JobError::Trajectory(TrajectoryError::Io { cause, .. })
+            if cause.kind() == std::io::ErrorKind::NotFound =>
+        {
+            PyFileNotFoundError::new_err(text)
+        }
+        JobError::Trajectory(_) => PyValueError::new_err(text),
         JobError::Squat(squat) => match squat.as_ref() {
             SquatError::Cancelled { .. } => PyKeyboardInterrupt::new_err(text),
             SquatError::Prosthesis(p) => prosthesis_error(p),

@@ -12,20 +12,22 @@ mod error_mapping;
 mod interruptible;
 mod osim_call;
 mod prosthesis_choice;
+mod reanalyse_call;
 mod settings_overrides;
 mod squat_call;
 mod squat_result;
 
 use pyo3::prelude::*;
 
-/// The native module: `squat`, `batch`, `analytic`, `import_osim`, `designs` and the
-/// `SquatResult` class.
+/// The native module: `squat`, `batch`, `analytic`, `import_osim`, `reanalyse`, `designs`,
+/// `write_design` and the `SquatResult` class.
 #[pymodule]
 fn _kneesim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(squat_call::squat, m)?)?;
     m.add_function(wrap_pyfunction!(batch_call::batch, m)?)?;
     m.add_function(wrap_pyfunction!(analytic_call::analytic, m)?)?;
     m.add_function(wrap_pyfunction!(osim_call::import_osim, m)?)?;
+    m.add_function(wrap_pyfunction!(reanalyse_call::reanalyse, m)?)?;
     m.add_function(wrap_pyfunction!(prosthesis_choice::designs, m)?)?;
     m.add_function(wrap_pyfunction!(prosthesis_choice::write_design, m)?)?;
     m.add_class::<squat_result::SquatResult>()?;

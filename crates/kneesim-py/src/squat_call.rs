@@ -8,21 +8,25 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::error_mapping::job_error;
+use crate::interruptible::Message;
 use crate::squat_result::SquatResult;
 use crate::{interruptible, prosthesis_choice, settings_overrides};
 
 /// Loads `prosthesis` (a file, or a shipped design's name at `resolution`), lays
 /// `settings_json` (a JSON object of the manifest's `[squat]` names) over its settings and
 /// `post_processing_json` over the default post-processing, and simulates the squat. A health
-/// stop is a result whose status is `"stopped"`, not an exception.
+/// stop is a result whose status is `"stopped"`, not an exception. `progress`, if given, is
+/// called about every 0.05 s of simulated time with `(time_s, flexion_deg,
+/// target_flexion_deg, steps, steps_per_second)`; an exception it raises cancels the squat.
 #[pyfunction]
-#[pyo3(signature = (prosthesis, settings_json="{}", post_processing_json="{}", resolution=None))]
+#[pyo3(signature = (prosthesis, settings_json="{}", post_processing_json="{}", resolution=None, progress=None))]
 pub(crate) fn squat(
     py: Python<'_>,
     prosthesis: &str,
     settings_json: &str,
     post_processing_json: &str,
     resolution: Option<&str>,
+    progress: Option<Py<PyAny>>,
 ) -> PyResult<SquatResult> {
     let json = |text: &str, what: &str| -> PyResult<serde_json::Value> {
         serde_json::from_str(text).map_err(|e| PyValueError::new_err(format!("{what}: {e}")))
@@ -36,7 +40,25 @@ pub(crate) fn squat(
         .with_post_processing(settings_overrides::post_processing(&post)?);
     job.cancel = Some(cancel.clone());
     let worker_job = job.clone();
-    let outcome = interruptible::run(py, cancel, move || worker_job.simulate(&mut |_| {}))?
-        .map_err(|e| job_error(&e))?;
+    let outcome = interruptible::run(
+        py,
+        cancel,
+        move |tx| {
+            worker_job.simulate(&mut |p| {
+                let _ = tx.send(Message::Progress((
+                    p.time,
+                    p.flexion_deg,
+                    p.target_flexion_deg,
+                    p.steps,
+                    p.steps_per_second,
+                )));
+            })
+        },
+        |py, p| match &progress {
+            Some(callback) => callback.call1(py, p).map(|_| ()),
+            None => Ok(()),
+        },
+    )?
+    .map_err(|e| job_error(&e))?;
     Ok(SquatResult { job, outcome })
 }
