@@ -8,7 +8,8 @@ use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kneesim::ligament::{
-    BodyMotion, KneeBody, KneeKinematics, LigamentSet, WrapQuadrant, WrapShape, WrapSurface,
+    BodyMotion, KneeBody, KneeKinematics, LigamentSet, WrapHints, WrapQuadrant, WrapShape,
+    WrapSurface,
 };
 use kneesim::prosthesis::{ContactSurfaces, CropSettings, Prosthesis, SeatedPose, SeatingSettings};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
@@ -100,6 +101,42 @@ fn ligaments(c: &mut Criterion) {
             b.iter(|| set.evaluate(std::hint::black_box(&knee)))
         });
     }
+    // The squat's case: consecutive steps, the femur turning 0.25 mrad (1 rad/s × 0.25 ms)
+    // each, the ellipsoid geodesics started cold (from the planar path) or from the last
+    // step's paths (`evaluate_from`, as the squat does).
+    let ellipsoid = wrapped(
+        &many,
+        WrapShape::Ellipsoid {
+            radii_m: [0.011, 0.013, 0.03],
+        },
+        0.03,
+    );
+    let steps: Vec<KneeKinematics> = (0..200)
+        .map(|i| {
+            let mut k = knee;
+            let turn = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 2.5e-4 * i as f64);
+            k.bodies[0].pose = Isometry3::from_parts(
+                k.bodies[0].pose.translation,
+                turn * k.bodies[0].pose.rotation,
+            );
+            k
+        })
+        .collect();
+    group.bench_function("steps/152-ellipsoid-cold", |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) % steps.len();
+            ellipsoid.evaluate(std::hint::black_box(&steps[i]))
+        })
+    });
+    group.bench_function("steps/152-ellipsoid-warm", |b| {
+        let mut i = 0;
+        let mut hints = WrapHints::default();
+        b.iter(|| {
+            i = (i + 1) % steps.len();
+            ellipsoid.evaluate_from(std::hint::black_box(&steps[i]), &mut hints)
+        })
+    });
     group.finish();
 }
 

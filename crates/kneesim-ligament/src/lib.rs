@@ -39,6 +39,7 @@ mod ligament_set;
 mod ligaments_table;
 mod path_point;
 mod slack_length;
+mod wrap_hint;
 mod wrap_section;
 mod wrap_surface;
 
@@ -55,4 +56,5 @@ pub use ligament_set::{LigamentSet, LigamentSetState};
 pub use ligaments_table::{BundleEntry, LigamentsTable, PointEntry, WrapEntry, WrapShapeName};
 pub use path_point::PathPoint;
 pub use slack_length::SlackLength;
+pub use wrap_hint::{WrapHint, WrapHints};
 pub use wrap_surface::{WrapQuadrant, WrapShape, WrapSurface, Wrapping};

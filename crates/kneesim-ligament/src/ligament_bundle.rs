@@ -4,7 +4,8 @@ use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    Blankevoort1991Ligament, KneeBody, KneeKinematics, LigamentTension, PathPoint, WrapSurface,
+    Blankevoort1991Ligament, KneeBody, KneeKinematics, LigamentTension, PathPoint, WrapHint,
+    WrapSurface,
 };
 
 /// One bundle: a [`Blankevoort1991Ligament`] along an ordered path of points, each fixed in
@@ -61,8 +62,17 @@ pub struct BundleState {
 }
 
 impl LigamentBundle {
-    /// The current path's vertices in the world.
-    fn vertices(&self, surfaces: &[WrapSurface], knee: &KneeKinematics) -> Vec<Vertex> {
+    /// The current path's vertices in the world; `hints` (one per path segment, grown to
+    /// fit) start each ellipsoid's geodesic from the last evaluation's path.
+    fn vertices(
+        &self,
+        surfaces: &[WrapSurface],
+        knee: &KneeKinematics,
+        hints: &mut Vec<WrapHint>,
+    ) -> Vec<Vertex> {
+        if hints.len() < self.path.len() {
+            hints.resize(self.path.len(), WrapHint::default());
+        }
         let mut out = Vec::with_capacity(self.path.len() + 2);
         for (i, point) in self.path.iter().enumerate() {
             let at = point.world(knee);
@@ -75,11 +85,16 @@ impl LigamentBundle {
                 break;
             };
             let next_at = next.world(knee);
+            let hint = &mut hints[i];
             let wrapping = self
                 .wraps
                 .iter()
                 .filter_map(|&w| surfaces.get(w))
-                .find_map(|surface| surface.wrap(&at, &next_at, knee).map(|w| (surface.body, w)));
+                .find_map(|surface| {
+                    surface
+                        .wrap_from(&at, &next_at, knee, hint)
+                        .map(|w| (surface.body, w))
+                });
             if let Some((body, w)) = wrapping {
                 out.push(Vertex {
                     body,
@@ -98,7 +113,7 @@ impl LigamentBundle {
 
     /// Length (m) of the path with the bodies where `knee` has them.
     pub fn length_m(&self, surfaces: &[WrapSurface], knee: &KneeKinematics) -> f64 {
-        let v = self.vertices(surfaces, knee);
+        let v = self.vertices(surfaces, knee, &mut Vec::new());
         v.windows(2)
             .map(|w| {
                 w[0].arc_to_next
@@ -121,7 +136,20 @@ impl LigamentBundle {
         knee: &KneeKinematics,
         loads: &mut Vec<PointLoad>,
     ) -> BundleState {
-        let v = self.vertices(surfaces, knee);
+        self.evaluate_from(surfaces, knee, loads, &mut Vec::new())
+    }
+
+    /// [`evaluate`](Self::evaluate) with each segment's ellipsoid geodesic started from its
+    /// `hints` entry (the last evaluation's path; see [`WrapSurface::wrap_from`]) and the
+    /// entries updated.
+    pub fn evaluate_from(
+        &self,
+        surfaces: &[WrapSurface],
+        knee: &KneeKinematics,
+        loads: &mut Vec<PointLoad>,
+        hints: &mut Vec<WrapHint>,
+    ) -> BundleState {
+        let v = self.vertices(surfaces, knee, hints);
         let (mut length, mut speed, mut wrapped) = (0.0, 0.0, 0.0);
         let mut segments: Vec<(usize, Vector3<f64>)> = Vec::with_capacity(v.len());
         for (k, w) in v.windows(2).enumerate() {

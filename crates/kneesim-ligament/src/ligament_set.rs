@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{BundleState, KneeKinematics, LigamentBundle, PointLoad, WrapSurface};
+use crate::{BundleState, KneeKinematics, LigamentBundle, PointLoad, WrapHints, WrapSurface};
 
 /// Every ligament bundle of a knee model, with the wrap surfaces their paths refer to.
 /// Points and surfaces are in their bodies' model frames (m).
@@ -42,11 +42,23 @@ impl LigamentSet {
 
     /// Every bundle's state and loads with the bodies where `knee` has them.
     pub fn evaluate(&self, knee: &KneeKinematics) -> LigamentSetState {
+        self.evaluate_from(knee, &mut WrapHints::default())
+    }
+
+    /// [`evaluate`](Self::evaluate), each ellipsoid geodesic started from the path it took
+    /// at the last evaluation with these `hints` (kept by the caller from step to step;
+    /// empty at first), which are updated: the same lengths and forces to the geodesic
+    /// solver's tolerance, in fewer iterations.
+    pub fn evaluate_from(&self, knee: &KneeKinematics, hints: &mut WrapHints) -> LigamentSetState {
         let mut loads = Vec::with_capacity(4 * self.bundles.len());
+        if hints.0.len() < self.bundles.len() {
+            hints.0.resize(self.bundles.len(), Vec::new());
+        }
         let bundles = self
             .bundles
             .iter()
-            .map(|b| b.evaluate(&self.wrap_surfaces, knee, &mut loads))
+            .zip(hints.0.iter_mut())
+            .map(|(b, h)| b.evaluate_from(&self.wrap_surfaces, knee, &mut loads, h))
             .collect();
         LigamentSetState { bundles, loads }
     }

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::ellipsoid_path::EllipsoidPath;
 use crate::wrap_section::{around_circle, segment_cuts_circle};
-use crate::{KneeBody, KneeKinematics};
+use crate::{KneeBody, KneeKinematics, WrapHint};
 
 /// The shape of a [`WrapSurface`], in its own frame.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -142,6 +142,21 @@ impl WrapSurface {
         s: &Point3<f64>,
         knee: &KneeKinematics,
     ) -> Option<Wrapping> {
+        self.wrap_from(p, s, knee, &mut WrapHint::default())
+    }
+
+    /// [`wrap`](Self::wrap), an ellipsoid's geodesic started from `hint` (the path this
+    /// segment took at the previous evaluation) instead of the planar path, and `hint` set to
+    /// this evaluation's path. The result is the same shortest path to the solver's tolerance
+    /// (10⁻⁹ of the largest radius), reached in fewer Newton iterations when the bodies have
+    /// moved little.
+    pub fn wrap_from(
+        &self,
+        p: &Point3<f64>,
+        s: &Point3<f64>,
+        knee: &KneeKinematics,
+        hint: &mut WrapHint,
+    ) -> Option<Wrapping> {
         let to_world = knee.body(self.body).pose * self.frame;
         let (pl, sl) = (
             to_world.inverse_transform_point(p),
@@ -149,7 +164,7 @@ impl WrapSurface {
         );
         let (t1, t2, arc) = match self.shape {
             WrapShape::Cylinder { radius_m } => self.around_cylinder(&pl, &sl, radius_m)?,
-            WrapShape::Ellipsoid { radii_m } => self.around_ellipsoid(&pl, &sl, radii_m)?,
+            WrapShape::Ellipsoid { radii_m } => self.around_ellipsoid(&pl, &sl, radii_m, hint)?,
         };
         Some(Wrapping {
             tangent_in: to_world * t1,
@@ -214,7 +229,9 @@ impl WrapSurface {
         pl: &Point3<f64>,
         sl: &Point3<f64>,
         radii: [f64; 3],
+        hint: &mut WrapHint,
     ) -> Option<(Point3<f64>, Point3<f64>, f64)> {
+        let last = hint.0.take();
         if radii.iter().any(|r| !(*r > 0.0)) {
             return None;
         }
@@ -229,14 +246,23 @@ impl WrapSurface {
             |e| e.length(&p, &s),
             |e| e.middle,
         );
-        // The geodesic from the planar path, if it is no longer (it is the shortest on that
-        // side; 10⁻⁹ allows for the quadrature) and stays on the planar path's side.
-        let path = EllipsoidPath::geodesic(&radii, &p, &s, &planar)
-            .filter(|g| {
-                g.length(&p, &s) <= planar.length(&p, &s) * (1.0 + 1e-9)
-                    && (self.quadrant.allows(&g.middle) || !self.quadrant.allows(&planar.middle))
-            })
-            .unwrap_or(planar);
+        // The geodesic, if it is no longer than the planar path (it is the shortest on that
+        // side; 10⁻⁹ allows for the quadrature) and stays on the planar path's side: started
+        // from the last evaluation's path where that lies on the same side (its middle near
+        // the planar one's), else from the planar path.
+        let acceptable = |g: &EllipsoidPath| {
+            g.length(&p, &s) <= planar.length(&p, &s) * (1.0 + 1e-9)
+                && (self.quadrant.allows(&g.middle) || !self.quadrant.allows(&planar.middle))
+        };
+        let near = 0.5 * radii.min();
+        let warm = last
+            .filter(|l| (l.middle - planar.middle).norm() < near)
+            .and_then(|l| EllipsoidPath::geodesic(&radii, &p, &s, &l))
+            .filter(|g| acceptable(g) && (g.middle - planar.middle).norm() < near);
+        let geodesic = warm
+            .or_else(|| EllipsoidPath::geodesic(&radii, &p, &s, &planar).filter(|g| acceptable(g)));
+        hint.0 = geodesic;
+        let path = geodesic.unwrap_or(planar);
         Some((Point3::from(path.t1), Point3::from(path.t2), path.arc))
     }
 }

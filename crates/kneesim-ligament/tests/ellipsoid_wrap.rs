@@ -182,3 +182,65 @@ fn off_the_principal_planes_the_path_is_the_shortest_on_the_surface() {
         "geodesic {length}, taut string {reference}"
     );
 }
+
+/// Started from the last evaluation's path (`wrap_from` with a hint kept from step to step),
+/// the geodesic is the one found from the planar path, to the solver's tolerance, at every
+/// step of a sweep of the end point round a triaxial ellipsoid — including the steps where
+/// the shortest way round changes side (the hint then lies on the wrong side and is not
+/// used) and those where the segment stops touching the surface.
+#[test]
+fn a_warm_started_geodesic_equals_the_cold_one_along_a_sweep_that_changes_side() {
+    let w = surface(
+        Isometry3::identity(),
+        WrapShape::Ellipsoid {
+            radii_m: [0.02, 0.012, 0.016],
+        },
+    );
+    let k = knee();
+    let p = Point3::new(0.004, -0.035, 0.006);
+    let mut hint = WrapHint::default();
+    let (mut wrapped, mut warm_used) = (0, 0);
+    let mut sides = (false, false);
+    let mut straight = 0;
+    for i in 0..=400 {
+        // S sweeps across the far side, from one side of the line P–centre to the other,
+        // and out past the silhouette where the straight line misses the ellipsoid.
+        let angle = -1.2 + 2.4 * i as f64 / 400.0;
+        let s = Point3::new(
+            0.03 * angle.sin(),
+            0.034 * angle.cos(),
+            -0.005 + 0.01 * angle,
+        );
+        let had_hint = hint != WrapHint::default();
+        let cold = w.wrap(&p, &s, &k);
+        let warm = w.wrap_from(&p, &s, &k, &mut hint);
+        match (cold, warm) {
+            (None, None) => straight += 1,
+            (Some(c), Some(h)) => {
+                wrapped += 1;
+                warm_used += usize::from(had_hint);
+                // Which way round: the side of the plane through P, S and the centre.
+                let side = p.coords.cross(&s.coords).dot(&c.tangent_in.coords) > 0.0;
+                if side {
+                    sides.0 = true
+                } else {
+                    sides.1 = true
+                }
+                let (lc, lh) = (total(&c, &p, &s), total(&h, &p, &s));
+                assert!((lc - lh).abs() < 1e-9 * lc, "step {i}: cold {lc} warm {lh}");
+                assert!((c.tangent_in - h.tangent_in).norm() < 1e-6, "step {i}");
+                assert!((c.tangent_out - h.tangent_out).norm() < 1e-6, "step {i}");
+            }
+            other => panic!("step {i}: cold and warm disagree on wrapping: {other:?}"),
+        }
+    }
+    assert!(
+        wrapped > 100 && warm_used > 100,
+        "{wrapped} wrapped, {warm_used} warm"
+    );
+    assert!(
+        sides.0 && sides.1,
+        "the sweep never changed side: {sides:?}"
+    );
+    assert!(straight > 0, "the segment always touched the surface");
+}

@@ -3,7 +3,7 @@
 
 use kneesim_ligament::{
     Blankevoort1991Ligament, BodyMotion, KneeBody, KneeKinematics, LigamentBundle, LigamentSet,
-    PathPoint,
+    PathPoint, WrapHints,
 };
 use kneesim_prosthesis::parry_bridge::{to_glam_point, to_glam_vector};
 use kneesim_prosthesis::{Prosthesis, SeatedPose};
@@ -25,6 +25,9 @@ pub(crate) struct LigamentForces {
     states: Vec<ForceElementState>,
     /// Net ligament force on femur, tibia and patella of the last step (N, world).
     net_force_n: [Vector3<f64>; 3],
+    /// Each bundle's paths over ellipsoids at the last step, where the next step's geodesics
+    /// start.
+    wrap_hints: WrapHints,
 }
 
 /// The group of an imported model's patellar-tendon bundles (`PT1`…, OpenSim-JAM's naming),
@@ -96,7 +99,7 @@ impl LigamentForces {
         let knee = KneeKinematics {
             bodies: bodies.map(motion),
         };
-        let state = self.set.evaluate(&knee);
+        let state = self.set.evaluate_from(&knee, &mut self.wrap_hints);
         for load in &state.loads {
             self.net_force_n[load.body.index()] += load.force_n;
             if let Some(b) = world.bodies.get_mut(bodies[load.body.index()]) {
