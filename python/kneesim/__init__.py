@@ -3,19 +3,26 @@ its forces, from an STL, a manifest or a shipped design.
 
 >>> import kneesim
 >>> result = kneesim.squat("multi-radius-primary")          # the shipped default
->>> result.chi[["flexion_deg", "chi_path_medial"]]            # χ per 5° bin
->>> result.forces.plot(x="flexion_deg", y="ftf_bw")           # tibiofemoral force / BW
+>>> result.chi["chi_path_medial"]                             # χ per 5° bin
+>>> result.forces.plot(x="flexion_deg", y="ftf_bw")           # with pandas and matplotlib
 
 Units are the library's: tables carry theirs in their column names (``flexion_deg``,
-``ftf_bw``, ``contact_area_medial_mm2``); arrays are SI (m, N, Pa, s) in the ground frame
-(x medio-lateral, y superior, z anterior) unless their name says otherwise.
+``ftf_bw``, ``contact_area_medial_mm2``); arrays are SI (m, N, Pa, s), in the ground frame
+(x medio-lateral, y superior, z anterior) for the trajectory and in the tibia's or patella's
+frame for the pressure maps.
 
 Tables are pandas DataFrames when pandas is installed, else dicts of numpy arrays. Every
 simulation runs with the GIL released; Ctrl-C (a notebook's interrupt) stops it at its next
 step and raises ``KeyboardInterrupt``. Errors are Python exceptions carrying kneesim's
 message, which names the file and the fix: ``FileNotFoundError`` for a missing file,
 ``ValueError`` for bad input or settings, ``FileExistsError`` for an output directory that is
-not kneesim's, :class:`SquatStopped` when a health check stops a squat.
+not kneesim's, :class:`SquatStopped` when a health check stops a squat; ``TypeError`` for
+arguments of the wrong kind, ``OSError`` when a file cannot be written. What a prosthesis
+loads with but is probably a mistake (an upside-down placement) is a
+:class:`KneesimWarning`.
+
+Results hold Rust objects and do not pickle: for parallel runs use :func:`batch` (every core,
+the same results whatever the thread count).
 """
 
 from __future__ import annotations
@@ -35,6 +42,7 @@ from . import _kneesim
 __all__ = [
     "SquatResult",
     "SquatStopped",
+    "KneesimWarning",
     "BatchResult",
     "ImportResult",
     "squat",
@@ -64,6 +72,19 @@ def _table(columns: Dict[str, np.ndarray]) -> Any:
     return columns
 
 
+def _copy(value: Any) -> Any:
+    """A deep enough copy of a cached table, array, dict or list of them."""
+    if _pd is not None and isinstance(value, _pd.DataFrame):
+        return value.copy()
+    if isinstance(value, np.ndarray):
+        return value.copy()
+    if isinstance(value, dict):
+        return {k: _copy(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_copy(v) for v in value]
+    return value
+
+
 def _csv_columns(text: str) -> Dict[str, np.ndarray]:
     """The columns of a kneesim CSV table as float arrays (empty fields as NaN)."""
     rows = list(csv.reader(io.StringIO(text)))
@@ -78,15 +99,34 @@ def _csv_columns(text: str) -> Dict[str, np.ndarray]:
     }
 
 
+def _plain(value: Any, path: str) -> Any:
+    """``value`` with numpy scalars and arrays made Python numbers and lists, every number
+    finite; ``path`` names it in errors (``drive.final_flexion_deg``)."""
+    if isinstance(value, dict):
+        return {str(k): _plain(v, f"{path}.{k}" if path else str(k)) for k, v in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [_plain(v, path) for v in list(value)]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, bool) or value is None or isinstance(value, str):
+        return value
+    if isinstance(value, (int, float)):
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ValueError(f"squat settings: `{path}` = {value}: give a finite number")
+        return value
+    raise TypeError(
+        f"squat settings: `{path}` is a {type(value).__name__}: give numbers, strings, "
+        "booleans, lists and dicts"
+    )
+
+
 def _settings_json(settings: Dict[str, Any]) -> str:
-    try:
-        return json.dumps(settings, allow_nan=False)
-    except ValueError as e:
-        raise ValueError(f"squat settings: {e} (give finite numbers)") from None
-    except TypeError as e:
-        raise ValueError(
-            f"squat settings: {e} (give numbers, strings, booleans, lists and dicts)"
-        ) from None
+    return json.dumps(_plain(settings, ""), allow_nan=False)
+
+
+class KneesimWarning(UserWarning):
+    """A prosthesis loaded with something that is probably a mistake (an upside-down
+    placement, …): the squat ran; check the warning's placement."""
 
 
 class SquatStopped(RuntimeError):
@@ -94,15 +134,21 @@ class SquatStopped(RuntimeError):
     the run ran out of time before its final flexion, …). ``result`` holds the partial
     :class:`SquatResult` up to the stop; ``str(e)`` says when, at which flexion and why."""
 
-    def __init__(self, message: str, result: "SquatResult") -> None:
+    def __init__(self, message: str, result: "Optional[SquatResult]") -> None:
         super().__init__(message)
         self.result = result
+
+    def __reduce__(self) -> Any:
+        # The result holds Rust objects that do not pickle: a stop raised in a worker
+        # process arrives with its message and without the result.
+        return (SquatStopped, (str(self), None))
 
 
 class SquatResult:
     """One squat's results, in memory (nothing is written until :meth:`write`).
 
-    Attributes are computed when first read and kept.
+    The tables and arrays are parsed once, when first read; each read returns a fresh copy,
+    so changing one (converting to newtons in place) does not change the next.
     """
 
     def __init__(self, native: "_kneesim.SquatResult") -> None:
@@ -112,7 +158,7 @@ class SquatResult:
     def _cached(self, key: str, make: Any) -> Any:
         if key not in self._cache:
             self._cache[key] = make()
-        return self._cache[key]
+        return _copy(self._cache[key])
 
     @property
     def prosthesis(self) -> str:
@@ -142,8 +188,12 @@ class SquatResult:
     def chi(self) -> Any:
         """The sliding-rolling ratio per flexion bin, as ``chi.csv``: ``flexion_deg`` (bin
         centre), the thesis's ``chi_medial``/``chi_lateral`` (Eq. 3.56) and the contact-path
-        ``chi_path_medial``/``chi_path_lateral`` (0 = rolling, 1 = sliding), with the arc
-        lengths behind them (mm). NaN where a bin has no data."""
+        ``chi_path_medial``/``chi_path_lateral`` (0 = rolling, 1 = sliding); the bin's mean
+        forces over body weight (``ftf_medial_bw``, ``ftf_lateral_bw``, ``ftf_bw``, ``fq_bw``,
+        ``fpt_bw``, ``fpf_bw``); its flexion by two measures (``flexion_eq357_deg``,
+        ``flexion_gs_deg``, ``flexion_difference_deg``); the validity residuals of Eq. 3.51
+        (``validity_medial_mps``, ``validity_lateral_mps``, m/s), the ``samples`` in it, and
+        contact areas (mm²) and peak pressures (MPa). NaN where a bin has no data."""
         return self._cached("chi", lambda: _table(_csv_columns(self._native.chi_csv())))
 
     @property
@@ -252,6 +302,11 @@ def squat(
     (``progress=lambda p: print(f"{p['flexion_deg']:.0f}°", end=" ")``); an exception it
     raises stops the squat and propagates.
     """
+    if post_processing is not None and not isinstance(post_processing, dict):
+        raise TypeError(
+            "post_processing: give a dict (bin_width_deg, smoothing_half_window_s, …), "
+            f"not a {type(post_processing).__name__}"
+        )
     callback = None
     if progress is not None:
         keys = ("time_s", "flexion_deg", "target_flexion_deg", "steps", "steps_per_second")
@@ -262,7 +317,7 @@ def squat(
     native = _kneesim.squat(
         os.fspath(prosthesis),
         _settings_json(settings),
-        _settings_json(post_processing or {}),
+        _settings_json({} if post_processing is None else post_processing),
         resolution,
         callback,
     )
@@ -294,7 +349,9 @@ class BatchResult:
 
     @property
     def summary(self) -> Any:
-        """``summary.csv``: one row per run (status, flexion reached, χ at 20°…120°, peak Ftf)."""
+        """``summary.csv``: one row per run and ``side`` (``medial``, ``lateral`` and their
+        difference): status, flexion reached, χ and χ_path at 20°…120°, the cubic fits and the
+        peak Ftf."""
         text = (self.out / "summary.csv").read_text(encoding="utf-8")
         rows = list(csv.DictReader(io.StringIO(text)))
         columns: Dict[str, Any] = {}
@@ -327,20 +384,30 @@ def batch(
     study: Optional[PathLike] = None,
     threads: int = 0,
     write_trajectory: bool = False,
+    resolution: Optional[str] = None,
+    post_processing: Optional[Dict[str, Any]] = None,
     progress: Optional[Callable[[str, str], Any]] = None,
     **settings: Any,
 ) -> BatchResult:
     """Runs a batch into ``out`` and writes its report, as ``cargo run --example batch``.
 
-    ``prostheses`` are files or shipped design names (default: the five shipped designs);
-    ``study`` a study file (its ``prostheses``, ``[squat]``, sweeps and averaging), whose list
-    ``prostheses`` replaces. ``settings`` are ``[squat]`` keys laid over the study's.
+    ``prostheses`` are files (or directories of them) or shipped design names, one or a list
+    (default: the five shipped designs, at ``resolution`` as for :func:`squat`); ``study`` a
+    study file (its ``prostheses``, ``[squat]``, sweeps and averaging), whose list
+    ``prostheses`` replaces. ``settings`` are ``[squat]`` keys laid over the study's;
+    ``post_processing`` replaces its χ analysis settings.
     ``threads=0`` uses every core; results do not depend on it. ``out`` must be absent, empty
     or an earlier batch's output. ``progress(run_id, status)``, if given, is called as each
-    run ends (``"complete"``, ``"partial"``, ``"failed"``); an exception it raises cancels the
-    batch.
+    run starts (``"started"``) and ends (``"complete"``, ``"partial"``, ``"failed"``); an
+    exception it raises cancels the batch.
     """
+    if isinstance(prostheses, (str, os.PathLike)):
+        prostheses = [prostheses]
     names = None if prostheses is None else [os.fspath(p) for p in prostheses]
+    if not isinstance(threads, int) or threads < 0:
+        raise ValueError(f"batch: threads = {threads!r}: give 0 (every core) or a positive count")
+    if post_processing is not None and not isinstance(post_processing, dict):
+        raise TypeError("post_processing: give a dict (bin_width_deg, smoothing_half_window_s, …)")
     out_dir, complete, partial, failed, records = _kneesim.batch(
         os.fspath(out),
         names,
@@ -349,16 +416,21 @@ def batch(
         write_trajectory,
         _settings_json(settings),
         progress,
+        resolution,
+        _settings_json({} if post_processing is None else post_processing),
     )
     return BatchResult(Path(out_dir), complete, partial, failed, records)
 
 
 def analytic(flexion_deg: Optional[Iterable[float]] = None) -> Any:
-    """The closed-form squat forces per body weight at ``flexion_deg`` (°, 0–120; default
-    20, 21, … 120): Fekete 2013's non-standard squat (``fq_bw``, ``fpt_bw``, ``fpf_bw``,
+    """The closed-form squat forces per body weight at ``flexion_deg`` (degrees, not radians;
+    0–120; one angle or many; default 20, 21, … 120): Fekete 2013's non-standard squat (``fq_bw``, ``fpt_bw``, ``fpf_bw``,
     ``ftf_bw``) and Mason et al. 2008's standard squat (``standard_fq_bw``,
     ``standard_fpt_bw``, ``standard_fpf_bw``), with the thesis's parameters."""
-    angles = [float(a) for a in (range(20, 121) if flexion_deg is None else flexion_deg)]
+    if isinstance(flexion_deg, (str, bytes)):
+        raise TypeError("analytic: give flexion angles in degrees as numbers, not a string")
+    values = np.arange(20, 121) if flexion_deg is None else flexion_deg
+    angles = [float(a) for a in np.atleast_1d(np.asarray(values, dtype=float)).ravel()]
     columns = _kneesim.analytic(angles)
     return _table({name: np.array(values, dtype=float) for name, values in columns})
 

@@ -1,9 +1,13 @@
 """Type stubs of the native module ``kneesim._kneesim`` (PyO3). Use the wrappers in
 ``kneesim`` (``kneesim.squat`` …); these are their building blocks."""
 
-from typing import Any, Callable, List, Optional, Sequence, Tuple
+import os
+from pathlib import Path
+from typing import Any, Callable, List, Optional, Sequence, Tuple, Union
 
 __version__: str
+
+_Path = Union[str, "os.PathLike[str]"]
 
 class SquatResult:
     """One squat simulated in memory (the native part of ``kneesim.SquatResult``)."""
@@ -23,7 +27,7 @@ class SquatResult:
         self,
     ) -> List[Tuple[float, float, List[float], List[float], List[float]]]: ...
     def trajectory_columns(self) -> List[Tuple[str, List[float], int]]: ...
-    def write(self, directory: str) -> str: ...
+    def write(self, directory: _Path) -> Path: ...
 
 def squat(
     prosthesis: str,
@@ -33,20 +37,22 @@ def squat(
     progress: Optional[Callable[..., Any]] = None,
 ) -> SquatResult: ...
 def batch(
-    out: str,
+    out: _Path,
     prostheses: Optional[Sequence[str]] = None,
-    study: Optional[str] = None,
+    study: Optional[_Path] = None,
     threads: int = 0,
     write_trajectory: bool = False,
     settings_json: str = "{}",
     progress: Optional[Callable[[str, str], Any]] = None,
-) -> Tuple[str, int, int, int, List[str]]: ...
+    resolution: Optional[str] = None,
+    post_processing_json: str = "{}",
+) -> Tuple[Path, int, int, int, List[str]]: ...
 def analytic(flexion_deg: Sequence[float]) -> List[Tuple[str, List[float]]]: ...
 def import_osim(
-    path: str, out: Optional[str] = None
-) -> Tuple[str, str, List[str], List[str], int]: ...
+    path: _Path, out: Optional[_Path] = None
+) -> Tuple[Path, str, List[str], List[str], int]: ...
 def reanalyse(
-    directory: str, prosthesis: Optional[str] = None, post_processing_json: str = "{}"
+    directory: _Path, prosthesis: Optional[str] = None, post_processing_json: str = "{}"
 ) -> str: ...
 def designs() -> List[str]: ...
-def write_design(name: str, directory: str, resolution: Optional[str] = None) -> str: ...
+def write_design(name: str, directory: _Path, resolution: Optional[str] = None) -> Path: ...

@@ -43,17 +43,17 @@ def short_squat(short_squat_manifest: Path) -> kneesim.SquatResult:
 
 
 def rust_squat_example() -> Path:
-    """The Rust `squat` example: $KNEESIM_SQUAT_EXAMPLE, else the workspace's debug or release
-    build (`cargo test` builds it). Missing is a failure, not a skip: the comparison is the
-    point of the test."""
+    """The Rust `squat` example: $KNEESIM_SQUAT_EXAMPLE (CI sets it), else the newer of the
+    workspace's debug and release builds (`cargo test` builds the debug one). Missing is a
+    failure, not a skip: the comparison is the point of the test."""
     given = os.environ.get("KNEESIM_SQUAT_EXAMPLE")
     candidates = [Path(given)] if given else [
         REPO / "target" / "debug" / "examples" / "squat",
         REPO / "target" / "release" / "examples" / "squat",
     ]
-    for c in candidates:
-        if c.is_file():
-            return c
+    built = [c for c in candidates if c.is_file()]
+    if built:
+        return max(built, key=lambda c: c.stat().st_mtime)
     pytest.fail(
         "the Rust squat example is not built: run `cargo build --example squat` "
         f"(looked for {', '.join(map(str, candidates))})"

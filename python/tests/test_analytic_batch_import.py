@@ -22,11 +22,17 @@ def test_analytic_forces_at_90_degrees_equal_the_thesis_equations_by_hand():
     delta = math.radians(a) - gamma
     fpt = l1 * math.sin(gamma) / (0.1475 * math.sin(beta) + 0.11 * math.cos(beta))
     fq = l3 * math.sin(delta) / 0.164
-    t = analytic_row = kneesim.analytic([a])
+    t = kneesim.analytic([a])
     assert float(np.asarray(t["fpt_bw"])[0]) == pytest.approx(fpt, rel=1e-9)
     assert float(np.asarray(t["fq_bw"])[0]) == pytest.approx(fq, rel=1e-9)
     assert float(np.asarray(t["ftf_bw"])[0]) == pytest.approx(4.967572842, rel=1e-8)
-    assert np.asarray(analytic_row["standard_fq_bw"])[0] > 0.0
+    # Mason et al. 2008 at 90°: M/BW = 0.5·0.45·sin45° m over L_eff = 0.02422 m (Table 2.2).
+    moment = 0.5 * 0.45 * math.sin(math.radians(45.0))
+    assert float(np.asarray(t["standard_fq_bw"])[0]) == pytest.approx(moment / 0.02422, rel=1e-9)
+    # One angle as a number works too.
+    assert float(np.asarray(kneesim.analytic(90.0)["fq_bw"])[0]) == pytest.approx(fq, rel=1e-9)
+    with pytest.raises(TypeError):
+        kneesim.analytic("90")
 
 
 def test_analytic_default_sweep_and_range():
@@ -57,7 +63,9 @@ def test_a_batch_writes_its_report_and_does_not_depend_on_the_thread_count(tmp_p
     )
     assert sorted(finished) == [
         ("multi-radius-primary", "complete"),
+        ("multi-radius-primary", "started"),
         ("single-radius-prototype", "complete"),
+        ("single-radius-prototype", "started"),
     ]
     two = kneesim.batch(inputs, out=tmp_path / "two", threads=2)
     assert (one.complete, one.partial, one.failed) == (2, 0, 0)
@@ -70,13 +78,15 @@ def test_a_batch_writes_its_report_and_does_not_depend_on_the_thread_count(tmp_p
         "single-radius-prototype",
     ]
     # Same input, same output, whatever the threads.
+    assert len(one.records) == len(two.records) == 2
     for r1, r2 in zip(one.records, two.records):
         assert r1["chi_at"] == r2["chi_at"] and r1["peak_ftf_bw"] == r2["peak_ftf_bw"]
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "report.md").write_text("my own report")
     with pytest.raises(FileExistsError, match="report.md"):
-        mine = tmp_path / "mine"
-        mine.mkdir()
-        (mine / "report.md").write_text("my own report")
         kneesim.batch(inputs, out=mine)
+    assert (mine / "report.md").read_text() == "my own report"
 
 
 def test_import_osim_reads_the_cams_model_and_its_six_collateral_bundles(tmp_path):
@@ -107,17 +117,23 @@ def test_ctrl_c_cancels_a_batch_promptly_and_says_so_in_its_records(tmp_path):
     script = tmp_path / "long_batch.py"
     script.write_text(
         "import kneesim\n"
-        "print('started', flush=True)\n"
+        "started = []\n"
+        "def progress(run, status):\n"
+        "    if status == 'started':\n"
+        "        started.append(run)\n"
+        "        if len(started) == 2:\n"
+        "            print('started', flush=True)\n"
         "try:\n"
         f"    kneesim.batch(['multi-radius-primary', 'single-radius-prototype'], out={str(out)!r},\n"
-        "                  threads=2, max_time_s=60.0, drive={'flexion_rate_deg_s': 10.0})\n"
+        "                  threads=2, max_time_s=60.0, drive={'flexion_rate_deg_s': 10.0},\n"
+        "                  progress=progress)\n"
         "except KeyboardInterrupt:\n"
         "    print('interrupted', flush=True)\n"
         "    raise SystemExit(130)\n"
     )
     p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
-    assert p.stdout.readline().strip() == "started"
-    time.sleep(2.0)  # both runs seated and squatting
+    assert p.stdout.readline().strip() == "started"  # both runs reported started
+    time.sleep(1.0)  # seated and squatting
     sent = time.monotonic()
     p.send_signal(signal.SIGINT)
     stdout, _ = p.communicate(timeout=60)

@@ -68,8 +68,8 @@ def test_trajectory_and_pressure_maps_are_arrays_with_their_units(short_squat):
     q = t["tibia_orientation_wxyz"]
     assert q.shape == (n, 4)
     assert np.allclose(np.linalg.norm(q, axis=1), 1.0, atol=1e-9)
-    # The ankle stays put: the tibia rotates about it, its reaction balances the load.
-    assert np.all(np.isfinite(t["ankle_reaction_n"]))
+    # The ankle's and hip's reactions are recorded and finite for every sample.
+    assert np.all(np.isfinite(t["ankle_reaction_n"])) and np.all(np.isfinite(t["hip_reaction_n"]))
     maps = short_squat.pressure_maps
     assert [round(m["flexion_deg"]) for m in maps] == [30]
     medial = maps[0]["medial"]
@@ -110,16 +110,22 @@ def test_write_gives_the_usual_output_directory_and_refuses_a_users_directory(sh
     assert (mine / "notes.txt").read_text() == "keep me"
 
 
-def test_keyword_settings_override_the_manifest_and_nested_tables_keep_their_other_keys():
+def test_keyword_settings_override_the_manifest_and_nested_tables_keep_their_other_keys(
+    short_squat_manifest,
+):
     r = kneesim.squat(
-        "multi-radius-primary",
-        resolution="coarse",
+        short_squat_manifest,
         drive={"final_flexion_deg": 25.0},
         post_processing={"bin_width_deg": 2.0},
     )
     flexion = column(r.forces, "flexion_deg")
     assert 25.0 <= flexion[-1] < 26.0
     assert r.summary["bin_width_deg"] == 2.0
+    # The manifest's other drive keys stay (its max_time_s = 3 and gain 10 mm/°, its mode).
+    squat = r.summary["provenance"]["settings"]["squat"]
+    assert squat["drive"]["final_flexion_deg"] == 25.0
+    assert squat["drive"]["gain_mm_per_deg"] == 10.0 and squat["drive"]["mode"] == "controlled"
+    assert squat["max_time_s"] == 3.0
 
 
 def test_the_gil_is_released_while_simulating():
@@ -148,11 +154,15 @@ def test_ctrl_c_stops_a_squat_promptly_with_keyboard_interrupt(tmp_path):
     script = tmp_path / "long_squat.py"
     script.write_text(
         "import kneesim, time\n"
-        "print('started', flush=True)\n"
         "t = time.monotonic()\n"
+        "said = []\n"
+        "def running(p):\n"
+        "    if not said:\n"
+        "        said.append(1)\n"
+        "        print('started', flush=True)\n"
         "try:\n"
         "    kneesim.squat('multi-radius-primary', max_time_s=60.0,\n"
-        "                  drive={'flexion_rate_deg_s': 2.0})\n"
+        "                  drive={'flexion_rate_deg_s': 10.0}, progress=running)\n"
         "except KeyboardInterrupt:\n"
         "    print('interrupted after', round(time.monotonic() - t, 2), flush=True)\n"
         "    raise SystemExit(130)\n"
@@ -161,8 +171,8 @@ def test_ctrl_c_stops_a_squat_promptly_with_keyboard_interrupt(tmp_path):
     import sys
 
     p = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
-    assert p.stdout.readline().strip() == "started"
-    time.sleep(1.5)  # seating done, the squat running
+    assert p.stdout.readline().strip() == "started"  # the squat's first progress report
+    time.sleep(0.5)
     sent = time.monotonic()
     p.send_signal(signal.SIGINT)
     out, _ = p.communicate(timeout=30)
@@ -187,12 +197,25 @@ def test_progress_reports_the_running_squat_and_an_exception_in_it_stops_the_squ
     assert seen[-1]["flexion_deg"] > 25.0 and seen[-1]["steps"] > 0
     assert r.status == "complete"
 
+    calls_after = []
+
     def stop(p):
         if p["time_s"] > 0.1:
+            calls_after.append(p["time_s"])
             raise ValueError("enough")
 
+    started = time.monotonic()
     with pytest.raises(ValueError, match="enough"):
-        kneesim.squat("multi-radius-primary", resolution="coarse", progress=stop)
+        # 60 s of simulated time at 10 °/s: only a working cancel returns within seconds.
+        kneesim.squat(
+            "multi-radius-primary",
+            resolution="coarse",
+            max_time_s=60.0,
+            drive={"flexion_rate_deg_s": 10.0},
+            progress=stop,
+        )
+    assert time.monotonic() - started < 10.0
+    assert len(calls_after) == 1, calls_after
 
 
 def test_reanalyse_rewrites_the_report_as_a_squat_with_those_settings_would(short_squat_manifest, tmp_path):

@@ -17,16 +17,24 @@ use crate::error_mapping::message_chain;
 use crate::interruptible::Message;
 use crate::{interruptible, prosthesis_choice, settings_overrides};
 
-/// What a batch tells its Python caller: a run's id and its status when it ends.
+/// What a batch tells its Python caller: a run's id and `"started"` when it starts, its
+/// status when it ends.
 type RunFinished = (String, String);
 
-/// Sends each finished run to the waiting thread, and carries the caller's cancel flag.
+/// Sends each run's start and end to the waiting thread, and carries the caller's cancel
+/// flag.
 struct Cancellable {
     cancel: Arc<AtomicBool>,
     finished: Mutex<Sender<Message<BatchDone, RunFinished>>>,
 }
 
 impl RunObserver for Cancellable {
+    fn started(&self, spec: &RunSpec, _settings: &kneesim::squat::SquatSettings) {
+        if let Ok(tx) = self.finished.lock() {
+            let _ = tx.send(Message::Progress((spec.id.clone(), "started".to_string())));
+        }
+    }
+
     fn finished(&self, spec: &RunSpec, record: &RunRecord) {
         if let Ok(tx) = self.finished.lock() {
             let _ = tx.send(Message::Progress((
@@ -45,22 +53,24 @@ impl RunObserver for Cancellable {
 /// JSON.
 type BatchDone = Result<(usize, usize, usize, Vec<String>), BatchError>;
 
-/// Where the shipped designs are written for a batch (the files `assets/` holds):
-/// `$XDG_CACHE_HOME/kneesim/designs-<version>` or `~/.cache/…`, else the temporary directory.
-fn designs_dir() -> PyResult<PathBuf> {
+/// Where the shipped designs are written for a batch (the files `assets/` holds at
+/// `resolution`, a [`prosthesis_choice::resolution`] name): `$XDG_CACHE_HOME/kneesim/designs-<version>-<resolution>` or `~/.cache/…`,
+/// else the temporary directory. Written once; kept.
+fn designs_dir(resolution: &str) -> PyResult<PathBuf> {
     let base = std::env::var_os("XDG_CACHE_HOME")
         .map(PathBuf::from)
         .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))
         .unwrap_or_else(std::env::temp_dir);
-    let dir = base
-        .join("kneesim")
-        .join(format!("designs-{}", env!("CARGO_PKG_VERSION")));
+    let dir = base.join("kneesim").join(format!(
+        "designs-{}-{resolution}",
+        env!("CARGO_PKG_VERSION")
+    ));
     for name in prosthesis_choice::designs() {
         let complete = ["stl", "toml"]
             .iter()
             .all(|ext| dir.join(format!("{name}.{ext}")).is_file());
         if !complete {
-            prosthesis_choice::write_design(&name, dir.clone(), None)?;
+            prosthesis_choice::write_design(&name, dir.clone(), Some(resolution))?;
         }
     }
     Ok(dir)
@@ -83,10 +93,10 @@ fn batch_error(e: &BatchError) -> PyErr {
 /// its list; with neither, the five shipped designs. `settings_json` (a JSON object of
 /// `[squat]` names) is laid over the study's `[squat]`. Returns the output directory, the
 /// counts of complete, partial and failed runs, and each run's record as JSON. `progress`, if
-/// given, is called with `(run_id, status)` as each run ends; an exception it raises cancels
-/// the batch.
+/// given, is called with `(run_id, "started")` as each run starts and `(run_id, status)` as
+/// it ends; an exception it raises cancels the batch.
 #[pyfunction]
-#[pyo3(signature = (out, prostheses=None, study=None, threads=0, write_trajectory=false, settings_json="{}", progress=None))]
+#[pyo3(signature = (out, prostheses=None, study=None, threads=0, write_trajectory=false, settings_json="{}", progress=None, resolution=None, post_processing_json="{}"))]
 // The arguments are the Python call's keyword arguments, one each.
 #[allow(clippy::type_complexity, clippy::too_many_arguments)]
 pub(crate) fn batch(
@@ -98,33 +108,70 @@ pub(crate) fn batch(
     write_trajectory: bool,
     settings_json: &str,
     progress: Option<Py<PyAny>>,
+    resolution: Option<&str>,
+    post_processing_json: &str,
 ) -> PyResult<(PathBuf, usize, usize, usize, Vec<String>)> {
     let (mut study, origin) = match &study {
+        Some(path) if !path.exists() => {
+            return Err(PyFileNotFoundError::new_err(format!(
+                "study {}: no such file",
+                path.display()
+            )));
+        }
         Some(path) => (
             Study::read(path).map_err(|e| batch_error(&e))?,
             path.clone(),
         ),
         None => (Study::default(), PathBuf::from("<kneesim.batch>")),
     };
+    let resolution = resolution.unwrap_or("shipped");
+    prosthesis_choice::resolution(Some(resolution))?;
     if let Some(list) = prostheses {
+        if list.is_empty() {
+            return Err(PyValueError::new_err(
+                "batch: `prostheses` is empty; leave it out for the five shipped designs",
+            ));
+        }
         study.prostheses = list
             .iter()
-            .map(|p| match prosthesis_choice::design(p) {
-                Some(_) if !Path::new(p).exists() => {
-                    designs_dir().map(|d| d.join(format!("{p}.stl")))
+            .map(|p| {
+                if prosthesis_choice::is_file_name(p) {
+                    match Path::new(p).exists() {
+                        true => Ok(PathBuf::from(p)),
+                        false => Err(PyFileNotFoundError::new_err(format!(
+                            "{p}: no such file; give the path of an STL, a TOML manifest or a directory of them, or one of the shipped designs: {}",
+                            prosthesis_choice::designs().join(", ")
+                        ))),
+                    }
+                } else if prosthesis_choice::design(p).is_some() {
+                    designs_dir(resolution).map(|d| d.join(format!("{p}.stl")))
+                } else {
+                    Err(prosthesis_choice::unknown(p))
                 }
-                _ => Ok(PathBuf::from(p)),
             })
             .collect::<PyResult<_>>()?;
     }
     study.write_trajectory = write_trajectory;
-    let overrides: serde_json::Value = serde_json::from_str(settings_json)
-        .map_err(|e| PyValueError::new_err(format!("squat settings: {e}")))?;
-    if let toml::Value::Table(t) = settings_overrides::toml_of(&overrides, "")? {
-        settings_overrides::merge(&mut study.squat, t);
+    let json = |text: &str, what: &str| -> PyResult<serde_json::Value> {
+        serde_json::from_str(text).map_err(|e| PyValueError::new_err(format!("{what}: {e}")))
+    };
+    if let toml::Value::Table(t) =
+        settings_overrides::toml_of(&json(settings_json, "squat settings")?, "")?
+    {
+        settings_overrides::merge(&mut study.squat, t)?;
     }
+    let post = json(post_processing_json, "post_processing")?;
+    if post.as_object().is_some_and(|o| !o.is_empty()) {
+        study.analysis = settings_overrides::post_processing(&post)?;
+    }
+    // The shipped designs are written only when the plan needs them (no list given).
+    let defaults = if study.prostheses.is_empty() {
+        vec![designs_dir(resolution)?]
+    } else {
+        Vec::new()
+    };
     let plan = study
-        .plan(&origin, &[designs_dir()?])
+        .plan(&origin, &defaults)
         .map_err(|e| batch_error(&e))?;
     let cancel = Arc::new(AtomicBool::new(false));
     let worker_cancel = cancel.clone();

@@ -2,13 +2,43 @@
 //! directory's trajectory analysed again with other post-processing settings, its report
 //! rewritten in place, nothing simulated.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use kneesim::job::Reanalysis;
+use kneesim::io::OutputMarker;
+use kneesim::job::{OUTPUT_TOOL, Reanalysis, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};
+use pyo3::exceptions::{PyFileExistsError, PyFileNotFoundError, PyNotADirectoryError};
 use pyo3::prelude::*;
 
-use crate::error_mapping::job_error;
+use crate::error_mapping::{job_error, message_chain};
 use crate::{prosthesis_choice, settings_overrides};
+
+/// Refuses what is not an earlier squat's output: a missing path or a file
+/// (`FileNotFoundError`, `NotADirectoryError`), a directory without a trajectory
+/// (`FileNotFoundError` naming both names), or one kneesim did not write (`FileExistsError`:
+/// no `.kneesim-output` marker of the squat's), whose files a report would be written among.
+fn check_directory(directory: &Path) -> PyResult<()> {
+    let shown = directory.display();
+    if !directory.exists() {
+        return Err(PyFileNotFoundError::new_err(format!(
+            "{shown}: no such directory; give an earlier squat's output directory"
+        )));
+    }
+    if !directory.is_dir() {
+        return Err(PyNotADirectoryError::new_err(format!(
+            "{shown}: not a directory; give an earlier squat's output directory"
+        )));
+    }
+    if ![TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE]
+        .iter()
+        .any(|f| directory.join(f).is_file())
+    {
+        return Err(PyFileNotFoundError::new_err(format!(
+            "{shown}: holds no {TRAJECTORY_FILE} or {TRAJECTORY_PARTIAL_FILE}; re-analysis needs a squat's recorded trajectory"
+        )));
+    }
+    OutputMarker::check_dir(directory, OUTPUT_TOOL, false)
+        .map_err(|e| PyFileExistsError::new_err(message_chain(&e)))
+}
 
 /// Re-analyses the trajectory in `directory` (an earlier squat's output) with
 /// `post_processing_json` (a JSON object: `bin_width_deg`, `smoothing_half_window_s`, …) and
@@ -25,6 +55,7 @@ pub(crate) fn reanalyse(
     let post: serde_json::Value = serde_json::from_str(post_processing_json)
         .map_err(|e| pyo3::exceptions::PyValueError::new_err(format!("post_processing: {e}")))?;
     let post_processing = settings_overrides::post_processing(&post)?;
+    check_directory(&directory)?;
     let loaded = prosthesis
         .map(|p| prosthesis_choice::load(p, None))
         .transpose()?;

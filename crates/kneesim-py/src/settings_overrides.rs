@@ -6,23 +6,19 @@
 //! another `mode` replaces the drive. Then they are parsed and checked as a manifest's are
 //! (unknown keys get the nearest valid name).
 
-use kneesim::prosthesis::Prosthesis;
 use kneesim::slideroll::SlideRollSettings;
 use kneesim::squat::SquatSettings;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-/// The squat settings of `prosthesis` with `overrides` (a JSON object) laid over them.
+/// `base` (the prosthesis's settings, its manifest's `[squat]` already checked by
+/// `SquatJob::from_prosthesis`, which names the file) with `overrides` (a JSON object of
+/// keyword arguments) laid over them.
 pub(crate) fn squat_settings(
-    prosthesis: &Prosthesis,
+    base: &SquatSettings,
     overrides: &serde_json::Value,
 ) -> PyResult<SquatSettings> {
-    let bad = |e: String| PyValueError::new_err(format!("squat settings: {e}"));
-    let base = match &prosthesis.squat_settings {
-        Some(table) => SquatSettings::from_toml_table(table.as_table())
-            .map_err(|e| bad(format!("{} (the prosthesis's [squat] table)", e)))?,
-        None => SquatSettings::default(),
-    };
+    let bad = |e: String| PyValueError::new_err(format!("squat settings (keyword arguments): {e}"));
     let mut table = match toml::Value::try_from(base) {
         Ok(toml::Value::Table(t)) => t,
         _ => return Err(bad("the settings cannot be written as a table".into())),
@@ -31,7 +27,7 @@ pub(crate) fn squat_settings(
         toml::Value::Table(t) => t,
         _ => return Err(bad("give the settings as keyword arguments".into())),
     };
-    merge(&mut table, overrides);
+    merge(&mut table, overrides)?;
     let settings = SquatSettings::from_toml_table(&table).map_err(|e| bad(e.to_string()))?;
     settings.validate().map_err(|e| bad(e.to_string()))?;
     Ok(settings)
@@ -40,6 +36,11 @@ pub(crate) fn squat_settings(
 /// The post-processing settings (`bin_width_deg`, `smoothing_half_window_s`, …) from a JSON
 /// object, defaults for the keys left out.
 pub(crate) fn post_processing(value: &serde_json::Value) -> PyResult<SlideRollSettings> {
+    if !value.is_object() {
+        return Err(pyo3::exceptions::PyTypeError::new_err(
+            "post_processing: give a dict of settings (bin_width_deg, smoothing_half_window_s, …)",
+        ));
+    }
     let settings: SlideRollSettings = serde_json::from_value(value.clone()).map_err(|e| {
         PyValueError::new_err(format!(
             "post_processing: {}",
@@ -53,21 +54,29 @@ pub(crate) fn post_processing(value: &serde_json::Value) -> PyResult<SlideRollSe
 }
 
 /// Lays `over` onto `into` key by key (tables recursively); a `drive` whose `mode` differs
-/// replaces the drive as a whole.
-pub(crate) fn merge(into: &mut toml::Table, over: toml::Table) {
+/// replaces the drive as a whole. A value that is not a dict where the settings hold a table
+/// (`solver=(1, 2)`, `drive=5`) is refused: serde would read a list by position.
+pub(crate) fn merge(into: &mut toml::Table, over: toml::Table) -> PyResult<()> {
     for (key, value) in over {
         let mode_changes = key == "drive"
             && value.get("mode").is_some()
             && value.get("mode") != into.get("drive").and_then(|d| d.get("mode"));
         match (into.get_mut(&key), value) {
             (Some(toml::Value::Table(inner)), toml::Value::Table(value)) if !mode_changes => {
-                merge(inner, value)
+                merge(inner, value)?
+            }
+            (Some(toml::Value::Table(_)), value) if !value.is_table() => {
+                return Err(PyValueError::new_err(format!(
+                    "squat settings: `{key}` is a table of settings: give a dict (e.g. {key}={{...}}), not {}",
+                    value.type_str()
+                )));
             }
             (_, value) => {
                 into.insert(key, value);
             }
         }
     }
+    Ok(())
 }
 
 /// A JSON value as TOML (`path` names it in errors): `None` is refused — leave a key out for

@@ -34,10 +34,22 @@ pub(crate) fn squat(
     let overrides = json(settings_json, "squat settings")?;
     let post = json(post_processing_json, "post_processing")?;
     let loaded = prosthesis_choice::load(prosthesis, resolution)?;
-    let settings = settings_overrides::squat_settings(&loaded, &overrides)?;
+    // What the prosthesis loaded with but is probably a mistake, told before seating (which
+    // such a mistake often makes fail) as `kneesim.KneesimWarning`s.
+    if !loaded.warnings.is_empty() {
+        let category = py.import("kneesim")?.getattr("KneesimWarning")?;
+        for w in &loaded.warnings {
+            let text = std::ffi::CString::new(format!("{}: {w}", loaded.name))
+                .unwrap_or_else(|_| c"kneesim: a load warning".to_owned());
+            PyErr::warn(py, &category, &text, 2)?;
+        }
+    }
+    // The manifest's own [squat] table is read and checked as the squat example does (its
+    // errors name the file and line); the keyword arguments go over it.
+    let mut job = SquatJob::from_prosthesis(loaded).map_err(|e| job_error(&e))?;
+    job.settings = settings_overrides::squat_settings(&job.settings, &overrides)?;
+    let mut job = job.with_post_processing(settings_overrides::post_processing(&post)?);
     let cancel = Arc::new(AtomicBool::new(false));
-    let mut job = SquatJob::new(loaded, settings)
-        .with_post_processing(settings_overrides::post_processing(&post)?);
     job.cancel = Some(cancel.clone());
     let worker_job = job.clone();
     let outcome = interruptible::run(
