@@ -201,6 +201,20 @@ impl EllipsoidPath {
         s: &Vector3<f64>,
         start: &Self,
     ) -> Option<Self> {
+        Self::geodesic_from(radii, p, s, start, None).map(|(path, _)| path)
+    }
+
+    /// [`geodesic`](Self::geodesic), the Newton iteration's Jacobian in `(φ, s)` started from
+    /// `jacobian` (the last solve's, for a nearby `p` and `s`) instead of finite differences;
+    /// returns the path and the Jacobian it ended with (none if it converged at once without
+    /// one).
+    pub fn geodesic_from(
+        radii: &Vector3<f64>,
+        p: &Vector3<f64>,
+        s: &Vector3<f64>,
+        start: &Self,
+        jacobian: Option<Matrix2<f64>>,
+    ) -> Option<(Self, Option<Matrix2<f64>>)> {
         let horizon = Horizon::new(radii, p)?;
         let surface = Surface {
             inv_sq: radii.map(|r| 1.0 / (r * r)),
@@ -227,19 +241,26 @@ impl EllipsoidPath {
         };
         let mut x = Vector2::new(horizon.angle_of(&start.t1), start.arc.max(1e-6 * scale));
         let mut previous: Option<(Vector2<f64>, Vector2<f64>)> = None;
+        let mut given = jacobian;
         let mut jacobian = Matrix2::zeros();
+        let mut have_jacobian = false;
         for _ in 0..MAX_ITERATIONS {
             let shot = shoot(x.x, x.y, FINE_STEPS);
             let r = shot.residual;
             if r.norm() < 1e-9 * scale {
-                return Self::accept(&shot, x.y, s);
+                // Converged at once: the caller's Jacobian is still the one to start from.
+                let last = if have_jacobian { Some(jacobian) } else { given };
+                return Self::accept(&shot, x.y, s).map(|path| (path, last));
             }
-            match previous {
+            have_jacobian = true;
+            match (previous, given.take()) {
                 // Broyden's update of the Jacobian with the last step, while the residual
                 // at least halves.
-                Some((dx, r_old)) if r.norm() < 0.5 * r_old.norm() => {
+                (Some((dx, r_old)), _) if r.norm() < 0.5 * r_old.norm() => {
                     jacobian += (r - r_old - jacobian * dx) * dx.transpose() / dx.norm_squared();
                 }
+                // The caller's, at the first iteration.
+                (None, Some(j)) => jacobian = j,
                 _ => jacobian = Self::jacobian(&shoot, &x, scale),
             }
             let step = jacobian.try_inverse()? * r;

@@ -256,13 +256,15 @@ impl WrapSurface {
         };
         let near = 0.5 * radii.min();
         let warm = last
-            .filter(|l| (l.middle - planar.middle).norm() < near)
-            .and_then(|l| EllipsoidPath::geodesic(&radii, &p, &s, &l))
-            .filter(|g| acceptable(g) && (g.middle - planar.middle).norm() < near);
-        let geodesic = warm
-            .or_else(|| EllipsoidPath::geodesic(&radii, &p, &s, &planar).filter(|g| acceptable(g)));
+            .filter(|(l, _)| (l.middle - planar.middle).norm() < near)
+            .and_then(|(l, j)| EllipsoidPath::geodesic_from(&radii, &p, &s, &l, j))
+            .filter(|(g, _)| acceptable(g) && (g.middle - planar.middle).norm() < near);
+        let geodesic = warm.or_else(|| {
+            EllipsoidPath::geodesic_from(&radii, &p, &s, &planar, None)
+                .filter(|(g, _)| acceptable(g))
+        });
         hint.0 = geodesic;
-        let path = geodesic.unwrap_or(planar);
+        let path = geodesic.map_or(planar, |(g, _)| g);
         Some((Point3::from(path.t1), Point3::from(path.t2), path.arc))
     }
 }
