@@ -28,7 +28,7 @@ const MAX_ITERATIONS: usize = 25;
 ///   that ellipse a great circle, so the tangent points are the circle's (tangency and planes
 ///   through the centre are kept by the scaling); the arc is the ellipse's between them, by
 ///   Gauss–Legendre quadrature of `|a ∘ dû/dθ|` (4 × 8 nodes).
-/// - [`geodesic`](Self::geodesic): the shortest path. The unknowns are `t1`'s place on the
+/// - [`geodesic_from`](Self::geodesic_from): the shortest path. The unknowns are `t1`'s place on the
 ///   horizon of `P` (the points whose tangent plane passes through `P`: in the scaled
 ///   coordinates a circle on the unit sphere), an angle `φ`, and the geodesic's length `s`.
 ///   From `t1` the geodesic starts along `t1 − P` (tangent by construction) and is integrated
@@ -193,21 +193,11 @@ impl EllipsoidPath {
 
     /// The shortest path from `p` to `s` (m, ellipsoid frame) over the ellipsoid of semi-axes
     /// `radii` (m), by Newton's method from the nearby path `start` (the planar one on the
-    /// same side). `None` when it does not converge or ends behind `s`: the caller keeps its
-    /// start then.
-    pub fn geodesic(
-        radii: &Vector3<f64>,
-        p: &Vector3<f64>,
-        s: &Vector3<f64>,
-        start: &Self,
-    ) -> Option<Self> {
-        Self::geodesic_from(radii, p, s, start, None).map(|(path, _)| path)
-    }
-
-    /// [`geodesic`](Self::geodesic), the Newton iteration's Jacobian in `(φ, s)` started from
-    /// `jacobian` (the last solve's, for a nearby `p` and `s`) instead of finite differences;
-    /// returns the path and the Jacobian it ended with (none if it converged at once without
-    /// one).
+    /// same side, or the last step's path). The iteration's Jacobian in `(φ, s)` starts from
+    /// `jacobian` (the last solve's, for a nearby `p` and `s`) if given, else from finite
+    /// differences. Returns the path and the Jacobian it ended with (none if it converged at
+    /// once without one); `None` when it does not converge or ends behind `s`: the caller
+    /// keeps its start then.
     pub fn geodesic_from(
         radii: &Vector3<f64>,
         p: &Vector3<f64>,

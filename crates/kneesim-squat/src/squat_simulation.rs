@@ -123,15 +123,31 @@ impl SquatSimulation {
         seated: &SeatedPose,
         w: f64,
     ) -> Result<f64, SquatError> {
+        let next = SeatedPose::seat(p, surfaces, &Self::virtual_work_seating(seating))?;
+        Self::virtual_work_tension_between(p, seated, &next, w)
+    }
+
+    /// The seating of [`virtual_work_tension`](Self::virtual_work_tension)'s second pose:
+    /// `seating` at 2° more flexion.
+    pub fn virtual_work_seating(seating: &SeatingSettings) -> SeatingSettings {
+        SeatingSettings {
+            flexion_deg: seating.flexion_deg + 2.0,
+            ..*seating
+        }
+    }
+
+    /// [`virtual_work_tension`](Self::virtual_work_tension) with the second pose `next`
+    /// already seated (at [`virtual_work_seating`](Self::virtual_work_seating)).
+    ///
+    /// # Errors
+    /// The quadriceps does not lengthen (or the hip not sink) from `seated` to `next`.
+    pub fn virtual_work_tension_between(
+        p: &Prosthesis,
+        seated: &SeatedPose,
+        next: &SeatedPose,
+        w: f64,
+    ) -> Result<f64, SquatError> {
         let lm = &p.landmarks;
-        let next = SeatedPose::seat(
-            p,
-            surfaces,
-            &SeatingSettings {
-                flexion_deg: seating.flexion_deg + 2.0,
-                ..*seating
-            },
-        )?;
         let hip = |s: &SeatedPose| (s.femur * lm.femur.hip).y;
         let quad = |s: &SeatedPose| lm.quadriceps_path(&s.femur, &s.patella).length_m;
         let dh = hip(seated) - hip(&next);

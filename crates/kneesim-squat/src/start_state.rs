@@ -26,18 +26,42 @@ impl StartState {
             flexion_deg: settings.initial_flexion_deg,
             ..SeatingSettings::default()
         };
-        let seated = SeatedPose::seat(p, &surfaces, &seating)?;
+        // The controlled drive's tension comes from a second seating 2° deeper: both are
+        // seated at once, the second on its own thread (the seating's wall time halves on two
+        // cores; each pose is what it would be alone).
+        let controlled = matches!(settings.drive, Drive::Controlled { .. });
+        let (seated, next) = std::thread::scope(|scope| {
+            let next = controlled.then(|| {
+                scope.spawn(|| {
+                    SeatedPose::seat(
+                        p,
+                        &surfaces,
+                        &SquatSimulation::virtual_work_seating(&seating),
+                    )
+                })
+            });
+            let seated = SeatedPose::seat(p, &surfaces, &seating);
+            (seated, next.map(|h| h.join()))
+        });
+        let seated = seated?;
         let lm = p.landmarks;
         let quadriceps_length_m = lm.quadriceps_path(&seated.femur, &seated.patella).length_m;
-        let preload_n = match settings.drive {
-            Drive::LoadDriven { preload_n, .. } => preload_n,
-            Drive::Controlled { .. } => SquatSimulation::virtual_work_tension(
-                p,
-                &surfaces,
-                &seating,
-                &seated,
-                p.anthropometry.body_weight,
-            )?,
+        let preload_n = match (settings.drive, next) {
+            (Drive::LoadDriven { preload_n, .. }, _) => preload_n,
+            (Drive::Controlled { .. }, Some(Ok(next))) => {
+                SquatSimulation::virtual_work_tension_between(
+                    p,
+                    &seated,
+                    &next?,
+                    p.anthropometry.body_weight,
+                )?
+            }
+            (Drive::Controlled { .. }, _) => {
+                return Err(SquatError::Build(
+                    "the seating at 2° more flexion (for the quadriceps' initial tension) panicked"
+                        .into(),
+                ));
+            }
         };
         Ok(Self {
             surfaces,
