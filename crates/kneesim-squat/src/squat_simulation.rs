@@ -150,8 +150,8 @@ impl SquatSimulation {
         let lm = &p.landmarks;
         let hip = |s: &SeatedPose| (s.femur * lm.femur.hip).y;
         let quad = |s: &SeatedPose| lm.quadriceps_path(&s.femur, &s.patella).length_m;
-        let dh = hip(seated) - hip(&next);
-        let dl = quad(&next) - quad(seated);
+        let dh = hip(seated) - hip(next);
+        let dl = quad(next) - quad(seated);
         if !(dl > 1e-6 && dh > 0.0) {
             return Err(SquatError::Build(format!(
                 "the quadriceps does not lengthen as the knee flexes (Δl = {:.3} mm, Δh = {:.3} mm over 2°): check the quadriceps origin and patellar landmarks",
