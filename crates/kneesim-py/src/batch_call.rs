@@ -111,59 +111,14 @@ pub(crate) fn batch(
     resolution: Option<&str>,
     post_processing_json: &str,
 ) -> PyResult<(PathBuf, usize, usize, usize, Vec<String>)> {
-    let (mut study, origin) = match &study {
-        Some(path) if !path.exists() => {
-            return Err(PyFileNotFoundError::new_err(format!(
-                "study {}: no such file",
-                path.display()
-            )));
-        }
-        Some(path) => (
-            Study::read(path).map_err(|e| batch_error(&e))?,
-            path.clone(),
-        ),
-        None => (Study::default(), PathBuf::from("<kneesim.batch>")),
-    };
     let resolution = resolution.unwrap_or("shipped");
     prosthesis_choice::resolution(Some(resolution))?;
+    let (mut study, origin) = read_study(study.as_deref())?;
     if let Some(list) = prostheses {
-        if list.is_empty() {
-            return Err(PyValueError::new_err(
-                "batch: `prostheses` is empty; leave it out for the five shipped designs",
-            ));
-        }
-        study.prostheses = list
-            .iter()
-            .map(|p| {
-                if prosthesis_choice::is_file_name(p) {
-                    match Path::new(p).exists() {
-                        true => Ok(PathBuf::from(p)),
-                        false => Err(PyFileNotFoundError::new_err(format!(
-                            "{p}: no such file; give the path of an STL, a TOML manifest or a directory of them, or one of the shipped designs: {}",
-                            prosthesis_choice::designs().join(", ")
-                        ))),
-                    }
-                } else if prosthesis_choice::design(p).is_some() {
-                    designs_dir(resolution).map(|d| d.join(format!("{p}.stl")))
-                } else {
-                    Err(prosthesis_choice::unknown(p))
-                }
-            })
-            .collect::<PyResult<_>>()?;
+        study.prostheses = inputs(&list, resolution)?;
     }
     study.write_trajectory = write_trajectory;
-    let json = |text: &str, what: &str| -> PyResult<serde_json::Value> {
-        serde_json::from_str(text).map_err(|e| PyValueError::new_err(format!("{what}: {e}")))
-    };
-    if let toml::Value::Table(t) =
-        settings_overrides::toml_of(&json(settings_json, "squat settings")?, "")?
-    {
-        settings_overrides::merge(&mut study.squat, t)?;
-    }
-    let post = json(post_processing_json, "post_processing")?;
-    if post.as_object().is_some_and(|o| !o.is_empty()) {
-        study.analysis = settings_overrides::post_processing(&post)?;
-    }
+    apply_overrides(&mut study, settings_json, post_processing_json)?;
     // The shipped designs are written only when the plan needs them (no list given).
     let defaults = if study.prostheses.is_empty() {
         vec![designs_dir(resolution)?]
@@ -204,4 +159,69 @@ pub(crate) fn batch(
     })?;
     let (complete, partial, failed, records) = ran.map_err(|e| batch_error(&e))?;
     Ok((out, complete, partial, failed, records))
+}
+
+/// The study file at `path` (`FileNotFoundError` if there is none), or the default study;
+/// and the name its errors give it.
+fn read_study(path: Option<&Path>) -> PyResult<(Study, PathBuf)> {
+    match path {
+        Some(path) if !path.exists() => Err(PyFileNotFoundError::new_err(format!(
+            "study {}: no such file",
+            path.display()
+        ))),
+        Some(path) => Ok((
+            Study::read(path).map_err(|e| batch_error(&e))?,
+            path.to_path_buf(),
+        )),
+        None => Ok((Study::default(), PathBuf::from("<kneesim.batch>"))),
+    }
+}
+
+/// The study's prostheses from the caller's list: files (which must exist) or shipped
+/// design names (written once at `resolution`, [`designs_dir`]).
+fn inputs(list: &[String], resolution: &str) -> PyResult<Vec<PathBuf>> {
+    if list.is_empty() {
+        return Err(PyValueError::new_err(
+            "batch: `prostheses` is empty; leave it out for the five shipped designs",
+        ));
+    }
+    list.iter()
+        .map(|p| {
+            if prosthesis_choice::is_file_name(p) {
+                match Path::new(p).exists() {
+                    true => Ok(PathBuf::from(p)),
+                    false => Err(PyFileNotFoundError::new_err(format!(
+                        "{p}: no such file; give the path of an STL, a TOML manifest or a directory of them, or one of the shipped designs: {}",
+                        prosthesis_choice::designs().join(", ")
+                    ))),
+                }
+            } else if prosthesis_choice::design(p).is_some() {
+                designs_dir(resolution).map(|d| d.join(format!("{p}.stl")))
+            } else {
+                Err(prosthesis_choice::unknown(p))
+            }
+        })
+        .collect()
+}
+
+/// Lays the keyword `[squat]` settings over the study's and replaces its χ analysis with
+/// `post_processing_json`, if that is not empty.
+fn apply_overrides(
+    study: &mut Study,
+    settings_json: &str,
+    post_processing_json: &str,
+) -> PyResult<()> {
+    let json = |text: &str, what: &str| -> PyResult<serde_json::Value> {
+        serde_json::from_str(text).map_err(|e| PyValueError::new_err(format!("{what}: {e}")))
+    };
+    if let toml::Value::Table(t) =
+        settings_overrides::toml_of(&json(settings_json, "squat settings")?, "")?
+    {
+        settings_overrides::merge(&mut study.squat, t)?;
+    }
+    let post = json(post_processing_json, "post_processing")?;
+    if post.as_object().is_some_and(|o| !o.is_empty()) {
+        study.analysis = settings_overrides::post_processing(&post)?;
+    }
+    Ok(())
 }

@@ -17,6 +17,17 @@ fn coarse() -> Prosthesis {
     common::coarse_default()
 }
 
+/// The controlled `drive` at another flexion rate (°/s).
+fn at_rate(mut drive: kneesim_squat::Drive, rate_deg_s: f64) -> kneesim_squat::Drive {
+    if let kneesim_squat::Drive::Controlled {
+        flexion_rate_deg_s, ..
+    } = &mut drive
+    {
+        *flexion_rate_deg_s = rate_deg_s;
+    }
+    drive
+}
+
 struct Stop {
     time: f64,
     flexion_deg: f64,
@@ -131,13 +142,7 @@ fn a_descent_faster_than_the_rate_limit_stops_as_a_collapse() {
     // A 150 °/s descent against a limit of a quarter of that rate, raised to the 50 °/s floor
     // (MIN_FLEXION_RUNAWAY_DEG_S): the check must fire once the descent is under way, with
     // the measured rate between the two.
-    let mut drive = d.drive;
-    if let kneesim_squat::Drive::Controlled {
-        flexion_rate_deg_s, ..
-    } = &mut drive
-    {
-        *flexion_rate_deg_s = 150.0;
-    }
+    let drive = at_rate(d.drive, 150.0);
     let s = SquatSettings {
         health: HealthSettings {
             max_flexion_rate_ratio: 0.25,
@@ -451,13 +456,7 @@ fn a_slow_drive_settling_under_the_load_is_not_a_collapse() {
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/multi-radius-flat.stl");
     let p = Prosthesis::load(&path).unwrap();
     let d = SquatSettings::default();
-    let mut drive = d.drive;
-    if let kneesim_squat::Drive::Controlled {
-        flexion_rate_deg_s, ..
-    } = &mut drive
-    {
-        *flexion_rate_deg_s = 2.0;
-    }
+    let drive = at_rate(d.drive, 2.0);
     let s = SquatSettings {
         drive,
         max_time_s: 0.1,
