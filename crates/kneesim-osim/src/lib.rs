@@ -19,22 +19,25 @@
 //! ```
 #![warn(missing_docs)]
 
+mod ground_frame;
 mod knee_import;
+mod knee_manifest;
 mod ligament_import;
 mod osim_error;
 mod osim_ligament;
 mod osim_model;
+mod poser;
 mod spatial_transform;
 mod transform_function;
 
-pub use knee_import::{
-    ImportedMesh, KneeImport, MANIFEST_HEADER, MAX_OFFSET_CHAIN, MAX_PLACEMENT_M,
-};
+pub use knee_import::{ImportedMesh, KneeImport, MAX_PLACEMENT_M};
+pub use knee_manifest::MANIFEST_HEADER;
 pub use ligament_import::{LigamentImport, SkippedBundle, bundle_group};
 pub use osim_error::OsimError;
 pub use osim_ligament::{OsimLigament, OsimPathPoint, OsimPathWrap, OsimWrapObject};
 pub use osim_model::{
     ContactMesh, FrameKind, Joint, MAX_NUMBER_MAGNITUDE, MAX_OSIM_BYTES, MAX_XML_DEPTH, OsimModel,
 };
+pub use poser::MAX_OFFSET_CHAIN;
 pub use spatial_transform::{SpatialTransform, TransformAxis};
 pub use transform_function::TransformFunction;

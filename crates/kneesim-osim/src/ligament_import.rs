@@ -11,7 +11,8 @@ use kneesim_ligament::{
 use kneesim_prosthesis::xyz_body_fixed;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
-use crate::knee_import::{Poser, xyz_angles};
+use crate::knee_manifest::xyz_angles;
+use crate::poser::Poser;
 use crate::{ImportedMesh, Joint, OsimError, OsimLigament, OsimWrapObject};
 
 /// A `Blankevoort1991Ligament` the import left out, and why.
