@@ -22,6 +22,7 @@
 mod coronal_profile;
 mod design_error;
 mod femoral_design;
+mod generated_prosthesis;
 mod heightfield_solid;
 mod j_curve;
 mod patellar_design;
@@ -34,13 +35,14 @@ mod tibial_design;
 pub use coronal_profile::CoronalProfile;
 pub use design_error::DesignError;
 pub use femoral_design::{CamDesign, FemoralDesign, FemoralShell};
+pub use generated_prosthesis::GeneratedProsthesis;
 pub use heightfield_solid::HeightfieldSolid;
 pub use j_curve::{JArc, JCurve};
 /// Solids of revolution live in `kneesim-mesh` (the prosthesis loader generates patellar domes
 /// with them too); re-exported here for the designs.
 pub use kneesim_mesh::RevolutionSolid;
 pub use patellar_design::PatellarDesign;
-pub use prosthesis_design::{Family, GeneratedProsthesis, ProsthesisDesign};
+pub use prosthesis_design::{Family, ProsthesisDesign};
 pub use resolution::Resolution;
 pub use swept_solid::SweptSolid;
 pub use tibial_design::{DishDesign, FemoralClearance, InsertLayout, PostDesign, TibialDesign};

@@ -23,6 +23,7 @@ mod ground_frame;
 mod knee_import;
 mod knee_manifest;
 mod ligament_import;
+mod model_parser;
 mod osim_error;
 mod osim_ligament;
 mod osim_model;

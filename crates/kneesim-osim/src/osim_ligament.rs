@@ -4,7 +4,8 @@
 use nalgebra::Point3;
 
 use crate::OsimError;
-use crate::osim_model::{ModelParser, child, component_path, resolve, text};
+use crate::model_parser::ModelParser;
+use crate::osim_model::{child, component_path, resolve, text};
 
 /// A point of a ligament's `GeometryPath/PathPointSet`.
 #[derive(Debug, Clone, PartialEq)]
