@@ -6,10 +6,12 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use kneesim_mesh::{SurfaceMesh, write_stl_binary};
+mod common;
+
+use common::cube;
+use kneesim_mesh::write_stl_binary;
 use kneesim_osim::{KneeImport, MAX_OFFSET_CHAIN, MAX_OSIM_BYTES, MAX_XML_DEPTH, OsimError};
 use kneesim_prosthesis::Manifest;
-use nalgebra::Point3;
 
 /// A right knee: the femur welded to ground, the tibia 4 cm below it on a `CustomJoint`
 /// flexing about z, a contact mesh on each (no patella: a dome is generated).
@@ -60,27 +62,6 @@ const BASE: &str = r#"<?xml version="1.0" encoding="UTF-8" ?>
 </OpenSimDocument>
 "#;
 
-/// An axis-aligned box mesh centred at the origin with half-extent `h` (m).
-fn cube(h: f64) -> SurfaceMesh {
-    let mut m = SurfaceMesh::default();
-    for i in 0..8 {
-        let s = |b: usize| if i >> b & 1 == 1 { h } else { -h };
-        m.vertices.push(Point3::new(s(0), s(1), s(2)));
-    }
-    for q in [
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-    ] {
-        m.triangles.push([q[0], q[1], q[2]]);
-        m.triangles.push([q[0], q[2], q[3]]);
-    }
-    m
-}
-
 /// A directory holding `knee.osim` (the text given) and `Geometry/{femur,tibia}.stl`.
 fn model_dir(text: &str) -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::tempdir().unwrap();
@@ -90,7 +71,7 @@ fn model_dir(text: &str) -> (tempfile::TempDir, PathBuf) {
     for (name, h) in [("femur", 0.02), ("tibia", 0.015)] {
         let path = dir.path().join(format!("Geometry/{name}.stl"));
         let mut f = std::fs::File::create(path).unwrap();
-        write_stl_binary(&mut f, &cube(h), name).unwrap();
+        write_stl_binary(&mut f, &cube([0.0; 3], h), name).unwrap();
     }
     (dir, model)
 }
