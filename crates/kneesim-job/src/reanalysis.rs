@@ -52,10 +52,26 @@ impl Reanalysis<'_> {
     /// report had not to the directory's marker.
     ///
     /// # Errors
+    /// [`JobError::Io`] (not found) if the directory holds no trajectory,
     /// [`JobError::OutputDirectory`] if another run writes the directory,
     /// [`JobError::Trajectory`] if no trajectory can be read, [`JobError::Report`] if the
     /// report cannot be written.
     pub fn run(&self) -> Result<ReportSummary, JobError> {
+        if self.dir.is_dir()
+            && ![TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE]
+                .iter()
+                .any(|f| self.dir.join(f).exists())
+        {
+            return Err(JobError::Io {
+                path: self.dir.to_path_buf(),
+                source: std::io::Error::new(
+                    std::io::ErrorKind::NotFound,
+                    format!(
+                        "holds no {TRAJECTORY_FILE} or {TRAJECTORY_PARTIAL_FILE}: give an earlier squat's output directory"
+                    ),
+                ),
+            });
+        }
         // Not while a job writes the same directory.
         let _lock = OutputLock::acquire(self.dir)?;
         let before = entries(self.dir);

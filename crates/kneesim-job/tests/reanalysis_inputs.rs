@@ -239,3 +239,26 @@ fn bad_trajectories_are_refused_before_anything_is_rewritten() {
         "{msg}"
     );
 }
+
+/// A directory without a trajectory is refused naming both file names it looked for (it
+/// used to name only `trajectory-partial.json`, the fallback), and nothing is written there.
+#[test]
+fn a_directory_without_a_trajectory_is_refused_naming_both_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let job = Reanalysis {
+        dir: dir.path(),
+        post_processing: Default::default(),
+        tibia_mesh: None,
+    };
+    let Err(JobError::Io { path, source }) = job.run() else {
+        panic!("not refused as a missing trajectory")
+    };
+    assert_eq!(path, dir.path());
+    assert_eq!(source.kind(), std::io::ErrorKind::NotFound);
+    let text = source.to_string();
+    assert!(
+        text.contains("trajectory.json") && text.contains("trajectory-partial.json"),
+        "{text}"
+    );
+    assert!(names_of(dir.path()).is_empty());
+}

@@ -51,6 +51,9 @@ pub(crate) fn job_error(e: &JobError) -> PyErr {
         JobError::Load { source, .. } => prosthesis_error(source),
         JobError::Settings { .. } | JobError::PostProcessing(_) => PyValueError::new_err(text),
         JobError::OutputDirectory { .. } => PyFileExistsError::new_err(text),
+        JobError::Io { source, .. } if source.kind() == std::io::ErrorKind::NotFound => {
+            PyFileNotFoundError::new_err(text)
+        }
         JobError::Io { .. } => PyOSError::new_err(text),
         JobError::Trajectory(TrajectoryError::Io { cause, .. })
             if cause.kind() == std::io::ErrorKind::NotFound =>

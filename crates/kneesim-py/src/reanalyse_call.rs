@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use kneesim::io::OutputMarker;
-use kneesim::job::{OUTPUT_TOOL, Reanalysis, TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE};
+use kneesim::job::{OUTPUT_TOOL, Reanalysis};
 use pyo3::exceptions::{PyFileExistsError, PyFileNotFoundError, PyNotADirectoryError};
 use pyo3::prelude::*;
 
@@ -13,9 +13,9 @@ use crate::error_mapping::{job_error, message_chain};
 use crate::{prosthesis_choice, settings_overrides};
 
 /// Refuses what is not an earlier squat's output: a missing path or a file
-/// (`FileNotFoundError`, `NotADirectoryError`), a directory without a trajectory
-/// (`FileNotFoundError` naming both names), or one kneesim did not write (`FileExistsError`:
-/// no `.kneesim-output` marker of the squat's), whose files a report would be written among.
+/// (`FileNotFoundError`, `NotADirectoryError`), or one kneesim did not write
+/// (`FileExistsError`: no `.kneesim-output` marker of the squat's), whose files a report would
+/// be written among. (A directory without a trajectory is `Reanalysis::run`'s refusal.)
 fn check_directory(directory: &Path) -> PyResult<()> {
     let shown = directory.display();
     if !directory.exists() {
@@ -26,14 +26,6 @@ fn check_directory(directory: &Path) -> PyResult<()> {
     if !directory.is_dir() {
         return Err(PyNotADirectoryError::new_err(format!(
             "{shown}: not a directory; give an earlier squat's output directory"
-        )));
-    }
-    if ![TRAJECTORY_FILE, TRAJECTORY_PARTIAL_FILE]
-        .iter()
-        .any(|f| directory.join(f).is_file())
-    {
-        return Err(PyFileNotFoundError::new_err(format!(
-            "{shown}: holds no {TRAJECTORY_FILE} or {TRAJECTORY_PARTIAL_FILE}; re-analysis needs a squat's recorded trajectory"
         )));
     }
     OutputMarker::check_dir(directory, OUTPUT_TOOL, false)
