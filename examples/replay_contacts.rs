@@ -3,7 +3,7 @@
 //! `solver.contact_update_steps()`-th sample, as the squat evaluates them, with the run's own
 //! settings. Prints the culling work (`CullStatistics`) and the time per update.
 //!
-//! `cargo run --release --example replay_contacts -- RUN_DIR [--prosthesis P] [--updates N]`
+//! `cargo run --release --example replay_contacts -- RUN_DIR [--prosthesis P] [--updates N] [--sliding]`
 //!
 //! The work is deterministic, so on a machine whose timings are noisy it can be counted instead
 //! of timed: `valgrind --tool=callgrind --cache-sim=yes --toggle-collect='*replay_updates*'
@@ -30,14 +30,21 @@ struct Args {
     /// Replay at most this many contact updates (default: the whole squat).
     #[arg(long)]
     updates: Option<usize>,
+    /// Also add every update to the sliding record (the wear record), as the squat does.
+    #[arg(long)]
+    sliding: bool,
 }
 
 /// Evaluates the contacts at each of `states`; the time spent (s).
 #[inline(never)]
-fn replay_updates(contacts: &mut CompliantContacts, states: &[[BodyState; 3]]) -> f64 {
+fn replay_updates(
+    contacts: &mut CompliantContacts,
+    states: &[[BodyState; 3]],
+    interval_s: Option<f64>,
+) -> f64 {
     let start = Instant::now();
     for [femur, tibia, patella] in states {
-        std::hint::black_box(contacts.evaluate(femur, tibia, patella, None, None));
+        std::hint::black_box(contacts.evaluate(femur, tibia, patella, None, interval_s));
     }
     start.elapsed().as_secs_f64()
 }
@@ -57,7 +64,10 @@ fn main() -> anyhow::Result<()> {
         "{} holds no samples",
         args.run.display()
     );
-    let seconds = replay_updates(&mut contacts, &states);
+    let interval_s = args
+        .sliding
+        .then(|| run.settings.solver.contact_update_interval_s);
+    let seconds = replay_updates(&mut contacts, &states, interval_s);
     let s = contacts.statistics();
     let per = |n: usize| n as f64 / states.len() as f64;
     println!(

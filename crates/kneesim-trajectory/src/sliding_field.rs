@@ -6,7 +6,8 @@ use nalgebra::{Isometry3, Point3};
 use serde::{Deserialize, Serialize};
 
 use crate::sparse_sliding_field::SparseSlidingField;
-use crate::{NodeSums, SlidingDeposit, direction_bin_of};
+use crate::direction_bin::DirectionBins;
+use crate::{NodeSums, SlidingDeposit};
 
 /// Largest grid a field may have (nodes; 320 bytes each in memory): a 100 mm × 100 mm
 /// surface at 0.1 mm spacing, the finest `sliding_grid_m` allowed. A field read from a file
@@ -38,6 +39,8 @@ pub struct SlidingField {
     /// The time accumulated over (s): the run's, from the first contact evaluation.
     pub duration_s: f64,
     pub(crate) sums: Vec<NodeSums>,
+    /// The deposit's bin finder (a table; not part of the record).
+    bins: DirectionBins,
 }
 
 impl PartialEq for SlidingField {
@@ -80,6 +83,7 @@ impl SlidingField {
             heights_m,
             duration_s: 0.0,
             sums: vec![NodeSums::default(); nodes[0] * nodes[1]],
+            bins: DirectionBins::new(),
         }
     }
 
@@ -165,7 +169,7 @@ impl SlidingField {
         let sliding = speed * d.dt_s;
         let pressure_sliding = d.pressure_pa * sliding;
         let friction = d.friction_coefficient * pressure_sliding;
-        let bin = direction_bin_of(d.sliding_m_s.x, d.sliding_m_s.y);
+        let bin = self.bins.bin_of(d.sliding_m_s.x, d.sliding_m_s.y);
         let covered = d.area_m2 * inverse * inverse;
         let k = j * nu + i;
         for (node, w) in [
