@@ -35,7 +35,17 @@
 #   KNEESIM_SLURM_LOGS      where the job outputs and timings are kept (default OUT.slurm/)
 #   KNEESIM_SLURM_TIMEOUT_S give up (cancel, exit 1) after this many seconds (default: never)
 #
-# N must not exceed the study's number of runs (an empty shard is an error). Needs root,
+# Choosing N: on one node, N = nproc / KNEESIM_CPUS_PER_TASK (2 here) is fastest. Measured with
+# this configuration, slurmctld starts pending tasks (and the dependent merge) only on its
+# scheduling passes, about 3 s apart (2 s after start-up, then every ~3 s), so every further
+# wave of tasks costs up to ~3 s of idle node, and each task pays its own process start and
+# plan expansion; N = 1000 (one run a task) would add roughly 500 waves × 3–6 s. Shards are
+# static (every N-th run), so unlike one process's work-stealing threads the slowest shard
+# sets the end.
+#
+# Exit status: 0 when every task and the merge exited 0; 1 otherwise (a failed or stopped
+# run, an empty shard, a missing task). N must not exceed the study's number of runs (an
+# empty shard is an error). Needs root,
 # slurm-wlm and munge (Debian: apt-get install slurm-wlm munge); nothing is installed, no
 # system service is used, and no daemon is left running.
 set -euo pipefail
@@ -302,6 +312,7 @@ else
         read -r s e rc <"$logs/span-$tag.txt"
         rss=$(awk -F': ' '/Maximum resident set size/ {print $2}' "$logs/time-$tag.txt")
         ((rss > max_rss)) && max_rss=$rss
+        [[ $rc == 0 ]] || status=1
         printf '%-14s %8s %9s %11s %12.1f %4s\n' "$tag" "$i/$n" "$(secs "$t0" "$s")" "$(secs "$s" "$e")" \
             "$(awk -v k="$rss" 'BEGIN { print k / 1024 }')" "$rc"
     done

@@ -15,8 +15,16 @@ use crate::{Landmarks, PatellaBalance, Prosthesis, ProsthesisError, SeatingSetti
 /// reaches twice as far.
 const PATELLA_BACK_OFF_M: f64 = 0.03;
 
-/// Bracket width at which the patella's equilibrium tilt is final (rad, 0.0001°).
-const TILT_TOLERANCE: f64 = 2e-6;
+/// Bracket width at which the patella's equilibrium tilt is final (rad, 0.001°: 0.2 µm at
+/// the dome's 10 mm, against the tenths of a millimetre the contact then presses in; was
+/// 0.0001° until session 13).
+const TILT_TOLERANCE: f64 = 2e-5;
+
+/// Bracket width at which the rotation along the trochlea that gives the tendon its length is
+/// final (rad: 4 nm at the patella's 40 mm from the knee centre). Each tilt the balance tries
+/// solves it again, so it sets most of the seating's cost; the other seating roots keep
+/// [`ROOT_TOLERANCE`].
+const TENDON_TOLERANCE: f64 = 1e-7;
 
 /// Equal intervals of the tilt range sampled for a restoring zero of the patella's moment.
 const TILT_SCAN_STEPS: usize = 12;
@@ -46,27 +54,47 @@ pub(crate) struct PatellaSeat {
 /// The tilt in `[-range, range]` nearest 0 where the patella's moment vanishes with the
 /// moment restoring (falling through zero as the tilt grows) and both the tendon and the
 /// contact pushing/pulling the right way; `None` if there is none.
+///
+/// The range is cut into [`TILT_SCAN_STEPS`] equal intervals with 0 on a node, scanned from 0
+/// outwards a pair at a time (the interval on the negative side first): a restoring zero in
+/// the `k`-th pair lies within `k + 1` intervals of 0 and every later one beyond, so the scan
+/// stops at the first pair that holds one, and the answer is the whole scan's. (Session 13:
+/// the whole range was scanned first, 13 balances of the patella where 3 usually settle it.)
 fn stable_balance(range: f64, balance: &dyn Fn(f64) -> Option<PatellaBalance>) -> Option<f64> {
+    const HALF: usize = TILT_SCAN_STEPS / 2;
+    const { assert!(TILT_SCAN_STEPS % 2 == 0, "0 must be a node of the scan") };
     let mut moment = |tilt: f64| {
         balance(tilt)
             .filter(PatellaBalance::is_physical)
             .map_or(f64::NAN, |b| b.moment_arm)
     };
-    let xs: Vec<f64> = (0..=TILT_SCAN_STEPS)
-        .map(|i| -range + 2.0 * range * i as f64 / TILT_SCAN_STEPS as f64)
-        .collect();
-    let ms: Vec<f64> = xs.iter().map(|&x| moment(x)).collect();
-    let mut best: Option<f64> = None;
-    for i in 0..TILT_SCAN_STEPS {
-        let (m0, m1) = (ms[i], ms[i + 1]);
-        if m0.is_finite() && m1.is_finite() && m0 >= 0.0 && m1 < 0.0 {
-            let x = refine(xs[i], m0, xs[i + 1], m1, TILT_TOLERANCE, &mut moment);
-            if best.is_none_or(|b| x.abs() < b.abs()) {
-                best = Some(x);
+    let width = 2.0 * range / TILT_SCAN_STEPS as f64;
+    let node = |i: isize| i as f64 * width;
+    let m0 = moment(0.0);
+    // The moments at the pair's inner nodes: −k and +k intervals from 0.
+    let (mut inner_negative, mut inner_positive) = (m0, m0);
+    for k in 0..HALF as isize {
+        let (outer_negative, outer_positive) = (moment(node(-k - 1)), moment(node(k + 1)));
+        let restoring = |m0: f64, m1: f64| m0.is_finite() && m1.is_finite() && m0 >= 0.0 && m1 < 0.0;
+        let mut best: Option<f64> = None;
+        // Ascending tilt within each interval: [−k−1, −k], then [k, k+1].
+        for (x0, f0, x1, f1) in [
+            (node(-k - 1), outer_negative, node(-k), inner_negative),
+            (node(k), inner_positive, node(k + 1), outer_positive),
+        ] {
+            if restoring(f0, f1) {
+                let x = refine(x0, f0, x1, f1, TILT_TOLERANCE, &mut moment);
+                if best.is_none_or(|b| x.abs() < b.abs()) {
+                    best = Some(x);
+                }
             }
         }
+        if best.is_some() {
+            return best;
+        }
+        (inner_negative, inner_positive) = (outer_negative, outer_positive);
     }
-    best
+    None
 }
 
 /// The patella placed on the femur: carried with it, rotated about the femoral flexion axis
@@ -159,7 +187,7 @@ impl<'a> TendonSearch<'a> {
     fn on_tendon(&self, tilt: f64) -> Option<(Isometry3<f64>, Touch)> {
         let beta = root_near(
             self.last_beta.get()?,
-            (TROCHLEA_NEAR_STEP_DEG.to_radians(), ROOT_TOLERANCE),
+            (TROCHLEA_NEAR_STEP_DEG.to_radians(), TENDON_TOLERANCE),
             -self.range,
             self.range,
             &mut |beta| self.residual(beta, tilt),
