@@ -4,7 +4,8 @@
 //! each (plus one warm-up squat) make this bench take about 11 minutes per contact model. The
 //! µs per step of each run are printed from its `RunSummary`. Bench id
 //! `squat/<model>/multi-radius-primary/20-120deg` (wall time), or `squat/cpu/<model>/…` with
-//! `KNEESIM_BENCH_CLOCK=cpu` (the thread's CPU time).
+//! `KNEESIM_BENCH_CLOCK=cpu` (the thread's CPU time). `KNEESIM_BENCH_SQUAT_S=60` measures for
+//! 60 s instead of 600 (about 50 squats with the elastic foundation).
 
 mod support;
 
@@ -26,7 +27,12 @@ fn squat(c: &mut Criterion) {
     group.sample_size(10);
     group.sampling_mode(SamplingMode::Flat);
     group.warm_up_time(Duration::from_millis(1));
-    group.measurement_time(Duration::from_secs(600));
+    // KNEESIM_BENCH_SQUAT_S: a shorter measurement (s) for a before/after comparison.
+    let seconds = std::env::var("KNEESIM_BENCH_SQUAT_S")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(600);
+    group.measurement_time(Duration::from_secs(seconds));
     for (model, settings) in support::contact_models() {
         group.bench_function(format!("{model}/multi-radius-primary/20-120deg"), |b| {
         b.iter_custom(|iters| {

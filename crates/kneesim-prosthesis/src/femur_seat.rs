@@ -22,8 +22,10 @@ const ROLL_PIVOT_DEPTH_M: f64 = 0.03;
 const FEMUR_DROP_MAX_M: f64 = 0.2;
 
 /// Golden-section iterations of the antero-posterior search: the bracket shrinks by
-/// 0.618²⁸ ≈ 1.4·10⁻⁶, to 0.06 µm of the default ±20 mm.
-const AP_SEARCH_ITERATIONS: usize = 28;
+/// 0.618²⁰ ≈ 6.6·10⁻⁵, to 2.6 µm of the default ±20 mm; the resting height there is within
+/// (1.3 µm)²/2R ≈ 10⁻¹¹ m of the lowest on a 0.1 m relative radius. (28 iterations, to 0.06
+/// µm, until session 13: 8 more drops of the femur.)
+const AP_SEARCH_ITERATIONS: usize = 20;
 
 /// Equal intervals of the roll range scanned for the sign change of the compartments' gap
 /// difference (0.5° each over the default ±4°).

@@ -7,7 +7,7 @@ use nalgebra::{Isometry3, Point3, Translation3, Vector3};
 
 use crate::mesh_cast::{MeshCast, Touch};
 use crate::mesh_distance::MeshDistance;
-use crate::numerics::{refine, root, root_near};
+use crate::numerics::{refine, root, root_by_secant};
 use crate::seating::{ROOT_TOLERANCE, SeatingShapes, rotation_about};
 use crate::{Landmarks, PatellaBalance, Prosthesis, ProsthesisError, SeatingSettings};
 
@@ -75,7 +75,8 @@ fn stable_balance(range: f64, balance: &dyn Fn(f64) -> Option<PatellaBalance>) -
     let (mut inner_negative, mut inner_positive) = (m0, m0);
     for k in 0..HALF as isize {
         let (outer_negative, outer_positive) = (moment(node(-k - 1)), moment(node(k + 1)));
-        let restoring = |m0: f64, m1: f64| m0.is_finite() && m1.is_finite() && m0 >= 0.0 && m1 < 0.0;
+        let restoring =
+            |m0: f64, m1: f64| m0.is_finite() && m1.is_finite() && m0 >= 0.0 && m1 < 0.0;
         let mut best: Option<f64> = None;
         // Ascending tilt within each interval: [−k−1, −k], then [k, k+1].
         for (x0, f0, x1, f1) in [
@@ -146,6 +147,9 @@ struct TendonSearch<'a> {
     range: f64,
     /// The last rotation along the trochlea found (rad); `None` if the untilted search failed.
     last_beta: Cell<Option<f64>>,
+    /// The tendon length's slope against that rotation at the last search (m/rad), if known:
+    /// where the next search's first secant step aims.
+    last_slope: Cell<Option<f64>>,
 }
 
 impl<'a> TendonSearch<'a> {
@@ -157,6 +161,7 @@ impl<'a> TendonSearch<'a> {
             length,
             range,
             last_beta: Cell::new(None),
+            last_slope: Cell::new(None),
         };
         let untilted = root(
             -range,
@@ -185,14 +190,16 @@ impl<'a> TendonSearch<'a> {
 
     /// The patella at `tilt` on the trochlea with the tendon at its length, and its touch.
     fn on_tendon(&self, tilt: f64) -> Option<(Isometry3<f64>, Touch)> {
-        let beta = root_near(
+        let (beta, slope) = root_by_secant(
             self.last_beta.get()?,
+            self.last_slope.get(),
             (TROCHLEA_NEAR_STEP_DEG.to_radians(), TENDON_TOLERANCE),
             -self.range,
             self.range,
             &mut |beta| self.residual(beta, tilt),
         )?;
         self.last_beta.set(Some(beta));
+        self.last_slope.set(slope.or(self.last_slope.get()));
         self.cast.place(beta, tilt)
     }
 

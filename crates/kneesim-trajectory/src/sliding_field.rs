@@ -5,8 +5,8 @@
 use nalgebra::{Isometry3, Point3};
 use serde::{Deserialize, Serialize};
 
-use crate::sparse_sliding_field::SparseSlidingField;
 use crate::direction_bin::DirectionBins;
+use crate::sparse_sliding_field::SparseSlidingField;
 use crate::{NodeSums, SlidingDeposit};
 
 /// Largest grid a field may have (nodes; 320 bytes each in memory): a 100 mm × 100 mm
