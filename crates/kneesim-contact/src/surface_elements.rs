@@ -69,9 +69,10 @@ pub struct SurfaceElement {
     pub radius_m: f64,
 }
 
-/// The elements of a surface: each triangle split into `n²` congruent sub-triangles, `n` the
-/// smallest integer (at most 8) that makes each at most `max_area_m2`; each element is the
-/// centroid of its sub-triangle (midpoint quadrature of the pressure integral).
+/// The elements of a surface: each triangle split into `n²` congruent sub-triangles, or into
+/// `n²` halved, whichever is fewer pieces of at most `max_area_m2` ([`split_of`]: every
+/// piece within ½–1 of the cap, `n` at most 8); each element is the centroid of its piece
+/// (midpoint quadrature of the pressure integral).
 #[derive(Debug, Clone, Default)]
 pub struct SurfaceElements {
     /// The elements (body frame).
@@ -85,8 +86,30 @@ pub struct SurfaceElements {
     pub clusters: Vec<ElementCluster>,
 }
 
-/// Splits triangle `i` of `mesh` into `n²` congruent sub-triangles, `n` the smallest (at most
-/// [`MAX_SUBDIVISION`]) that makes each at most `max_area_m2`, and appends them; nothing for a
+/// How a triangle of area `area` is split so that every piece is at most `max_area_m2`:
+/// into `n²` congruent sub-triangles, or into `n²` halved at their longest edge, whichever
+/// makes fewer pieces (ties: the `n²`). With the halves every piece lies within ½–1 of the
+/// cap, where `n²` alone can give a quarter of it: a real implant's 0.25 mm² facets under
+/// the 0.15 mm² cap became four 0.06 mm² elements, now two of 0.125 mm². `n` at most
+/// [`MAX_SUBDIVISION`] (beyond it the pieces are larger than the cap).
+fn split_of(area: f64, max_area_m2: f64) -> (usize, bool) {
+    if !(max_area_m2 > 0.0) {
+        return (1, false);
+    }
+    let n_for = |a: f64| ((area / a).sqrt().ceil() as usize).max(1);
+    let whole = n_for(max_area_m2);
+    if whole >= MAX_SUBDIVISION {
+        return (MAX_SUBDIVISION, false);
+    }
+    let halved = n_for(2.0 * max_area_m2);
+    if 2 * halved * halved < whole * whole {
+        (halved, true)
+    } else {
+        (whole, false)
+    }
+}
+
+/// Splits triangle `i` of `mesh` as [`split_of`] says and appends the pieces; nothing for a
 /// degenerate triangle.
 fn subdivide(mesh: &SurfaceMesh, i: usize, max_area_m2: f64, elements: &mut Vec<SurfaceElement>) {
     let an = mesh.triangle_area_normal(i);
@@ -94,18 +117,12 @@ fn subdivide(mesh: &SurfaceMesh, i: usize, max_area_m2: f64, elements: &mut Vec<
     let Some(normal) = an.try_normalize(0.0) else {
         return;
     };
-    let n = if max_area_m2 > 0.0 {
-        ((area / max_area_m2).sqrt().ceil() as usize).clamp(1, MAX_SUBDIVISION)
-    } else {
-        1
-    };
+    let (n, halve) = split_of(area, max_area_m2);
     let [a, b, c] = mesh.triangle(i);
     let (e1, e2) = (b - a, c - a);
     let sub_area = area / (n * n) as f64;
     let nf = n as f64;
-    // A sub-triangle by its vertices in lattice coordinates (multiples of e1/n, e2/n).
-    let mut push = |lattice: [(f64, f64); 3]| {
-        let vertices = lattice.map(|(s, t)| a + e1 * (s / nf) + e2 * (t / nf));
+    let mut push_piece = |vertices: [Point3<f64>; 3], area_m2: f64| {
         let position =
             Point3::from((vertices[0].coords + vertices[1].coords + vertices[2].coords) / 3.0);
         let corners = vertices.map(|v| v - position);
@@ -113,10 +130,29 @@ fn subdivide(mesh: &SurfaceMesh, i: usize, max_area_m2: f64, elements: &mut Vec<
         elements.push(SurfaceElement {
             position,
             normal,
-            area_m2: sub_area,
+            area_m2,
             corners,
             radius_m,
         });
+    };
+    // A sub-triangle by its vertices in lattice coordinates (multiples of e1/n, e2/n), whole
+    // or as its two halves either side of its longest edge's midpoint.
+    let mut push = |lattice: [(f64, f64); 3]| {
+        let v = lattice.map(|(s, t)| a + e1 * (s / nf) + e2 * (t / nf));
+        if !halve {
+            push_piece(v, sub_area);
+            return;
+        }
+        let longest = (0..3)
+            .max_by(|&k, &l| {
+                let edge = |k: usize| (v[(k + 1) % 3] - v[k]).norm_squared();
+                edge(k).total_cmp(&edge(l))
+            })
+            .unwrap_or(0);
+        let (p, q, r) = (v[longest], v[(longest + 1) % 3], v[(longest + 2) % 3]);
+        let m = nalgebra::center(&p, &q);
+        push_piece([p, m, r], 0.5 * sub_area);
+        push_piece([m, q, r], 0.5 * sub_area);
     };
     for i in 0..n {
         for j in 0..n - i {
@@ -201,9 +237,25 @@ mod tests {
             ],
             vec![[0, 1, 2]],
         );
-        for (max_area, count) in [(1.0, 1), (1e-6, 4), (0.34e-6, 9), (1e-9, 64)] {
+        // 3 mm² under caps of 2, 1, 0.34 mm²: halved (2), 2² (4; halved 2² would be 8), 3²
+        // (9; halved 3² 18); 0.7 mm²: 2² halved (8, where 3² would be 9); beyond 8²: 64.
+        for (max_area, count) in [
+            (1.0, 1),
+            (2e-6, 2),
+            (1e-6, 4),
+            (0.7e-6, 8),
+            (0.34e-6, 9),
+            (1e-9, 64),
+        ] {
             let e = SurfaceElements::new(&mesh, max_area);
-            assert_eq!(e.len(), count);
+            assert_eq!(e.len(), count, "cap {max_area}");
+            assert!(
+                count == 64
+                    || e.elements
+                        .iter()
+                        .all(|x| x.area_m2 <= max_area && x.area_m2 > 0.5 * max_area.min(3e-6)),
+                "pieces within half the cap and the cap"
+            );
             assert!((e.area_m2() - 3e-6).abs() < 1e-18);
             let c: Vector3<f64> = e
                 .elements
