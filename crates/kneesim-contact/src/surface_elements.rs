@@ -70,8 +70,9 @@ pub struct SurfaceElement {
 }
 
 /// The elements of a surface: each triangle split into `n²` congruent sub-triangles, or into
-/// `n²` halved, whichever is fewer pieces of at most `max_area_m2` ([`split_of`]: every
-/// piece within ½–1 of the cap, `n` at most 8); each element is the centroid of its piece
+/// `n²` halved at their longest edge, whichever is fewer pieces of at most `max_area_m2` (every
+/// piece of a facet larger than the cap within ½–1 of it, `n` at most 8; a smaller facet is one
+/// element); each element is the centroid of its piece
 /// (midpoint quadrature of the pressure integral).
 #[derive(Debug, Clone, Default)]
 pub struct SurfaceElements {
