@@ -12,9 +12,11 @@ pub struct ElasticFoundationSettings {
     pub law: FoundationLaw,
     /// Spacing of the height-field grid of the compliant surface (m). (default: 2.5e-4 m)
     pub grid_cell_m: f64,
-    /// Femoral triangles larger than this are split into smaller query elements (m²), up to
-    /// 8 × 8 per triangle, each within ½–1 of this (n² pieces, or n² halved where that is
-    /// fewer: [`SurfaceElements`](crate::SurfaceElements)); a smaller triangle is one element. The contact patch of a conforming knee at 800 N is a few tens of
+    /// Femoral triangles larger than twice this are split into query elements of at most this
+    /// (m²), up to 8 × 8 per triangle, each within ½–1 of it (n² pieces, or n² halved where
+    /// that is fewer: [`SurfaceElements`](crate::SurfaceElements)); a smaller triangle is one
+    /// element (a scanned implant's irregular 0.25 mm² facets need no splitting: see
+    /// `SurfaceElements`). The contact patch of a conforming knee at 800 N is a few tens of
     /// square millimetres; what sets the size is the ripple of the load as the lattice of
     /// elements slides through the patch ("cogging"). Elements straddling the patch's edge
     /// carry only their pressed part ([`CoveredPart`](crate::CoveredPart)), which halves that

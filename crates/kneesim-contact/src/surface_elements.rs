@@ -69,11 +69,10 @@ pub struct SurfaceElement {
     pub radius_m: f64,
 }
 
-/// The elements of a surface: each triangle split into `n²` congruent sub-triangles, or into
-/// `n²` halved at their longest edge, whichever is fewer pieces of at most `max_area_m2` (every
-/// piece of a facet larger than the cap within ½–1 of it, `n` at most 8; a smaller facet is one
-/// element); each element is the centroid of its piece
-/// (midpoint quadrature of the pressure integral).
+/// The elements of a surface: each triangle up to twice `max_area_m2` one element, a larger
+/// one split into `n²` congruent sub-triangles or into `n²` halved at their longest edge,
+/// whichever is fewer pieces of at most `max_area_m2` (each within ½–1 of it, `n` at most 8);
+/// each element is the centroid of its piece (midpoint quadrature of the pressure integral).
 #[derive(Debug, Clone, Default)]
 pub struct SurfaceElements {
     /// The elements (body frame).
@@ -87,14 +86,25 @@ pub struct SurfaceElements {
     pub clusters: Vec<ElementCluster>,
 }
 
-/// How a triangle of area `area` is split so that every piece is at most `max_area_m2`:
-/// into `n²` congruent sub-triangles, or into `n²` halved at their longest edge, whichever
-/// makes fewer pieces (ties: the `n²`). With the halves every piece lies within ½–1 of the
-/// cap, where `n²` alone can give a quarter of it: a real implant's 0.25 mm² facets under
-/// the 0.15 mm² cap became four 0.06 mm² elements, now two of 0.125 mm². `n` at most
+/// How a triangle of area `area` is split into elements: whole up to twice `max_area_m2`;
+/// beyond, into `n²` congruent sub-triangles or into `n²` halved at their longest edge,
+/// whichever makes fewer pieces of at most `max_area_m2` (ties: the `n²`), so that every
+/// piece lies within ½–1 of the cap, where `n²` alone can give a quarter of it. `n` at most
 /// [`MAX_SUBDIVISION`] (beyond it the pieces are larger than the cap).
+///
+/// Why a facet up to twice the cap stays whole: what sets the element size is the ripple of
+/// the load as a *regular lattice* of elements slides through the patch (the generated
+/// stand-ins' 2 mm facets cut into 4 × 4), not the element size as such. A scanned implant's
+/// facets are irregular and already small: CAMS's are 0.25 mm² (median; 95 % above the
+/// 0.15 mm² cap), and kept whole (those above 0.3 mm² halved) its squat reads χ_path within
+/// 0.006 and Ftf within 0.0022 BW per 5° bin of the same squat at 0.02–0.04 mm² elements, as
+/// closely as with every facet halved, for 109–113 instead of 140 µs a step
+/// (`docs/notes/compliant-contact.md`, session 13).
 fn split_of(area: f64, max_area_m2: f64) -> (usize, bool) {
     if !(max_area_m2 > 0.0) {
+        return (1, false);
+    }
+    if area <= 2.0 * max_area_m2 {
         return (1, false);
     }
     let n_for = |a: f64| ((area / a).sqrt().ceil() as usize).max(1);
@@ -238,11 +248,12 @@ mod tests {
             ],
             vec![[0, 1, 2]],
         );
-        // 3 mm² under caps of 2, 1, 0.34 mm²: halved (2), 2² (4; halved 2² would be 8), 3²
-        // (9; halved 3² 18); 0.7 mm²: 2² halved (8, where 3² would be 9); beyond 8²: 64.
+        // 3 mm² under caps of 2 mm² (whole: within twice the cap), 1 mm² (2²: 4; halved 2²
+        // would be 8), 0.34 mm² (3²: 9; halved 3² 18), 0.7 mm² (2² halved: 8, where 3² would
+        // be 9); beyond 8²: 64.
         for (max_area, count) in [
             (1.0, 1),
-            (2e-6, 2),
+            (2e-6, 1),
             (1e-6, 4),
             (0.7e-6, 8),
             (0.34e-6, 9),
@@ -251,7 +262,8 @@ mod tests {
             let e = SurfaceElements::new(&mesh, max_area);
             assert_eq!(e.len(), count, "cap {max_area}");
             assert!(
-                count == 64
+                count <= 1
+                    || count == 64
                     || e.elements
                         .iter()
                         .all(|x| x.area_m2 <= max_area && x.area_m2 > 0.5 * max_area.min(3e-6)),
