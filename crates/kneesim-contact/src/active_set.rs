@@ -7,16 +7,12 @@ use crate::recheck_schedule::RecheckSchedule;
 use crate::{CullStatistics, ElasticFoundationSettings, GridSample, HeightField, SurfaceElements};
 
 /// The candidate set is rebuilt once the relative motion since the last rebuild could have
-/// closed this fraction of the search margin. A non-candidate was more than the margin clear
-/// at the rebuild (its clearance measured to the tangent plane under it, up to 8 % long over
-/// a curved dish: [`RECHECK_FRACTION`]), so until the next rebuild it stays more than a
-/// quarter of the margin clear, far outside the active margin. (Was 1/3 until session 13:
-/// 2.8× the rebuilds, the same loads.)
-const RECULL_FRACTION: f64 = 0.75;
+/// closed this fraction of the search margin.
+const RECULL_FRACTION: f64 = 1.0 / 3.0;
 
 /// The candidates are rebuilt at least every [`RECULL_FRACTION`] of this motion (m), however
 /// large the search margin: an element off the height field's grid at a rebuild is no
-/// candidate and can join only at the next one. With the rebuilds a third of a 0.1 m margin (the fraction then)
+/// candidate and can join only at the next one. With the rebuilds a third of a 0.1 m margin
 /// apart, the posterior condyles rotating onto the insert in deep flexion were missed, the
 /// femur sank 2.5 mm and the squat stopped at 57–83° (issue 25). The default margin.
 const MAX_RECULL_MARGIN_M: f64 = 1e-3;
@@ -40,7 +36,7 @@ const RECHECK_FRACTION: f64 = 0.75;
 /// 1. **Candidates:** the elements within the search margin of the surface (height gap and
 ///    perpendicular gap) whose normals face it, found by testing the elements of every cluster
 ///    that could reach the surface ([`HeightField::max_height_over`]); rebuilt when
-///    the bodies could have moved three quarters of the margin relative to each other since (the
+///    the bodies could have moved a third of the margin relative to each other since (the
 ///    motion bound of the whole element set's bounding sphere: the shift of its centre plus
 ///    the turn times its radius).
 /// 2. **Active elements:** the candidates within the active margin, evaluated every time. A

@@ -32,7 +32,7 @@ pub struct ElasticFoundationSettings {
     /// about a quarter of the patellar elements to evaluate. (default: 0.6e-6 m²)
     pub patellar_max_element_area_m2: f64,
     /// Elements within this gap of the compliant surface are kept as candidates; the set is
-    /// rebuilt when the bodies have moved three quarters of it (of 1 mm at most) relative to each
+    /// rebuilt when the bodies have moved a third of it (of 1 mm at most) relative to each
     /// other (m). A cost setting: a larger margin keeps more candidates, and the loads stay
     /// the same. (default: 1e-3 m)
     pub search_margin_m: f64,
