@@ -115,7 +115,11 @@ def test_ctrl_c_cancels_a_batch_promptly_and_says_so_in_its_records(tmp_path):
 
     out = tmp_path / "batch"
     script = tmp_path / "long_batch.py"
+    # The child installs Python's Ctrl-C handler itself: a process started from a background
+    # job inherits SIGINT ignored, and Python then leaves it ignored (no KeyboardInterrupt).
     script.write_text(
+        "import signal\n"
+        "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
         "import kneesim\n"
         "started = []\n"
         "def progress(run, status):\n"
