@@ -152,7 +152,11 @@ def test_the_gil_is_released_while_simulating():
 
 def test_ctrl_c_stops_a_squat_promptly_with_keyboard_interrupt(tmp_path):
     script = tmp_path / "long_squat.py"
+    # Python's Ctrl-C handler installed by the child itself: started from a background job it
+    # would inherit SIGINT ignored.
     script.write_text(
+        "import signal\n"
+        "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
         "import kneesim, time\n"
         "t = time.monotonic()\n"
         "said = []\n"
