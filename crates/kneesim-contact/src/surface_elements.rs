@@ -97,8 +97,8 @@ pub struct SurfaceElements {
 /// stand-ins' 2 mm facets cut into 4 × 4), not the element size as such. A scanned implant's
 /// facets are irregular and already small: CAMS's are 0.25 mm² (median; 95 % above the
 /// 0.15 mm² cap), and kept whole (those above 0.3 mm² halved) its squat reads χ_path within
-/// 0.006 and Ftf within 0.0022 BW per 5° bin of the same squat at 0.02–0.04 mm² elements, as
-/// closely as with every facet halved, for 109–113 instead of 140 µs a step
+/// 0.004 (27.5°–112.5°) and Ftf within 0.0014 BW per 5° bin of the same squat at 0.02–0.04 mm²
+/// elements, as closely as with every facet halved, for 109–120 instead of 140 µs a step
 /// (`docs/notes/compliant-contact.md`, session 13).
 fn split_of(area: f64, max_area_m2: f64) -> (usize, bool) {
     if !(max_area_m2 > 0.0) {
