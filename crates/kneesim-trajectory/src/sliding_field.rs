@@ -193,10 +193,12 @@ impl SlidingField {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use nalgebra::Vector3;
-    fn flat(n: usize) -> SlidingField {
+    /// An empty `n × n` field of 1 mm spacing on a flat surface at height 0 (also used by
+    /// `sparse_sliding_field`'s tests).
+    pub(crate) fn flat(n: usize) -> SlidingField {
         SlidingField::new(
             "test",
             Isometry3::identity(),

@@ -129,16 +129,8 @@ impl TryFrom<SparseSlidingField> for SlidingField {
 mod tests {
     use super::*;
     use crate::SlidingDeposit;
+    use crate::sliding_field::tests::flat;
     use nalgebra::Vector3;
-    fn flat(n: usize) -> SlidingField {
-        SlidingField::new(
-            "test",
-            Isometry3::identity(),
-            1e-3,
-            [n, n],
-            vec![0.0; n * n],
-        )
-    }
 
     #[test]
     fn the_file_form_keeps_only_loaded_nodes_and_reads_back_equal() {
